@@ -1,0 +1,22 @@
+# pab_target_defaults(target): warnings and include root shared by every PAB target.
+function(pab_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+# pab_add_component(name SOURCES ...): a lib/<name> component library,
+# exported as pab::<name>, headers included as "<name>/header.hpp".
+function(pab_add_component name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(pab_${name} ${ARG_SOURCES})
+  add_library(pab::${name} ALIAS pab_${name})
+  set_target_properties(pab_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(pab_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pab>)
+  target_link_libraries(pab_${name} PUBLIC ${ARG_DEPENDS})
+  pab_target_defaults(pab_${name})
+  set_property(GLOBAL APPEND PROPERTY PAB_EXPORTED_TARGETS pab_${name})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pab/${name}
+          FILES_MATCHING PATTERN "*.hpp")
+endfunction()

@@ -1,0 +1,13 @@
+# The `pab` command. Every file in commands/ adds one subcommand.
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(pab main.cpp ${command_sources})
+target_include_directories(pab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pab PRIVATE pab::common CLI11::CLI11)
+foreach(component IN ITEMS model qp planner control estimation sim)
+  if(TARGET pab_${component})
+    target_link_libraries(pab PRIVATE pab::${component})
+  endif()
+endforeach()
+target_compile_definitions(pab PRIVATE PAB_VERSION="${PROJECT_VERSION}")
+pab_target_defaults(pab)
+install(TARGETS pab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

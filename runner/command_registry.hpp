@@ -1,0 +1,38 @@
+#pragma once
+// Subcommands of `pab` register themselves here from their own file in
+// runner/commands/, so adding a command never means editing main.cpp.
+//
+//   namespace { pab::cli::CommandRegistration reg{"model", 10, &addModelCommand}; }
+//
+// `order` sorts the commands in --help.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pab::cli {
+
+// Adds the subcommand to `app`. Its callback returns through exitCode().
+using CommandFactory = void (*)(CLI::App& app);
+
+struct CommandEntry {
+  std::string name;
+  int order;
+  CommandFactory add;
+};
+
+std::vector<CommandEntry>& commandRegistry();
+
+struct CommandRegistration {
+  CommandRegistration(std::string name, int order, CommandFactory add) {
+    commandRegistry().push_back({std::move(name), order, add});
+  }
+};
+
+// Exit status a subcommand's callback sets: 0 success, 1 a run whose
+// expectations failed, 2 bad input (see common/input_error.hpp).
+int& exitCode();
+
+}  // namespace pab::cli

@@ -1,0 +1,48 @@
+find_package(GTest REQUIRED)
+find_package(mujoco REQUIRED)
+include(GoogleTest)
+
+# pab_add_test(name SOURCES ... DEPENDS ... [LABELS ...]): one gtest binary,
+# its cases discovered into ctest.
+function(pab_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    PAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  pab_target_defaults(${name})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+foreach(folder IN ITEMS unit integration paper)
+  file(GLOB subdirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*)
+  foreach(dir IN LISTS subdirs)
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endforeach()
+
+# Benchmarks: one folder per component under bench/, each a Google Benchmark
+# binary that measures the reference library (MuJoCo) in the same run.
+if(PAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  function(pab_add_benchmark name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} benchmark::benchmark)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_compile_definitions(${name} PRIVATE PAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    pab_target_defaults(${name})
+  endfunction()
+  file(GLOB subdirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/bench/*)
+  foreach(dir IN LISTS subdirs)
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endif()
