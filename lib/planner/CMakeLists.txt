@@ -1,3 +1,7 @@
 pab_add_component(planner
-  SOURCES lip_planner.cpp
+  SOURCES
+    lip_planner.cpp
+    step_map.cpp
+    discrete_lyapunov.cpp
+    uncertainty.cpp
   DEPENDS pab::common Eigen3::Eigen)
