@@ -1,0 +1,274 @@
+#include "model/urdf_loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "common/input_error.hpp"
+
+namespace pab::model {
+
+namespace {
+
+// urdfdom reports why a parse failed only through console_bridge: keep the
+// first error (the cause; later ones are consequences) instead of printing it.
+class ConsoleCapture final : public console_bridge::OutputHandler {
+ public:
+  ConsoleCapture() { console_bridge::useOutputHandler(this); }
+  ~ConsoleCapture() override { console_bridge::restorePreviousOutputHandler(); }
+  ConsoleCapture(const ConsoleCapture&) = delete;
+  ConsoleCapture& operator=(const ConsoleCapture&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError_.empty()) firstError_ = text;
+  }
+  const std::string& firstError() const { return firstError_; }
+
+ private:
+  std::string firstError_;
+};
+
+// Line of the first `name="NAME"` in the text (0 when absent), so errors about
+// a link or joint point at its element.
+int lineOfName(const std::string& xml, const std::string& name) {
+  const std::size_t at = xml.find("name=\"" + name + "\"");
+  if (at == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'));
+}
+
+Placement toPlacement(const urdf::Pose& pose) {
+  Placement out;
+  out.rotation = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                    pose.rotation.z).normalized().toRotationMatrix();
+  out.translation = {pose.position.x, pose.position.y, pose.position.z};
+  return out;
+}
+
+// A link as found in the depth-first walk: the movable joint whose body it is
+// welded to (-1: the base) and its frame in that body's frame.
+struct LinkRecord {
+  urdf::LinkConstSharedPtr link;
+  int owner = -1;
+  Placement placementInOwner;
+};
+
+struct MovableRecord {
+  urdf::JointConstSharedPtr joint;
+  int owner = -1;            // movable record of the parent body, -1: base
+  Placement placementInOwner;
+};
+
+class Builder {
+ public:
+  Builder(const std::string& xml, const std::string& source) : xml_(xml), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& what, const std::string& name = {}) const {
+    throw InputError(SourceLocation{source_, name.empty() ? 0 : lineOfName(xml_, name), 0}, what);
+  }
+
+  void walk(const urdf::ModelInterface& urdf, const urdf::LinkConstSharedPtr& link, int owner,
+            const Placement& placement) {
+    links_.push_back({link, owner, placement});
+    for (const auto& joint : link->child_joints) {
+      const auto child = urdf.getLink(joint->child_link_name);
+      const Placement origin = placement * toPlacement(joint->parent_to_joint_origin_transform);
+      switch (joint->type) {
+        case urdf::Joint::FIXED:
+          walk(urdf, child, owner, origin);
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC: {
+          const int index = static_cast<int>(movables_.size());
+          movables_.push_back({joint, owner, origin});
+          walk(urdf, child, index, Placement{});
+          break;
+        }
+        default:
+          fail("joint '" + joint->name +
+                   "' has a type PAB does not support (only revolute, continuous, prismatic, fixed; "
+                   "the root link is the floating base)",
+               joint->name);
+      }
+    }
+  }
+
+  // Body order: the requested joints first, then the rest depth-first.
+  std::vector<int> order(const std::vector<std::string>& requested) const {
+    std::vector<int> out;
+    std::vector<bool> placed(movables_.size(), false);
+    for (const std::string& name : requested) {
+      int found = -1;
+      for (std::size_t m = 0; m < movables_.size(); ++m) {
+        if (movables_[m].joint->name == name) found = static_cast<int>(m);
+      }
+      if (found < 0) fail("joint order names '" + name + "', which is not a movable joint of the model");
+      if (placed[static_cast<std::size_t>(found)]) fail("joint order names '" + name + "' twice");
+      const int owner = movables_[static_cast<std::size_t>(found)].owner;
+      if (owner >= 0 && !placed[static_cast<std::size_t>(owner)]) {
+        fail("joint order puts '" + name + "' before its parent joint '" +
+             movables_[static_cast<std::size_t>(owner)].joint->name + "'");
+      }
+      placed[static_cast<std::size_t>(found)] = true;
+      out.push_back(found);
+    }
+    for (std::size_t m = 0; m < movables_.size(); ++m) {
+      if (!placed[m]) out.push_back(static_cast<int>(m));
+    }
+    return out;
+  }
+
+  SpatialInertia linkInertia(const urdf::Link& link) const {
+    if (!link.inertial) return {};
+    const urdf::Inertial& in = *link.inertial;
+    if (!std::isfinite(in.mass) || in.mass < 0.0) {
+      fail("link '" + link.name + "' has mass " + std::to_string(in.mass) + " kg; mass must be >= 0",
+           link.name);
+    }
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!I.allFinite()) fail("link '" + link.name + "' has a non-finite inertia", link.name);
+    if (in.mass > 0.0) {
+      const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+      if (moments.minCoeff() <= 0.0) {
+        std::ostringstream what;
+        what << "link '" << link.name
+             << "' inertia is not positive definite (principal moments " << moments[0] << ", "
+             << moments[1] << ", " << moments[2] << " kg m^2)";
+        fail(what.str(), link.name);
+      }
+    } else if (!I.isZero(0.0)) {
+      fail("link '" + link.name + "' has zero mass but a non-zero inertia", link.name);
+    }
+    const Placement frame = toPlacement(in.origin);  // inertial frame in the link frame
+    return SpatialInertia::fromMassCom(in.mass, frame.translation,
+                                       frame.rotation * I * frame.rotation.transpose());
+  }
+
+  Joint makeJoint(const MovableRecord& record) const {
+    const urdf::Joint& u = *record.joint;
+    Joint joint;
+    joint.name = u.name;
+    joint.type = u.type == urdf::Joint::PRISMATIC  ? JointType::Prismatic
+                 : u.type == urdf::Joint::REVOLUTE ? JointType::Revolute
+                                                   : JointType::Continuous;
+    joint.placementInParent = record.placementInOwner;
+    const Eigen::Vector3d axis(u.axis.x, u.axis.y, u.axis.z);
+    if (!(axis.norm() > 1e-9)) fail("joint '" + u.name + "' has a zero axis", u.name);
+    joint.axis = axis.normalized();
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    joint.lowerLimit = -inf;
+    joint.upperLimit = inf;
+    if (u.limits) {
+      if (joint.type != JointType::Continuous) {
+        joint.lowerLimit = u.limits->lower;
+        joint.upperLimit = u.limits->upper;
+        if (joint.lowerLimit > joint.upperLimit) {
+          fail("joint '" + u.name + "' has lower limit above upper limit", u.name);
+        }
+      }
+      joint.effortLimit = u.limits->effort;
+      joint.velocityLimit = u.limits->velocity;
+    }
+    if (u.dynamics) {
+      joint.damping = u.dynamics->damping;
+      joint.friction = u.dynamics->friction;
+    }
+    return joint;
+  }
+
+  Model build(const urdf::ModelInterface& urdf, const ModelOptions& options) {
+    walk(urdf, urdf.getRoot(), -1, Placement{});
+    const std::vector<int> bodyOf = [&] {
+      const std::vector<int> sequence = order(options.jointOrder);
+      std::vector<int> body(movables_.size());
+      for (std::size_t k = 0; k < sequence.size(); ++k) {
+        body[static_cast<std::size_t>(sequence[k])] = static_cast<int>(k) + 1;
+      }
+      return body;
+    }();
+    auto ownerBody = [&](int owner) { return owner < 0 ? 0 : bodyOf[static_cast<std::size_t>(owner)]; };
+
+    Model model;
+    model.name = urdf.getName();
+    model.sourceFile = source_;
+    model.nj = static_cast<int>(movables_.size());
+    model.nq = 7 + model.nj;
+    model.nv = 6 + model.nj;
+    model.gravity = options.gravity;
+    model.bodies.resize(movables_.size() + 1);
+    model.joints.resize(movables_.size());
+    model.bodies[0].name = urdf.getRoot()->name;
+    for (std::size_t m = 0; m < movables_.size(); ++m) {
+      const int b = bodyOf[m];
+      Joint joint = makeJoint(movables_[m]);
+      joint.parentBody = ownerBody(movables_[m].owner);
+      joint.body = b;
+      joint.qIndex = 7 + b - 1;
+      joint.vIndex = 6 + b - 1;
+      Body& body = model.bodies[static_cast<std::size_t>(b)];
+      body.name = movables_[m].joint->child_link_name;
+      body.parent = joint.parentBody;
+      body.joint = b - 1;
+      model.bodies[static_cast<std::size_t>(joint.parentBody)].children.push_back(b);
+      model.joints[static_cast<std::size_t>(b - 1)] = std::move(joint);
+    }
+    for (const LinkRecord& record : links_) {
+      const int b = ownerBody(record.owner);
+      Body& body = model.bodies[static_cast<std::size_t>(b)];
+      body.inertia += linkInertia(*record.link).transformedBy(record.placementInOwner);
+      model.frames.push_back({record.link->name, b, record.placementInOwner, body.name == record.link->name});
+    }
+    for (const Body& body : model.bodies) model.mass += body.inertia.mass;
+    if (!(model.mass > 0.0)) fail("the model has no mass (no link has an <inertial> with mass > 0)");
+
+    for (const auto& [name, inertia] : options.rotorInertia) {
+      const auto joint = model.findJoint(name);
+      if (!joint) fail("rotor inertia given for '" + name + "', which is not a movable joint of the model");
+      if (!(inertia >= 0.0)) fail("rotor inertia of '" + name + "' must be >= 0 kg m^2");
+      model.joints[static_cast<std::size_t>(*joint)].rotorInertia = inertia;
+    }
+    return model;
+  }
+
+ private:
+  const std::string& xml_;
+  const std::string& source_;
+  std::vector<LinkRecord> links_;
+  std::vector<MovableRecord> movables_;
+};
+
+}  // namespace
+
+Model buildModel(const std::string& urdfXml, const std::string& sourceName,
+                 const ModelOptions& options) {
+  urdf::ModelInterfaceSharedPtr urdf;
+  std::string reason;
+  {
+    ConsoleCapture capture;
+    urdf = urdf::parseURDF(urdfXml);
+    reason = capture.firstError();
+  }
+  if (!urdf) {
+    throw InputError(SourceLocation{sourceName, 0, 0},
+                     "not a valid URDF: " + (reason.empty() ? std::string("urdfdom rejected it") : reason));
+  }
+  return Builder(urdfXml, sourceName).build(*urdf, options);
+}
+
+Model loadUrdf(const std::string& path, const ModelOptions& options) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(SourceLocation{path, 0, 0}, "cannot open the URDF file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return buildModel(text.str(), path, options);
+}
+
+}  // namespace pab::model

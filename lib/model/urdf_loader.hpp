@@ -1,0 +1,19 @@
+#pragma once
+// Building a Model from a URDF (parsed with urdfdom). The root link carries the
+// 6-DOF floating base; revolute, continuous, prismatic and fixed joints are
+// supported. Anything else, or a physically invalid description, throws
+// pab::InputError with the file name and one line saying what is wrong.
+
+#include <string>
+
+#include "model/model.hpp"
+
+namespace pab::model {
+
+Model loadUrdf(const std::string& path, const ModelOptions& options = {});
+
+// From URDF text; `sourceName` names it in errors (e.g. "<embedded:mercury>").
+Model buildModel(const std::string& urdfXml, const std::string& sourceName,
+                 const ModelOptions& options = {});
+
+}  // namespace pab::model
