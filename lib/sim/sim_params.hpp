@@ -1,0 +1,184 @@
+#pragma once
+// Parameters of the simulated robot and world: the robot YAML's future `sim:`
+// section. Plain structs with defaults for Mercury; every number carries its
+// unit and its source ("facts" = shared/reference/original-implementation-facts.md).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pab::sim {
+
+// ODE world and solver.
+struct WorldParams {
+  double time_step = 1.0 / 1500.0;  // s; facts: controller and simulator at 1500 Hz
+  double gravity = 9.81;            // m/s^2, along -z
+  enum class Solver { Quick, Direct };
+  // Quick: dWorldQuickStep (iterative, O(n)); Direct: dWorldStep (exact LCP, O(n^3)).
+  Solver solver = Solver::Quick;
+  // Iterations of QuickStep: 50 keeps the joint error of the 9-body Mercury chain
+  // below 1e-5 rad at 1500 Hz (see tests/unit/sim); chosen, not from the release.
+  int quick_iterations = 50;
+  double quick_sor = 1.3;  // over-relaxation of QuickStep; ODE's default
+  // Joint constraint softness. ERP 0.2 is ODE's recommended value (removes 20 %
+  // of a joint error per step); CFM 1e-9 keeps the LCP regular in double.
+  double joint_erp = 0.2;
+  double joint_cfm = 1e-9;
+};
+
+// Foot-ground contact (facts: box 0.2 x 0.01 x 0.01 m 0.018 m below the foot
+// frame, friction 1.8, restitution 0; the box comes from the URDF <collision>).
+struct ContactParams {
+  double friction = 1.8;     // Coulomb coefficient, facts
+  double restitution = 0.0;  // facts
+  // Contact softness as a spring-damper per contact point, mapped to ODE's
+  // ERP = h k / (h k + c), CFM = 1 / (h k + c). k = 2e5 N/m: a 20.3 kg robot on
+  // two feet (up to 4 points each) sinks about 0.25 mm, stiff like a rigid floor
+  // yet soft enough that at h = 1/1500 s ERP stays about 0.5 (no chatter).
+  // c = 2e3 N s/m: near-critical damping of the whole robot on the 8 points
+  // (2 sqrt(8 k m) = 1.1e4 shared by 8 points = 1.4e3 each), rounded up, so
+  // landings do not bounce (restitution 0). Chosen, not from the release.
+  double stiffness = 2.0e5;   // N/m per contact point
+  double damping = 2.0e3;     // N s/m per contact point
+  int max_points_per_geom = 4;  // ODE box-plane gives at most 4
+  // Contact switch (the real robot's foot limit switch): closes when the foot's
+  // normal force exceeds close_force, opens below open_force (hysteresis keeps a
+  // grazing foot from chattering). 20 N is about 10 % of the robot weight.
+  double switch_close_force = 20.0;  // N, chosen
+  double switch_open_force = 10.0;   // N, chosen
+};
+
+// Passive, spring-loaded ankles: the URDF's fixed ankle joints become a
+// pitch-roll universal joint (yaw locked) in the sim (facts: "ankles free to
+// rotate, spring-loaded: stiffness 0.02 N m/rad, damping 0.005 N m s/rad, rest
+// angle -0.5 rad"; the release's ankle was pitch only, so the roll axis gets
+// the same spring with rest angle 0).
+struct AnkleParams {
+  enum class Mode { Passive, Welded };  // Welded: the controller model (foot fixed)
+  Mode mode = Mode::Passive;
+  std::vector<std::string> joints{"r_ankle", "l_ankle"};  // fixed joints in the URDF
+  double stiffness = 0.02;         // N m/rad, facts
+  double damping = 0.005;          // N m s/rad, facts
+  double pitch_rest = -0.5;        // rad, facts
+  double roll_rest = 0.0;          // rad, chosen (symmetric foot)
+  // Mechanical range, chosen: a passive foot swings freely but stays a foot.
+  double pitch_limit = 1.2;  // rad, |pitch| <= limit
+  double roll_limit = 0.6;   // rad, |roll| <= limit
+};
+
+// Series-elastic actuator (Meka SEA), one per actuated joint, same values for
+// all six Mercury joints.
+struct ActuatorParams {
+  enum class Mode { SeriesElastic, IdealTorque };  // IdealTorque: for tests
+  Mode mode = Mode::SeriesElastic;
+  double gear_ratio = 102.92;      // motor rad per joint rad, facts
+  double torque_constant = 0.217;  // N m/A, facts
+  double efficiency = 0.85;        // facts (applied to the motor torque both ways)
+  double current_limit = 3.0;      // A, facts
+  double servo_rate = 1000.0;      // Hz, facts: current commands are held for 1 ms
+  // Rotor inertia, not in the release: 5e-6 kg m^2 is a 100-200 W brushless
+  // motor of the Maxon EC-4pole 30 class (3.3e-6) plus the ball-screw/pulley,
+  // i.e. 0.053 kg m^2 reflected through 102.92^2, about a shank about its knee.
+  double rotor_inertia = 5.0e-6;   // kg m^2, motor side
+  double rotor_damping = 0.0;      // N m s/rad, motor side viscous friction, chosen
+  // Spring, not in the release: Meka's SEA springs are a few hundred to a few
+  // thousand N m/rad at the joint; 1500 N m/rad deflects 0.04 rad at the 57 N m
+  // the 3 A current limit allows, and puts the locked-joint rotor resonance at
+  // sqrt(k / (J N^2)) = 168 rad/s (27 Hz), a typical SEA bandwidth.
+  double spring_stiffness = 1500.0;  // N m/rad, joint side
+  // Spring (plus transmission) damping: about 0.1 of critical for that mode.
+  double spring_damping = 2.0;       // N m s/rad, joint side
+};
+
+// Motor encoder, joint absolute encoder and spring-deflection sensor.
+struct EncoderParams {
+  // Motor incremental encoder: 4096 counts/rev (a 1024-line quadrature encoder),
+  // i.e. 1.5e-5 rad at the joint through 102.92. Chosen.
+  int motor_counts_per_rev = 4096;
+  // Joint absolute encoder: 14 bit (magnetic absolute encoder class), 3.8e-4 rad. Chosen.
+  int joint_counts_per_rev = 16384;
+  // Spring deflection sensor: 16 bit per rev (9.6e-5 rad, 0.14 N m at 1500 N m/rad). Chosen.
+  int deflection_counts_per_rev = 65536;
+};
+
+// IMU: STIM-300 class (facts: the real robot carries a STIM-300), at the URDF
+// frame `imu`. Datasheet figures: gyro angular random walk 0.15 deg/sqrt(h),
+// bias instability 0.5 deg/h; accelerometer velocity random walk
+// 0.07 m/s/sqrt(h), bias instability 0.05 mg. White noise per sample is
+// density * sqrt(sample rate); sampled every sim step.
+struct ImuParams {
+  std::string frame = "imu";
+  double gyro_noise_density = 4.363e-5;   // rad/s/sqrt(Hz) = 0.15 deg/sqrt(h) / 60
+  double accel_noise_density = 1.167e-3;  // m/s^2/sqrt(Hz) = 0.07 m/s/sqrt(h) / 60
+  // Turn-on bias, drawn once per seed: residual after factory calibration,
+  // chosen about 20x the bias instability (not a datasheet value).
+  double gyro_bias_sigma = 4.85e-5;   // rad/s (10 deg/h)
+  double accel_bias_sigma = 9.81e-3;  // m/s^2 (1 mg)
+  // Bias random walk, modelling the bias instability over a 10 s experiment.
+  double gyro_bias_walk = 2.4e-6;   // rad/s/sqrt(s) (0.5 deg/h per sqrt(s), chosen)
+  double accel_bias_walk = 4.9e-4;  // m/s^2/sqrt(s) (0.05 mg per sqrt(s), chosen)
+};
+
+// One occlusion window of one LED.
+struct OcclusionWindow {
+  std::string led;   // URDF frame name
+  double start = 0;  // s
+  double duration = 0;  // s
+};
+
+// Motion capture (PhaseSpace-class active LEDs).
+struct MocapParams {
+  // LEDs: URDF frames whose name contains this (facts: 13 LEDs).
+  std::string led_name_pattern = "_led";
+  double noise_sigma = 0.002;     // m per axis; facts: "MoCap accuracy 2 mm"
+  double packet_period = 0.002;   // s; facts: packets every 2 ms
+  // Latency from capture to delivery: not in the release; 4 ms is two packets,
+  // typical of a 480 Hz active-marker system over the network. Chosen.
+  double latency = 0.004;         // s
+  // Facts: the authors' simulator hid two leg markers in three 0.5 s windows.
+  // Chosen: one foot LED per leg, windows after the 4.5 s release.
+  std::vector<OcclusionWindow> occlusions{
+      {"r_led3", 6.0, 0.5}, {"l_led3", 6.0, 0.5},
+      {"r_led3", 7.5, 0.5}, {"l_led3", 7.5, 0.5},
+      {"r_led3", 9.0, 0.5}, {"l_led3", 9.0, 0.5}};
+};
+
+// Differences between the simulated robot and the controller's model.
+struct LinkMismatch {
+  std::string link;
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  // m, added to the URDF CoM (link frame)
+  double mass_scale = 1.0;  // scales mass and inertia (same shape, other density)
+};
+
+struct ModelMismatch {
+  // Facts: the authors' simulator had the body CoM at x = -0.02 m instead of
+  // the controller model's 0.00347 m.
+  std::vector<LinkMismatch> links{{"body", Eigen::Vector3d(-0.02347, 0.0, 0.0), 1.0}};
+};
+
+struct SimParams {
+  WorldParams world;
+  ContactParams contact;
+  AnkleParams ankles;
+  ActuatorParams actuators;
+  EncoderParams encoders;
+  ImuParams imu;
+  MocapParams mocap;
+  ModelMismatch model_mismatch;
+  // Order of the actuated joints in commands and readings; empty = URDF tree order.
+  std::vector<std::string> joint_order;
+  std::uint64_t seed = 1;  // all sensor noise derives from it
+
+  // Every inconsistency found, one sentence each ("sim.contact.stiffness must be
+  // > 0 (N/m), got -1"); empty when valid. Checks names against the URDF elsewhere.
+  std::vector<std::string> validate() const;
+  // Throws std::invalid_argument listing all of validate()'s problems.
+  void validateOrThrow() const;
+};
+
+// The controller's model exactly: no mismatch, welded ankles, ideal torques,
+// noise-free sensors (quantisation kept). For tests and oracle runs.
+SimParams idealParams();
+
+}  // namespace pab::sim

@@ -1,0 +1,311 @@
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "sim/encoder_model.hpp"
+#include "sim/ground_contact.hpp"
+#include "sim/imu_model.hpp"
+#include "sim/mocap_model.hpp"
+#include "sim/ode_robot.hpp"
+#include "sim/sea_actuator.hpp"
+
+namespace pab::sim {
+namespace {
+
+const SimParams& validated(const SimParams& params) {
+  params.validateOrThrow();
+  return params;
+}
+
+int requireFrame(const RobotDescription& description, const std::string& name, const char* what) {
+  const int frame = description.findFrame(name);
+  if (frame < 0)
+    throw std::invalid_argument(std::string(what) + " names frame '" + name + "', which the URDF does not have");
+  return frame;
+}
+
+// Command order: sim.joint_order, or every revolute joint in tree order.
+std::vector<int> actuatedJoints(const RobotDescription& description, const std::vector<std::string>& order) {
+  std::vector<int> out;
+  if (order.empty()) {
+    for (std::size_t j = 0; j < description.joints.size(); ++j)
+      if (description.joints[j].kind == JointKind::Revolute) out.push_back(static_cast<int>(j));
+    return out;
+  }
+  for (const std::string& name : order) {
+    const int j = description.findJoint(name);
+    if (j < 0 || description.joints[j].kind != JointKind::Revolute)
+      throw std::invalid_argument("sim.joint_order names '" + name + "', which is not a revolute joint of the URDF");
+    if (std::find(out.begin(), out.end(), j) != out.end())
+      throw std::invalid_argument("sim.joint_order names '" + name + "' twice");
+    out.push_back(j);
+  }
+  for (std::size_t j = 0; j < description.joints.size(); ++j)
+    if (description.joints[j].kind == JointKind::Revolute && std::find(out.begin(), out.end(), j) == out.end())
+      throw std::invalid_argument("sim.joint_order lacks joint '" + description.joints[j].name + "'");
+  return out;
+}
+
+std::vector<std::string> ledFrames(const RobotDescription& description, const std::string& pattern) {
+  std::vector<std::string> out;
+  for (const FrameSpec& frame : description.frames)
+    if (frame.name.find(pattern) != std::string::npos) out.push_back(frame.name);
+  std::sort(out.begin(), out.end());  // stable column order, independent of the tree walk
+  return out;
+}
+
+}  // namespace
+
+struct Simulator::Impl {
+  Impl(RobotDescription description_in, const SimParams& params_in)
+      : params(validated(params_in)),
+        description(std::move(description_in)),
+        actuated(actuatedJoints(description, params.joint_order)),
+        robot(description, params.world, actuated),
+        contact(robot, params.contact, params.world.time_step),
+        sea(params.actuators, params.world.time_step),
+        motor_encoder(params.encoders.motor_counts_per_rev),
+        joint_encoder(params.encoders.joint_counts_per_rev),
+        deflection_encoder(params.encoders.deflection_counts_per_rev),
+        imu(params.imu, params.world.time_step, params.seed),
+        imu_frame(requireFrame(description, params.imu.frame, "sim.imu.frame")),
+        led_names(ledFrames(description, params.mocap.led_name_pattern)),
+        mocap(params.mocap, led_names, params.world.time_step, params.seed) {
+    const int nj = robot.jointCount();
+    for (int j : actuated) joint_names.push_back(description.joints[j].name);
+    for (const JointSpec& joint : description.joints)
+      if (joint.kind == JointKind::PassiveAnkle) ankle_names.push_back(joint.name);
+    for (int a = 0; a < robot.ankleCount(); ++a)
+      robot.setAnkleLimits(a, params.ankles.pitch_limit, params.ankles.roll_limit);
+    foot_names = contact.footLinks();
+    for (const std::string& foot : foot_names) foot_frames.push_back(requireFrame(description, foot, "foot"));
+    for (const std::string& led : led_names) led_frames.push_back(requireFrame(description, led, "LED"));
+
+    motors.assign(static_cast<std::size_t>(nj), SeaState{});
+    latched_current = Eigen::VectorXd::Zero(nj);
+    applied_torque = Eigen::VectorXd::Zero(nj);
+    previous_rotor = Eigen::VectorXd::Zero(nj);
+    led_positions = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(led_names.size()));
+
+    readings.motor_position = readings.motor_velocity = readings.joint_position =
+        readings.spring_deflection = readings.motor_current = Eigen::VectorXd::Zero(nj);
+    readings.contact_switch = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(contact.footCount(), false);
+    readings.mocap = mocap.latest();
+
+    // Start at q = 0, standing still in the air where it was built.
+    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(7 + nj);
+    q0(3) = 1.0;
+    setState(q0, Eigen::VectorXd::Zero(6 + nj), Eigen::VectorXd(), Eigen::VectorXd());
+  }
+
+  bool seriesElastic() const { return params.actuators.mode == ActuatorParams::Mode::SeriesElastic; }
+  double h() const { return params.world.time_step; }
+
+  void setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& ankle_angles,
+                const Eigen::VectorXd& ankle_rates) {
+    robot.setState(q, v, ankle_angles, ankle_rates);
+    for (int j = 0; j < robot.jointCount(); ++j) motors[j] = SeaState{q(7 + j), v(6 + j)};
+    resetSensorHistory();
+  }
+
+  void resetSensorHistory() {
+    imu_velocity_before = robot.frameVelocity(imu_frame);
+    base_velocity_before = robot.frameVelocity(0);
+    for (int j = 0; j < robot.jointCount(); ++j) previous_rotor(j) = motor_encoder(rotorAngle(j));
+    updateSensors(false);
+  }
+
+  double rotorAngle(int joint) const {
+    const double output = seriesElastic() ? motors[joint].position : robot.jointAngle(joint);
+    return output * params.actuators.gear_ratio;
+  }
+
+  void applyActuators(const ActuatorCommand& command) {
+    const int nj = robot.jointCount();
+    if (seriesElastic()) {
+      if (command.motor_current.size() != nj)
+        throw std::invalid_argument("Simulator::step: motor_current needs one entry per joint");
+      if (time >= next_servo_time - 1e-9 * h()) {  // the servo samples the command on its tick
+        for (int j = 0; j < nj; ++j) latched_current(j) = sea.limitCurrent(command.motor_current(j));
+        ++servo_ticks;
+        next_servo_time = static_cast<double>(servo_ticks) / params.actuators.servo_rate;
+      }
+    } else if (command.joint_torque.size() != nj) {
+      throw std::invalid_argument("Simulator::step: joint_torque needs one entry per joint");
+    }
+    for (int j = 0; j < nj; ++j) {
+      const double q = robot.jointAngle(j), qdot = robot.jointRate(j);
+      const double drive = seriesElastic() ? sea.step(motors[j], latched_current(j), q, qdot)
+                                           : command.joint_torque(j);
+      applied_torque(j) = drive;
+      robot.addJointTorque(j, drive - robot.jointDamping(j) * qdot);
+    }
+    const AnkleParams& ankle = params.ankles;
+    for (int a = 0; a < robot.ankleCount(); ++a) {
+      const double pitch = -ankle.stiffness * (robot.anklePitch(a) - ankle.pitch_rest) -
+                           ankle.damping * robot.anklePitchRate(a);
+      const double roll = -ankle.stiffness * (robot.ankleRoll(a) - ankle.roll_rest) -
+                          ankle.damping * robot.ankleRollRate(a);
+      robot.addAnkleTorques(a, pitch, roll);
+    }
+  }
+
+  void step(const ActuatorCommand& command) {
+    applyActuators(command);
+    contact.collide();
+    robot.step(h());
+    contact.collect();
+    ++steps;
+    time = static_cast<double>(steps) * h();  // no drift from summing h
+    updateSensors(true);
+  }
+
+  void updateSensors(bool stepped) {
+    readings.time = time;
+    const int nj = robot.jointCount();
+    for (int j = 0; j < nj; ++j) {
+      const double rotor = motor_encoder(rotorAngle(j));
+      readings.motor_velocity(j) = stepped ? (rotor - previous_rotor(j)) / h() : 0.0;
+      readings.motor_position(j) = previous_rotor(j) = rotor;
+      const double q = robot.jointAngle(j);
+      readings.joint_position(j) = joint_encoder(q);
+      readings.spring_deflection(j) = seriesElastic() ? deflection_encoder(motors[j].position - q) : 0.0;
+      readings.motor_current(j) = seriesElastic() ? latched_current(j) : 0.0;
+    }
+
+    // IMU: acceleration of its point over the step, specific force a - g, in its frame.
+    const Eigen::Isometry3d imu_pose = robot.framePose(imu_frame);
+    const Eigen::Vector3d imu_velocity = robot.frameVelocity(imu_frame);
+    const Eigen::Vector3d acceleration =
+        stepped ? Eigen::Vector3d((imu_velocity - imu_velocity_before) / h()) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d gravity(0.0, 0.0, -params.world.gravity);
+    const Eigen::Matrix3d to_imu = imu_pose.linear().transpose();
+    const Eigen::Vector3d omega = robot.bodyAngularVelocity(description.frames[imu_frame].body);
+    if (stepped) {
+      readings.imu = imu.sample(to_imu * omega, to_imu * (acceleration - gravity));
+    } else {
+      readings.imu.angular_velocity = to_imu * omega;
+      readings.imu.specific_force = to_imu * (-gravity);  // at rest until the first step
+    }
+    imu_velocity_before = imu_velocity;
+    const Eigen::Vector3d base_velocity = robot.frameVelocity(0);
+    base_acceleration = stepped ? Eigen::Vector3d((base_velocity - base_velocity_before) / h())
+                                : Eigen::Vector3d::Zero();
+    base_velocity_before = base_velocity;
+
+    for (int foot = 0; foot < contact.footCount(); ++foot) readings.contact_switch(foot) = contact.switchClosed(foot);
+
+    if (stepped && mocap.captureDue(time)) {
+      for (std::size_t led = 0; led < led_frames.size(); ++led)
+        led_positions.col(static_cast<Eigen::Index>(led)) = robot.framePose(led_frames[led]).translation();
+      mocap.captureAt(time, led_positions);
+    }
+    readings.mocap_new_packet = stepped && mocap.deliver(time);
+    if (readings.mocap_new_packet) readings.mocap = mocap.latest();
+  }
+
+  void groundTruth(GroundTruth& out) const {
+    out.time = time;
+    robot.readState(out.q, out.v);
+    out.joint_torque = applied_torque;
+    for (int j = 0; j < robot.jointCount(); ++j) {
+      out.motor_position(j) = seriesElastic() ? motors[j].position : robot.jointAngle(j);
+      out.motor_velocity(j) = seriesElastic() ? motors[j].velocity : robot.jointRate(j);
+    }
+    robot.readAnkles(out.ankle_angles, out.ankle_rates);
+    for (std::size_t foot = 0; foot < foot_frames.size(); ++foot)
+      out.foot_position.col(static_cast<Eigen::Index>(foot)) = robot.framePose(foot_frames[foot]).translation();
+    out.contact_force = contact.footForces();
+    out.base_acceleration = base_acceleration;
+  }
+
+  SimParams params;
+  RobotDescription description;
+  std::vector<int> actuated;
+  OdeRobot robot;
+  GroundContact contact;
+  SeaActuator sea;
+  Quantizer motor_encoder, joint_encoder, deflection_encoder;
+  ImuModel imu;
+  int imu_frame;
+  std::vector<std::string> led_names;
+  MocapModel mocap;
+  std::vector<std::string> joint_names, ankle_names, foot_names;
+  std::vector<int> foot_frames, led_frames;
+
+  std::vector<SeaState> motors;
+  Eigen::VectorXd latched_current, applied_torque, previous_rotor;
+  Eigen::Matrix3Xd led_positions;
+  Eigen::Vector3d imu_velocity_before = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_velocity_before = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_acceleration = Eigen::Vector3d::Zero();
+  SensorReadings readings;
+  std::uint64_t steps = 0, servo_ticks = 0;
+  double time = 0.0;
+  double next_servo_time = 0.0;
+};
+
+Simulator::Simulator(const std::string& urdf_path, const SimParams& params)
+    : Simulator(loadRobotDescription(urdf_path, validated(params).ankles, params.model_mismatch), params) {}
+
+Simulator::Simulator(RobotDescription description, const SimParams& params)
+    : impl_(std::make_unique<Impl>(std::move(description), params)) {}
+
+Simulator::~Simulator() = default;
+
+int Simulator::jointCount() const { return impl_->robot.jointCount(); }
+const std::vector<std::string>& Simulator::jointNames() const { return impl_->joint_names; }
+const std::vector<std::string>& Simulator::footNames() const { return impl_->foot_names; }
+const std::vector<std::string>& Simulator::ledNames() const { return impl_->led_names; }
+const std::vector<std::string>& Simulator::ankleNames() const { return impl_->ankle_names; }
+const RobotDescription& Simulator::description() const { return impl_->description; }
+const SimParams& Simulator::params() const { return impl_->params; }
+double Simulator::time() const { return impl_->time; }
+double Simulator::timeStep() const { return impl_->h(); }
+
+ActuatorCommand Simulator::makeCommand() const {
+  ActuatorCommand command;
+  command.motor_current = Eigen::VectorXd::Zero(jointCount());
+  command.joint_torque = Eigen::VectorXd::Zero(jointCount());
+  return command;
+}
+
+GroundTruth Simulator::makeGroundTruth() const {
+  GroundTruth out;
+  const int nj = jointCount();
+  const int ankles = static_cast<int>(impl_->ankle_names.size());
+  const int feet = static_cast<int>(impl_->foot_names.size());
+  out.q = Eigen::VectorXd::Zero(7 + nj);
+  out.v = Eigen::VectorXd::Zero(6 + nj);
+  out.joint_torque = out.motor_position = out.motor_velocity = Eigen::VectorXd::Zero(nj);
+  out.ankle_angles = out.ankle_rates = Eigen::VectorXd::Zero(2 * ankles);
+  out.foot_position = out.contact_force = Eigen::Matrix3Xd::Zero(3, feet);
+  return out;
+}
+
+void Simulator::setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& ankle_angles,
+                         const Eigen::VectorXd& ankle_rates) {
+  impl_->setState(q, v, ankle_angles, ankle_rates);
+}
+
+void Simulator::setMotorState(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity) {
+  if (position.size() != jointCount() || velocity.size() != jointCount())
+    throw std::invalid_argument("Simulator::setMotorState: one entry per joint");
+  for (int j = 0; j < jointCount(); ++j) impl_->motors[j] = SeaState{position(j), velocity(j)};
+  impl_->resetSensorHistory();
+}
+
+void Simulator::step(const ActuatorCommand& command) { impl_->step(command); }
+
+const SensorReadings& Simulator::sensors() const { return impl_->readings; }
+
+void Simulator::groundTruth(GroundTruth& out) const { impl_->groundTruth(out); }
+
+GroundTruth Simulator::groundTruth() const {
+  GroundTruth out = makeGroundTruth();
+  impl_->groundTruth(out);
+  return out;
+}
+
+}  // namespace pab::sim

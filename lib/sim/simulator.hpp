@@ -1,0 +1,75 @@
+#pragma once
+// The simulated robot: ODE rigid bodies from the controller's URDF (plus
+// sim.model_mismatch), passive spring-loaded ankles, series-elastic actuators,
+// foot contacts with contact switches, and the robot's sensors.
+//
+// One step (Simulator::step), in order:
+//   1. latch the actuator command on servo ticks (sim.actuators.servo_rate)
+//   2. actuators: motor dynamics advanced, spring torque applied to each hinge
+//      (or the ideal torque), plus URDF joint damping; ankle springs
+//   3. collide the foot boxes with the ground, one contact joint per point
+//   4. ODE world step (QuickStep or the direct solver)
+//   5. contact forces from joint feedback, contact switches, sensors
+// Nothing is allocated by step() after construction (ODE's own step memory is
+// reserved once; see tests/unit/sim/allocation_test.cpp).
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/robot_description.hpp"
+#include "sim/signals.hpp"
+#include "sim/sim_params.hpp"
+
+namespace pab::sim {
+
+class Simulator {
+ public:
+  // Throws pab::InputError for a bad URDF or names the URDF lacks, and
+  // std::invalid_argument for inconsistent parameters (SimParams::validate).
+  Simulator(const std::string& urdf_path, const SimParams& params);
+  Simulator(RobotDescription description, const SimParams& params);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // Sizes and names.
+  int jointCount() const;                             // actuated joints
+  int nq() const { return 7 + jointCount(); }
+  int nv() const { return 6 + jointCount(); }
+  const std::vector<std::string>& jointNames() const;  // command and reading order
+  const std::vector<std::string>& footNames() const;   // links with contact boxes
+  const std::vector<std::string>& ledNames() const;    // MoCap LED frames, column order
+  const std::vector<std::string>& ankleNames() const;  // passive ankle joints
+  const RobotDescription& description() const;
+  const SimParams& params() const;
+  double time() const;
+  double timeStep() const;
+
+  // Buffers of the right sizes (allocate once, reuse every step).
+  ActuatorCommand makeCommand() const;
+  GroundTruth makeGroundTruth() const;
+
+  // Puts the robot in state (q, v) (project convention), time unchanged. The
+  // motors are placed at the joints with relaxed springs; the ankles at the
+  // given [pitch, roll] per ankle and rates (empty: zero, the foot aligned
+  // with the shank as in the controller model).
+  void setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                const Eigen::VectorXd& ankle_angles = Eigen::VectorXd(),
+                const Eigen::VectorXd& ankle_rates = Eigen::VectorXd());
+  // Motor (gear output) angles and rates, e.g. pre-deflected springs.
+  void setMotorState(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity);
+
+  void step(const ActuatorCommand& command);
+
+  const SensorReadings& sensors() const;
+  void groundTruth(GroundTruth& out) const;  // fills a makeGroundTruth() buffer
+  GroundTruth groundTruth() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pab::sim
