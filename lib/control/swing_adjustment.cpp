@@ -1,0 +1,20 @@
+#include "control/swing_adjustment.hpp"
+
+#include <Eigen/Geometry>
+
+namespace pab::control {
+
+BodyTilt bodyTiltError(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_desired) {
+  const Eigen::AngleAxisd error(R * R_desired.transpose());
+  const Eigen::Vector3d w = error.angle() * error.axis();
+  return {w.x(), w.y()};
+}
+
+void applySwingAdjustment(const SwingAdjustmentParams& params, const BodyTilt& tilt, int abduction, int hip,
+                          Eigen::Ref<Eigen::VectorXd> q) {
+  if (!params.enabled) return;
+  q[abduction] += params.k_roll * tilt.roll;
+  q[hip] += params.k_pitch * tilt.pitch;
+}
+
+}  // namespace pab::control

@@ -1,0 +1,38 @@
+#pragma once
+// Swing-leg trajectory adjustment, paper Eq. 31 (Sec. V-C):
+//   q_abd^d = s_abd(t) + K_phi * phi,   q_hip^d = s_hip(t) + K_psi * psi,
+// applied after the landing target is planned (second half of the swing).
+// phi and psi are the roll and pitch angles of the body's orientation error:
+// the x and y components of the rotation vector log(R R_d^T) (world frame), so
+// phi > 0 means the body is rolled about +x beyond its target. The release used
+// the quaternion's x and y components instead, which are sin(angle / 2): its
+// gains (-2.0, -3.0) acted as about (-1.0, -1.5) per radian. A leg hanging from
+// a body rolled by phi moves its foot by about L * phi; an abduction change of
+// -phi cancels that exactly, so K = -1 is pure kinematic compensation.
+
+#include <Eigen/Core>
+
+namespace pab::control {
+
+struct SwingAdjustmentParams {
+  bool enabled = true;        // the paper's case 2 uses it, case 1 does not
+  double k_roll = -2.0;       // K_phi, rad of abduction per rad of roll [facts]
+  double k_pitch = -3.0;      // K_psi, rad of hip per rad of pitch [facts]
+};
+
+// Roll (about world x) and pitch (about world y) of the body relative to its
+// target orientation.
+struct BodyTilt {
+  double roll = 0.0;   // rad
+  double pitch = 0.0;  // rad
+};
+
+// x and y components of log(R R_d^T): the body's roll and pitch error.
+BodyTilt bodyTiltError(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_desired);
+
+// Adds K_phi * roll to q[abduction] and K_psi * pitch to q[hip] when enabled.
+// Indices into q (the swing leg's joint vector, or the full actuated vector).
+void applySwingAdjustment(const SwingAdjustmentParams& params, const BodyTilt& tilt, int abduction, int hip,
+                          Eigen::Ref<Eigen::VectorXd> q);
+
+}  // namespace pab::control
