@@ -37,7 +37,7 @@ const Eigen::MatrixXd& crba(const Model& model, Data& data, ConstVectorRef q) {
   A.block<3, 3>(0, 0) = total.mass * Eigen::Matrix3d::Identity();
   A.block<3, 3>(0, 3) = -skew(total.firstMoment);
   A.block<3, 3>(3, 0) = skew(total.firstMoment);
-  A.block<3, 3>(3, 3) = total.rotational;
+  A.block<3, 3>(3, 3) = 0.5 * (total.rotational + total.rotational.transpose());  // exactly symmetric
   return A;
 }
 
