@@ -1,13 +1,53 @@
-# The `pab` command. Every file in commands/ adds one subcommand.
-file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(pab main.cpp ${command_sources})
-target_include_directories(pab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pab PRIVATE pab::common CLI11::CLI11)
+# The `pab` command. Every file in commands/ adds one subcommand; the rest of
+# runner/ is the library pab_runner (experiments, backends, run directories),
+# which the runner tests link too.
+
+# Experiments and robots compiled in, regenerated when any of them changes.
+file(GLOB embedded_inputs CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/experiments/*.yaml
+     ${PROJECT_SOURCE_DIR}/robots/*/robot.yaml
+     ${PROJECT_SOURCE_DIR}/robots/*/*.urdf)
+list(SORT embedded_inputs)
+set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp)
+list(TRANSFORM embedded_inputs PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE embedded_paths)
+add_custom_command(
+  OUTPUT ${embedded_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded_cpp} -DROOT=${PROJECT_SOURCE_DIR}
+          "-DFILES=${embedded_inputs}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${embedded_paths} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding experiments and robots"
+  VERBATIM)
+
+find_package(nlohmann_json REQUIRED)
+
+# The binary's identity for run.json (configure time; rerun cmake to refresh).
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE pab_git_describe OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR NOT pab_git_describe)
+  set(pab_git_describe unknown)
+endif()
+
+file(GLOB runner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
+list(REMOVE_ITEM runner_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(pab_runner STATIC ${runner_sources} ${embedded_cpp})
+target_include_directories(pab_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pab_runner PUBLIC pab::common pab::config nlohmann_json::nlohmann_json
+                      CLI11::CLI11)
 foreach(component IN ITEMS model qp planner control estimation sim)
   if(TARGET pab_${component})
-    target_link_libraries(pab PRIVATE pab::${component})
+    target_link_libraries(pab_runner PUBLIC pab::${component})
   endif()
 endforeach()
+target_compile_definitions(pab_runner PRIVATE PAB_VERSION="${PROJECT_VERSION}"
+  PAB_GIT_DESCRIBE="${pab_git_describe}" PAB_BUILD_TYPE="$<IF:$<CONFIG:>,none,$<CONFIG>>")
+pab_target_defaults(pab_runner)
+
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(pab main.cpp ${command_sources})
+target_link_libraries(pab PRIVATE pab_runner)
 target_compile_definitions(pab PRIVATE PAB_VERSION="${PROJECT_VERSION}")
 pab_target_defaults(pab)
 install(TARGETS pab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

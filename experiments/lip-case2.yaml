@@ -1,0 +1,18 @@
+# Paper case 2 at LIP level: MoCap-fused estimation and swing adjustment
+# (Sec. V). Observation error 2 mm (MoCap accuracy) and landing error 15 mm,
+# the blue circle of Fig. 5(b).
+description: "LIP, paper case 2 errors (delta 0.002, eta 0.015): balances"
+backend: lip
+seeds: 100
+steps: 1000
+lip:
+  initial_position: [0, 0.05]   # [m] a lateral offset to recover from (Fig. 5(a) style)
+noise:
+  delta_max: 0.002   # [m, m/s] paper Sec. IV-B, MoCap accuracy
+  eta_max: 0.015     # [m] paper Sec. IV-B, with swing adjustment (Eq. 31)
+  distribution: uniform
+log:
+  seeds: 1
+expect:
+  min_survival_rate: 1.0
+  ball_inside_feasible: true

@@ -1,0 +1,126 @@
+#pragma once
+// Reads a YAML mapping onto a describable struct, field by field. Keys the
+// mapping names override the struct's current values; keys it leaves out keep
+// them (so defaults in code, a robot file, a parent experiment and --set apply
+// as successive layers). Unknown keys, wrong types, out-of-range numbers and
+// unknown enum names are pab::InputError at file:line:column.
+//
+//   KeyOrigins origins;
+//   readYaml(YAML::LoadFile(path), path, params, &origins);
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/input_error.hpp"
+#include "config/describe.hpp"
+#include "config/value_codec.hpp"
+
+namespace pab::config {
+
+// Dotted key path ("planner.kappa") -> where the value that is now in force
+// came from. Lets later checks (required keys, names that must exist) point
+// at the right line.
+using KeyOrigins = std::map<std::string, SourceLocation>;
+
+// Parses YAML text; a syntax error becomes an InputError at its line:column.
+// An empty document is an empty mapping.
+YAML::Node parseYaml(const std::string& text, const std::string& file);
+
+class YamlReader {
+ public:
+  YamlReader(std::string file, KeyOrigins* origins) : file_(std::move(file)), origins_(origins) {}
+
+  // Applies `mapping` (a map, or null for "nothing to change") to `object`.
+  template <class T>
+  void read(const YAML::Node& mapping, T& object, const std::string& prefix = "") {
+    if (mapping.IsNull()) return;
+    const std::string& path = prefix.empty() ? std::string("the document") : prefix;
+    if (!mapping.IsMap()) {
+      const ReadContext ctx{file_, path};
+      throwAt(ctx, mapping, path + ": expected a mapping of keys, got " + nodeKind(mapping));
+    }
+    Level saved = level_;
+    level_ = Level{&mapping, prefix, {}};
+    visitFields(*this, object);
+    rejectUnknownKeys();
+    level_ = std::move(saved);
+  }
+
+  // Called by describe() for each field.
+  template <class T>
+  void field(std::string_view name, T& value, const FieldMeta& meta = {}) {
+    level_.names.emplace_back(name);
+    const YAML::Node& mapping = *level_.mapping;
+    const YAML::Node child = mapping[std::string(name)];
+    if (!child.IsDefined()) return;
+    const std::string path = level_.prefix.empty() ? std::string(name)
+                                                   : level_.prefix + "." + std::string(name);
+    if constexpr (Describable<T, YamlReader>) {
+      read(child, value, path);
+    } else {
+      const ReadContext ctx{file_, path};
+      ValueCodec<T>::read(ctx, child, value, meta);
+    }
+    if (origins_) (*origins_)[path] = locate(file_, child);
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  struct Level {
+    const YAML::Node* mapping = nullptr;
+    std::string prefix;
+    std::vector<std::string> names;
+  };
+  void rejectUnknownKeys() const;
+
+  std::string file_;
+  KeyOrigins* origins_;
+  Level level_;
+};
+
+template <class T>
+void readYaml(const YAML::Node& mapping, const std::string& file, T& object,
+              KeyOrigins* origins = nullptr) {
+  YamlReader reader(file, origins);
+  reader.read(mapping, object);
+}
+
+// Every field marked `required` that no layer has set, as the dotted path of
+// the first one found, or "" when all are present.
+class RequiredFinder {
+ public:
+  explicit RequiredFinder(const KeyOrigins& origins) : origins_(origins) {}
+  template <class T>
+  void field(std::string_view name, T& value, const FieldMeta& meta = {}) {
+    const std::string path = prefix_.empty() ? std::string(name) : prefix_ + "." + std::string(name);
+    if constexpr (Describable<T, RequiredFinder>) {
+      const std::string saved = prefix_;
+      prefix_ = path;
+      visitFields(*this, value);
+      prefix_ = saved;
+    } else {
+      if (meta.required && missing_.empty() && !origins_.contains(path)) missing_ = path;
+    }
+  }
+  const std::string& missing() const { return missing_; }
+
+ private:
+  const KeyOrigins& origins_;
+  std::string prefix_;
+  std::string missing_;
+};
+
+// Throws "missing required key" at `where` if a required field was never set.
+template <class T>
+void requireKeys(T& object, const KeyOrigins& origins, const SourceLocation& where) {
+  RequiredFinder finder(origins);
+  visitFields(finder, object);
+  if (!finder.missing().empty())
+    throw InputError(where, "missing required key '" + finder.missing() + "'");
+}
+
+}  // namespace pab::config

@@ -1,0 +1,105 @@
+#include "backends/lip_backend.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "planner/uncertainty.hpp"
+
+namespace pab::runner {
+
+LipSimulation lipSimulation(const Experiment& e) { return {e.planner, e.lip, e.noise, e.steps}; }
+
+LipBackend::LipBackend(const Experiment& e)
+    : sim_(lipSimulation(e)),
+      first_seed_(e.seed),
+      seeds_(e.seeds),
+      logged_seeds_(std::min(e.log.seeds, e.seeds)),
+      analysis_(uncertaintyParams(e)),
+      bounds_(errorBounds(e)) {}
+
+std::vector<LogColumn> LipBackend::columns() const {
+  return {
+      {"seed", "", "random seed of this realisation"},
+      {"step", "", "foot switch index k"},
+      {"time", "s", "k T"},
+      {"x", "m", "CoM x at the switch (world)"},
+      {"xdot", "m/s", "CoM x velocity at the switch"},
+      {"y", "m", "CoM y at the switch (world)"},
+      {"ydot", "m/s", "CoM y velocity at the switch"},
+      {"delta_x", "m", "observation error, x position"},
+      {"delta_xdot", "m/s", "observation error, x velocity"},
+      {"delta_y", "m", "observation error, y position"},
+      {"delta_ydot", "m/s", "observation error, y velocity"},
+      {"eta_x", "m", "landing error, x"},
+      {"eta_y", "m", "landing error, y"},
+      {"foot_x", "m", "actual landing location x (world)"},
+      {"foot_y", "m", "actual landing location y (world)"},
+      {"step_x", "m", "foot_x - x"},
+      {"step_y", "m", "foot_y - y"},
+      {"fell", "", "1 if this step exceeds the step limit (the last row of its seed)"},
+  };
+}
+
+Metrics LipBackend::run(LogSink& log, const RunControl& control) {
+  const std::uint64_t total = static_cast<std::uint64_t>(seeds_) * static_cast<std::uint64_t>(sim_.steps);
+  std::uint64_t done = 0;
+  int seeds_run = 0, survived = 0;
+  int min_completed = std::numeric_limits<int>::max();
+  double sum_completed = 0.0;
+  LipSeedOutcome worst;  // element-wise maxima over all seeds
+  bool stopped = false;
+
+  for (int s = 0; s < seeds_ && !stopped; ++s) {
+    const std::uint64_t seed = first_seed_ + static_cast<std::uint64_t>(s);
+    const bool logged = s < logged_seeds_;
+    std::array<double, 18> row{};
+    const LipSeedOutcome outcome = simulateLipSeed(sim_, seed, [&](const LipStepRecord& r) {
+      if (logged) {
+        row = {static_cast<double>(seed), static_cast<double>(r.index), r.time,
+               r.state.position.x(), r.state.velocity.x(), r.state.position.y(), r.state.velocity.y(),
+               r.delta_position.x(), r.delta_velocity.x(), r.delta_position.y(), r.delta_velocity.y(),
+               r.eta.x(), r.eta.y(), r.foot.x(), r.foot.y(), r.step.x(), r.step.y(), r.fell ? 1.0 : 0.0};
+        log.row(row);
+      }
+      if ((++done & 1023) == 0 && control.progress) control.progress(done, total);
+    });
+    // A stop request ends the run between seeds; the seed in flight is short
+    // (microseconds), so it is finished rather than cut, keeping metrics whole.
+    stopped = control.stopRequested();
+    done = static_cast<std::uint64_t>(s + 1) * static_cast<std::uint64_t>(sim_.steps);
+    ++seeds_run;
+    survived += outcome.survived ? 1 : 0;
+    min_completed = std::min(min_completed, outcome.steps_completed);
+    sum_completed += outcome.steps_completed;
+    worst.max_abs_position = worst.max_abs_position.cwiseMax(outcome.max_abs_position);
+    worst.max_abs_velocity = worst.max_abs_velocity.cwiseMax(outcome.max_abs_velocity);
+    worst.max_step = std::max(worst.max_step, outcome.max_step);
+  }
+  if (control.progress) control.progress(done, total);
+
+  Metrics m;
+  m.set("seeds_run", seeds_run);
+  m.set("steps_per_seed", sim_.steps);
+  m.set("survival_rate", seeds_run ? static_cast<double>(survived) / seeds_run : 0.0);
+  m.set("min_steps_completed", seeds_run ? min_completed : 0);
+  m.set("mean_steps_completed", seeds_run ? sum_completed / seeds_run : 0.0);
+  m.set("max_abs_x", worst.max_abs_position.x());
+  m.set("max_abs_y", worst.max_abs_position.y());
+  m.set("max_abs_xdot", worst.max_abs_velocity.x());
+  m.set("max_abs_ydot", worst.max_abs_velocity.y());
+  m.set("max_step", worst.max_step);
+
+  // The paper's analysis for the same parameters (lateral axis), beside the
+  // simulation: the Eq. 30 ball and the feasible set it must fit in.
+  const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(analysis_);
+  const planner::BallBounds ball = planner::ballBounds(analysis, bounds_);
+  m.set("analysis_spectral_radius", analysis.spectral_radius);
+  m.set("analysis_ball_radius", ball.radius);
+  m.set("analysis_feasible_radius", analysis.feasible.recursive_inscribed_radius);
+  m.set("analysis_ball_inside_feasible",
+        ball.radius <= analysis.feasible.recursive_inscribed_radius ? 1.0 : 0.0);
+  return m;
+}
+
+}  // namespace pab::runner

@@ -1,0 +1,133 @@
+#pragma once
+// An experiment: one typed section per component, defaults in code and in the
+// robot file, overridden by the experiment file (and its `extends` parents)
+// and by --set. The field lists below are the schema: they drive loading,
+// `pab show`, --set validation and the table in experiments/README.md.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "config/describe.hpp"
+#include "planner/lip_planner.hpp"
+#include "planner/uncertainty.hpp"
+#include "planner_schema.hpp"
+
+namespace pab::runner {
+
+// How the bounded observation and landing errors are drawn each step.
+enum class ErrorDistribution {
+  uniform,  // uniform in the ball |delta| <= delta_max and in [-eta_max, eta_max]
+  extreme,  // on the bound: |delta| = delta_max in a random direction, eta = +-eta_max
+};
+constexpr std::array<config::EnumEntry<ErrorDistribution>, 2> kErrorDistributions{{
+    {ErrorDistribution::uniform, "uniform"}, {ErrorDistribution::extreme, "extreme"}}};
+constexpr std::span<const config::EnumEntry<ErrorDistribution>> enumEntries(ErrorDistribution) {
+  return kErrorDistributions;
+}
+
+// Paper Eq. 19-20: bounded errors on what the planner sees and where the foot lands.
+struct NoiseConfig {
+  double delta_max = 0.0;  // [m, m/s] bound on |delta| per axis (position, velocity)
+  double eta_max = 0.0;    // [m] bound on |eta| per axis
+  ErrorDistribution distribution = ErrorDistribution::uniform;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("delta_max", delta_max, {.unit = "m, m/s", .doc = "observation error bound |delta| (Eq. 20); the state is (position, velocity)", .min = 0.0, .max = 10.0});
+    v.field("eta_max", eta_max, {.unit = "m", .doc = "landing error bound |eta| (Eq. 20)", .min = 0.0, .max = 10.0});
+    v.field("distribution", distribution, {.unit = "-", .doc = "how errors are drawn within the bounds, independently per step and axis"});
+  }
+};
+
+// The footstep-level LIP model (backend `lip`), paper Sec. IV in target coordinates.
+struct LipConfig {
+  double step_period = 0.33;   // [s] set from the robot's timing.swing before the files apply
+  double step_limit = 0.4;     // [m] paper Sec. IV-B assumption 1
+  Eigen::Vector2d initial_position{0.0, 0.0};  // [m] CoM relative to the target (x, y)
+  Eigen::Vector2d initial_velocity{0.0, 0.0};  // [m/s]
+
+  template <class V>
+  void describe(V& v) {
+    v.field("step_period", step_period, {.unit = "s", .doc = "time between foot switches T (default: the robot's timing.swing)", .min = 0.0, .max = 5.0, .min_exclusive = true});
+    v.field("step_limit", step_limit, {.unit = "m", .doc = "largest feasible step |p - x| per axis; beyond it the robot falls (paper Sec. IV-B: 0.4)", .min = 0.0, .max = 5.0, .min_exclusive = true});
+    v.field("initial_position", initial_position, {.unit = "m", .doc = "CoM position relative to the target at the first switch (x, y)", .min = -10.0, .max = 10.0});
+    v.field("initial_velocity", initial_velocity, {.unit = "m/s", .doc = "CoM velocity at the first switch (x, y)", .min = -10.0, .max = 10.0});
+  }
+};
+
+struct LogConfig {
+  int seeds = 1;  // per-step rows are written for the first `seeds` seeds only
+
+  template <class V>
+  void describe(V& v) {
+    v.field("seeds", seeds, {.unit = "", .doc = "how many seeds (from the first) log every step to log.csv; metrics cover all", .min = 0.0, .max = 100000.0});
+  }
+};
+
+// What a run must show. Unset (~) expectations are not checked.
+struct Expectations {
+  std::optional<int> min_steps;
+  std::optional<double> min_survival_rate;
+  std::optional<double> max_survival_rate;
+  std::optional<double> max_lateral_velocity;
+  std::optional<double> max_lateral_position;
+  std::optional<double> max_step;
+  std::optional<bool> ball_inside_feasible;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("min_steps", min_steps, {.unit = "", .doc = "every seed completes at least this many steps", .min = 0.0, .max = 1e9});
+    v.field("min_survival_rate", min_survival_rate, {.unit = "", .doc = "fraction of seeds that never exceed the step limit, at least", .min = 0.0, .max = 1.0});
+    v.field("max_survival_rate", max_survival_rate, {.unit = "", .doc = "fraction of seeds that survive, at most (a case that must fail)", .min = 0.0, .max = 1.0});
+    v.field("max_lateral_velocity", max_lateral_velocity, {.unit = "m/s", .doc = "max |y velocity| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
+    v.field("max_lateral_position", max_lateral_position, {.unit = "m", .doc = "max |y| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
+    v.field("max_step", max_step, {.unit = "m", .doc = "largest |p - x| over all steps and axes, at most", .min = 0.0, .max = 100.0});
+    v.field("ball_inside_feasible", ball_inside_feasible, {.unit = "-", .doc = "the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false"});
+  }
+};
+
+struct Experiment {
+  std::string description;
+  std::string robot = "mercury";
+  std::string backend = "lip";
+  std::uint64_t seed = 1;
+  int seeds = 1;
+  int steps = 100;
+  planner::LipPlannerParams planner;  // set from the robot file before the files apply
+  LipConfig lip;
+  NoiseConfig noise;
+  LogConfig log;
+  Expectations expect;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("description", description, {.unit = "-", .doc = "one line for `pab list`", .required = true});
+    v.field("robot", robot, {.unit = "-", .doc = "robot name (robots/<name>/robot.yaml)"});
+    v.field("backend", backend, {.unit = "-", .doc = "what runs the experiment (`pab list` shows the backends)"});
+    v.field("seed", seed, {.unit = "", .doc = "first random seed; seed k of M uses seed + k (--seed overrides)", .min = 0.0});
+    v.field("seeds", seeds, {.unit = "", .doc = "number of seeds M (independent error realisations)", .min = 1.0, .max = 1000000.0});
+    v.field("steps", steps, {.unit = "", .doc = "footsteps per seed N", .min = 1.0, .max = 100000000.0});
+    v.field("planner", planner, {.doc = "LIP velocity-reversal planner (default: the robot's)"});
+    v.field("lip", lip, {.doc = "footstep-level LIP model (backend lip)"});
+    v.field("noise", noise, {.doc = "bounded observation and landing errors (Eq. 19-20)"});
+    v.field("log", log, {.doc = "what log.csv holds"});
+    v.field("expect", expect, {.doc = "what the run must show; `pab run` exits 1 if any fails"});
+  }
+};
+
+// Which planner axis the one-axis uncertainty analysis looks at: lateral (y),
+// as in the paper's Fig. 5 and 7 (see planner/uncertainty.hpp).
+inline constexpr int kAnalysisAxis = 1;
+
+// The experiment as input to the uncertainty analysis (`pab analyze
+// uncertainty` can take an experiment): planner height, t' and kappa of the
+// lateral axis, the LIP step period and step limit, and the noise bounds.
+planner::UncertaintyParams uncertaintyParams(const Experiment& experiment);
+planner::ErrorBounds errorBounds(const Experiment& experiment);
+
+}  // namespace pab::runner

@@ -1,0 +1,228 @@
+#include "experiment_loader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "backend.hpp"
+#include "config/did_you_mean.hpp"
+#include "config/overrides.hpp"
+#include "config/yaml_writer.hpp"
+#include "embedded_files.hpp"
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One YAML document to apply, with the name its messages carry.
+struct Layer {
+  std::string label;  // path as given, "<embedded:experiments/x.yaml>" or "--set k=v"
+  YAML::Node node;    // the mapping without `extends`
+};
+
+struct Source {
+  std::string label;
+  std::string name;  // stem
+  std::optional<fs::path> path;  // set for files on disk
+  std::string text;
+};
+
+bool looksLikePath(const std::string& s) {
+  return s.find('/') != std::string::npos || s.ends_with(".yaml") || s.ends_with(".yml") ||
+         fs::is_regular_file(s);
+}
+
+std::vector<std::string> embeddedNames() {
+  std::vector<std::string> names;
+  for (const auto& file : embeddedFiles()) {
+    const fs::path p(file.path);
+    if (p.parent_path() == "experiments" && p.extension() == ".yaml")
+      names.push_back(p.stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::optional<Source> embeddedSource(const std::string& name) {
+  const std::string path = "experiments/" + name + ".yaml";
+  const auto text = embeddedFile(path);
+  if (!text) return std::nullopt;
+  return Source{"<embedded:" + path + ">", name, std::nullopt, std::string(*text)};
+}
+
+Source fileSource(const fs::path& path, const SourceLocation& where) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(where, "cannot read experiment file '" + path.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return Source{path.string(), path.stem().string(), path, text.str()};
+}
+
+[[noreturn]] void unknownExperiment(const std::string& name, const SourceLocation& where) {
+  const auto names = embeddedNames();
+  std::string why = "unknown experiment '" + name + "'";
+  if (auto match = config::closestMatch(name, names)) why += " (did you mean '" + *match + "'?)";
+  why += "; embedded: " + config::joinNames(names) + " (or give a path to a .yaml file)";
+  throw InputError(where, why);
+}
+
+Source findSource(const std::string& name_or_path) {
+  if (looksLikePath(name_or_path)) {
+    if (!fs::is_regular_file(name_or_path))
+      throw InputError({name_or_path, 0, 0}, "no such experiment file");
+    return fileSource(name_or_path, {name_or_path, 0, 0});
+  }
+  if (auto source = embeddedSource(name_or_path)) return *source;
+  unknownExperiment(name_or_path, {"<command line>", 0, 0});
+}
+
+// A parent named by `extends` in `child`.
+Source findParent(const Source& child, const std::string& parent, const SourceLocation& where) {
+  if (child.path) {
+    fs::path candidate = child.path->parent_path() / parent;
+    if (!candidate.has_extension()) candidate += ".yaml";
+    if (fs::is_regular_file(candidate)) return fileSource(candidate, where);
+    if (looksLikePath(parent)) throw InputError(where, "extends: no such file '" + candidate.string() + "'");
+  }
+  if (auto source = embeddedSource(parent)) return *source;
+  unknownExperiment(parent, where);
+}
+
+// Splits off `extends`; returns the rest of the mapping.
+YAML::Node withoutExtends(const YAML::Node& doc, const std::string& label,
+                          std::optional<std::pair<std::string, SourceLocation>>* extends) {
+  if (!doc.IsMap()) {
+    const std::string path = "the document";
+    config::throwAt({label, path}, doc, "an experiment is a mapping of keys, got " + config::nodeKind(doc));
+  }
+  YAML::Node rest(YAML::NodeType::Map);
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == "extends") {
+      const std::string path = "extends";
+      const config::ReadContext ctx{label, path};
+      *extends = std::pair{config::readString(ctx, it->second), config::locate(label, it->second)};
+    } else {
+      rest.force_insert(it->first, it->second);
+    }
+  }
+  return rest;
+}
+
+// The `extends` chain from `leaf` up, returned root first.
+std::vector<Layer> layersOf(Source leaf) {
+  std::vector<Layer> layers;
+  std::vector<std::string> visited;
+  Source current = std::move(leaf);
+  while (true) {
+    const std::string identity = current.path ? fs::weakly_canonical(*current.path).string() : current.label;
+    const YAML::Node doc = config::parseYaml(current.text, current.label);
+    std::optional<std::pair<std::string, SourceLocation>> extends;
+    YAML::Node rest = withoutExtends(doc, current.label, &extends);
+    if (std::find(visited.begin(), visited.end(), identity) != visited.end()) {
+      throw InputError({current.label, 0, 0}, "cyclic extends: " + config::joinNames(visited) + ", " + identity);
+    }
+    visited.push_back(identity);
+    layers.push_back({current.label, rest});
+    if (!extends) break;
+    const Source parent = findParent(current, extends->first, extends->second);
+    const std::string parent_identity = parent.path ? fs::weakly_canonical(*parent.path).string() : parent.label;
+    if (std::find(visited.begin(), visited.end(), parent_identity) != visited.end()) {
+      std::string cycle;
+      for (const auto& v : visited) cycle += v + " -> ";
+      throw InputError(extends->second, "cyclic extends: " + cycle + parent_identity);
+    }
+    current = parent;
+  }
+  std::reverse(layers.begin(), layers.end());
+  return layers;
+}
+
+ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> layers,
+                                 const std::vector<std::string>& overrides) {
+  for (const auto& text : overrides) {
+    config::Override o = config::parseOverride(text);
+    layers.push_back({"--set " + o.text, o.layer});
+  }
+
+  ResolvedExperiment out;
+  out.name = name;
+  for (const auto& layer : layers) out.chain.push_back(layer.label);
+
+  // The robot decides the defaults the files then override, so find it first
+  // (the last layer that names it wins, as it will in the full read).
+  std::string robot = out.config.robot;
+  SourceLocation robot_where{"<default>", 0, 0};
+  for (const auto& layer : layers) {
+    const YAML::Node node = layer.node["robot"];
+    if (node.IsDefined()) {
+      const std::string path = "robot";
+      robot = config::readString({layer.label, path}, node);
+      robot_where = config::locate(layer.label, node);
+    }
+  }
+  out.robot = loadRobot(robot, robot_where);
+  out.config.robot = robot;
+  out.config.planner = out.robot.config.planner;
+  out.config.lip.step_period = out.robot.config.timing.swing;
+
+  for (const auto& layer : layers) config::readYaml(layer.node, layer.label, out.config, &out.origins);
+
+  const SourceLocation top{layers.empty() ? name : layers.back().label, 1, 1};
+  // The experiment file (not a --set) is the natural place to report a missing key.
+  SourceLocation file_top = top;
+  for (auto it = layers.rbegin(); it != layers.rend(); ++it)
+    if (!it->label.starts_with("--set")) {
+      file_top = {it->label, 1, 1};
+      break;
+    }
+  config::requireKeys(out.config, out.origins, file_top);
+
+  const auto where = [&](const std::string& key) {
+    auto it = out.origins.find(key);
+    return it != out.origins.end() ? it->second : file_top;
+  };
+  if (!findBackend(out.config.backend)) {
+    std::vector<std::string> names;
+    for (const auto& b : backends()) names.push_back(b.name);
+    std::string why = "unknown backend '" + out.config.backend + "'";
+    if (auto match = config::closestMatch(out.config.backend, names)) why += " (did you mean '" + *match + "'?)";
+    throw InputError(where("backend"), why + "; this pab has: " + config::joinNames(names));
+  }
+  planner::validate(out.config.planner, where("planner"));
+  return out;
+}
+
+}  // namespace
+
+ResolvedExperiment resolveExperiment(const std::string& name_or_path,
+                                     const std::vector<std::string>& overrides) {
+  Source source = findSource(name_or_path);
+  const std::string name = source.name;
+  return resolveLayers(name, layersOf(std::move(source)), overrides);
+}
+
+ResolvedExperiment resolveExperimentText(const std::string& text, const std::string& label,
+                                         const std::vector<std::string>& overrides) {
+  Source source{label, fs::path(label).stem().string(), std::nullopt, text};
+  return resolveLayers(source.name, layersOf(std::move(source)), overrides);
+}
+
+std::vector<ExperimentListing> embeddedExperiments() {
+  std::vector<ExperimentListing> out;
+  for (const auto& name : embeddedNames()) {
+    const ResolvedExperiment e = resolveExperiment(name);
+    out.push_back({name, e.config.description});
+  }
+  return out;
+}
+
+std::string showExperiment(const ResolvedExperiment& experiment) {
+  std::string out = "# " + experiment.name + ", fully resolved from:";
+  for (const auto& source : experiment.chain) out += "\n#   " + source;
+  out += "\n# robot defaults: " + experiment.robot.source + "\n";
+  return out + config::toYaml(experiment.config);
+}
+
+}  // namespace pab::runner

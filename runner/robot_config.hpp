@@ -1,0 +1,68 @@
+#pragma once
+// A robot is data: robots/<name>/robot.yaml (this schema) plus its URDF, both
+// embedded in the binary. Experiments take their planner parameters and
+// timings from here unless they override them.
+
+#include <string>
+#include <vector>
+
+#include "config/describe.hpp"
+#include "planner/lip_planner.hpp"
+#include "planner_schema.hpp"
+
+namespace pab::runner {
+
+// Walking timings (facts file, "Timing and walking state machine").
+struct RobotTiming {
+  double control_rate = 1500.0;   // [Hz]
+  double init_duration = 1.3;     // [s]
+  double lift_duration = 2.0;     // [s]
+  double release_time = 4.5;      // [s]
+  double double_support = 0.01;   // [s]
+  double transition = 0.03;       // [s]
+  double swing = 0.33;            // [s]
+
+  template <class V>
+  void describe(V& v) {
+    v.field("control_rate", control_rate, {.unit = "Hz", .doc = "controller and simulator rate", .min = 1.0, .max = 100000.0});
+    v.field("init_duration", init_duration, {.unit = "s", .doc = "joint-position initialisation", .min = 0.0, .max = 60.0});
+    v.field("lift_duration", lift_duration, {.unit = "s", .doc = "lift-up (contact transition) to body height", .min = 0.0, .max = 60.0});
+    v.field("release_time", release_time, {.unit = "s", .doc = "base released from the virtual spring", .min = 0.0, .max = 600.0});
+    v.field("double_support", double_support, {.unit = "s", .doc = "double-support phase of the walking loop", .min = 0.0, .max = 5.0});
+    v.field("transition", transition, {.unit = "s", .doc = "contact transition before lift-off and after touch-down", .min = 0.0, .max = 5.0});
+    v.field("swing", swing, {.unit = "s", .doc = "swing phase; the LIP step period", .min = 0.0, .max = 5.0, .min_exclusive = true});
+  }
+};
+
+struct RobotConfig {
+  std::string name;
+  std::string urdf;  // relative to the robot.yaml
+  std::vector<std::string> actuated_joints;
+  std::vector<std::string> feet;  // foot frames, right then left
+  planner::LipPlannerParams planner;
+  RobotTiming timing;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("name", name, {.unit = "-", .doc = "robot name, as experiments refer to it", .required = true});
+    v.field("urdf", urdf, {.unit = "-", .doc = "URDF file, relative to robot.yaml", .required = true});
+    v.field("actuated_joints", actuated_joints, {.unit = "-", .doc = "actuated joint order of every joint vector", .required = true});
+    v.field("feet", feet, {.unit = "-", .doc = "foot contact frames (right, left)", .required = true});
+    v.field("planner", planner, {.doc = "LIP planner defaults"});
+    v.field("timing", timing, {.doc = "walking state machine timings"});
+  }
+};
+
+struct LoadedRobot {
+  RobotConfig config;
+  std::string source;     // "robots/<name>/robot.yaml" (embedded path)
+  std::string urdf_path;  // embedded path of the URDF
+  std::string urdf_text;
+};
+
+std::vector<std::string> robotNames();  // embedded robots, sorted
+// Throws InputError at `where` for an unknown robot (with did-you-mean) and at
+// the robot file's lines for a bad robot file.
+LoadedRobot loadRobot(const std::string& name, const SourceLocation& where);
+
+}  // namespace pab::runner

@@ -1,0 +1,150 @@
+#include "run_directory.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "common/input_error.hpp"
+
+#ifndef PAB_VERSION
+#define PAB_VERSION "unknown"
+#endif
+#ifndef PAB_GIT_DESCRIBE
+#define PAB_GIT_DESCRIBE "unknown"
+#endif
+#ifndef PAB_BUILD_TYPE
+#define PAB_BUILD_TYPE "unknown"
+#endif
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+std::string_view statusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::running: return "running";
+    case RunStatus::completed: return "completed";
+    case RunStatus::expectations_failed: return "expectations_failed";
+    case RunStatus::interrupted: return "interrupted";
+    case RunStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+static std::tm utcTm(std::chrono::system_clock::time_point t) {
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&seconds, &tm);
+  return tm;
+}
+
+std::string utcStamp(std::chrono::system_clock::time_point t) {
+  const std::tm tm = utcTm(t);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y%m%dT%H%M%SZ", &tm);
+  return buffer;
+}
+
+std::string utcIso(std::chrono::system_clock::time_point t) {
+  const std::tm tm = utcTm(t);
+  char buffer[48];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &tm);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(t.time_since_epoch()).count() % 1000;
+  char fraction[8];
+  std::snprintf(fraction, sizeof fraction, ".%03dZ", static_cast<int>(ms));
+  return std::string(buffer) + fraction;
+}
+
+const BuildInfo& buildInfo() {
+  static const BuildInfo info{PAB_VERSION, PAB_GIT_DESCRIBE, PAB_BUILD_TYPE};
+  return info;
+}
+
+// mkdir(2) is the atomic "claim this name": it fails with EEXIST if taken.
+static bool claim(const fs::path& path) {
+  if (::mkdir(path.c_str(), 0777) == 0) return true;
+  if (errno == EEXIST) return false;
+  throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
+}
+
+RunDirectory RunDirectory::create(const fs::path& root, std::string_view name, std::uint64_t seed,
+                                  std::chrono::system_clock::time_point start,
+                                  const std::optional<fs::path>& out) {
+  if (out) {
+    if (out->has_parent_path()) fs::create_directories(out->parent_path());
+    if (!claim(*out))
+      throw InputError({out->string(), 0, 0},
+                       "output directory exists; runs are never overwritten (choose another --out)");
+    return RunDirectory(*out);
+  }
+  fs::create_directories(root);
+  const std::string base = std::string(name) + "-" + utcStamp(start) + "-s" + std::to_string(seed);
+  for (int suffix = 1;; ++suffix) {
+    fs::path candidate = root / (suffix == 1 ? base : base + "-" + std::to_string(suffix));
+    if (claim(candidate)) return RunDirectory(candidate);
+  }
+}
+
+fs::path RunDirectory::figures() const {
+  fs::path dir = path_ / "figures";
+  fs::create_directories(dir);
+  return dir;
+}
+
+void writeFileAtomic(const fs::path& path, std::string_view content) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  ::fsync(fd);
+  ::close(fd);
+  if (::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename to " + path.string() + ": " + std::strerror(errno));
+}
+
+void RunDirectory::writeAtomic(const fs::path& relative, std::string_view content) const {
+  writeFileAtomic(path_ / relative, content);
+}
+
+void RunDirectory::writeJson(const fs::path& relative, const nlohmann::ordered_json& value) const {
+  writeAtomic(relative, value.dump(2) + "\n");
+}
+
+void RunDirectory::writeRecord(const RunRecord& record) const {
+  nlohmann::ordered_json j;
+  j["experiment"] = record.experiment;
+  j["seed"] = record.seed;
+  j["command_line"] = record.command_line;
+  j["pab_version"] = buildInfo().version;
+  j["git"] = buildInfo().git;
+  j["build_type"] = buildInfo().build_type;
+  j["start_utc"] = utcIso(record.start);
+  j["end_utc"] = record.end ? nlohmann::ordered_json(utcIso(*record.end)) : nlohmann::ordered_json();
+  j["status"] = std::string(statusName(record.status));
+  switch (record.status) {
+    case RunStatus::running: j["exit_code"] = nullptr; break;
+    case RunStatus::completed: j["exit_code"] = 0; break;
+    case RunStatus::expectations_failed: j["exit_code"] = 1; break;
+    case RunStatus::interrupted: j["exit_code"] = 130; break;  // 128 + SIGINT, as shells report it
+    case RunStatus::failed: j["exit_code"] = 1; break;
+  }
+  if (!record.message.empty()) j["message"] = record.message;
+  writeJson("run.json", j);
+}
+
+}  // namespace pab::runner
