@@ -1,6 +1,5 @@
 #include "planner/uncertainty.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <string>
 
 #include "planner/discrete_lyapunov.hpp"
+#include "planner/matrix2.hpp"
 
 namespace pab::planner {
 
@@ -29,17 +29,6 @@ bool FeasibleSet::contains(const Eigen::Vector2d& x) const {
   return std::abs(step_row.dot(x)) <= step_limit;
 }
 
-namespace {
-
-// Spectral norm (largest singular value) of a small dense matrix; equals the
-// Euclidean norm for a vector.
-template <typename Derived>
-double spectralNorm(const Eigen::MatrixBase<Derived>& m) {
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(m.template cast<double>()).singularValues()(0);
-}
-
-}  // namespace
-
 UncertaintyAnalysis analyzeUncertainty(const UncertaintyParams& params) {
   UncertaintyAnalysis out;
   out.params = params;
@@ -47,16 +36,15 @@ UncertaintyAnalysis analyzeUncertainty(const UncertaintyParams& params) {
   out.map = makeStepMap({omega, params.t_prime, params.kappa, params.step_period});
   const StepMap& m = out.map;
 
-  out.eigenvalues = Eigen::EigenSolver<Eigen::Matrix2d>(m.A_c).eigenvalues();
+  out.eigenvalues = eigenvalues2(m.A_c);
   out.spectral_radius = out.eigenvalues.cwiseAbs().maxCoeff();
 
   out.P = solveDiscreteLyapunov(m.A_cc, Eigen::Matrix2d::Identity());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> p_eig(out.P);
-  out.P_positive_definite = out.P.allFinite() && p_eig.eigenvalues().minCoeff() > 0.0;
+  out.P_positive_definite = out.P.allFinite() && symmetricEigenvalues2(out.P)(0) > 0.0;
 
   // Eq. 27.
   const Eigen::Matrix2d decrease = m.A_cc.transpose() * out.P * m.A_cc - out.P;
-  out.a = -Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(decrease).eigenvalues().maxCoeff();
+  out.a = -symmetricEigenvalues2(decrease)(1);
 
   // The four terms of zeta (Eq. 26) as zeta_i = M_i e_i.
   const Eigen::Matrix2d M_delta = m.A_c * m.B * m.K;  // delta
