@@ -1,0 +1,1 @@
+pab_add_test(estimation_kinematics_test SOURCES kinematics_estimator_test.cpp DEPENDS pab::estimation)
