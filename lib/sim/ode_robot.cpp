@@ -1,6 +1,7 @@
 #include "sim/ode_robot.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <mutex>
 #include <stdexcept>
 
@@ -56,6 +57,8 @@ OdeRobot::OdeRobot(const RobotDescription& description, const WorldParams& world
   joint_to_ankle_.assign(description.joints.size(), -1);
   hinges_.assign(actuated_.size(), nullptr);
   damping_.assign(actuated_.size(), 0.0);
+  turns_.assign(actuated_.size(), 0.0);
+  raw_angle_.assign(actuated_.size(), 0.0);
   for (std::size_t k = 0; k < actuated_.size(); ++k) {
     const int j = actuated_[k];
     if (j < 0 || j >= static_cast<int>(description.joints.size()) ||
@@ -93,6 +96,11 @@ OdeRobot::OdeRobot(const RobotDescription& description, const WorldParams& world
       joint_to_ankle_[j] = static_cast<int>(ankles_.size());
       ankles_.push_back(ankle);
     }
+  }
+  if (world.fixed_base) {
+    base_weld_ = dJointCreateFixed(world_, nullptr);
+    dJointAttach(base_weld_, bodies_[0], nullptr);
+    dJointSetFixed(base_weld_);
   }
   pose_scratch_.resize(body_count);
   velocity_scratch_.resize(body_count);
@@ -168,6 +176,20 @@ void OdeRobot::setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v, cons
   }
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     placeBody(static_cast<int>(b), pose_scratch_[b], velocity_scratch_[b], omega_scratch_[b]);
+  if (base_weld_) dJointSetFixed(base_weld_);  // welded where it was placed
+  for (int k = 0; k < nj; ++k) {
+    raw_angle_[k] = dJointGetHingeAngle(hinges_[k]);
+    turns_[k] = 2.0 * std::numbers::pi * std::round((q(7 + k) - raw_angle_[k]) / (2.0 * std::numbers::pi));
+  }
+}
+
+void OdeRobot::unwrapAngles() {
+  for (std::size_t k = 0; k < hinges_.size(); ++k) {
+    const double raw = dJointGetHingeAngle(hinges_[k]);
+    if (raw - raw_angle_[k] > std::numbers::pi) turns_[k] -= 2.0 * std::numbers::pi;
+    if (raw - raw_angle_[k] < -std::numbers::pi) turns_[k] += 2.0 * std::numbers::pi;
+    raw_angle_[k] = raw;
+  }
 }
 
 void OdeRobot::readState(Eigen::VectorXd& q, Eigen::VectorXd& v) const {
@@ -214,10 +236,14 @@ Eigen::Vector3d OdeRobot::bodyAngularVelocity(int body) const {
 }
 
 void OdeRobot::step(double time_step) {
+  // QuickStep shuffles its constraints with ODE's one global generator:
+  // reseeding it per step makes a run independent of other worlds and runs.
+  dRandSetSeed(++steps_);
   if (params_.solver == WorldParams::Solver::Direct)
     dWorldStep(world_, time_step);
   else
     dWorldQuickStep(world_, time_step);
+  unwrapAngles();
 }
 
 }  // namespace pab::sim

@@ -46,7 +46,9 @@ class OdeRobot {
   void readState(Eigen::VectorXd& q, Eigen::VectorXd& v) const;
   void readAnkles(Eigen::VectorXd& angles, Eigen::VectorXd& rates) const;
 
-  double jointAngle(int joint) const { return dJointGetHingeAngle(hinges_[joint]); }
+  // ODE's hinge angle lives in (-pi, pi]; continuous joints are unwrapped
+  // (updated every step: a joint turns far less than pi per step).
+  double jointAngle(int joint) const { return dJointGetHingeAngle(hinges_[joint]) + turns_[joint]; }
   double jointRate(int joint) const { return dJointGetHingeAngleRate(hinges_[joint]); }
   double jointDamping(int joint) const { return damping_[joint]; }
   void addJointTorque(int joint, double torque) { dJointAddHingeTorque(hinges_[joint], torque); }
@@ -67,6 +69,7 @@ class OdeRobot {
   void step(double time_step);
 
  private:
+  void unwrapAngles();
   void placeBody(int body, const Eigen::Isometry3d& link_pose, const Eigen::Vector3d& link_velocity,
                  const Eigen::Vector3d& angular_velocity);
 
@@ -79,7 +82,11 @@ class OdeRobot {
   std::vector<dBodyID> bodies_;
   std::vector<dJointID> hinges_;   // per actuated joint
   std::vector<dJointID> ankles_;   // per passive ankle
+  dJointID base_weld_ = nullptr;   // WorldParams::fixed_base
   std::vector<double> damping_;    // per actuated joint, URDF <dynamics damping>
+  std::vector<double> turns_;      // per actuated joint: 2 pi k added to ODE's angle
+  std::vector<double> raw_angle_;  // ODE's angle after the last step
+  unsigned long steps_ = 0;        // seeds ODE's constraint-order shuffle (determinism)
   std::vector<Eigen::Isometry3d> pose_scratch_;
   std::vector<Eigen::Vector3d> velocity_scratch_, omega_scratch_;
 };

@@ -25,6 +25,8 @@ struct WorldParams {
   // of a joint error per step); CFM 1e-9 keeps the LCP regular in double.
   double joint_erp = 0.2;
   double joint_cfm = 1e-9;
+  // Weld the base to the world (test benches, a robot hanging in its frame).
+  bool fixed_base = false;
 };
 
 // Foot-ground contact (facts: box 0.2 x 0.01 x 0.01 m 0.018 m below the foot
