@@ -8,10 +8,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A pivot of the Cholesky factorisation below this fraction of G's largest
-// diagonal entry means G is singular or indefinite to working precision
-// (about 1e5 machine epsilons: far below any Hessian this project builds,
-// whose diagonal spans at most ~1e6).
+// A Cholesky pivot below this fraction of its own diagonal entry G_jj means
+// column j is (to about 1e5 machine epsilons) a combination of the earlier
+// ones: G is singular or indefinite to working precision. Relative to G_jj,
+// so diagonal scaling (weights 1e-3 next to 1e8) does not trip it.
 constexpr double kPivotTol = 1e-11;
 
 // A constraint normal n is treated as linearly dependent on the active ones
@@ -25,14 +25,15 @@ constexpr double kDependenceTol = 1e-10;
 // computed from, so the solver does not chase rounding noise.
 constexpr double kFeasibilityTol = 1e-12;
 
-// Plane rotation [c s; -s c] that maps (a, b) to (h, 0).
+// Plane rotation [c s; -s c] that maps (a, b) to (h, 0). With b = 0 it is
+// the identity (h = a, of either sign), so structural zeros cost nothing.
 struct Givens {
   double c = 1.0, s = 0.0, h = 0.0;
 };
 
 Givens make_givens(double a, double b) {
+  if (b == 0.0) return {1.0, 0.0, a};
   const double h = std::sqrt(a * a + b * b);
-  if (h == 0.0) return {1.0, 0.0, 0.0};
   return {a / h, b / h, h};
 }
 
@@ -100,12 +101,11 @@ Status GoldfarbIdnaniSolver::check_input(const Eigen::Ref<const Eigen::MatrixXd>
 
 bool GoldfarbIdnaniSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& G) {
   const int n = n_;
-  const double pivot_floor = kPivotTol * G.diagonal().cwiseAbs().maxCoeff();
   // Cholesky, column by column (only the lower triangle of G is read).
   for (int j = 0; j < n; ++j) {
     double pivot = G(j, j);
     for (int k = 0; k < j; ++k) pivot -= L_(j, k) * L_(j, k);
-    if (!(pivot > pivot_floor)) return false;
+    if (!(pivot > kPivotTol * std::abs(G(j, j)))) return false;
     const double ljj = std::sqrt(pivot);
     L_(j, j) = ljj;
     for (int i = j + 1; i < n; ++i) {
@@ -170,7 +170,7 @@ void GoldfarbIdnaniSolver::drop_constraint(int k) {
       R_(j, col) = rot.c * a + rot.s * b;
       R_(j + 1, col) = -rot.s * a + rot.c * b;
     }
-    rotate_columns(J_, n, j, j + 1, rot);
+    if (rot.s != 0.0) rotate_columns(J_, n, j, j + 1, rot);
   }
   --q_;
 }

@@ -1,0 +1,242 @@
+#include "control/wbdc.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/wbdc_contact_cone.hpp"
+#include "model/crba.hpp"
+#include "model/jacobians.hpp"
+#include "model/kinematics.hpp"
+#include "model/rnea.hpp"
+
+namespace pab::control {
+
+const char* to_string(WbdcStatus status) {
+  switch (status) {
+    case WbdcStatus::kOk: return "ok";
+    case WbdcStatus::kBadInput: return "bad input";
+    case WbdcStatus::kSingularContact: return "singular contact Jacobian";
+    case WbdcStatus::kQpFailed: return "QP failed";
+  }
+  return "unknown";
+}
+
+namespace {
+constexpr int kBaseDofs = 6;  // S_f selects these rows of the dynamics
+const Eigen::Matrix3d kWorldAxes = Eigen::Matrix3d::Identity();
+}
+
+Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
+    : model_(model),
+      data_(model),
+      params_(std::move(params)),
+      max_contacts_(max_contacts),
+      nv_(model.nv),
+      nj_(model.nj),
+      solver_({6 * max_contacts + model.nv, kBaseDofs, kSurfaceContactRows * max_contacts}) {
+  if (params_.kp.size() != nj_ || params_.kd.size() != nj_) {
+    throw std::invalid_argument("WbdcParams: kp and kd need " + std::to_string(nj_) +
+                                " entries (one per actuated joint)");
+  }
+  const int max_rows = 6 * max_contacts;
+  const int n = max_rows + nv_;
+  const int mi = kSurfaceContactRows * max_contacts;
+  A_.setZero(nv_, nv_);
+  h_.setZero(nv_);
+  A_llt_ = Eigen::LLT<Eigen::MatrixXd>(nv_);
+  Jc_.setZero(max_rows, nv_);
+  Jcdot_v_.setZero(max_rows);
+  Ainv_JcT_.setZero(nv_, max_rows);
+  Lambda_inv_.setZero(max_rows, max_rows);
+  Jc_bar_.setZero(nv_, max_rows);
+  Nc_.setZero(nv_, nv_);
+  ANc_.setZero(kBaseDofs, nv_);
+  qdd_cmd_.setZero(nv_);
+  qdd0_.setZero(nv_);
+  tmp_nv_.setZero(nv_);
+  tmp_c_.setZero(max_rows);
+  G_.setZero(n, n);
+  g_.setZero(n);
+  CE_.setZero(kBaseDofs, n);
+  ce_.setZero(kBaseDofs);
+  CI_.setZero(mi, n);
+  ci_.setZero(mi);
+  U_.setZero(kSurfaceContactRows, 6);
+  u_.setZero(kSurfaceContactRows);
+  solution_.nv_ = nv_;
+  solution_.nj_ = nj_;
+  solution_.tau_.setZero(nj_);
+  solution_.qdd_.setZero(nv_);
+  solution_.forces_.setZero(max_rows);
+  solution_.rho_.setZero(nv_);
+}
+
+WbdcStatus Wbdc::check(const WbdcInput& input) const {
+  const Eigen::Index nq = model_.nq, nv = nv_;
+  if (input.q.size() != nq || input.v.size() != nv || input.q_desired.size() != nq ||
+      input.v_desired.size() != nv || input.a_desired.size() != nv) {
+    return WbdcStatus::kBadInput;
+  }
+  if (!input.q.allFinite() || !input.v.allFinite() || !input.q_desired.allFinite() ||
+      !input.v_desired.allFinite() || !input.a_desired.allFinite()) {
+    return WbdcStatus::kBadInput;
+  }
+  const Eigen::VectorXd& kp = input.kp ? *input.kp : params_.kp;
+  const Eigen::VectorXd& kd = input.kd ? *input.kd : params_.kd;
+  if (kp.size() != nj_ || kd.size() != nj_ || !kp.allFinite() || !kd.allFinite()) {
+    return WbdcStatus::kBadInput;
+  }
+  if (input.contacts.size() > static_cast<std::size_t>(max_contacts_)) return WbdcStatus::kBadInput;
+  for (const WbdcContact& c : input.contacts) {
+    if (c.frame < 0 || c.frame >= static_cast<int>(model_.frames.size())) return WbdcStatus::kBadInput;
+    if (!(c.max_normal_force >= 0.0) || !std::isfinite(c.max_normal_force)) return WbdcStatus::kBadInput;
+  }
+  return WbdcStatus::kOk;
+}
+
+void Wbdc::build_contacts(const WbdcInput& input) {
+  nf_ = 0;
+  ni_ = 0;
+  for (const WbdcContact& c : input.contacts) {
+    const int rows = contact_variables(c.type);
+    auto J = Jc_.middleRows(nf_, rows);
+    if (c.type == ContactType::kPoint) {
+      model::pointJacobian(model_, data_, c.frame, Eigen::Vector3d::Zero(), J);
+      Jcdot_v_.segment<3>(nf_) = model::pointJdotV(model_, data_, c.frame, Eigen::Vector3d::Zero());
+    } else {
+      model::frameJacobian(model_, data_, c.frame, J);
+      Jcdot_v_.segment<6>(nf_) = model::frameJdotV(model_, data_, c.frame);
+    }
+    const int cone_rows = contact_rows(c.type);
+    // Point feet touch flat ground: the cone's normal is the world z axis, not
+    // the (leg-fixed) foot frame's. A sole's frame is the contact frame.
+    const Eigen::Matrix3d& R = c.type == ContactType::kPoint ? kWorldAxes : model::frameRotation(data_, c.frame);
+    contact_cone(c.type, R, params_, c.max_normal_force,
+                 U_.topLeftCorner(cone_rows, rows), u_.head(cone_rows));
+    CI_.block(ni_, nf_, cone_rows, rows) = U_.topLeftCorner(cone_rows, rows);
+    ci_.segment(ni_, cone_rows) = u_.head(cone_rows);
+    // Cost W: tangential and normal components in world axes (the contact
+    // normals of this project's feet are the world z axis), moments.
+    for (int k = 0; k < 3; ++k) {
+      G_(nf_ + k, nf_ + k) =
+          2.0 * (k == 2 ? params_.normal_force_weight : params_.tangential_force_weight);
+    }
+    for (int k = 3; k < rows; ++k) G_(nf_ + k, nf_ + k) = 2.0 * params_.moment_weight;
+    nf_ += rows;
+    ni_ += cone_rows;
+  }
+}
+
+WbdcResult Wbdc::step(const WbdcInput& input) {
+  WbdcResult result;
+  result.status = check(input);
+  if (result.status != WbdcStatus::kOk) return result;
+  const int nv = nv_;
+
+  // Dynamics: A (rotor inertia included) and b + g; then the kinematics with
+  // velocities that the contact Jacobians and Jdot v need.
+  A_ = model::crba(model_, data_, input.q);
+  h_ = model::nonlinearEffects(model_, data_, input.q, input.v);
+  model::forwardKinematics(model_, data_, input.q, input.v);
+
+  // Zero the contact block of the QP before refilling it (sizes change with
+  // the contact set).
+  const int n_max = static_cast<int>(G_.rows());
+  G_.topLeftCorner(n_max - nv, n_max - nv).setZero();
+  CI_.setZero();
+  build_contacts(input);
+  const int nf = nf_, n = nf + nv;
+
+  // Dynamically consistent inverse Jc_bar = A^-1 Jc' (Jc A^-1 Jc')^-1 and
+  // N_c = I - Jc_bar Jc.
+  A_llt_.compute(A_);
+  if (A_llt_.info() != Eigen::Success) return {WbdcStatus::kBadInput, result.qp_status, 0, nullptr};
+  auto Jc = Jc_.topRows(nf);
+  auto Ainv_JcT = Ainv_JcT_.leftCols(nf);
+  auto Jc_bar = Jc_bar_.leftCols(nf);
+  Nc_.setIdentity();
+  if (nf > 0) {
+    Ainv_JcT = Jc.transpose();
+    A_llt_.matrixL().solveInPlace(Ainv_JcT);
+    A_llt_.matrixU().solveInPlace(Ainv_JcT);
+    auto Lambda_inv = Lambda_inv_.topLeftCorner(nf, nf);
+    Lambda_inv.noalias() = Jc * Ainv_JcT;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> Lambda_inv_llt(Lambda_inv);  // in place
+    if (Lambda_inv_llt.info() != Eigen::Success) {
+      return {WbdcStatus::kSingularContact, result.qp_status, 0, nullptr};
+    }
+    // Jc_bar' = Lambda Jc A^-1 = (Jc A^-1 Jc')^-1 (A^-1 Jc')'.
+    auto Jc_bar_T = Jc_bar.transpose();
+    Jc_bar_T = Ainv_JcT.transpose();
+    Lambda_inv_llt.matrixL().solveInPlace(Jc_bar_T);
+    Lambda_inv_llt.matrixU().solveInPlace(Jc_bar_T);
+    Nc_.noalias() -= Jc_bar * Jc;
+  }
+
+  // qdd_cmd: PD on the joints; floating-base rows use Kp = Kd = 0 (facts),
+  // since the base is in the task only to make the QP well posed (Sec. III-B).
+  const Eigen::VectorXd& kp = input.kp ? *input.kp : params_.kp;
+  const Eigen::VectorXd& kd = input.kd ? *input.kd : params_.kd;
+  qdd_cmd_ = input.a_desired;
+  qdd_cmd_.tail(nj_).array() +=
+      kd.array() * (input.v_desired.tail(nj_) - input.v.tail(nj_)).array() +
+      kp.array() * (input.q_desired.tail(nj_) - input.q.tail(nj_)).array();
+
+  // Eq. 9: qdd = -Jc_bar Jcdot v + N_c (qdd_cmd + rho + Jc_bar Jcdot v).
+  // Written as qdd = qdd0 + N_c rho with
+  //   qdd0 = -Jc_bar Jcdot v + N_c (qdd_cmd + Jc_bar Jcdot v).
+  // Since Jc Jc_bar = I, N_c Jc_bar = 0: the last term vanishes and Eq. 9 is
+  // the contact-consistent acceleration Jc qdd = -Jcdot v whatever rho is;
+  // it is kept as the paper writes it (it costs one product) so the code and
+  // the equation read the same. N_c is the dynamically consistent projector,
+  // so the task's null-space motion does not disturb the contacts.
+  auto Jcdot_v = Jcdot_v_.head(nf);
+  tmp_nv_.noalias() = Jc_bar * Jcdot_v;
+  qdd0_ = -tmp_nv_;
+  tmp_nv_ += qdd_cmd_;
+  qdd0_.noalias() += Nc_ * tmp_nv_;
+
+  // QP in x = [F; rho], cost F' W F + rho' R rho = 1/2 x' G x.
+  G_.block(nf, nf, nv, nv).setZero();
+  G_.block(nf, nf, nv, nv).diagonal().setConstant(2.0 * params_.relaxation_weight);
+  g_.head(n).setZero();
+  // S_f (A (qdd0 + N_c rho) + b + g - Jc' F) = 0:
+  //   [-S_f Jc' | S_f A N_c] x = -S_f (A qdd0 + b + g).
+  ANc_.noalias() = A_.topRows(kBaseDofs) * Nc_;
+  CE_.leftCols(nf) = -Jc.leftCols(kBaseDofs).transpose();
+  CE_.middleCols(nf, nv) = ANc_;
+  ce_ = -h_.head(kBaseDofs);
+  ce_.noalias() -= A_.topRows(kBaseDofs) * qdd0_;
+
+  const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
+                                      CI_.topLeftCorner(ni_, n), ci_.head(ni_));
+  result.qp_status = qp.status;
+  result.qp_iterations = qp.iterations;
+  if (!qp.optimal()) {
+    result.status = WbdcStatus::kQpFailed;
+    return result;
+  }
+  const auto x = qp.solution->x();
+  WbdcSolution& s = solution_;
+  s.nf_ = nf;
+  s.forces_.head(nf) = x.head(nf);
+  s.rho_ = x.segment(nf, nv);
+  s.qdd_ = qdd0_;
+  s.qdd_.noalias() += Nc_ * s.rho_;
+  // Eq. 10: [0; tau] = A qdd + b + g - Jc' F.
+  tmp_nv_ = h_;
+  tmp_nv_.noalias() += A_ * s.qdd_;
+  tmp_nv_.noalias() -= Jc.transpose() * s.forces_.head(nf);
+  s.tau_ = tmp_nv_.tail(nj_);
+  result.solution = &solution_;
+  return result;
+}
+
+WbdcQpView Wbdc::last_qp() const {
+  const int n = nf_ + nv_;
+  return {G_.topLeftCorner(n, n), g_.head(n), CE_.topLeftCorner(kBaseDofs, n), ce_.head(kBaseDofs),
+          CI_.topLeftCorner(ni_, n), ci_.head(ni_)};
+}
+
+}  // namespace pab::control

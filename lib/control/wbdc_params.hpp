@@ -1,0 +1,52 @@
+#pragma once
+// Parameters and contact descriptions of the whole-body dynamic controller
+// (paper Sec. III-B, Eq. 9-10). Sources: the paper, or the facts file
+// (shared/reference/original-implementation-facts.md, "WBDC").
+
+#include <Eigen/Core>
+
+namespace pab::control {
+
+enum class ContactType {
+  kPoint,    // 3-D force at the frame origin (Mercury's feet, facts)
+  kSurface,  // 6-D wrench at the frame origin on a rectangular sole (Valkyrie, Atlas)
+};
+
+// One active contact. Its reaction is world-aligned: [F] for a point,
+// [F; moment about the frame origin] for a surface, matching the
+// world-aligned Jacobian rows of the model component.
+struct WbdcContact {
+  int frame = -1;  // model frame index
+  ContactType type = ContactType::kPoint;
+  // Upper bound on the normal force, N. Contact transitions change only this
+  // (the caller ramps it; facts: 90 <-> 10 N over 0.03 s, 10 -> 200 N at lift-up).
+  double max_normal_force = 0.0;
+};
+
+struct WbdcParams {
+  // R, cost on the task relaxation rho, per (m/s^2 or rad/s^2)^2, all nv rows
+  // including the floating base (facts: 100).
+  double relaxation_weight = 100.0;
+  // W on the tangential force components Fx, Fy, per N^2 (facts: 1.0).
+  double tangential_force_weight = 1.0;
+  // W on the normal force Fz, per N^2 (facts: 0.001): small, so carrying the
+  // weight is cheap and the relaxation rho is what the QP avoids.
+  double normal_force_weight = 0.001;
+  // W on the contact moments of surface contacts, per (N m)^2 (facts: 1 on
+  // the wrench for Valkyrie and Atlas).
+  double moment_weight = 1.0;
+  // Friction coefficient of the pyramid, - (facts: 0.3).
+  double friction_coefficient = 0.3;
+  // Sole half-sizes of surface contacts along the contact frame's x and y, m
+  // (facts: 0.08 and 0.05 for Valkyrie and Atlas).
+  double sole_half_length = 0.08;
+  double sole_half_width = 0.05;
+  // Joint-space PD gains of the actuated joints (size nj), 1/s^2 and 1/s; the
+  // floating-base rows always use Kp = Kd = 0 (facts). Per-call gains in
+  // WbdcInput override these. Facts: stance Kp 300; swing Kp 250-400,
+  // Kd 10-15; transition Kp 200-300, Kd 5-10.
+  Eigen::VectorXd kp;
+  Eigen::VectorXd kd;
+};
+
+}  // namespace pab::control

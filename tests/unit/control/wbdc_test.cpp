@@ -1,0 +1,337 @@
+// WBDC (paper Eq. 9-10) on Mercury: the equations of motion and contact
+// constraints checked with a second algorithm (RNEA instead of CRBA, the CoM
+// Jacobian for Newton's law), cone and bound feasibility, the effect of the
+// normal-force bounds, rotor inertia, bad input, and no allocation per step.
+
+#include "control/wbdc.hpp"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "model/center_of_mass.hpp"
+#include "model/configuration.hpp"
+#include "model/jacobians.hpp"
+#include "model/kinematics.hpp"
+#include "model/rnea.hpp"
+#include "model/urdf_loader.hpp"
+#include "unit/control/allocation_counter.hpp"
+
+namespace pab::control {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+const std::vector<std::string> kJointOrder = {"r_abduction", "r_hip", "r_knee",
+                                              "l_abduction", "l_hip", "l_knee"};
+
+model::Model load_mercury(bool with_rotor_inertia) {
+  model::ModelOptions options;
+  options.jointOrder = kJointOrder;
+  if (with_rotor_inertia) {
+    // Test values of the order of a reflected Meka rotor (ratio 102.92),
+    // distinct per joint so a wrong index would show.
+    for (std::size_t j = 0; j < kJointOrder.size(); ++j) {
+      options.rotorInertia[kJointOrder[j]] = 0.05 + 0.02 * static_cast<double>(j);
+    }
+  }
+  return model::loadUrdf(PAB_SOURCE_DIR "/robots/mercury/mercury.urdf", options);
+}
+
+WbdcParams mercury_params() {
+  WbdcParams params;
+  params.kp = VectorXd::Constant(6, 300.0);  // facts: stance-config Kp 300
+  params.kd = VectorXd::Constant(6, 10.0);   // facts: Kd 5-15
+  return params;
+}
+
+// Knees bent, feet roughly under the hips, base 0.85 m up.
+VectorXd standing_configuration(const model::Model& model) {
+  VectorXd q = model::neutralConfiguration(model);
+  q[2] = 0.85;
+  const double joints[6] = {-0.03, -0.35, 0.7, 0.03, -0.35, 0.7};
+  for (int j = 0; j < 6; ++j) q[7 + j] = joints[j];
+  return q;
+}
+
+// Point feet carry no moment about the line through them, so Mercury stands
+// still only with its CoM above that line (the paper's point: it must keep
+// stepping). This configuration puts it there: both hips solved by the secant
+// method so that the CoM and the feet have the same x.
+VectorXd balanced_configuration(const model::Model& model) {
+  model::Data data(model);
+  const int right = model.frameIndex("r_foot");
+  auto offset = [&](double hip) {
+    VectorXd q = standing_configuration(model);
+    q[7 + 1] = q[7 + 4] = hip;
+    model::forwardKinematics(model, data, q);
+    const double foot_x = model::framePosition(data, right).x();
+    return model::centerOfMass(model, data, q).x() - foot_x;
+  };
+  double h0 = -0.35, h1 = -0.30, f0 = offset(h0), f1 = offset(h1);
+  for (int k = 0; k < 50 && std::abs(f1) > 1e-14; ++k) {
+    const double h2 = h1 - f1 * (h1 - h0) / (f1 - f0);
+    h0 = h1, f0 = f1, h1 = h2, f1 = offset(h1);
+  }
+  VectorXd q = standing_configuration(model);
+  q[7 + 1] = q[7 + 4] = h1;
+  return q;
+}
+
+struct Scenario {
+  VectorXd q, v, q_d, v_d, a_d;
+  std::vector<WbdcContact> contacts;
+};
+
+WbdcInput input_of(const Scenario& s) {
+  return WbdcInput{s.q, s.v, s.q_d, s.v_d, s.a_d, s.contacts};
+}
+
+// A moving state: random velocity, tracking errors and feed-forward.
+Scenario moving(const model::Model& model, std::vector<WbdcContact> contacts, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Scenario s;
+  s.q = standing_configuration(model);
+  s.q[3] = std::cos(0.05), s.q[4] = std::sin(0.05);  // a little roll
+  s.v = VectorXd::NullaryExpr(model.nv, [&] { return 0.5 * u(rng); });
+  s.q_d = s.q;
+  for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * u(rng);
+  s.v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * u(rng); });
+  s.a_d = VectorXd::NullaryExpr(model.nv, [&] { return 2.0 * u(rng); });
+  s.contacts = std::move(contacts);
+  return s;
+}
+
+Scenario at_rest(const model::Model& model, std::vector<WbdcContact> contacts, bool balanced = false) {
+  Scenario s;
+  s.q = balanced ? balanced_configuration(model) : standing_configuration(model);
+  s.v = VectorXd::Zero(model.nv);
+  s.q_d = s.q;
+  s.v_d = VectorXd::Zero(model.nv);
+  s.a_d = VectorXd::Zero(model.nv);
+  s.contacts = std::move(contacts);
+  return s;
+}
+
+class WbdcTest : public ::testing::Test {
+ protected:
+  WbdcTest()
+      : model_(load_mercury(true)),
+        right_(model_.frameIndex("r_foot")),
+        left_(model_.frameIndex("l_foot")) {}
+
+  std::vector<WbdcContact> double_stance(double right_bound = 500.0, double left_bound = 500.0) const {
+    return {{right_, ContactType::kPoint, right_bound}, {left_, ContactType::kPoint, left_bound}};
+  }
+  std::vector<WbdcContact> right_stance() const { return {{right_, ContactType::kPoint, 500.0}}; }
+
+  // Checks Eq. 9-10 on a solution with quantities the controller did not use:
+  // RNEA for A qdd + b + g, the model's point Jacobians and Jdot v.
+  void expect_consistent(const Scenario& s, const WbdcSolution& sol, const WbdcParams& params) {
+    model::Data data(model_);
+    const VectorXd qdd = sol.qdd();
+    const VectorXd F = sol.forces();
+    model::forwardKinematics(model_, data, s.q, s.v);
+    const int nf = static_cast<int>(F.size());
+    MatrixXd Jc(nf, model_.nv);
+    VectorXd Jcdot_v(nf);
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      const int r = 3 * static_cast<int>(c);
+      MatrixXd J(3, model_.nv);
+      model::pointJacobian(model_, data, s.contacts[c].frame, Eigen::Vector3d::Zero(), J);
+      Jc.middleRows(r, 3) = J;
+      Jcdot_v.segment<3>(r) = model::pointJdotV(model_, data, s.contacts[c].frame, Eigen::Vector3d::Zero());
+    }
+    // A qdd + b + g = S' tau + Jc' F.
+    VectorXd generalized = model::rnea(model_, data, s.q, s.v, qdd);
+    generalized -= Jc.transpose() * F;
+    EXPECT_LT(generalized.head(6).lpNorm<Eigen::Infinity>(), 1e-9);
+    EXPECT_LT((generalized.tail(6) - sol.tau()).lpNorm<Eigen::Infinity>(), 1e-9);
+    // Jc qdd + Jcdot v = 0.
+    EXPECT_LT((Jc * qdd + Jcdot_v).lpNorm<Eigen::Infinity>(), 1e-9);
+    // Friction pyramid and normal-force bounds.
+    const double mu = params.friction_coefficient;
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      const Eigen::Vector3d f = F.segment<3>(3 * static_cast<int>(c));
+      EXPECT_GE(f.z(), -1e-9);
+      EXPECT_LE(std::abs(f.x()), mu * f.z() + 1e-9);
+      EXPECT_LE(std::abs(f.y()), mu * f.z() + 1e-9);
+      EXPECT_LE(f.z(), s.contacts[c].max_normal_force + 1e-9);
+    }
+  }
+
+  model::Model model_;
+  int right_, left_;
+};
+
+TEST_F(WbdcTest, DoubleStanceMeetsDynamicsContactsAndCone) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Scenario s = moving(model_, double_stance(), seed);
+    const WbdcResult r = wbdc.step(input_of(s));
+    ASSERT_TRUE(r.ok()) << to_string(r.status) << " / " << qp::to_string(r.qp_status);
+    expect_consistent(s, *r.solution, wbdc.params());
+  }
+}
+
+TEST_F(WbdcTest, SingleStanceAndTransitionMeetDynamicsContactsAndCone) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Scenario single = moving(model_, right_stance(), seed);
+    const WbdcResult r = wbdc.step(input_of(single));
+    ASSERT_TRUE(r.ok()) << to_string(r.status);
+    EXPECT_EQ(r.solution->forces().size(), 3);
+    expect_consistent(single, *r.solution, wbdc.params());
+    // Mid-transition (facts: the lifting foot's bound ramps 90 -> 10 N).
+    const Scenario transition = moving(model_, double_stance(90.0, 10.0), seed);
+    const WbdcResult t = wbdc.step(input_of(transition));
+    ASSERT_TRUE(t.ok()) << to_string(t.status);
+    expect_consistent(transition, *t.solution, wbdc.params());
+  }
+}
+
+// With zero velocity and zero commanded acceleration the contact forces carry
+// the weight. Newton's law for the whole robot, sum F + m g = m Jcom qdd,
+// holds exactly in every stance and configuration (it is the linear part of
+// the floating-base rows). A static solution (rho = 0) exists only with the
+// CoM above the line through the feet (balanced_configuration); there the QP
+// still trades the relaxation (weight R) against the force cost (weight W),
+// by O(W/R): the normal forces sum to m g within 1e-6 N with R = 1e8 and
+// within 0.1 % with the facts' R = 100. Elsewhere, and in single stance on a
+// point foot, the robot must fall and only Newton's law holds.
+TEST_F(WbdcTest, ForcesAtRestCarryTheWeight) {
+  model::Data data(model_);
+  const double mg = model_.mass * 9.81;
+  WbdcParams stiff = mercury_params();
+  stiff.relaxation_weight = 1e8;
+  struct Case {
+    Scenario s;
+    WbdcParams params;
+    double weight_tolerance;  // N
+  };
+  const Case cases[] = {{at_rest(model_, double_stance(), true), mercury_params(), 1e-3 * mg},
+                        {at_rest(model_, double_stance(), true), stiff, 1e-6},
+                        {at_rest(model_, double_stance()), mercury_params(), 0.5 * mg},
+                        {at_rest(model_, right_stance()), mercury_params(), 0.5 * mg},
+                        {at_rest(model_, right_stance(), true), stiff, 0.5 * mg}};
+  for (const Case& c : cases) {
+    Wbdc wbdc(model_, c.params, 2);
+    const Scenario& s = c.s;
+    const WbdcResult r = wbdc.step(input_of(s));
+    ASSERT_TRUE(r.ok());
+    const VectorXd F = r.solution->forces();
+    Eigen::Vector3d total = Eigen::Vector3d::Zero();
+    for (Eigen::Index k = 0; k < F.size() / 3; ++k) total += F.segment<3>(3 * k);
+    const MatrixXd& Jcom = model::comJacobian(model_, data, s.q);
+    const Eigen::Vector3d com_acceleration = Jcom * r.solution->qdd();
+    EXPECT_LT((total + model_.mass * model_.gravity - model_.mass * com_acceleration).norm(), 1e-9);
+    EXPECT_NEAR(total.z(), mg, c.weight_tolerance);
+    std::printf("%zu contact(s), R %g: sum Fz - m g = %.3g N, CoM acceleration %.3g m/s^2\n",
+                s.contacts.size(), c.params.relaxation_weight, total.z() - mg, com_acceleration.norm());
+  }
+}
+
+// A bound of zero on one foot in a two-contact list gives that foot no force
+// at all, as a single stance does; a 10 N bound mid-transition binds, since
+// the even split of the weight would put about half of it on that foot.
+TEST_F(WbdcTest, BoundsMoveTheLoadToTheStanceFoot) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  const Scenario zero = at_rest(model_, double_stance(500.0, 0.0));
+  const WbdcResult r = wbdc.step(input_of(zero));
+  ASSERT_TRUE(r.ok());
+  EXPECT_LT(r.solution->forces().tail(3).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_GT(r.solution->forces()[2], 0.9 * model_.mass * 9.81);
+
+  const Scenario free_split = at_rest(model_, double_stance());
+  const WbdcResult even = wbdc.step(input_of(free_split));
+  ASSERT_TRUE(even.ok());
+  const double left_unbounded = even.solution->forces()[5];
+  EXPECT_GT(left_unbounded, 50.0);
+  const Scenario transition = at_rest(model_, double_stance(500.0, 10.0));
+  const WbdcResult t = wbdc.step(input_of(transition));
+  ASSERT_TRUE(t.ok());
+  EXPECT_NEAR(t.solution->forces()[5], 10.0, 1e-9);
+}
+
+// Eq. 10 with A = A_rigid + A_rotor: the torque is the rigid-body inverse
+// dynamics of the returned qdd and F plus exactly A_rotor qdd on each joint.
+TEST_F(WbdcTest, RotorInertiaAddsExactlyRotorTimesAcceleration) {
+  const model::Model rigid = load_mercury(false);
+  Wbdc wbdc(model_, mercury_params(), 2);
+  model::Data rigid_data(rigid);
+  for (const auto& contacts : {double_stance(), right_stance()}) {
+    const Scenario s = moving(model_, contacts, 11);
+    const WbdcResult r = wbdc.step(input_of(s));
+    ASSERT_TRUE(r.ok());
+    const VectorXd qdd = r.solution->qdd();
+    const VectorXd F = r.solution->forces();
+    VectorXd rigid_tau = model::rnea(rigid, rigid_data, s.q, s.v, qdd);
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      MatrixXd J(3, rigid.nv);
+      model::pointJacobian(rigid, rigid_data, s.contacts[c].frame, Eigen::Vector3d::Zero(), J);
+      rigid_tau -= J.transpose() * F.segment<3>(3 * static_cast<int>(c));
+    }
+    for (int j = 0; j < 6; ++j) {
+      const double rotor = model_.joints[static_cast<std::size_t>(j)].rotorInertia;
+      EXPECT_GT(rotor, 0.0);
+      EXPECT_NEAR(r.solution->tau()[j] - rigid_tau[6 + j], rotor * qdd[6 + j], 1e-9) << "joint " << j;
+    }
+  }
+}
+
+TEST_F(WbdcTest, RejectsBadInputWithoutSolution) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto expect_bad = [&](const Scenario& s) {
+    const WbdcResult r = wbdc.step(input_of(s));
+    EXPECT_EQ(r.status, WbdcStatus::kBadInput);
+    EXPECT_EQ(r.solution, nullptr);
+  };
+  Scenario s = at_rest(model_, double_stance());
+  ASSERT_TRUE(wbdc.step(input_of(s)).ok());
+  Scenario bad = s;
+  bad.q[8] = nan;
+  expect_bad(bad);
+  bad = s;
+  bad.contacts[0].frame = -1;
+  expect_bad(bad);
+  bad = s;
+  bad.contacts[1].max_normal_force = -1.0;
+  expect_bad(bad);
+  bad = s;
+  bad.contacts.push_back(bad.contacts[0]);
+  expect_bad(bad);  // more than max_contacts
+  bad = s;
+  bad.v = VectorXd::Zero(5);
+  expect_bad(bad);
+  EXPECT_THROW(Wbdc(model_, WbdcParams{}, 2), std::invalid_argument);
+}
+
+TEST_F(WbdcTest, StepDoesNotAllocate) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  const std::vector<Scenario> scenarios = {moving(model_, double_stance(), 3),
+                                           moving(model_, right_stance(), 4),
+                                           moving(model_, double_stance(90.0, 10.0), 5),
+                                           at_rest(model_, double_stance())};
+  std::vector<WbdcInput> inputs;
+  for (const Scenario& s : scenarios) inputs.push_back(input_of(s));
+  int ok = 0;
+  long allocations = 0;
+  {
+    test::AllocationCounter counter;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      for (const WbdcInput& input : inputs) ok += wbdc.step(input).ok();
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(ok, 12);
+}
+
+}  // namespace
+}  // namespace pab::control
