@@ -43,11 +43,22 @@ class RandomQpGenerator {
   // Optimum x*, about a third of the room (n - me) used by strictly active
   // inequalities (multiplier in [0.1, 2]), the rest inactive by a slack in
   // [0.1, 2]; every tenth problem also has weakly active ones (mu = 0).
-  RandomQp feasible(int n, int me, int mi) {
+  // density < 1 zeroes constraint entries at random and makes G diagonal:
+  // structural zeros, as in the WBDC's problems.
+  RandomQp feasible(int n, int me, int mi, double density = 1.0) {
     RandomQp qp;
     qp.G = hessian(n);
     qp.CE = normal(me, n);
     qp.CI = normal(mi, n);
+    if (density < 1.0) {
+      qp.G = Eigen::MatrixXd(qp.G.diagonal().asDiagonal());
+      for (Eigen::Index i = 0; i < qp.CE.size(); ++i) {
+        if (uniform(0.0, 1.0) > density) qp.CE.data()[i] = 0.0;
+      }
+      for (Eigen::Index i = 0; i < qp.CI.size(); ++i) {
+        if (uniform(0.0, 1.0) > density) qp.CI.data()[i] = 0.0;
+      }
+    }
     qp.x_star = normal(n, 1);
     const Eigen::VectorXd lambda = normal(me, 1);
     Eigen::VectorXd mu = Eigen::VectorXd::Zero(mi);
