@@ -46,14 +46,20 @@ struct MocapFusionParams {
   // the sim's gyro drift over a 10 s run (10 deg/h bias: 0.5 mrad), to cover
   // the alignment error (0.4 mrad) and flexibility.
   double orientation_sigma = 0.002;
-  // [m/s] noise of the stance-leg kinematic base velocity as a measurement.
-  // Chosen: Fig. 6(b) shows it fluctuating by several cm/s around the MoCap
-  // velocity; 0.05 m/s lets the MoCap position dominate at low frequency.
-  double kinematic_velocity_sigma = 0.05;
-  // [m^2/s^3] spectral density of the white base acceleration. Chosen: a LIP
-  // at h = 0.89 m (omega^2 = 11 1/s^2) swaying 0.1 m accelerates about 1 m/s^2,
-  // touch-downs more; q = 10 allows ~3 m/s^2 changes over 0.1 s.
-  double acceleration_psd = 10.0;
+  // [m/s] noise of the stance-leg kinematic base velocity, per tick. Its
+  // errors are coloured (they follow the gait: ignored spring deflection,
+  // ankle roll, Fig. 6(b)), so the per-tick samples are not independent. A
+  // coloured error of std s and correlation time tau carries the information
+  // of white samples with sigma^2 dt = s^2 tau; s = 0.05 m/s (Fig. 6(b),
+  // several cm/s) and tau = 0.1 s (a quarter step) at dt = 1/1500 s give
+  // sigma = 0.6 m/s. Chosen 0.5. (0.05, i.e. trusting every sample, made the
+  // fused velocity as bad as the kinematic one in the synthetic test.)
+  double kinematic_velocity_sigma = 0.5;
+  // [m^2/s^3] spectral density of the white base acceleration: over a step
+  // T = 0.37 s (paper, 2.7 steps/s) the lateral velocity of Mercury's sway
+  // changes by ~0.3-0.6 m/s (Fig. 7(b): bounded by 0.1-0.5 m/s), q T ~ 0.3 ->
+  // q ~ 1. Chosen 1.
+  double acceleration_psd = 1.0;
   double initial_position_sigma = 1.0;  // [m] kinematic start vs MoCap frame: unknown to ~1 m (chosen)
   double initial_velocity_sigma = 0.1;  // [m/s] the robot starts still (chosen)
   // Ticks of filter history kept for delayed packets. Chosen: 96 ticks = 64 ms
