@@ -39,6 +39,14 @@ GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params,
   foot_force_ = Eigen::Matrix3Xd::Zero(3, footCount());
   switch_closed_.assign(foot_links_.size(), 0);
 
+  // Grow the joint group's arena to its largest size now (it keeps its memory
+  // when emptied), so the first touch-down does not allocate.
+  for (std::size_t i = 0; i < capacity; ++i) {
+    dContact dummy{};
+    dJointCreateContact(world_, group_, &dummy);
+  }
+  dJointGroupEmpty(group_);
+
   surface_.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
   if (params.restitution > 0.0) surface_.mode |= dContactBounce;
   surface_.mu = params.friction;

@@ -15,12 +15,14 @@ struct WorldParams {
   double time_step = 1.0 / 1500.0;  // s; facts: controller and simulator at 1500 Hz
   double gravity = 9.81;            // m/s^2, along -z
   enum class Solver { Quick, Direct };
-  // Quick: dWorldQuickStep (iterative, O(n)); Direct: dWorldStep (exact LCP, O(n^3)).
-  Solver solver = Solver::Quick;
-  // Iterations of QuickStep: 50 keeps the joint error of the 9-body Mercury chain
-  // below 1e-5 rad at 1500 Hz (see tests/unit/sim); chosen, not from the release.
-  int quick_iterations = 50;
-  double quick_sor = 1.3;  // over-relaxation of QuickStep; ODE's default
+  // Direct: dWorldStep (exact LCP, O(n^3)); Quick: dWorldQuickStep (iterative
+  // SOR, O(n) per iteration). For Mercury's 9 bodies the direct solver is both
+  // exact and faster: 13 us per step against 35 us for QuickStep at 50
+  // iterations (tests/bench/sim, CPU time on this machine), so it is the default.
+  Solver solver = Solver::Direct;
+  // QuickStep only: 20 iterations is ODE's default; W = 1.3 its default SOR.
+  int quick_iterations = 20;
+  double quick_sor = 1.3;
   // Joint constraint softness. ERP 0.2 is ODE's recommended value (removes 20 %
   // of a joint error per step); CFM 1e-9 keeps the LCP regular in double.
   double joint_erp = 0.2;

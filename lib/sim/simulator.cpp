@@ -217,6 +217,7 @@ struct Simulator::Impl {
     for (std::size_t foot = 0; foot < foot_frames.size(); ++foot)
       out.foot_position.col(static_cast<Eigen::Index>(foot)) = robot.framePose(foot_frames[foot]).translation();
     out.contact_force = contact.footForces();
+    out.contact_points = contact.activePoints();
     out.base_acceleration = base_acceleration;
   }
 

@@ -1,0 +1,116 @@
+// Cost of one Mercury simulation step (actuators + collide + world step +
+// contact forces + sensors), the input to the closed loop's real-time factor
+// (goal >= 30x at 1500 Hz: the whole tick within 22 us). MuJoCo's mj_step on
+// the same URDF (root welded, as MuJoCo loads a URDF without a world link) is
+// measured in the same binary as the reference.
+//
+//   sim_step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include "sim/simulator.hpp"
+
+namespace {
+
+const std::string kUrdf = PAB_SOURCE_DIR "/robots/mercury/mercury.urdf";
+
+// Standing: base welded where the straight legs press the soles 0.2 mm into
+// the ground (about 80 N per foot), so the contacts of a balancing run are
+// there on every step; passive ankles and SEAs with a joint PD on the current.
+void standingSetup(pab::sim::Simulator& sim) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
+  q(3) = 1.0;
+  q(2) = 0.03535 + 0.4575 + 0.47 + 0.018 + 0.005 - 0.0002;
+  sim.setState(q, Eigen::VectorXd::Zero(sim.nv()));
+}
+
+void holdJoints(const pab::sim::Simulator& sim, pab::sim::ActuatorCommand& command) {
+  const auto& s = sim.sensors();
+  for (int j = 0; j < sim.jointCount(); ++j) {
+    const double q = s.motor_position(j) / sim.params().actuators.gear_ratio;
+    const double qdot = s.motor_velocity(j) / sim.params().actuators.gear_ratio;
+    command.motor_current(j) = -30.0 * q - 0.3 * qdot;  // A/rad, A s/rad
+    command.joint_torque(j) = -800.0 * q - 20.0 * qdot;
+  }
+}
+
+void runSteps(benchmark::State& state, pab::sim::SimParams params, bool standing) {
+  params.world.fixed_base = standing;
+  pab::sim::Simulator sim(kUrdf, params);
+  if (standing) {
+    standingSetup(sim);
+  } else {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
+    q(3) = 1.0, q(2) = 100.0;  // far above the ground: no contacts
+    sim.setState(q, Eigen::VectorXd::Zero(sim.nv()));
+  }
+  pab::sim::ActuatorCommand command = sim.makeCommand();
+  for (int i = 0; i < 1500; ++i) {  // settle the contacts
+    holdJoints(sim, command);
+    sim.step(command);
+  }
+  for (auto _ : state) {
+    holdJoints(sim, command);
+    sim.step(command);
+    benchmark::DoNotOptimize(sim.sensors().imu.specific_force.data());
+  }
+  const pab::sim::GroundTruth truth = sim.groundTruth();
+  state.counters["contact_points"] = truth.contact_points;
+  state.counters["normal_force_N"] = truth.contact_force.row(2).sum();
+  state.counters["real_time_factor"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * sim.timeStep(), benchmark::Counter::kIsRate);
+}
+
+pab::sim::SimParams quick(int iterations) {
+  pab::sim::SimParams params;
+  params.world.solver = pab::sim::WorldParams::Solver::Quick;
+  params.world.quick_iterations = iterations;
+  return params;
+}
+
+// The defaults: direct solver, passive ankles, SEAs, all sensors.
+void BM_MercuryStep_Standing_Direct(benchmark::State& state) { runSteps(state, pab::sim::SimParams{}, true); }
+void BM_MercuryStep_Air_Direct(benchmark::State& state) {
+  pab::sim::SimParams params;
+  params.world.gravity = 0.0;  // stays in the air: no contacts at all
+  runSteps(state, params, false);
+}
+void BM_MercuryStep_Standing_Direct_Points(benchmark::State& state) {
+  pab::sim::SimParams params;
+  params.contact.max_points_per_geom = static_cast<int>(state.range(0));
+  runSteps(state, params, true);
+}
+void BM_MercuryStep_Standing_QuickStep(benchmark::State& state) {
+  runSteps(state, quick(static_cast<int>(state.range(0))), true);
+}
+
+void BM_MuJoCo_MercuryStep_Welded(benchmark::State& state) {
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(kUrdf.c_str(), nullptr, error, sizeof(error));
+  if (!model) {
+    state.SkipWithError(error);
+    return;
+  }
+  model->opt.timestep = 1.0 / 1500.0;
+  mjData* data = mj_makeData(model);
+  for (int i = 0; i < model->nu; ++i) data->ctrl[i] = 0.0;
+  for (int i = 0; i < model->nv; ++i) data->qfrc_applied[i] = 1.0;
+  for (auto _ : state) {
+    mj_step(model, data);
+    benchmark::DoNotOptimize(data->qacc);
+  }
+  state.counters["nv"] = model->nv;
+  mj_deleteData(data);
+  mj_deleteModel(model);
+}
+
+BENCHMARK(BM_MercuryStep_Standing_Direct);
+BENCHMARK(BM_MercuryStep_Air_Direct);
+BENCHMARK(BM_MercuryStep_Standing_Direct_Points)->Arg(1)->Arg(2);
+BENCHMARK(BM_MercuryStep_Standing_QuickStep)->Arg(20)->Arg(50);
+BENCHMARK(BM_MuJoCo_MercuryStep_Welded);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,77 @@
+// Simulator::step allocates nothing after construction: neither C++ (global
+// operator new replaced here) nor ODE (its allocator hooks counted). The run
+// makes and breaks contacts: Mercury with passive ankles and SEAs drops onto
+// the ground and tips over.
+
+#include <gtest/gtest.h>
+#include <ode/ode.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "sim_test_support.hpp"
+
+namespace {
+std::atomic<long> g_new_calls{0};
+std::atomic<long> g_ode_calls{0};
+std::atomic<bool> g_counting{false};
+
+void* odeAlloc(dsizeint size) {
+  if (g_counting) ++g_ode_calls;
+  return std::malloc(size);
+}
+void* odeRealloc(void* ptr, dsizeint, dsizeint size) {
+  if (g_counting) ++g_ode_calls;
+  return std::realloc(ptr, size);
+}
+void odeFree(void* ptr, dsizeint) { std::free(ptr); }
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting) ++g_new_calls;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace pab::sim {
+namespace {
+
+TEST(Allocation, StepAllocatesNothingAfterConstruction) {
+  dSetAllocHandler(odeAlloc);
+  dSetReallocHandler(odeRealloc);
+  dSetFreeHandler(odeFree);
+  Simulator sim(test::kMercuryUrdf, SimParams{});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
+  q(3) = 1.0;
+  q(2) = 1.05;  // soles 6 cm above the ground
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(sim.nv());
+  v(0) = 0.3;
+  sim.setState(q, v);
+  ActuatorCommand command = sim.makeCommand();
+  command.motor_current << 0.5, -0.5, 1.0, -0.5, 0.5, 1.0;
+  GroundTruth truth = sim.makeGroundTruth();
+  sim.step(command);  // first step sizes ODE's working memory
+
+  g_counting = true;
+  int contacts_changed = 0;
+  bool was_closed = false;
+  for (int i = 0; i < 3000; ++i) {
+    sim.step(command);
+    sim.groundTruth(truth);
+    const bool closed = sim.sensors().contact_switch.any();
+    contacts_changed += closed != was_closed;
+    was_closed = closed;
+  }
+  g_counting = false;
+  EXPECT_GT(contacts_changed, 0);  // the run did land
+  EXPECT_EQ(g_new_calls.load(), 0);
+  EXPECT_EQ(g_ode_calls.load(), 0);
+  std::printf("operator new: %ld, ODE allocations: %ld, switch changes %d\n", g_new_calls.load(),
+              g_ode_calls.load(), contacts_changed);
+}
+
+}  // namespace
+}  // namespace pab::sim
