@@ -117,7 +117,8 @@ void KinematicsEstimator::writeState(double time, StanceSide stance, const Eigen
 
   // The foot point Jacobian is translation-invariant, so the FK at the origin serves.
   model::pointJacobian(*model_, data_, frame, Eigen::Vector3d::Zero(), foot_jacobian_);
-  Eigen::Vector3d base_velocity = -(foot_jacobian_.middleCols<3>(3) * omega_world);
+  // Fixed-size blocks: a dynamic-row block product would allocate its temporary.
+  Eigen::Vector3d base_velocity = -(foot_jacobian_.block<3, 3>(0, 3) * omega_world);
   base_velocity.noalias() -= foot_jacobian_.rightCols(model_->nj) * qdot_joints_;
 
   state_.time = time;

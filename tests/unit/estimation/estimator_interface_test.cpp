@@ -1,0 +1,130 @@
+// The estimator-mode interface: oracle equals truth exactly; kinematics and
+// mocap differ only in the base translation the planner sees; and no update
+// allocates (malloc and operator new replaced and counted).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "estimation/estimator.hpp"
+#include "estimation/mocap_estimator.hpp"
+#include "support/allocation_counter.hpp"  // replaces malloc and operator new in this binary
+#include "synthetic_mocap.hpp"
+#include "synthetic_robot.hpp"
+
+namespace pab::estimation {
+namespace {
+
+using testing::SyntheticMocap;
+using testing::SyntheticRobot;
+constexpr double kDt = 1.0 / 1500.0;
+
+EstimatorParams mercuryParams(const SyntheticRobot& robot) {
+  EstimatorParams params;
+  params.kinematics.actuated_joints = testing::mercuryActuatedJoints();
+  params.kinematics.initial_base_xy = testing::swayPose(0.0).position.head<2>();
+  params.kinematics.ground_height = robot.footAnchor(0).z();
+  return params;  // default LEDs: the simulator's 13 columns (name pattern)
+}
+
+TEST(EstimatorInterface, ModeNamesRoundTrip) {
+  for (EstimatorMode mode : {EstimatorMode::Kinematics, EstimatorMode::Mocap, EstimatorMode::Oracle})
+    EXPECT_EQ(parseEstimatorMode(toString(mode)), mode);
+  EXPECT_FALSE(parseEstimatorMode("kalman").has_value());
+}
+
+TEST(EstimatorInterface, OracleEqualsTruthExactly) {
+  SyntheticRobot robot(testing::swayPose, {0});
+  GroundTruth truth;
+  SensorData sensors;
+  robot.sample(0.0, sensors, truth);
+  EXPECT_THROW(makeEstimator(EstimatorMode::Oracle, robot.model(), {}, nullptr), std::invalid_argument);
+  auto oracle = makeEstimator(EstimatorMode::Oracle, robot.model(), mercuryParams(robot), &truth);
+  EXPECT_EQ(oracle->mode(), EstimatorMode::Oracle);
+  oracle->reset(sensors, StanceSide::Left);
+  for (int k = 1; k <= 300; ++k) {
+    robot.sample(k * kDt, sensors, truth);
+    truth.com = Eigen::Vector3d(0.01 * k, 0.0, 0.8);
+    const RobotState& state = oracle->update(sensors, StanceSide::Left);
+    ASSERT_EQ(state.q, truth.q);
+    ASSERT_EQ(state.v, truth.v);
+    ASSERT_EQ(state.com_position, truth.q.head<3>());  // the planner's CoM is the base (Sec. V-A)
+    ASSERT_EQ(state.com_velocity, truth.v.head<3>());
+    ASSERT_EQ(state.model_com, truth.com);
+    ASSERT_EQ(state.stance, StanceSide::Left);
+    ASSERT_EQ(state.time, k * kDt);
+  }
+}
+
+// Same sensors into each mode: the joints, orientation and angular velocity
+// are the same numbers; only the base translation (what the planner reads)
+// changes, and in mocap mode it is the fused one, not the kinematic one.
+TEST(EstimatorInterface, ModeChangesOnlyTheBaseTranslation) {
+  SyntheticRobot robot(testing::swayPose, {0});
+  const EstimatorParams params = mercuryParams(robot);
+  auto kinematics = makeEstimator(EstimatorMode::Kinematics, robot.model(), params);
+  auto mocap = makeEstimator(EstimatorMode::Mocap, robot.model(), params);
+  SyntheticMocap leds(robot.model(), ledFramesMatching(robot.model(), "_led"), 0.002, 3, 6, 1);
+  SensorData sensors;
+  GroundTruth truth;
+  double largest_difference = 0.0;
+  for (int k = 0; k <= 1500; ++k) {
+    robot.sample(k * kDt, sensors, truth);
+    sensors.motor_position[0] += 0.02 * std::sin(2.0 * M_PI * k * kDt);  // kinematic error (see mocap test)
+    leds.step(k, k * kDt, truth.q, sensors);
+    if (k == 0) {
+      kinematics->reset(sensors, StanceSide::Right);
+      mocap->reset(sensors, StanceSide::Right);
+      continue;
+    }
+    const RobotState& a = kinematics->update(sensors, StanceSide::Right);
+    const RobotState& b = mocap->update(sensors, StanceSide::Right);
+    ASSERT_EQ(a.q.tail(a.q.size() - 3), b.q.tail(b.q.size() - 3));
+    ASSERT_EQ(a.v.tail(a.v.size() - 3), b.v.tail(b.v.size() - 3));
+    ASSERT_EQ(b.kinematic_base_position, a.q.head<3>());
+    ASSERT_EQ(b.com_position, b.q.head<3>());
+    largest_difference = std::max(largest_difference, (a.q.head<3>() - b.q.head<3>()).norm());
+  }
+  EXPECT_GT(largest_difference, 0.005);  // the fused base really differs from the kinematic one
+}
+
+TEST(EstimatorInterface, UpdatesDoNotAllocate) {
+  SyntheticRobot robot(testing::swayPose, {0, 1});
+  GroundTruth truth;
+  const EstimatorParams params = mercuryParams(robot);
+  std::vector<std::unique_ptr<Estimator>> estimators;
+  estimators.push_back(makeEstimator(EstimatorMode::Kinematics, robot.model(), params));
+  estimators.push_back(makeEstimator(EstimatorMode::Mocap, robot.model(), params));
+  estimators.push_back(makeEstimator(EstimatorMode::Oracle, robot.model(), params, &truth));
+  SyntheticMocap leds(robot.model(), ledFramesMatching(robot.model(), "_led"), 0.002, 3, 6, 1);
+  // Pre-generate the stream so the generator's own allocations stay outside.
+  std::vector<SensorData> stream(900);
+  std::vector<GroundTruth> truths(stream.size());
+  for (std::size_t k = 0; k < stream.size(); ++k) {
+    robot.sample(k * kDt, stream[k], truths[k]);
+    leds.step(static_cast<int>(k), k * kDt, truths[k].q, stream[k]);
+    if (k > 400 && k < 600 && !stream[k].leds.empty()) stream[k].leds[0].visible = false;  // occlusion
+  }
+  truth = truths[0];
+  for (auto& estimator : estimators) estimator->reset(stream[0], StanceSide::Right);
+  long allocations = 0;
+  for (std::size_t k = 1; k < stream.size(); ++k) {
+    truth.q = truths[k].q;  // sized already: no allocation
+    truth.v = truths[k].v;
+    const StanceSide stance = (k / 150) % 2 == 0 ? StanceSide::Right : StanceSide::Left;  // contact switches
+    for (std::size_t e = 0; e < estimators.size(); ++e) {
+      const long before = pab::test::allocationCount();
+      estimators[e]->update(stream[k], stance);
+      const long made = pab::test::allocationCount() - before;
+      EXPECT_EQ(made, 0) << toString(estimators[e]->mode()) << " at tick " << k;
+      allocations += made;
+    }
+  }
+  EXPECT_EQ(allocations, 0);
+  // The counter sees Eigen's heap: a dynamic vector inside the window counts.
+  const long before = pab::test::allocationCount();
+  { const Eigen::VectorXd probe = Eigen::VectorXd::Zero(10); ASSERT_EQ(probe.size(), 10); }
+  EXPECT_GT(pab::test::allocationCount(), before);
+}
+
+}  // namespace
+}  // namespace pab::estimation
