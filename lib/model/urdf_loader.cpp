@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/input_error.hpp"
@@ -129,8 +130,9 @@ class Builder {
     if (!link.inertial) return {};
     const urdf::Inertial& in = *link.inertial;
     if (!std::isfinite(in.mass) || in.mass < 0.0) {
-      fail("link '" + link.name + "' has mass " + std::to_string(in.mass) + " kg; mass must be >= 0",
-           link.name);
+      std::ostringstream what;
+      what << "link '" << link.name << "' has mass " << in.mass << " kg; mass must be >= 0";
+      fail(what.str(), link.name);
     }
     Eigen::Matrix3d I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -257,7 +259,23 @@ Model buildModel(const std::string& urdfXml, const std::string& sourceName,
     reason = capture.firstError();
   }
   if (!urdf) {
-    throw InputError(SourceLocation{sourceName, 0, 0},
+    // Malformed XML: TinyXML (urdfdom's parser) knows where.
+    TiXmlDocument document;
+    document.Parse(urdfXml.c_str());
+    if (document.Error()) {
+      throw InputError(SourceLocation{sourceName, document.ErrorRow(), document.ErrorCol()},
+                       std::string("malformed XML: ") + document.ErrorDesc());
+    }
+    if (reason.find("No root link") != std::string::npos) {
+      reason += " (every link has a parent joint: the joints form a loop)";
+    }
+    // urdfdom names the element in brackets ("Joint [knee] is of type ...").
+    int line = 0;
+    const std::size_t open = reason.find('['), close = reason.find(']', open);
+    if (open != std::string::npos && close != std::string::npos) {
+      line = lineOfName(urdfXml, reason.substr(open + 1, close - open - 1));
+    }
+    throw InputError(SourceLocation{sourceName, line, 0},
                      "not a valid URDF: " + (reason.empty() ? std::string("urdfdom rejected it") : reason));
   }
   return Builder(urdfXml, sourceName).build(*urdf, options);
