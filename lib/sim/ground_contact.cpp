@@ -27,6 +27,10 @@ GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params,
     const dQuaternion quat{rotation.w(), rotation.x(), rotation.y(), rotation.z()};
     dGeomSetOffsetQuaternion(box, quat);
     boxes_.push_back(box);
+    if (!spec.is_foot) {
+      box_foot_.push_back(-1);
+      continue;
+    }
     auto found = std::find(foot_links_.begin(), foot_links_.end(), spec.link);
     box_foot_.push_back(static_cast<int>(found - foot_links_.begin()));
     if (found == foot_links_.end()) foot_links_.push_back(spec.link);
@@ -82,9 +86,15 @@ void GroundContact::collide() {
 
 void GroundContact::collect() {
   foot_force_.setZero();
+  other_force_.setZero();
   for (int i = 0; i < active_; ++i) {
     const dJointFeedback& fb = feedback_[static_cast<std::size_t>(i)];
-    foot_force_.col(contact_foot_[static_cast<std::size_t>(i)]) += Eigen::Vector3d(fb.f1[0], fb.f1[1], fb.f1[2]);
+    const Eigen::Vector3d force(fb.f1[0], fb.f1[1], fb.f1[2]);
+    const int foot = contact_foot_[static_cast<std::size_t>(i)];
+    if (foot >= 0)
+      foot_force_.col(foot) += force;
+    else
+      other_force_ += force;
   }
   dJointGroupEmpty(group_);
   for (int foot = 0; foot < footCount(); ++foot) {

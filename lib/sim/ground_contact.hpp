@@ -32,6 +32,7 @@ class GroundContact {
   int footCount() const { return static_cast<int>(foot_links_.size()); }
   const std::vector<std::string>& footLinks() const { return foot_links_; }
   const Eigen::Matrix3Xd& footForces() const { return foot_force_; }  // N, world, on each foot
+  const Eigen::Vector3d& otherForce() const { return other_force_; }  // N, world, on non-foot boxes
   bool switchClosed(int foot) const { return switch_closed_[foot] != 0; }
   int activePoints() const { return active_; }
 
@@ -44,7 +45,7 @@ class GroundContact {
   ContactParams params_;
   dGeomID plane_ = nullptr;
   std::vector<dGeomID> boxes_;
-  std::vector<int> box_foot_;           // box -> foot index
+  std::vector<int> box_foot_;           // box -> foot index, -1 for a non-foot box
   std::vector<std::string> foot_links_;
   dJointGroupID group_ = nullptr;
   std::vector<dContact> contacts_;      // max_points_per_geom per box
@@ -53,6 +54,7 @@ class GroundContact {
   int active_ = 0;
   dSurfaceParameters surface_{};
   Eigen::Matrix3Xd foot_force_;
+  Eigen::Vector3d other_force_ = Eigen::Vector3d::Zero();
   std::vector<char> switch_closed_;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/input_error.hpp"
@@ -116,7 +117,7 @@ class Builder {
         fail("link '" + link.name + "': only <box> collision geometry is simulated");
       const auto& box = static_cast<const urdf::Box&>(*collision->geometry);
       out_.boxes.push_back(CollisionBoxSpec{link.name, body, body_to_link * toIsometry(collision->origin),
-                                            Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z)});
+                                            Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z), true});
     }
 
     for (const urdf::JointSharedPtr& joint : link.child_joints) {
@@ -176,6 +177,17 @@ int RobotDescription::findJoint(const std::string& name) const {
   for (std::size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+void RobotDescription::addExtraBoxes(const std::vector<ContactParams::ExtraBox>& extra) {
+  for (const ContactParams::ExtraBox& box : extra) {
+    const int frame = findFrame(box.link);
+    if (frame < 0)
+      throw std::invalid_argument("sim.contact.extra_boxes names link '" + box.link + "', which the URDF does not have");
+    Eigen::Isometry3d in_link = Eigen::Isometry3d::Identity();
+    in_link.translation() = box.center;
+    boxes.push_back(CollisionBoxSpec{box.link, frames[frame].body, frames[frame].body_to_frame * in_link, box.size, false});
+  }
 }
 
 double RobotDescription::totalMass() const {

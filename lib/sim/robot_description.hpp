@@ -49,6 +49,7 @@ struct CollisionBoxSpec {
   int body = -1;
   Eigen::Isometry3d body_to_box = Eigen::Isometry3d::Identity();  // box centre and axes
   Eigen::Vector3d size = Eigen::Vector3d::Zero();                 // m, full edge lengths
+  bool is_foot = true;  // URDF <collision>: a foot with a contact switch; extra boxes: not
 };
 
 struct RobotDescription {
@@ -61,6 +62,8 @@ struct RobotDescription {
   int findFrame(const std::string& name) const;  // -1 when absent
   int findJoint(const std::string& name) const;  // -1 when absent
   double totalMass() const;
+  // Adds sim.contact.extra_boxes (not feet). Throws std::invalid_argument for an unknown link.
+  void addExtraBoxes(const std::vector<ContactParams::ExtraBox>& boxes);
 };
 
 // Reads the URDF at `urdf_path`. `ankles` says which fixed joints become

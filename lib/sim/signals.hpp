@@ -47,6 +47,7 @@ struct GroundTruth {
   Eigen::VectorXd ankle_rates;        // rad/s
   Eigen::Matrix3Xd foot_position;     // m, world, foot frame origin per foot
   Eigen::Matrix3Xd contact_force;     // N, world, total ground force on each foot
+  Eigen::Vector3d other_contact_force = Eigen::Vector3d::Zero();  // N, world, on non-foot boxes (a fall)
   int contact_points = 0;             // contact joints ODE had in the last step
   Eigen::Vector3d base_acceleration = Eigen::Vector3d::Zero();  // m/s^2, base origin, over the last step
 };

@@ -68,6 +68,11 @@ std::vector<std::string> SimParams::validate() const {
                     " N) must be >= sim.contact.switch_open_force (" +
                     std::to_string(contact.switch_open_force) + " N)");
 
+  for (const ContactParams::ExtraBox& box : contact.extra_boxes) {
+    check.require(!box.link.empty(), "sim.contact.extra_boxes: every box needs a link");
+    check.require((box.size.array() > 0.0).all(),
+                  "sim.contact.extra_boxes: box on '" + box.link + "' needs positive edge lengths (m)");
+  }
   check.nonNegative("ankles.stiffness", ankles.stiffness, "N m/rad");
   check.nonNegative("ankles.damping", ankles.damping, "N m s/rad");
   check.inRange("ankles.pitch_limit", ankles.pitch_limit, 0.0, 1.5, "rad");
@@ -139,6 +144,7 @@ void SimParams::validateOrThrow() const {
 SimParams idealParams() {
   SimParams params;
   params.model_mismatch.links.clear();
+  params.contact.extra_boxes.clear();
   params.ankles.mode = AnkleParams::Mode::Welded;
   params.actuators.mode = ActuatorParams::Mode::IdealTorque;
   params.imu.gyro_noise_density = params.imu.accel_noise_density = 0.0;

@@ -51,6 +51,18 @@ struct ContactParams {
   // grazing foot from chattering). 20 N is about 10 % of the robot weight.
   double switch_close_force = 20.0;  // N, chosen
   double switch_open_force = 10.0;   // N, chosen
+  // Collision boxes beyond the URDF's (which has only the soles), so a robot
+  // that falls lands on its body instead of sinking through the floor. They
+  // are not feet: no switch, and their force is reported apart. Default: the
+  // authors' simulator added a body cylinder (0.05 x 0.1 x 0.05); a box of the
+  // torso's extent is used instead (chosen: 0.1 x 0.3 x 0.4 m centred 0.2 m above
+  // the body origin, where the body CoM is).
+  struct ExtraBox {
+    std::string link;
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();    // m, full edges
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();  // m, link frame
+  };
+  std::vector<ExtraBox> extra_boxes{{"body", Eigen::Vector3d(0.1, 0.3, 0.4), Eigen::Vector3d(0.0, 0.0, 0.2)}};
 };
 
 // Passive, spring-loaded ankles: the URDF's fixed ankle joints become a

@@ -55,6 +55,11 @@ std::vector<std::string> ledFrames(const RobotDescription& description, const st
   return out;
 }
 
+RobotDescription withExtraBoxes(RobotDescription description, const SimParams& params) {
+  description.addExtraBoxes(params.contact.extra_boxes);
+  return description;
+}
+
 }  // namespace
 
 struct Simulator::Impl {
@@ -218,6 +223,7 @@ struct Simulator::Impl {
       out.foot_position.col(static_cast<Eigen::Index>(foot)) = robot.framePose(foot_frames[foot]).translation();
     out.contact_force = contact.footForces();
     out.contact_points = contact.activePoints();
+    out.other_contact_force = contact.otherForce();
     out.base_acceleration = base_acceleration;
   }
 
@@ -251,7 +257,7 @@ Simulator::Simulator(const std::string& urdf_path, const SimParams& params)
     : Simulator(loadRobotDescription(urdf_path, validated(params).ankles, params.model_mismatch), params) {}
 
 Simulator::Simulator(RobotDescription description, const SimParams& params)
-    : impl_(std::make_unique<Impl>(std::move(description), params)) {}
+    : impl_(std::make_unique<Impl>(withExtraBoxes(std::move(description), validated(params)), params)) {}
 
 Simulator::~Simulator() = default;
 
