@@ -26,11 +26,9 @@
 #include <array>
 #include <cstdint>
 
-namespace pab::control {
+#include "control/side.hpp"
 
-enum class Side : std::uint8_t { Right = 0, Left = 1 };
-constexpr Side opposite(Side s) { return s == Side::Right ? Side::Left : Side::Right; }
-constexpr int index(Side s) { return static_cast<int>(s); }
+namespace pab::control {
 
 enum class WalkPhase : std::uint8_t {
   JointInit,            // joint-position initialisation, not standing yet

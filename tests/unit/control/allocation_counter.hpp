@@ -9,17 +9,20 @@
 //   realTimeFunction();
 //   EXPECT_EQ(counter.count(), 0);
 
+#include <malloc.h>
+
 #include <atomic>
 #include <cerrno>
 #include <cstddef>
+#include <cstdlib>
 #include <new>
 
 extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
+void* __libc_malloc(std::size_t) noexcept;
+void* __libc_calloc(std::size_t, std::size_t) noexcept;
+void* __libc_realloc(void*, std::size_t) noexcept;
+void* __libc_memalign(std::size_t, std::size_t) noexcept;
+void __libc_free(void*) noexcept;
 }
 
 namespace pab::test {
@@ -28,30 +31,30 @@ inline void countAllocation() { g_allocations.fetch_add(1, std::memory_order_rel
 }  // namespace pab::test
 
 extern "C" {
-void* malloc(std::size_t size) {
+void* malloc(std::size_t size) noexcept {
   pab::test::countAllocation();
   return __libc_malloc(size);
 }
-void* calloc(std::size_t n, std::size_t size) {
+void* calloc(std::size_t n, std::size_t size) noexcept {
   pab::test::countAllocation();
   return __libc_calloc(n, size);
 }
-void* realloc(void* p, std::size_t size) {
+void* realloc(void* p, std::size_t size) noexcept {
   pab::test::countAllocation();
   return __libc_realloc(p, size);
 }
-void* memalign(std::size_t alignment, std::size_t size) {
+void* memalign(std::size_t alignment, std::size_t size) noexcept {
   pab::test::countAllocation();
   return __libc_memalign(alignment, size);
 }
-void* aligned_alloc(std::size_t alignment, std::size_t size) { return memalign(alignment, size); }
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept { return memalign(alignment, size); }
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
   void* p = memalign(alignment, size);
   if (p == nullptr) return ENOMEM;
   *out = p;
   return 0;
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) noexcept { __libc_free(p); }
 }
 
 void* operator new(std::size_t size) {

@@ -1,0 +1,48 @@
+#pragma once
+// Per-step metrics of a walking run (paper Sec. VI, Fig. 7): landing error
+// (planned vs actual foot position), CoM (base) state at the foot switch, the
+// lateral velocity bound. Collected outside the real-time tick (add() grows a
+// vector), from the controller's StepRecord and the actual foot and base
+// state (ground truth in simulation, the estimate on hardware).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/walking_controller.hpp"
+
+namespace pab::control {
+
+struct StepSample {
+  StepRecord record;
+  Eigen::Vector3d actual_foot = Eigen::Vector3d::Zero();          // m, world, swing foot at touch-down
+  Eigen::Vector2d actual_com_position = Eigen::Vector2d::Zero();  // m, base at the switch
+  Eigen::Vector2d actual_com_velocity = Eigen::Vector2d::Zero();  // m/s
+  // m, |planned - actual| in x-y; NaN when the planner did not run this swing.
+  double landing_error = 0.0;
+};
+
+struct StepSummary {
+  long steps = 0;
+  long planned_steps = 0;
+  double median_landing_error = 0.0;  // m, over planned steps after `skip`
+  double max_landing_error = 0.0;     // m
+  double max_lateral_velocity = 0.0;  // m/s, max |ydot| at the switches after `skip`
+  double max_forward_velocity = 0.0;  // m/s, max |xdot| at the switches after `skip`
+  double cadence = 0.0;               // steps/s over the recorded steps
+};
+
+class StepMetrics {
+ public:
+  void add(const StepRecord& record, const Eigen::Vector3d& actual_foot, const Eigen::Vector2d& actual_com_position,
+           const Eigen::Vector2d& actual_com_velocity);
+  const std::vector<StepSample>& samples() const { return samples_; }
+  // Statistics over the steps after the first `skip` (the paper's bound is
+  // stated after the start transient; the task's "after step 10").
+  StepSummary summarize(int skip = 10) const;
+
+ private:
+  std::vector<StepSample> samples_;
+};
+
+}  // namespace pab::control

@@ -1,0 +1,286 @@
+#include "control/walking_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "control/swing_adjustment.hpp"
+#include "control/swing_targets.hpp"
+#include "model/kinematics.hpp"
+
+namespace pab::control {
+namespace {
+
+std::size_t at(Side s) { return static_cast<std::size_t>(index(s)); }
+
+estimation::StanceSide toStance(Side s) {
+  return s == Side::Right ? estimation::StanceSide::Right : estimation::StanceSide::Left;
+}
+
+Eigen::Matrix3d baseRotation(const Eigen::VectorXd& q) {
+  return Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+}
+
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+int positionIn(const std::vector<int>& joints, int joint) {
+  const auto it = std::find(joints.begin(), joints.end(), joint);
+  if (it == joints.end()) throw std::invalid_argument("WalkingController: Eq. 31 joint is not in its leg");
+  return static_cast<int>(it - joints.begin());
+}
+
+WbdcParams withGains(WbdcParams wbdc, const model::Model& model, const TaskGains& gains) {
+  wbdc.kp = Eigen::VectorXd::Constant(model.nj, gains.kp);
+  wbdc.kd = Eigen::VectorXd::Constant(model.nj, gains.kd);
+  return wbdc;
+}
+
+int largestLeg(const ResolvedBiped& biped) {
+  return static_cast<int>(std::max(biped.legs[0].joints.size(), biped.legs[1].joints.size()));
+}
+
+}  // namespace
+
+WalkingController::WalkingController(const model::Model& model, const WalkingControllerParams& params,
+                                     estimation::Estimator& estimator)
+    : model_(model),
+      params_(params),
+      estimator_(estimator),
+      data_(model),
+      sm_(params.state_machine),
+      kinematics_(model, params.biped, params.kinematics),
+      leg_ik_(model, params.biped, params.leg_ik),
+      wbdc_(model, withGains(params.wbdc, model, params.gains.stance), 2),
+      safety_(params.limits, params.safety),
+      biped_(resolve(model, params.biped)),
+      planner_(params.planner),
+      swing_traj_{SwingJointTrajectory(static_cast<int>(biped_.legs[0].joints.size())),
+                  SwingJointTrajectory(static_cast<int>(biped_.legs[1].joints.size()))} {
+  const int nj = model.nj;
+  if (params.limits.position_min.size() != nj) throw std::invalid_argument("WalkingController: limits need nj entries");
+  for (Side s : kSides) {
+    const ResolvedLeg& leg = biped_.leg(s);
+    abduction_in_leg_[at(s)] = positionIn(leg.joints, leg.abduction);
+    hip_in_leg_[at(s)] = positionIn(leg.joints, leg.hip);
+  }
+  const int n = largestLeg(biped_);
+  leg_q_.setZero(n);
+  leg_qd_.setZero(n);
+  leg_qdd_.setZero(n);
+  leg_scratch_.setZero(n);
+  q_des_full_.setZero(model.nq);
+  v_des_full_.setZero(model.nv);
+  a_des_full_.setZero(model.nv);
+  kp_.setConstant(nj, params.gains.stance.kp);
+  kd_.setConstant(nj, params.gains.stance.kd);
+  zero_nj_.setZero(nj);
+  init_from_.setZero(nj);
+  target_.setZero(kinematics_.taskRows());
+  command_.resize(nj);
+
+  // Start posture: both feet by the leg IK, the base upright above them; the
+  // guess is the middle of every joint's range (a bent knee, not the
+  // singular straight leg).
+  Eigen::VectorXd guess(nj);
+  for (int j = 0; j < nj; ++j) {
+    const model::Joint& joint = model.joints[static_cast<std::size_t>(j)];
+    guess[j] = std::isfinite(joint.lowerLimit) && std::isfinite(joint.upperLimit)
+                   ? 0.5 * (joint.lowerLimit + joint.upperLimit)
+                   : 0.0;
+  }
+  q_start_posture_.setZero(model.nq);
+  q_start_posture_[3] = 1.0;
+  q_start_posture_[2] = params.start.leg_height + params.foot_frame_height;
+  q_start_posture_.tail(nj) = guess;
+  for (Side s : kSides) {
+    const double sign = s == Side::Right ? -1.0 : 1.0;
+    const Eigen::Vector3d foot(params.start.foot_x, sign * params.start.foot_y, params.foot_frame_height);
+    const auto legn = static_cast<Eigen::Index>(biped_.leg(s).joints.size());
+    const LegIkResult r = leg_ik_.solve(s, q_start_posture_.head<3>(), 0.0, foot, guess, leg_scratch_.head(legn));
+    if (!r.converged) throw std::invalid_argument("WalkingController: the start posture is out of the legs' reach");
+    for (Eigen::Index k = 0; k < legn; ++k)
+      q_start_posture_[7 + biped_.leg(s).joints[static_cast<std::size_t>(k)]] = leg_scratch_[k];
+  }
+  // A swing-leg IK result must be finite before the first real solve.
+  leg_scratch_.setZero();
+}
+
+Eigen::Vector3d WalkingController::footWorld(Side side) { return footPosition(data_, biped_.leg(side)); }
+
+double WalkingController::groundHeight(Side stance) { return footWorld(stance).z(); }
+
+void WalkingController::startSwing(const estimation::RobotState& state, const StateMachineOutput& out) {
+  const Side sw = out.swing, st = out.stance;
+  const ResolvedLeg& leg = biped_.leg(sw);
+  const auto n = static_cast<Eigen::Index>(leg.joints.size());
+  const double ground = groundHeight(st);
+  const double yaw = yawOf(baseRotation(state.q));
+  const Eigen::Vector3d base(state.q[0], state.q[1], height_target_);
+  const Eigen::Vector3d foot_start = footWorld(sw);
+  const Eigen::Vector3d retract = retractLocation(params_.swing_targets, sw, foot_start, base, yaw, ground);
+  const Eigen::Vector3d landing = defaultLandingLocation(params_.swing_targets, sw, base, yaw, ground);
+  const auto joints = state.q.tail(model_.nj);
+
+  for (Eigen::Index k = 0; k < n; ++k) leg_scratch_[k] = state.q[7 + leg.joints[static_cast<std::size_t>(k)]];
+  leg_ik_.solve(sw, base, yaw, retract, joints, leg_q_.head(n));
+  leg_ik_.solve(sw, base, yaw, landing, joints, leg_qd_.head(n));
+  swing_traj_[at(sw)].plan(leg_scratch_.head(n), leg_q_.head(n), leg_qd_.head(n), out.swing_duration);
+
+  current_step_ = StepRecord{};
+  current_step_.swing = sw;
+  current_step_.planned_landing = landing.head<2>();
+}
+
+void WalkingController::planLanding(const estimation::RobotState& state, const StateMachineOutput& out) {
+  const Side sw = out.swing, st = out.stance;
+  const ResolvedLeg& leg = biped_.leg(sw);
+  const auto n = static_cast<Eigen::Index>(leg.joints.size());
+  const double time_left = std::max(0.0, out.swing_duration - out.swing_time);
+  const planner::LandingPlan plan = planner::planLanding(
+      planner_, state.com_position.head<2>(), state.com_velocity.head<2>(), footWorld(st).head<2>(), time_left,
+      sw == Side::Right ? planner::SwingSide::Right : planner::SwingSide::Left);
+
+  const double yaw = yawOf(baseRotation(state.q));
+  Eigen::Vector3d base(state.q[0], state.q[1], height_target_);
+  if (params_.landing_ik_at_predicted_base) base.head<2>() = plan.predicted_switch_pos;
+  const Eigen::Vector3d landing(plan.position.x(), plan.position.y(), groundHeight(st));
+  leg_ik_.solve(sw, base, yaw, landing, state.q.tail(model_.nj), leg_scratch_.head(n));
+  swing_traj_[at(sw)].replan(out.swing_time, leg_scratch_.head(n));
+
+  current_step_.planned = true;
+  current_step_.planned_landing = plan.position;
+  current_step_.clipped = plan.clipped;
+  current_step_.predicted_com_position = plan.predicted_switch_pos;
+  current_step_.predicted_com_velocity = plan.predicted_switch_vel;
+}
+
+void WalkingController::fillGains(const StateMachineOutput& out) {
+  kp_.setConstant(params_.gains.stance.kp);
+  kd_.setConstant(params_.gains.stance.kd);
+  const TaskGains* moving = nullptr;
+  if (out.phase == WalkPhase::Swing) moving = &params_.gains.swing;
+  if (out.phase == WalkPhase::LiftOffTransition || out.phase == WalkPhase::TouchDownTransition)
+    moving = &params_.gains.transition;
+  if (!moving) return;
+  for (int j : biped_.leg(out.swing).joints) {
+    kp_[j] = moving->kp;
+    kd_[j] = moving->kd;
+  }
+}
+
+const JointCommand& WalkingController::update(const SensorData& sensors) {
+  const int nj = model_.nj;
+  const StateMachineOutput& out = sm_.update({sensors.time, sensors.foot_contact});
+  if (!started_) {
+    estimator_.reset(sensors, toStance(out.stance));
+  }
+  const estimation::RobotState& state = estimator_.update(sensors, toStance(out.stance));
+  model::forwardKinematics(model_, data_, state.q);
+  const auto q_joints = state.q.tail(nj);
+  const auto v_joints = state.v.tail(nj);
+  step_completed_ = false;
+  wbdc_solution_ = nullptr;
+
+  if (!started_) {
+    init_from_ = q_joints;
+    started_ = true;
+  }
+
+  if (out.phase == WalkPhase::JointInit) {
+    // Cosine from the measured joints to the start posture; PD only.
+    const double T = out.phase_duration;
+    const double s = T > 0.0 ? std::clamp(out.phase_time / T, 0.0, 1.0) : 1.0;
+    const double w = 0.5 * (1.0 - std::cos(std::numbers::pi * s));
+    const double wd = T > 0.0 && s < 1.0 ? 0.5 * std::numbers::pi / T * std::sin(std::numbers::pi * s) : 0.0;
+    const auto q_goal = q_start_posture_.tail(nj);
+    q_des_full_.tail(nj) = init_from_ + (q_goal - init_from_) * w;
+    v_des_full_.tail(nj) = (q_goal - init_from_) * wd;
+    lift_start_height_ = height_target_ = state.q[2];
+    ++qp_counts_.skipped;
+    const CheckedJointCommand& c =
+        safety_.filter(q_des_full_.tail(nj), v_des_full_.tail(nj), zero_nj_, true, q_joints, v_joints);
+    command_.q_desired = c.q();
+    command_.qdot_desired = c.qdot();
+    command_.tau_feedforward = c.tau();
+    return command_;
+  }
+
+  // Height target: the cosine lift-up, then the walking height.
+  height_target_ = out.phase == WalkPhase::LiftUp
+                       ? lift_start_height_ + (params_.body_height - lift_start_height_) * out.lift_fraction
+                       : params_.body_height;
+  for (int r = 0; r < kinematics_.taskRows(); ++r)
+    target_[r] = params_.kinematics.rows[static_cast<std::size_t>(r)].axis == PostureAxis::Height ? height_target_ : 0.0;
+  if (!out.base_held && !target_set_) {
+    planner_.target = state.com_position.head<2>();  // balance around where the base was released
+    target_set_ = true;
+  }
+
+  const std::array<bool, 2> in_contact{out.feet[0].active, out.feet[1].active};
+  kinematics_.solveStance(state.q, in_contact, target_);
+
+  if (out.phase == WalkPhase::Swing) {
+    const Side sw = out.swing;
+    const auto n = static_cast<Eigen::Index>(biped_.leg(sw).joints.size());
+    if (out.swing_started) startSwing(state, out);
+    if (out.plan_now) planLanding(state, out);
+    swing_traj_[at(sw)].evaluate(out.swing_time, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
+    if (current_step_.planned) {
+      const Eigen::Matrix3d R = baseRotation(state.q);
+      const Eigen::Matrix3d R_d(Eigen::AngleAxisd(yawOf(R), Eigen::Vector3d::UnitZ()));
+      applySwingAdjustment(params_.swing_adjustment, bodyTiltError(R, R_d), abduction_in_leg_[at(sw)],
+                           hip_in_leg_[at(sw)], leg_q_.head(n));
+    }
+    kinematics_.setSwingLeg(sw, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
+  }
+  if (out.touched_down) {
+    current_step_.step = out.steps;
+    current_step_.time = sensors.time;
+    current_step_.ended_early = out.swing_ended_early;
+    current_step_.com_position = state.com_position.head<2>();
+    current_step_.com_velocity = state.com_velocity.head<2>();
+    current_step_.foot_position = footWorld(out.swing);
+    last_step_ = current_step_;
+    step_completed_ = true;
+  }
+
+  // WBDC: joint tasks on every joint, the base rows only make the QP solvable.
+  q_des_full_.head<7>() = state.q.head<7>();
+  q_des_full_.tail(nj) = kinematics_.qDesired();
+  v_des_full_.head<6>().setZero();
+  v_des_full_.tail(nj) = kinematics_.qdotDesired();
+  a_des_full_.head<6>().setZero();
+  a_des_full_.tail(nj) = kinematics_.qddotDesired();
+  fillGains(out);
+  int contact_count = 0;
+  for (Side s : kSides) {
+    const FootContact& foot = out.feet[at(s)];
+    if (!foot.active) continue;
+    contacts_[static_cast<std::size_t>(contact_count++)] = {biped_.leg(s).foot_frame, ContactType::kPoint,
+                                                            foot.normal_force_max};
+  }
+  const WbdcResult result =
+      wbdc_.step({state.q, state.v, q_des_full_, v_des_full_, a_des_full_,
+                  std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_});
+  switch (result.status) {
+    case WbdcStatus::kOk: ++qp_counts_.solved; break;
+    case WbdcStatus::kBadInput: ++qp_counts_.bad_input; break;
+    case WbdcStatus::kSingularContact: ++qp_counts_.singular_contact; break;
+    case WbdcStatus::kQpFailed: ++qp_counts_.qp_failed; break;
+  }
+  wbdc_solution_ = result.solution;
+  const CheckedJointCommand& c =
+      result.ok() ? safety_.filter(kinematics_.qDesired(), kinematics_.qdotDesired(), result.solution->tau(), true,
+                                   q_joints, v_joints)
+                  : safety_.filter(kinematics_.qDesired(), kinematics_.qdotDesired(), zero_nj_, false, q_joints,
+                                   v_joints);
+  command_.q_desired = c.q();
+  command_.qdot_desired = c.qdot();
+  command_.tau_feedforward = c.tau();
+  return command_;
+}
+
+}  // namespace pab::control

@@ -1,0 +1,79 @@
+#pragma once
+// Parameters of the whole control tick (WalkingController): every robot-specific
+// number is here, as data. mercuryWalkingControllerParams() fills them for
+// Mercury from the paper and the facts file (shared/reference/
+// original-implementation-facts.md); another robot fills the same struct from
+// its robot YAML.
+
+#include <Eigen/Core>
+
+#include "control/biped.hpp"
+#include "control/kinematics_controller.hpp"
+#include "control/leg_ik.hpp"
+#include "control/safety.hpp"
+#include "control/swing_adjustment.hpp"
+#include "control/swing_targets.hpp"
+#include "control/walking_state_machine.hpp"
+#include "control/wbdc_params.hpp"
+#include "planner/lip_planner.hpp"
+
+namespace pab::control {
+
+// Joint-space task gains of the WBDC (Eq. 9: qdd_cmd = qdd_d + Kd (qdot_d -
+// qdot) + Kp (q_d - q)), per actuated joint group, 1/s^2 and 1/s.
+struct TaskGains {
+  double kp = 300.0;  // 1/s^2
+  double kd = 10.0;   // 1/s
+};
+
+struct WalkingGains {
+  TaskGains stance{300.0, 10.0};     // facts: stance-config Kp 300; Kd 10 (swing/transition range overlap)
+  TaskGains swing{300.0, 12.0};      // facts: swing Kp 250-400, Kd 10-15 (middle of the range)
+  TaskGains transition{250.0, 8.0};  // facts: transition Kp 200-300, Kd 5-10 (middle of the range)
+};
+
+// The posture the joint-position initialisation drives to and the lift-up
+// starts from: each foot at (foot_x, +-foot_y) from the base in its heading
+// frame, leg_height below the base, solved by the swing-leg IK.
+struct StartPosture {
+  // m, base origin above the foot frames. Chosen: 0.08 m below the walking
+  // height minus the foot frame height (0.89 - 0.023 - 0.08), knees clearly
+  // bent so the lift-up has a real push to do (paper Sec. VI).
+  double leg_height = 0.787;
+  // m, forward foot offset. Chosen: under the controller model's CoM, which is
+  // 0.0 m +- 0.01 in x from the base origin for Mercury's standing posture.
+  double foot_x = 0.0;
+  // m, lateral foot offset: the default landing offset (facts, 0.13 m).
+  double foot_y = 0.13;
+};
+
+struct WalkingControllerParams {
+  BipedDefinition biped;
+  KinematicsControllerParams kinematics;
+  LegIkParams leg_ik;
+  SwingTargetParams swing_targets;
+  SwingAdjustmentParams swing_adjustment;
+  StateMachineParams state_machine;
+  planner::LipPlannerParams planner;
+  WbdcParams wbdc;  // kp / kd are filled per phase from `gains`
+  WalkingGains gains;
+  JointLimits limits;
+  SafetyParams safety;
+  StartPosture start;
+  double body_height = 0.89;  // m, base height target after lift-up [facts]
+  // m, how far the foot frame sits above the ground with the sole flat (the
+  // ground height the controller's targets use is the stance foot's frame
+  // height, so this only matters for the start-up posture). Mercury: the
+  // URDF's contact box, 0.018 m below the frame, 0.01 m thick.
+  double foot_frame_height = 0.023;
+  // The swing-leg IK at the landing point places the base at the planner's
+  // predicted switching position (true) or at the current base (false).
+  // Chosen true: the base moves 1-3 cm during the second half swing, which is
+  // the size of the landing error budget (paper: 0.015 m).
+  bool landing_ik_at_predicted_base = true;
+};
+
+// Mercury (robots/mercury/mercury.urdf) with the paper's and the facts' values.
+WalkingControllerParams mercuryWalkingControllerParams();
+
+}  // namespace pab::control
