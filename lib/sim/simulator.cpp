@@ -68,14 +68,15 @@ struct Simulator::Impl {
         description(std::move(description_in)),
         actuated(actuatedJoints(description, params.joint_order)),
         robot(description, params.world, actuated),
-        contact(robot, params.contact, params.world.time_step),
+        contact(robot, params.contact, params.world.time_step, params.foot_order),
         sea(params.actuators, params.world.time_step),
         motor_encoder(params.encoders.motor_counts_per_rev),
         joint_encoder(params.encoders.joint_counts_per_rev),
         deflection_encoder(params.encoders.deflection_counts_per_rev),
         imu(params.imu, params.world.time_step, params.seed),
         imu_frame(requireFrame(description, params.imu.frame, "sim.imu.frame")),
-        led_names(ledFrames(description, params.mocap.led_name_pattern)),
+        led_names(params.mocap.leds.empty() ? ledFrames(description, params.mocap.led_name_pattern)
+                                            : params.mocap.leds),
         mocap(params.mocap, led_names, params.world.time_step, params.seed) {
     const int nj = robot.jointCount();
     for (int j : actuated) joint_names.push_back(description.joints[j].name);
@@ -158,6 +159,7 @@ struct Simulator::Impl {
 
   void step(const ActuatorCommand& command) {
     applyActuators(command);
+    if (!base_force.isZero()) dBodyAddForce(robot.body(0), base_force.x(), base_force.y(), base_force.z());
     contact.collide();
     robot.step(h());
     contact.collect();
@@ -247,6 +249,7 @@ struct Simulator::Impl {
   Eigen::Vector3d imu_velocity_before = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_velocity_before = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_acceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_force = Eigen::Vector3d::Zero();  // N, world, setBaseForce
   SensorReadings readings;
   std::uint64_t steps = 0, servo_ticks = 0;
   double time = 0.0;
@@ -305,9 +308,39 @@ void Simulator::setMotorState(const Eigen::VectorXd& position, const Eigen::Vect
 
 void Simulator::step(const ActuatorCommand& command) { impl_->step(command); }
 
+void Simulator::setBaseForce(const Eigen::Vector3d& force) { impl_->base_force = force; }
+
 const SensorReadings& Simulator::sensors() const { return impl_->readings; }
 
 void Simulator::groundTruth(GroundTruth& out) const { impl_->groundTruth(out); }
+
+void Simulator::read(SensorData& out) const {
+  const SensorReadings& s = impl_->readings;
+  const double ratio = impl_->params.actuators.gear_ratio;
+  if (out.motor_position.size() != jointCount() || out.leds.size() != impl_->led_names.size())
+    throw std::invalid_argument("Simulator::read: SensorData needs resize(jointCount(), ledNames().size())");
+  out.time = s.time;
+  out.motor_position = s.motor_position / ratio;
+  out.motor_velocity = s.motor_velocity / ratio;
+  out.joint_position = s.joint_position;
+  out.spring_deflection = s.spring_deflection;
+  out.imu.angular_velocity = s.imu.angular_velocity;
+  out.imu.linear_acceleration = s.imu.specific_force;
+  for (std::size_t foot = 0; foot < out.foot_contact.size(); ++foot)
+    out.foot_contact[foot] = static_cast<Eigen::Index>(foot) < s.contact_switch.size() && s.contact_switch(static_cast<Eigen::Index>(foot));
+  for (std::size_t led = 0; led < out.leds.size(); ++led) {
+    out.leds[led].position = s.mocap.positions.col(static_cast<Eigen::Index>(led));
+    out.leds[led].visible = s.mocap.sequence > 0 && s.mocap.visible(static_cast<Eigen::Index>(led));
+  }
+  out.mocap_time = s.mocap.sequence > 0 ? s.mocap.capture_time : -1.0;
+}
+
+void Simulator::read(pab::GroundTruth& out) const {
+  if (out.q.size() != nq() || out.v.size() != nv())
+    throw std::invalid_argument("Simulator::read: GroundTruth needs resize(jointCount())");
+  impl_->robot.readState(out.q, out.v);
+  out.com = impl_->robot.centerOfMass();
+}
 
 GroundTruth Simulator::groundTruth() const {
   GroundTruth out = makeGroundTruth();

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/signals.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/signals.hpp"
 #include "sim/sim_params.hpp"
@@ -49,7 +50,7 @@ class Simulator {
 
   // Buffers of the right sizes (allocate once, reuse every step).
   ActuatorCommand makeCommand() const;
-  GroundTruth makeGroundTruth() const;
+  sim::GroundTruth makeGroundTruth() const;
 
   // Puts the robot in state (q, v) (project convention), time unchanged. The
   // motors are placed at the joints with relaxed springs; the ankles at the
@@ -63,9 +64,19 @@ class Simulator {
 
   void step(const ActuatorCommand& command);
 
+  // External world force on the base's centre of mass, N, applied in every
+  // following step until changed (a hand or a test rig holding the robot;
+  // zero by default).
+  void setBaseForce(const Eigen::Vector3d& force);
+
   const SensorReadings& sensors() const;
-  void groundTruth(GroundTruth& out) const;  // fills a makeGroundTruth() buffer
-  GroundTruth groundTruth() const;
+  // The same in the project-wide structs of common/signals.hpp (sized by their
+  // resize(jointCount(), ledNames().size())): motor angles joint-side (rotor /
+  // gear ratio), contact switches in sim.foot_order (default right, left).
+  void read(SensorData& out) const;
+  void read(pab::GroundTruth& out) const;
+  void groundTruth(sim::GroundTruth& out) const;  // fills a makeGroundTruth() buffer
+  sim::GroundTruth groundTruth() const;
 
  private:
   struct Impl;

@@ -1,0 +1,85 @@
+#pragma once
+// The ODE simulator (lib/sim) as a TickBackend: the robot at the control rate.
+//   read():    the simulator's sensor readings as SensorData (motor encoder
+//              through the transmission, joint encoder, spring deflection,
+//              IMU, contact switches right/left, MoCap LEDs)
+//   write():   latches the controller's JointCommand
+//   advance(): the low-level servo of every joint (paper Sec. III-C: PD on the
+//              motor encoder + feed-forward current, control::LowLevelController)
+//              turns the command into motor currents, then one simulator step.
+// Until release_time the base is held in x-y by a virtual spring-damper, a
+// force the simulator applies to the base (the experimenter's hands in the
+// paper's Sec. VI; facts: kp 2000 N/m, kd 300 N s/m, release at 4.5 s).
+// read/write/advance allocate nothing.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "backend.hpp"
+#include "common/signals.hpp"
+#include "control/low_level_controller.hpp"
+#include "model/data.hpp"
+#include "model/model.hpp"
+#include "sim/simulator.hpp"
+
+namespace pab::runner {
+
+struct VirtualSpringParams {
+  bool enabled = true;
+  double stiffness = 2000.0;  // N/m, x and y [facts]
+  double damping = 300.0;     // N s/m [facts]
+  double release_time = 4.5;  // s, spring off from here on [facts]
+};
+
+struct SimBackendParams {
+  sim::SimParams sim;
+  control::JointServoParams servo;  // every joint alike (Mercury's six Meka SEAs)
+  std::array<std::string, 2> feet{"r_foot", "l_foot"};  // contact-switch links, right then left
+  VirtualSpringParams spring;
+};
+
+class SimBackend final : public TickBackend {
+ public:
+  SimBackend(const std::string& urdf_path, const SimBackendParams& params);
+
+  double timeStep() const override { return sim_.timeStep(); }
+  void read(SensorData& sensors) override;
+  void write(const JointCommand& command) override;
+  void advance() override;
+  const GroundTruth* groundTruth() const override { return &truth_; }
+
+  // Puts the robot at q (project convention, joints in the simulator's order)
+  // at rest, each passive ankle turned so its sole is level. `model` is the
+  // controller's model of the same URDF (for the shank orientations).
+  void place(const model::Model& model, const Eigen::VectorXd& q);
+
+  // A SensorData buffer of the right sizes.
+  SensorData makeSensorData() const;
+
+  sim::Simulator& simulator() { return sim_; }
+  const sim::GroundTruth& simTruth() const { return sim_truth_; }
+  const Eigen::VectorXd& motorCurrent() const { return actuator_.motor_current; }
+  const Eigen::Vector3d& springForce() const { return spring_force_; }
+  bool baseHeld() const;
+  // Column of sim::GroundTruth::foot_position / contact_force of side 0 (right) or 1 (left).
+  int footColumn(int side) const { return foot_index_[static_cast<std::size_t>(side)]; }
+
+ private:
+  void refreshTruth();
+
+  SimBackendParams params_;
+  sim::Simulator sim_;
+  control::LowLevelController servo_;
+  sim::ActuatorCommand actuator_;
+  JointCommand command_;
+  sim::GroundTruth sim_truth_;
+  GroundTruth truth_;
+  std::array<int, 2> foot_index_{};  // simulator foot of right, left
+  Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();  // m, spring rest position
+  Eigen::Vector3d spring_force_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace pab::runner
