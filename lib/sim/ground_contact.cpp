@@ -1,6 +1,7 @@
 #include "sim/ground_contact.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace pab::sim {
 
@@ -13,9 +14,17 @@ double GroundContact::contactCfm(const ContactParams& params, double time_step) 
   return 1.0 / (time_step * params.stiffness + params.damping);
 }
 
-GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params, double time_step)
+GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params, double time_step,
+                             const std::vector<std::string>& foot_order)
     : world_(robot.world()), params_(params) {
   const RobotDescription& description = robot.description();
+  for (const std::string& foot : foot_order) {
+    const bool has_box = std::any_of(description.boxes.begin(), description.boxes.end(),
+                                     [&](const CollisionBoxSpec& b) { return b.is_foot && b.link == foot; });
+    if (!has_box)
+      throw std::invalid_argument("sim.foot_order names '" + foot + "', which has no <collision> box in the URDF");
+    foot_links_.push_back(foot);
+  }
   plane_ = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
   for (const CollisionBoxSpec& spec : description.boxes) {
     dGeomID box = dCreateBox(nullptr, spec.size.x(), spec.size.y(), spec.size.z());

@@ -18,7 +18,9 @@ namespace pab::sim {
 
 class GroundContact {
  public:
-  GroundContact(const OdeRobot& robot, const ContactParams& params, double time_step);
+  // `foot_order` puts those feet first (each must own a foot box).
+  GroundContact(const OdeRobot& robot, const ContactParams& params, double time_step,
+                const std::vector<std::string>& foot_order);
   ~GroundContact();
   GroundContact(const GroundContact&) = delete;
   GroundContact& operator=(const GroundContact&) = delete;

@@ -235,6 +235,16 @@ Eigen::Vector3d OdeRobot::bodyAngularVelocity(int body) const {
   return toEigenVector(dBodyGetAngularVel(bodies_[body]));
 }
 
+Eigen::Vector3d OdeRobot::centerOfMass() const {
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    weighted += description_.bodies[b].mass * toEigenVector(dBodyGetPosition(bodies_[b]));
+    mass += description_.bodies[b].mass;
+  }
+  return weighted / mass;
+}
+
 void OdeRobot::step(double time_step) {
   // QuickStep shuffles its constraints with ODE's one global generator:
   // reseeding it per step makes a run independent of other worlds and runs.

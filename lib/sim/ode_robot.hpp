@@ -65,6 +65,7 @@ class OdeRobot {
   Eigen::Isometry3d framePose(int frame) const;
   Eigen::Vector3d frameVelocity(int frame) const;
   Eigen::Vector3d bodyAngularVelocity(int body) const;
+  Eigen::Vector3d centerOfMass() const;  // m, world, whole robot
 
   void step(double time_step);
 

@@ -1,7 +1,8 @@
 #pragma once
-// What flows in and out of the simulated robot each step. Defined here until
-// lib/common carries the project-wide SensorData / JointCommand; sized once at
-// construction (Simulator::make*), so copying them never allocates.
+// What flows in and out of the simulated robot each step, in full detail
+// (the project-wide, backend-neutral pab::SensorData of common/signals.hpp is
+// filled from these by Simulator::read). Sized once (Simulator::make*), so
+// copying them never allocates.
 
 #include <Eigen/Core>
 #include <string>

@@ -147,6 +147,9 @@ struct OcclusionWindow {
 struct MocapParams {
   // LEDs: URDF frames whose name contains this (facts: 13 LEDs).
   std::string led_name_pattern = "_led";
+  // Column order of the LEDs (robot.yaml order); empty: every frame matching
+  // the pattern, sorted by name.
+  std::vector<std::string> leds;
   double noise_sigma = 0.002;     // m per axis; facts: "MoCap accuracy 2 mm"
   double packet_period = 0.002;   // s; facts: packets every 2 ms
   // Latency from capture to delivery: not in the release; 4 ms is two packets,
@@ -184,6 +187,9 @@ struct SimParams {
   ModelMismatch model_mismatch;
   // Order of the actuated joints in commands and readings; empty = URDF tree order.
   std::vector<std::string> joint_order;
+  // Order of the feet (links with URDF collision boxes) in readings; pab::SensorData
+  // has (right, left). Feet not listed follow in tree order.
+  std::vector<std::string> foot_order{"r_foot", "l_foot"};
   std::uint64_t seed = 1;  // all sensor noise derives from it
 
   // Every inconsistency found, one sentence each ("sim.contact.stiffness must be

@@ -53,6 +53,8 @@ TEST(Allocation, StepAllocatesNothingAfterConstruction) {
   ActuatorCommand command = sim.makeCommand();
   command.motor_current << 0.5, -0.5, 1.0, -0.5, 0.5, 1.0;
   GroundTruth truth = sim.makeGroundTruth();
+  SensorData data;
+  data.resize(sim.jointCount(), sim.ledNames().size());
   sim.step(command);  // first step sizes ODE's working memory
 
   g_counting = true;
@@ -61,6 +63,7 @@ TEST(Allocation, StepAllocatesNothingAfterConstruction) {
   for (int i = 0; i < 3000; ++i) {
     sim.step(command);
     sim.groundTruth(truth);
+    sim.read(data);
     const bool closed = sim.sensors().contact_switch.any();
     contacts_changed += closed != was_closed;
     was_closed = closed;

@@ -63,6 +63,7 @@ inline SimParams smallRobotParams(const std::string& imu_frame) {
   SimParams params = idealParams();
   params.imu.frame = imu_frame;
   params.ankles.joints.clear();
+  params.foot_order.clear();
   return params;
 }
 

@@ -44,6 +44,10 @@ TEST(SimVsModel, FramePlacementsMatchForwardKinematics) {
     sim.setState(q, Eigen::VectorXd::Zero(sim.nv()));
     model::forwardKinematics(model, data, q);
     const GroundTruth truth = sim.groundTruth();
+    pab::GroundTruth common;
+    common.resize(sim.jointCount());
+    sim.read(common);
+    EXPECT_LT((common.com - model::centerOfMass(model, data, q)).norm(), 1e-12);
     for (std::size_t f = 0; f < sim.footNames().size(); ++f) {
       const int frame = model.frameIndex(sim.footNames()[f]);
       EXPECT_LT((truth.foot_position.col(static_cast<Eigen::Index>(f)) - model::framePosition(data, frame)).norm(), 1e-12);

@@ -64,6 +64,36 @@ TEST(SimulatorState, FreeFallAcceleratesAtMinusGAndTheAccelerometerReadsZero) {
   EXPECT_NEAR(truth.v(2), -9.81 * t, 1e-9);
 }
 
+TEST(SimulatorState, FillsTheProjectWideSensorData) {
+  Simulator sim(kMercuryUrdf, SimParams{});
+  ASSERT_EQ(sim.footNames(), (std::vector<std::string>{"r_foot", "l_foot"}));  // SensorData: (right, left)
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
+  q(2) = 0.985, q(3) = 1.0;  // right foot on the ground, left foot lifted by abduction
+  for (int j = 0; j < sim.jointCount(); ++j)
+    if (sim.jointNames()[j] == "l_abduction") q(7 + j) = 0.2;
+  sim.setState(q, Eigen::VectorXd::Zero(sim.nv()));
+  ActuatorCommand command = sim.makeCommand();
+  for (int i = 0; i < 30; ++i) sim.step(command);
+  SensorData data;
+  data.resize(sim.jointCount(), sim.ledNames().size());
+  sim.read(data);
+  const SensorReadings& s = sim.sensors();
+  EXPECT_EQ(data.time, s.time);
+  for (int j = 0; j < sim.jointCount(); ++j) {
+    EXPECT_DOUBLE_EQ(data.motor_position(j), s.motor_position(j) / 102.92);
+    EXPECT_DOUBLE_EQ(data.joint_position(j), s.joint_position(j));
+  }
+  EXPECT_TRUE(data.foot_contact[0]);   // right
+  EXPECT_FALSE(data.foot_contact[1]);  // left, lifted
+  EXPECT_EQ(data.imu.linear_acceleration, s.imu.specific_force);
+  EXPECT_GT(data.mocap_time, 0.0);
+  EXPECT_EQ(data.leds[0].visible, s.mocap.visible(0));
+  pab::GroundTruth truth;
+  truth.resize(sim.jointCount());
+  sim.read(truth);
+  EXPECT_LT((truth.q - sim.groundTruth().q).norm(), 1e-15);
+}
+
 TEST(SimulatorState, RejectsWrongSizes) {
   Simulator sim(kMercuryUrdf, SimParams{});
   EXPECT_THROW(sim.setState(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(12)), std::invalid_argument);
@@ -76,6 +106,11 @@ TEST(SimulatorState, RejectsWrongSizes) {
   params.joint_order.clear();
   params.imu.frame = "nowhere";
   EXPECT_THROW(Simulator(kMercuryUrdf, params), std::invalid_argument);
+  params.imu.frame = "imu";
+  params.foot_order = {"r_shank"};  // no collision box
+  EXPECT_THROW(Simulator(kMercuryUrdf, params), std::invalid_argument);
+  SensorData unsized;
+  EXPECT_THROW(sim.read(unsized), std::invalid_argument);
 }
 
 }  // namespace
