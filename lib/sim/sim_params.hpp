@@ -37,12 +37,14 @@ struct ContactParams {
   double friction = 1.8;     // Coulomb coefficient, facts
   double restitution = 0.0;  // facts
   // Contact softness as a spring-damper per contact point, mapped to ODE's
-  // ERP = h k / (h k + c), CFM = 1 / (h k + c). k = 2e5 N/m: a 20.3 kg robot on
-  // two feet (up to 4 points each) sinks about 0.25 mm, stiff like a rigid floor
-  // yet soft enough that at h = 1/1500 s ERP stays about 0.5 (no chatter).
-  // c = 2e3 N s/m: near-critical damping of the whole robot on the 8 points
-  // (2 sqrt(8 k m) = 1.1e4 shared by 8 points = 1.4e3 each), rounded up, so
-  // landings do not bounce (restitution 0). Chosen, not from the release.
+  // ERP = h k / (h k + c), CFM = 1 / (h k + c) (ODE manual, "soft constraint");
+  // at h = 1/1500 s: ERP = 0.0625, CFM = 4.7e-4 m/(N s).
+  // k = 2e5 N/m: the 20.3 kg robot on 8 points (two flat soles, 4 box corners
+  // each) sinks 0.12 mm, 0.25 mm on one foot: a rigid floor for the
+  // controller, yet soft enough for a regular LCP at 1500 Hz.
+  // c = 2e3 N s/m: critical damping of the robot on the 8 points would be
+  // 2 sqrt(8 k m) / 8 = 1.4e3 N s/m per point; slightly overdamped, so
+  // landings do not bounce (facts: restitution 0). Both chosen, not from the release.
   double stiffness = 2.0e5;   // N/m per contact point
   double damping = 2.0e3;     // N s/m per contact point
   int max_points_per_geom = 4;  // ODE box-plane gives at most 4

@@ -64,6 +64,27 @@ TEST(Contact, MercuryStandingOnWeldedFeetCarriesItsWeightAndClosesBothSwitches) 
   EXPECT_LT(sim.groundTruth().v.norm(), 1e-3);  // standing still
 }
 
+TEST(Contact, SlidingBoxStopsAfterTheCoulombDistance) {
+  // v0^2 / (2 mu g) with mu = 1.8 (facts), along a friction-pyramid axis.
+  SimParams params = test::smallRobotParams("block");
+  Simulator sim(parseRobotDescription(test::boxUrdf(2.0, 0.2, 0.2, 0.1), "<box>", params.ankles,
+                                      params.model_mismatch), params);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  q(2) = 0.05, q(3) = 1.0;
+  sim.setState(q, Eigen::VectorXd::Zero(6));
+  for (int i = 0; i < 1500; ++i) sim.step(sim.makeCommand());  // settle on the ground
+  q = sim.groundTruth().q;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+  const double v0 = 1.5;
+  v(0) = v0;
+  sim.setState(q, v);
+  for (int i = 0; i < 1500; ++i) sim.step(sim.makeCommand());
+  const double distance = sim.groundTruth().q(0) - q(0);
+  const double expected = v0 * v0 / (2.0 * 1.8 * 9.81);
+  EXPECT_NEAR(distance, expected, 0.03 * expected);
+  EXPECT_LT(std::abs(sim.groundTruth().v(0)), 1e-6);  // stuck again
+}
+
 TEST(Contact, SwitchHasHysteresisBetweenOpenAndCloseForce) {
   SimParams params = test::smallRobotParams("block");
   params.contact.switch_close_force = 30.0;  // N, above the 2 kg box's weight (19.6 N)
