@@ -78,7 +78,8 @@ TEST(LegIk, ReachesEveryLandingTargetInsideTheStepLimits) {
   }
   EXPECT_EQ(solved, 2 * 15 * 11);
   EXPECT_LE(worst_iterations, 20);
-  RecordProperty("worst_error_m", std::to_string(worst_error));
+  RecordProperty("worst_error_m", worst_error);
+  RecordProperty("worst_newton_iterations", worst_iterations);
 }
 
 TEST(LegIk, RetractTargetWithYawAndTheOtherLegUntouched) {
