@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <numbers>
+#include <sstream>
 
 #include "control/swing_targets.hpp"
 #include "model/configuration.hpp"
@@ -78,7 +79,9 @@ TEST(LegIk, ReachesEveryLandingTargetInsideTheStepLimits) {
   }
   EXPECT_EQ(solved, 2 * 15 * 11);
   EXPECT_LE(worst_iterations, 20);
-  RecordProperty("worst_error_m", worst_error);
+  std::ostringstream worst;
+  worst << std::scientific << worst_error;
+  RecordProperty("worst_error_m", worst.str());
   RecordProperty("worst_newton_iterations", worst_iterations);
 }
 
