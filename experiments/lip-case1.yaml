@@ -7,5 +7,8 @@ noise:
   delta_max: 0.03    # [m, m/s] paper Sec. IV-B, kinematics-only estimate
   eta_max: 0.045     # [m] paper Sec. IV-B, without swing adjustment
 expect:
+  min_steps: ~
   min_survival_rate: ~
-  ball_inside_feasible: false
+  max_lateral_velocity: ~
+  max_survival_rate: 0.5       # most seeds exceed the step limit within 1000 steps (falls)
+  ball_inside_feasible: false  # paper Fig. 5(b): the orange ball leaves the feasible set

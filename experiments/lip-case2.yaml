@@ -14,5 +14,7 @@ noise:
 log:
   seeds: 1
 expect:
+  min_steps: 1000              # every seed balances for all 1000 steps
   min_survival_rate: 1.0
-  ball_inside_feasible: true
+  max_lateral_velocity: 0.5    # [m/s] paper Fig. 7: case 1 goes over 0.5 m/s, case 2 stays well below
+  ball_inside_feasible: true   # paper Fig. 5(b): the blue ball is inside the feasible set

@@ -135,8 +135,10 @@ std::vector<Layer> layersOf(Source leaf) {
     }
     current = parent;
   }
-  std::reverse(layers.begin(), layers.end());
-  return layers;
+  // Root first. Copy-construct rather than std::reverse: assigning one
+  // yaml-cpp Node to another rebinds the shared node in place, so swapping
+  // two layers would leave both holding the same document.
+  return std::vector<Layer>(layers.rbegin(), layers.rend());
 }
 
 ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> layers,

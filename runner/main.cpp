@@ -1,9 +1,13 @@
 // pab: the experiment runner. Subcommands live in runner/commands/.
 #include <algorithm>
+#include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "common/input_error.hpp"
+#include "config/did_you_mean.hpp"
 
 namespace pab::cli {
 
@@ -26,6 +30,17 @@ int main(int argc, char** argv) {
   std::sort(entries.begin(), entries.end(),
             [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& entry : entries) entry.add(app);
+  // CLI11 would call an unknown command an "extra argument"; say what it is.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::cerr << "pab: unknown command '" << argv[1] << "'"
+                << pab::config::suggestionSuffix(argv[1], names) << "\n"
+                << "Run 'pab --help' for the commands.\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,6 +49,9 @@ int main(int argc, char** argv) {
   } catch (const pab::InputError& e) {
     std::cerr << "pab: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pab: error: " << e.what() << "\n";
+    return 1;
   }
   return pab::cli::exitCode();
 }

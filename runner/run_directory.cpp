@@ -76,6 +76,11 @@ static bool claim(const fs::path& path) {
 RunDirectory RunDirectory::create(const fs::path& root, std::string_view name, std::uint64_t seed,
                                   std::chrono::system_clock::time_point start,
                                   const std::optional<fs::path>& out) {
+  return createNamed(root, std::string(name) + "-" + utcStamp(start) + "-s" + std::to_string(seed), out);
+}
+
+RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& base,
+                                       const std::optional<fs::path>& out) {
   if (out) {
     if (out->has_parent_path()) fs::create_directories(out->parent_path());
     if (!claim(*out))
@@ -84,7 +89,6 @@ RunDirectory RunDirectory::create(const fs::path& root, std::string_view name, s
     return RunDirectory(*out);
   }
   fs::create_directories(root);
-  const std::string base = std::string(name) + "-" + utcStamp(start) + "-s" + std::to_string(seed);
   for (int suffix = 1;; ++suffix) {
     fs::path candidate = root / (suffix == 1 ? base : base + "-" + std::to_string(suffix));
     if (claim(candidate)) return RunDirectory(candidate);

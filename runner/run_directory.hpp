@@ -54,6 +54,10 @@ class RunDirectory {
                              std::uint64_t seed, std::chrono::system_clock::time_point start,
                              const std::optional<std::filesystem::path>& out = std::nullopt);
 
+  // Same, for any base name: <root>/<base>[-2, -3, ...], or exactly `out`.
+  static RunDirectory createNamed(const std::filesystem::path& root, const std::string& base,
+                                  const std::optional<std::filesystem::path>& out = std::nullopt);
+
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path figures() const;  // created on first call
 

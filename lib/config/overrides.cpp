@@ -11,9 +11,10 @@ Override parseOverride(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw InputError({source, 0, 0}, "expected --set key.path=value");
   const std::string key = assignment.substr(0, eq);
-  YAML::Node value = parseYaml(assignment.substr(eq + 1), source);
-  // parseYaml turns an empty document into an empty map; here it means null.
-  if (eq + 1 == assignment.size()) value = YAML::Node(YAML::NodeType::Null);
+  // An empty value means null; parseYaml would make it an empty mapping.
+  const YAML::Node value = eq + 1 == assignment.size()
+                               ? YAML::Node(YAML::NodeType::Null)
+                               : parseYaml(assignment.substr(eq + 1), source);
 
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -24,12 +25,16 @@ Override parseOverride(const std::string& assignment) {
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  YAML::Node layer = value;
-  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
-    YAML::Node parent(YAML::NodeType::Map);
-    parent[*it] = layer;
-    layer = parent;
+  // Build {a: {b: {c: value}}} from the outside in. (Never assign one Node to
+  // another: yaml-cpp rebinds the shared node in place.)
+  YAML::Node layer(YAML::NodeType::Map);
+  std::vector<YAML::Node> chain{layer};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child(YAML::NodeType::Map);
+    chain.back().force_insert(parts[i], child);
+    chain.push_back(child);
   }
+  chain.back().force_insert(parts.back(), value);
   return {assignment, layer};
 }
 

@@ -50,7 +50,7 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   LipSeedOutcome worst;  // element-wise maxima over all seeds
   bool stopped = false;
 
-  for (int s = 0; s < seeds_ && !stopped; ++s) {
+  for (int s = 0; s < seeds_ && !stopped && !control.stopRequested(); ++s) {
     const std::uint64_t seed = first_seed_ + static_cast<std::uint64_t>(s);
     const bool logged = s < logged_seeds_;
     std::array<double, 18> row{};
@@ -63,10 +63,14 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
         log.row(row);
       }
       if ((++done & 1023) == 0 && control.progress) control.progress(done, total);
+      return !control.stopRequested();
     });
-    // A stop request ends the run between seeds; the seed in flight is short
-    // (microseconds), so it is finished rather than cut, keeping metrics whole.
-    stopped = control.stopRequested();
+    // A seed cut short by Ctrl-C is logged up to its last step but left out
+    // of the metrics, which cover whole seeds only.
+    if (outcome.stopped) {
+      stopped = true;
+      break;
+    }
     done = static_cast<std::uint64_t>(s + 1) * static_cast<std::uint64_t>(sim_.steps);
     ++seeds_run;
     survived += outcome.survived ? 1 : 0;

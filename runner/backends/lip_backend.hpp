@@ -48,13 +48,15 @@ struct LipStepRecord {
 struct LipSeedOutcome {
   int steps_completed = 0;
   bool survived = true;
+  bool stopped = false;  // on_step asked to stop before the seed ended
   Eigen::Vector2d max_abs_position = Eigen::Vector2d::Zero();  // over completed switches, relative to target
   Eigen::Vector2d max_abs_velocity = Eigen::Vector2d::Zero();
   double max_step = 0.0;  // largest |step| over completed steps and both axes
 };
 
-// Runs one seed; `on_step(const LipStepRecord&)` sees every switch, including
-// the one that fails. No allocation.
+// Runs one seed; `on_step(const LipStepRecord&) -> bool` sees every switch,
+// including the one that fails, and returns false to stop early (Ctrl-C).
+// No allocation.
 template <class OnStep>
 LipSeedOutcome simulateLipSeed(const LipSimulation& sim, std::uint64_t seed, OnStep&& on_step) {
   SeededErrors errors(seed, sim.noise);
@@ -79,7 +81,10 @@ LipSeedOutcome simulateLipSeed(const LipSimulation& sim, std::uint64_t seed, OnS
       r.step[axis] = r.foot[axis] - r.state.position[axis];
     }
     r.fell = r.step.cwiseAbs().maxCoeff() > sim.lip.step_limit;
-    on_step(static_cast<const LipStepRecord&>(r));
+    if (!on_step(static_cast<const LipStepRecord&>(r))) {
+      outcome.stopped = true;
+      break;
+    }
     if (r.fell) {
       outcome.survived = false;
       break;

@@ -1,0 +1,257 @@
+// `pab analyze uncertainty`: the paper's uncertainty analysis of the LIP
+// planner (Sec. IV-B, Eq. 19-30, Fig. 5) for any parameters. Prints the step
+// map's eigenvalues and, per error setting, a, b, c, the Eq. 30 radius and
+// whether the ball fits in the feasible set; writes uncertainty.json, run.json
+// and Fig. 5 (data, gnuplot script, PNGs) into a new run directory.
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analyze_uncertainty_figures.hpp"
+#include "command_registry.hpp"
+#include "common/input_error.hpp"
+#include "planner/uncertainty.hpp"
+#include "run_directory.hpp"
+
+namespace {
+
+using pab::InputError;
+namespace planner = pab::planner;
+
+struct UncertaintyOptions {
+  std::string axis = "y";  // the paper's Fig. 5 / Fig. 7 axis (planner/uncertainty.hpp)
+  // Paper Sec. IV-B: before (0.03 / 0.045) and after (0.002 / 0.015) MoCap and swing adjustment.
+  std::vector<double> delta{planner::kPaperErrorsBefore.delta_max,
+                            planner::kPaperErrorsAfter.delta_max};
+  std::vector<double> eta{planner::kPaperErrorsBefore.eta_max, planner::kPaperErrorsAfter.eta_max};
+  planner::UncertaintyParams params;  // Table I / facts-file defaults
+  std::optional<double> kappa;        // default: Table I for the axis
+  std::optional<std::string> out;
+  bool figures = true;
+};
+
+// Table I: kappa = (0.12, 0.09) for (x, y).
+constexpr double kTableIKappaX = 0.12;
+constexpr double kTableIKappaY = 0.09;
+
+void require(bool ok, const std::string& flag, const std::string& what) {
+  if (!ok) throw InputError({flag, 0, 0}, what);
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// Checks every flag before anything is computed or written.
+planner::UncertaintyParams resolve(const UncertaintyOptions& o,
+                                   std::vector<planner::ErrorBounds>& settings) {
+  require(o.axis == "x" || o.axis == "y", "--axis", "must be x or y (got '" + o.axis + "')");
+  require(o.delta.size() == o.eta.size(), "--eta",
+          "needs one value per --delta value (got " + std::to_string(o.delta.size()) +
+              " delta, " + std::to_string(o.eta.size()) + " eta)");
+  for (std::size_t i = 0; i < o.delta.size(); ++i) {
+    require(std::isfinite(o.delta[i]) && o.delta[i] >= 0.0, "--delta",
+            "error bounds must be >= 0 (got " + number(o.delta[i]) + ")");
+    require(std::isfinite(o.eta[i]) && o.eta[i] >= 0.0, "--eta",
+            "error bounds must be >= 0 m (got " + number(o.eta[i]) + ")");
+    settings.push_back({o.delta[i], o.eta[i]});
+  }
+  planner::UncertaintyParams p = o.params;
+  p.kappa = o.kappa.value_or(o.axis == "x" ? kTableIKappaX : kTableIKappaY);
+  require(std::isfinite(p.height) && p.height > 0.0, "--height",
+          "CoM height must be > 0 m (got " + number(p.height) + ")");
+  require(std::isfinite(p.gravity) && p.gravity > 0.0, "--gravity",
+          "gravity must be > 0 m/s^2 (got " + number(p.gravity) + ")");
+  require(std::isfinite(p.t_prime) && p.t_prime > 0.0, "--t-prime",
+          "t' must be > 0 s (got " + number(p.t_prime) + ")");
+  require(std::isfinite(p.kappa), "--kappa", "must be finite");
+  require(std::isfinite(p.step_period) && p.step_period > 0.0, "--step-period",
+          "step period must be > 0 s (got " + number(p.step_period) + ")");
+  require(std::isfinite(p.step_limit) && p.step_limit > 0.0, "--step-limit",
+          "step limit must be > 0 m (got " + number(p.step_limit) + ")");
+  planner::validate(p, {"command line", 0, 0});  // the library's own checks, same ranges
+  return p;
+}
+
+std::string complexText(const std::complex<double>& z) {
+  if (z.imag() == 0.0) return number(z.real());
+  return number(z.real()) + (z.imag() < 0 ? " - " : " + ") + number(std::abs(z.imag())) + "i";
+}
+
+nlohmann::ordered_json matrixJson(const Eigen::MatrixXd& m) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string canonicalCommandLine(const UncertaintyOptions& o, const planner::UncertaintyParams& p) {
+  std::ostringstream cmd;
+  cmd << "pab analyze uncertainty --axis " << o.axis;
+  for (double d : o.delta) cmd << " --delta " << d;
+  for (double e : o.eta) cmd << " --eta " << e;
+  cmd << " --t-prime " << p.t_prime << " --kappa " << p.kappa << " --height " << p.height
+      << " --gravity " << p.gravity << " --step-period " << p.step_period << " --step-limit "
+      << p.step_limit;
+  if (o.out) cmd << " --out " << *o.out;
+  if (!o.figures) cmd << " --no-figures";
+  return cmd.str();
+}
+
+void runUncertainty(const UncertaintyOptions& o) {
+  const auto start = std::chrono::system_clock::now();
+  std::vector<planner::ErrorBounds> errors;
+  const planner::UncertaintyParams p = resolve(o, errors);
+  const planner::UncertaintyAnalysis an = planner::analyzeUncertainty(p);
+
+  std::ostringstream eig;
+  eig << complexText(an.eigenvalues(0)) << ", " << complexText(an.eigenvalues(1)) << " (|.| "
+      << number(std::abs(an.eigenvalues(0))) << ", " << number(std::abs(an.eigenvalues(1)))
+      << ")";
+  if (!an.stable()) {
+    // Eq. 23-30 only hold for a Schur-stable step map: refuse rather than draw.
+    throw InputError({"parameters", 0, 0},
+                     "unstable planner: step map A_c = A + BK has eigenvalues " + eig.str() +
+                         ", spectral radius " + number(an.spectral_radius) +
+                         (an.P_positive_definite ? "" : ", P not positive definite") +
+                         ", a = " + number(an.a) +
+                         "; the analysis needs all |eigenvalues| < 1 (e.g. step period < 2 t' = " +
+                         number(2.0 * p.t_prime) + " s)");
+  }
+
+  std::vector<pab::runner::UncertaintySetting> settings;
+  for (const planner::ErrorBounds& e : errors) {
+    const planner::BallBounds ball = planner::ballBounds(an, e);
+    settings.push_back({e, ball, planner::ballInsideFeasibleSet(an, ball)});
+  }
+
+  // Everything is computed; only now touch the disk.
+  const std::optional<std::filesystem::path> out =
+      o.out ? std::optional<std::filesystem::path>(*o.out) : std::nullopt;
+  const pab::runner::RunDirectory run =
+      pab::runner::RunDirectory::create("results/runs", "uncertainty", 0, start, out);
+
+  nlohmann::ordered_json j;
+  j["analysis"] = "uncertainty (paper Sec. IV-B, Eq. 19-30)";
+  j["axis"] = o.axis;
+  j["parameters"] = {{"gravity_m_s2", p.gravity},   {"height_m", p.height},
+                     {"t_prime_s", p.t_prime},      {"kappa", p.kappa},
+                     {"step_period_s", p.step_period}, {"step_limit_m", p.step_limit}};
+  j["step_map"] = {{"A", matrixJson(an.map.A)},
+                   {"B", matrixJson(an.map.B)},
+                   {"K", matrixJson(an.map.K)},
+                   {"A_c", matrixJson(an.map.A_c)},
+                   {"A_cc", matrixJson(an.map.A_cc)}};
+  nlohmann::ordered_json ev = nlohmann::ordered_json::array();
+  for (int i = 0; i < 2; ++i)
+    ev.push_back({{"re", an.eigenvalues(i).real()},
+                  {"im", an.eigenvalues(i).imag()},
+                  {"abs", std::abs(an.eigenvalues(i))}});
+  j["eigenvalues_A_c"] = ev;
+  j["spectral_radius"] = an.spectral_radius;
+  j["lyapunov"] = {{"equation", "A_cc' P A_cc - P = -I"}, {"P", matrixJson(an.P)}};
+  j["feasible_set"] = {{"definition", "|kappa x + coth(omega t')/omega xdot| <= step_limit (Eq. 16)"},
+                       {"step_row", matrixJson(an.feasible.step_row)},
+                       {"inscribed_radius", an.feasible.inscribedRadius()},
+                       {"recursive_inscribed_radius", an.feasible.recursive_inscribed_radius}};
+  nlohmann::ordered_json sj = nlohmann::ordered_json::array();
+  for (const auto& s : settings)
+    sj.push_back({{"delta_max", s.errors.delta_max},
+                  {"eta_max_m", s.errors.eta_max},
+                  {"a", s.ball.a},
+                  {"b", s.ball.b},
+                  {"c", s.ball.c},
+                  {"radius", s.ball.radius},
+                  {"inside_feasible_set", s.inside_feasible}});
+  j["settings"] = sj;
+
+  pab::runner::FigureOutcome figures;
+  if (o.figures) {
+    figures = pab::runner::writeUncertaintyFigures(run, an, settings, o.axis[0]);
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
+    for (const std::string& f : figures.pngs) files.push_back(f);
+    j["figures"] = files;
+  }
+  run.writeJson("uncertainty.json", j);
+  pab::runner::RunRecord record;
+  record.experiment = "analyze uncertainty";
+  record.command_line = canonicalCommandLine(o, p);
+  record.start = start;
+  record.end = std::chrono::system_clock::now();
+  record.status = pab::runner::RunStatus::completed;
+  run.writeRecord(record);
+
+  std::printf("uncertainty analysis, %s axis: h %g m, g %g m/s^2, t' %g s, kappa %g, T %g s, "
+              "step limit %g m\n",
+              o.axis.c_str(), p.height, p.gravity, p.t_prime, p.kappa, p.step_period,
+              p.step_limit);
+  std::printf("step map A_c = A + BK eigenvalues: %s (paper: magnitude 0.8)\n", eig.str().c_str());
+  std::printf("P (A_cc' P A_cc - P = -I): [[%.6g, %.6g], [%.6g, %.6g]]\n", an.P(0, 0), an.P(0, 1),
+              an.P(1, 0), an.P(1, 1));
+  std::printf("feasible set |%g x + %.6g xdot| <= %g m: largest ball inside r = %.6g\n",
+              an.feasible.step_row(0), an.feasible.step_row(1), p.step_limit,
+              an.feasible.recursive_inscribed_radius);
+  std::printf("%10s %10s %10s %10s %10s %10s  %s\n", "delta_M", "eta_M [m]", "a", "b", "c",
+              "radius", "ball inside feasible set");
+  for (const auto& s : settings)
+    std::printf("%10.4g %10.4g %10.4g %10.4g %10.4g %10.4g  %s\n", s.errors.delta_max,
+                s.errors.eta_max, s.ball.a, s.ball.b, s.ball.c, s.ball.radius,
+                s.inside_feasible ? "yes" : "no");
+  std::printf("wrote %s\n", run.path().string().c_str());
+  std::fflush(stdout);
+  if (o.figures && !figures.rendered) std::cerr << "pab: warning: " << figures.message << "\n";
+}
+
+void addAnalyzeCommand(CLI::App& app) {
+  auto* analyze = app.add_subcommand("analyze", "Analyses that need no simulation");
+  analyze->require_subcommand(1);
+  auto* cmd = analyze->add_subcommand(
+      "uncertainty", "Uncertainty analysis of the LIP planner (paper Sec. IV-B, Fig. 5)");
+  auto o = std::make_shared<UncertaintyOptions>();
+  cmd->add_option("--axis", o->axis, "planner axis x or y (kappa from Table I)")
+      ->capture_default_str();
+  cmd->add_option("--delta", o->delta,
+                  "observation error bounds delta_M [m, m/s], one per setting (repeat or a,b)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--eta", o->eta, "landing error bounds eta_M [m], one per --delta")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--t-prime", o->params.t_prime, "velocity-reversal time t' [s] (Table I)")
+      ->capture_default_str();
+  cmd->add_option_function<double>(
+      "--kappa", [o](double k) { o->kappa = k; },
+      "bias toward the origin [-] (default Table I: 0.12 for x, 0.09 for y)");
+  cmd->add_option("--height", o->params.height, "CoM height h [m] (facts file)")
+      ->capture_default_str();
+  cmd->add_option("--gravity", o->params.gravity, "gravity [m/s^2]")->capture_default_str();
+  cmd->add_option("--step-period", o->params.step_period,
+                  "time between foot switches T [s] (swing duration, facts file)")
+      ->capture_default_str();
+  cmd->add_option("--step-limit", o->params.step_limit, "step size limit [m] (paper: 0.4)")
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+      "--out", [o](const std::string& d) { o->out = d; },
+      "run directory to create (default results/runs/uncertainty-<UTC>-s0; never overwritten)");
+  cmd->add_flag_callback("--no-figures", [o] { o->figures = false; },
+                         "skip the data files, gnuplot script and PNGs");
+  cmd->callback([o] { runUncertainty(*o); });
+}
+
+pab::cli::CommandRegistration registration{"analyze", 40, &addAnalyzeCommand};
+
+}  // namespace

@@ -1,0 +1,56 @@
+// `pab run NAME|FILE [--set key=value]... [--seed N] [--out DIR] [--quiet]`
+#include <cstdio>
+
+#include "command_registry.hpp"
+#include "run_experiment.hpp"
+
+namespace {
+
+struct RunArgs {
+  std::string experiment;
+  std::vector<std::string> overrides;
+  std::uint64_t seed = 0;
+  std::string out;
+  bool quiet = false;
+  bool no_figures = false;
+};
+
+void addRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run an experiment into a new run directory");
+  cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
+  cmd->add_option("--set", args->overrides, "override a key, e.g. --set planner.kappa=[0.1,0.1]")
+      ->type_name("KEY=VALUE")->allow_extra_args(false);
+  auto* seed = cmd->add_option("--seed", args->seed, "first random seed (overrides `seed`)");
+  auto* out = cmd->add_option("--out", args->out, "run directory to create (default results/runs/<name>-<UTC>-s<seed>)");
+  cmd->add_flag("--quiet,-q", args->quiet, "no progress and no summary on the terminal");
+  cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
+  cmd->footer("Exit status: 0 all expectations hold, 1 an expectation failed, 2 bad input, 130 interrupted.");
+  cmd->callback([args, seed, out] {
+    pab::runner::RunOptions options;
+    options.experiment = args->experiment;
+    options.overrides = args->overrides;
+    if (*seed) options.seed = args->seed;
+    if (*out) options.out = args->out;
+    options.quiet = args->quiet;
+    options.figures = !args->no_figures;
+    options.command_line = "pab run " + args->experiment;
+    for (const auto& o : args->overrides) options.command_line += " --set " + o;
+    if (*seed) options.command_line += " --seed " + std::to_string(args->seed);
+    if (*out) options.command_line += " --out " + args->out;
+    const auto result = pab::runner::runExperiment(options);
+    if (!args->quiet) {
+      for (const auto& [name, value] : result.metrics.values) std::printf("  %-30s %.6g\n", name.c_str(), value);
+      for (const auto& v : result.verdicts)
+        std::printf("  %-4s %s: %s %s %.6g (is %.6g)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
+                    v.metric.c_str(), v.relation.c_str(), v.limit, v.value);
+      std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),
+                  result.directory.c_str());
+    }
+    pab::cli::exitCode() = result.exit_code;
+  });
+}
+
+pab::cli::CommandRegistration registration{"run", 40, &addRunCommand};
+
+}  // namespace

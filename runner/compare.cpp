@@ -1,0 +1,101 @@
+#include "compare.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "experiment_loader.hpp"
+#include "figures.hpp"
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+std::string compareTable(const std::vector<RunSummary>& runs) {
+  std::vector<std::string> metrics;
+  for (const auto& run : runs)
+    for (const auto& [name, value] : run.metrics.values)
+      if (std::find(metrics.begin(), metrics.end(), name) == metrics.end()) metrics.push_back(name);
+
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::string> header{"metric"};
+  for (const auto& run : runs) header.push_back(run.experiment);
+  cells.push_back(header);
+  for (const auto& name : metrics) {
+    std::vector<std::string> row{name};
+    for (const auto& run : runs) {
+      const double* v = run.metrics.find(name);
+      char buffer[32] = "-";
+      if (v) std::snprintf(buffer, sizeof buffer, "%.6g", *v);
+      row.emplace_back(buffer);
+    }
+    cells.push_back(row);
+  }
+  std::vector<std::string> passed{"expectations"};
+  for (const auto& run : runs) passed.push_back(!run.complete ? "incomplete" : run.passed ? "pass" : "FAIL");
+  cells.push_back(passed);
+
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& row : cells)
+    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
+  std::string out;
+  for (std::size_t r = 0; r < cells.size(); ++r) {
+    out += "|";
+    for (std::size_t i = 0; i < cells[r].size(); ++i) {
+      const std::string& c = cells[r][i];
+      out += " " + c + std::string(width[i] - c.size(), ' ') + " |";
+    }
+    out += "\n";
+    if (r == 0) {
+      out += "|";
+      for (std::size_t i = 0; i < width.size(); ++i) out += std::string(width[i] + 2, '-') + "|";
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+CompareResult compareRuns(const CompareOptions& options) {
+  // Inputs that are neither run directories nor valid experiments fail before
+  // anything runs: resolve every experiment first.
+  std::vector<bool> is_run;
+  for (const auto& input : options.inputs) {
+    const bool run_dir = fs::is_directory(input) && fs::exists(fs::path(input) / "summary.json");
+    is_run.push_back(run_dir);
+    if (!run_dir) (void)resolveExperiment(input);
+  }
+  CompareResult result;
+  std::vector<std::string> labels;
+  for (std::size_t i = 0; i < options.inputs.size(); ++i) {
+    fs::path dir = options.inputs[i];
+    if (!is_run[i]) {
+      RunOptions run;
+      run.experiment = options.inputs[i];
+      run.root = options.runs_root;
+      run.quiet = options.quiet;
+      run.figures = options.figures;
+      run.command_line = "pab compare (run " + options.inputs[i] + ")";
+      dir = runExperiment(run).directory;
+      if (!options.quiet) std::fprintf(stderr, "ran %s: %s\n", options.inputs[i].c_str(), dir.c_str());
+    }
+    result.runs.push_back(readSummary(dir));
+    labels.push_back(result.runs.back().experiment);
+  }
+  result.table = compareTable(result.runs);
+
+  std::string base = "compare";
+  for (const auto& label : labels) base += "-" + label;
+  base += "-" + utcStamp(std::chrono::system_clock::now());
+  const RunDirectory out = RunDirectory::createNamed(options.compare_root, base, options.out);
+  result.directory = out.path();
+  std::string md = "# pab compare\n\nRuns:\n\n";
+  for (const auto& run : result.runs) md += "- " + run.experiment + ": `" + run.directory.string() + "`\n";
+  out.writeAtomic("compare.md", md + "\n" + result.table);
+  if (options.figures) {
+    std::vector<fs::path> dirs;
+    for (const auto& run : result.runs) dirs.push_back(run.directory);
+    drawCompareFigures(dirs, labels, out.path() / "figures");
+  }
+  return result;
+}
+
+}  // namespace pab::runner

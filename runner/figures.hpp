@@ -1,0 +1,24 @@
+#pragma once
+// Figures drawn by gnuplot (pngcairo) from the data files of a run, so the
+// PNGs can always be redrawn from what the run directory holds. A missing
+// gnuplot is reported on stderr and leaves figures/ empty; it never fails a run.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pab::runner {
+
+// figures/lateral_phase.png (y velocity over y at the switches) and
+// figures/lateral_position.png (y over time) from log.csv.
+void drawRunFigures(const std::filesystem::path& run_directory, bool has_rows);
+
+// Overlays: the same two figures with one curve per run, into `out_dir`.
+void drawCompareFigures(const std::vector<std::filesystem::path>& runs,
+                        const std::vector<std::string>& labels,
+                        const std::filesystem::path& out_dir);
+
+// Runs gnuplot on `script`; false (with a note on stderr) if it failed.
+bool runGnuplot(const std::string& script);
+
+}  // namespace pab::runner

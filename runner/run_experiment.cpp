@@ -1,0 +1,172 @@
+#include "run_experiment.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.hpp"
+#include "config/value_codec.hpp"
+#include "experiment_loader.hpp"
+#include "figures.hpp"
+#include "progress.hpp"
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool>& interruptFlag() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+namespace {
+
+extern "C" void onInterrupt(int) { interruptFlag().store(true); }
+
+// Installs the SIGINT handler for the scope of a run, then restores the old one.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    interruptFlag().store(false);
+    struct sigaction action {};
+    action.sa_handler = &onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_);
+  }
+  ~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+// log.csv: header "name [unit]", then one line per row, shortest round-trip numbers.
+class CsvLog final : public LogSink {
+ public:
+  CsvLog(const fs::path& path, const std::vector<LogColumn>& columns) : out_(path, std::ios::binary) {
+    if (!out_) throw std::runtime_error("cannot write " + path.string());
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      if (i) out_ << ',';
+      out_ << columns[i].name;
+      if (!columns[i].unit.empty()) out_ << " [" << columns[i].unit << ']';
+    }
+    out_ << '\n';
+  }
+  void row(std::span<const double> values) override {
+    line_.clear();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i) line_ += ',';
+      line_ += config::formatDouble(values[i]);
+    }
+    line_ += '\n';
+    out_ << line_;
+    ++rows_;
+  }
+  void close() { out_.flush(); out_.close(); }
+  std::size_t rows() const { return rows_; }
+
+ private:
+  std::ofstream out_;
+  std::string line_;
+  std::size_t rows_ = 0;
+};
+
+nlohmann::ordered_json summaryJson(const ResolvedExperiment& e, const Metrics& metrics,
+                                   const std::vector<Verdict>& verdicts, bool complete) {
+  nlohmann::ordered_json j;
+  j["experiment"] = e.name;
+  j["description"] = e.config.description;
+  j["backend"] = e.config.backend;
+  j["robot"] = e.config.robot;
+  j["seed"] = e.config.seed;
+  j["seeds"] = e.config.seeds;
+  j["steps"] = e.config.steps;
+  j["complete"] = complete;
+  nlohmann::ordered_json m = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : metrics.values) m[name] = value;
+  j["metrics"] = m;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& v : verdicts)
+    list.push_back({{"key", v.key}, {"metric", v.metric}, {"relation", v.relation},
+                    {"limit", v.limit}, {"value", v.value}, {"passed", v.passed}});
+  j["expectations"] = list;
+  j["passed"] = complete && allPassed(verdicts);
+  return j;
+}
+
+}  // namespace
+
+RunResult runExperiment(const RunOptions& options) {
+  // Everything that can be wrong with the input fails here, before any file exists.
+  std::vector<std::string> overrides = options.overrides;
+  if (options.seed) overrides.push_back("seed=" + std::to_string(*options.seed));
+  const ResolvedExperiment experiment = resolveExperiment(options.experiment, overrides);
+  const BackendInfo* info = findBackend(experiment.config.backend);
+  if (!info || !info->make_step)
+    throw InputError(experiment.origins.contains("backend") ? experiment.origins.at("backend") : SourceLocation{},
+                     "backend '" + experiment.config.backend + "' cannot run experiments yet");
+  std::unique_ptr<StepBackend> backend = info->make_step(experiment.config);
+
+  RunRecord record;
+  record.experiment = options.experiment;
+  record.seed = experiment.config.seed;
+  record.command_line = options.command_line;
+  record.start = std::chrono::system_clock::now();
+  const RunDirectory dir = RunDirectory::create(options.root, experiment.name, experiment.config.seed,
+                                                record.start, options.out);
+  dir.writeAtomic("experiment.yaml", showExperiment(experiment));
+  dir.writeRecord(record);
+
+  RunResult result;
+  result.directory = dir.path();
+  CsvLog log(dir.path() / "log.csv", backend->columns());
+  Progress progress(experiment.name, Progress::detect(options.quiet));
+  {
+    InterruptScope interrupt;
+    RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
+                         progress.update(done, total);
+                       }};
+    result.metrics = backend->run(log, control);
+    progress.finish();
+    log.close();
+    const bool interrupted = interruptFlag().load();
+    result.status = interrupted ? RunStatus::interrupted : RunStatus::completed;
+  }
+  const bool complete = result.status == RunStatus::completed;
+  result.verdicts = evaluate(experiment.config.expect, result.metrics);
+  dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete));
+  if (complete && options.figures) drawRunFigures(dir.path(), log.rows() > 0);
+  if (complete && !allPassed(result.verdicts)) result.status = RunStatus::expectations_failed;
+  result.exit_code = result.status == RunStatus::completed ? 0
+                     : result.status == RunStatus::interrupted ? 130 : 1;
+  record.status = result.status;
+  record.end = std::chrono::system_clock::now();
+  if (result.status == RunStatus::interrupted) record.message = "interrupted (SIGINT); log.csv holds the steps done";
+  dir.writeRecord(record);
+  return result;
+}
+
+RunSummary readSummary(const fs::path& directory) {
+  const fs::path path = directory / "summary.json";
+  std::ifstream in(path);
+  if (!in) throw InputError({directory.string(), 0, 0}, "not a run directory (no summary.json)");
+  nlohmann::ordered_json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError({path.string(), 0, 0}, std::string("unreadable summary: ") + e.what());
+  }
+  RunSummary s;
+  s.directory = directory;
+  s.experiment = j.value("experiment", directory.filename().string());
+  s.passed = j.value("passed", false);
+  s.complete = j.value("complete", false);
+  if (j.contains("metrics"))
+    for (const auto& [name, value] : j["metrics"].items())
+      if (value.is_number()) s.metrics.set(name, value.get<double>());
+  return s;
+}
+
+}  // namespace pab::runner

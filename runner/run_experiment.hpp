@@ -1,0 +1,62 @@
+#pragma once
+// `pab run` as a function: resolve, create the run directory, run the
+// backend, write the results, evaluate the expectations.
+//
+// Run directory contents:
+//   experiment.yaml  the fully resolved experiment (`pab show` output)
+//   log.csv          per-step rows; header "name [unit]" (see experiments/README.md)
+//   summary.json     metrics and expectation verdicts; no times, so the same
+//                    experiment and seed give the same bytes
+//   run.json         version, build type, start and end time, status, exit code
+//   figures/         PNGs drawn by gnuplot from log.csv
+// Every input problem is raised before the directory exists.
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "backend.hpp"
+#include "expectations.hpp"
+#include "run_directory.hpp"
+
+namespace pab::runner {
+
+struct RunOptions {
+  std::string experiment;               // name or path
+  std::vector<std::string> overrides;   // --set key=value, in order
+  std::optional<std::uint64_t> seed;    // --seed, applied after the overrides
+  std::optional<std::filesystem::path> out;  // --out
+  std::filesystem::path root = "results/runs";
+  bool quiet = false;
+  bool figures = true;
+  std::string command_line;
+};
+
+struct RunResult {
+  std::filesystem::path directory;
+  RunStatus status = RunStatus::running;
+  int exit_code = 0;  // 0 passed, 1 an expectation failed, 130 interrupted
+  Metrics metrics;
+  std::vector<Verdict> verdicts;
+};
+
+RunResult runExperiment(const RunOptions& options);
+
+// Set by the SIGINT handler that runExperiment installs while it runs.
+std::atomic<bool>& interruptFlag();
+
+// Summary of a finished run directory, for `pab compare`.
+struct RunSummary {
+  std::filesystem::path directory;
+  std::string experiment;
+  Metrics metrics;
+  bool passed = false;
+  bool complete = false;
+};
+// Throws InputError if `directory` holds no readable summary.json.
+RunSummary readSummary(const std::filesystem::path& directory);
+
+}  // namespace pab::runner
