@@ -37,6 +37,7 @@ KinematicsController::KinematicsController(const model::Model& model, const Bipe
       task_pinv_(static_cast<int>(params.rows.size()), model.nv),
       task_error_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(params.rows.size()))),
       delta_q_(Eigen::VectorXd::Zero(model.nv)),
+      stance_velocity_(Eigen::VectorXd::Zero(model.nv)),
       q_des_(Eigen::VectorXd::Zero(model.nj)),
       qdot_des_(Eigen::VectorXd::Zero(model.nj)),
       qddot_des_(Eigen::VectorXd::Zero(model.nj)) {
@@ -127,6 +128,14 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
   q_des_ = q.segment(7, model_.nj) + delta_q_.tail(model_.nj);
   qdot_des_.setZero();
   qddot_des_.setZero();
+}
+
+void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
+  solveStance(q, in_contact, target);
+  stance_velocity_.noalias() = task_pinv_.result() * target_rate;
+  qdot_des_ = stance_velocity_.tail(model_.nj);
 }
 
 void KinematicsController::setSwingLeg(Side side, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -11,7 +11,8 @@
 // foot, 6 per surface foot). w_e is the rotation vector of R_d R^T (world
 // frame), with R_d = Rz(current yaw) Ry(pitch_d) Rx(roll_d): yaw is left free
 // (uncontrollable on a passive-ankled robot, paper Sec. III-A).
-// The stance targets are positions only: qdot_d = qddot_d = 0 on stance joints.
+// Stance velocities come from the targets' rates when given (zero otherwise);
+// qddot_d = 0 on stance joints.
 // All buffers are sized at construction; solveStance and setSwingLeg do not
 // allocate.
 
@@ -60,6 +61,12 @@ class KinematicsController {
   // q_des (= q_st on every joint), and zero qdot_des, qddot_des.
   void solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
                    const Eigen::Ref<const Eigen::VectorXd>& target);
+  // As above, with the targets' rates (per row, m/s or rad/s; e.g. the lift-up
+  // height profile): the stance joints also get qdot_des = S_act (J_b N_c)^+
+  // xdot_d, the velocity that follows the moving target with the feet still.
+  void solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
+                   const Eigen::Ref<const Eigen::VectorXd>& target,
+                   const Eigen::Ref<const Eigen::VectorXd>& target_rate);
 
   // Eq. 4: the swing leg's joints (in the leg's joint order) replace q_st's.
   void setSwingLeg(Side side, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
@@ -110,7 +117,7 @@ class KinematicsController {
   Eigen::MatrixXd task_jacobian_;                // rows x nv
   Eigen::MatrixXd projected_task_;               // J_b N_c
   PseudoInverse task_pinv_;
-  Eigen::VectorXd task_error_, delta_q_;
+  Eigen::VectorXd task_error_, delta_q_, stance_velocity_;
   Eigen::VectorXd q_des_, qdot_des_, qddot_des_;
   int task_rank_ = 0;
 };

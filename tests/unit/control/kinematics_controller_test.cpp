@@ -156,6 +156,28 @@ TEST(KinematicsController, SingleSupportLeavesTheSwingLegToTheTrajectory) {
   }
 }
 
+TEST(KinematicsController, TargetRatesGiveStanceVelocitiesThatKeepTheFeetStill) {
+  const model::Model& m = mercury();
+  KinematicsController kc(m, mercuryBiped());
+  const Problem p = problem(kc, 1e-2);
+  const Eigen::Vector3d rate(0.3, 0.0, -0.1);  // rising 0.3 m/s, pitching back 0.1 rad/s
+  for (const Case& c : kCases) {
+    kc.solveStance(p.q, c.contact, p.target, rate);
+    // Rebuild the full velocity: v = (J_b N_c)^+ xdot_d has the joints as its tail,
+    // and by construction J_b v = xdot_d, J_c v = 0. Check both from the joint
+    // part alone: the base part is whatever keeps the feet still.
+    const Eigen::MatrixXd JbN = kc.taskJacobian() * kc.contactNullSpace();
+    const Eigen::VectorXd v = JbN.completeOrthogonalDecomposition().solve(rate);
+    EXPECT_LT((v.tail(m.nj) - kc.qdotDesired()).norm(), 1e-10) << c.name;
+    EXPECT_LT((kc.taskJacobian() * v - rate).norm(), 1e-10) << c.name;
+    EXPECT_LT((kc.contactJacobian() * v).norm(), 1e-10) << c.name;
+    EXPECT_TRUE(kc.qddotDesired().isZero(0.0));
+  }
+  // Without rates the stance velocities are zero.
+  kc.solveStance(p.q, {true, true}, p.target);
+  EXPECT_TRUE(kc.qdotDesired().isZero(0.0));
+}
+
 TEST(KinematicsController, TaskRowsAreData) {
   // Height and pitch only (e.g. a planar robot): two rows, J_b rows follow.
   const model::Model& m = mercury();
@@ -206,7 +228,7 @@ TEST(KinematicsController, PerTickFunctionsDoNotAllocate) {
     counts[k] = counter.count();
   }
   counter.reset();
-  kc.solveStance(p.q, {false, false}, p.target);
+  kc.solveStance(p.q, {false, false}, p.target, p.target);
   counts[3] = counter.count();
   counter.reset();
   kc.setSwingLeg(Side::Left, leg, leg, leg);
@@ -215,7 +237,7 @@ TEST(KinematicsController, PerTickFunctionsDoNotAllocate) {
   kc.taskErrorAt(p.q, p.target, e);
   counts[5] = counter.count();
   const char* what[6] = {"solveStance double", "solveStance right", "solveStance left",
-                         "solveStance none", "setSwingLeg", "taskErrorAt"};
+                         "solveStance none, with rates", "setSwingLeg", "taskErrorAt"};
   for (int k = 0; k < 6; ++k) EXPECT_EQ(counts[k], 0) << what[k];
 }
 
