@@ -76,6 +76,9 @@ void BM_MercuryStep_Air_Direct(benchmark::State& state) {
   params.world.gravity = 0.0;  // stays in the air: no contacts at all
   runSteps(state, params, false);
 }
+// Cost against the number of contact points (ODE keeps the first n of the box's
+// 4): not a physical setting (the feet rest on fewer corners), only to show
+// that the contact rows dominate the step.
 void BM_MercuryStep_Standing_Direct_Points(benchmark::State& state) {
   pab::sim::SimParams params;
   params.contact.max_points_per_geom = static_cast<int>(state.range(0));
