@@ -94,6 +94,37 @@ TEST(SimulatorState, FillsTheProjectWideSensorData) {
   EXPECT_LT((truth.q - sim.groundTruth().q).norm(), 1e-15);
 }
 
+TEST(SimulatorState, BaseForceAcceleratesTheCentreOfMassAtForceOverMass) {
+  SimParams params = test::exactParams();  // zero gravity, no contacts
+  Simulator sim(kMercuryUrdf, params);
+  std::mt19937_64 rng(8);
+  const Eigen::VectorXd q = test::randomConfiguration(sim.description(), test::commandJoints(sim), rng,
+                                                      Eigen::Vector3d(0, 0, 5));
+  sim.setState(q, test::randomVelocity(sim.nv(), rng, 0.5));
+  const Eigen::Vector3d force(12.0, -5.0, 30.0);
+  sim.setBaseForce(force);
+  pab::GroundTruth after;
+  after.resize(sim.jointCount());
+  const int steps = 300;
+  for (int i = 0; i < steps; ++i) sim.step(sim.makeCommand());
+  sim.read(after);
+  // Newton for the whole robot: the CoM moves as a force-free twin's (same
+  // state, internal motion included) plus F / M integrated by semi-implicit
+  // Euler, sum_n n h^2 = h^2 n (n + 1) / 2. M = 20.2752 kg (facts).
+  const double mass = 20.2752, h = sim.timeStep();
+  const Eigen::Vector3d pushed = force / mass * h * h * steps * (steps + 1) / 2.0;
+  Simulator free_sim(kMercuryUrdf, params);
+  std::mt19937_64 rng2(8);
+  const Eigen::VectorXd q2 = test::randomConfiguration(free_sim.description(), test::commandJoints(free_sim), rng2,
+                                                       Eigen::Vector3d(0, 0, 5));
+  free_sim.setState(q2, test::randomVelocity(free_sim.nv(), rng2, 0.5));
+  pab::GroundTruth drift;
+  drift.resize(free_sim.jointCount());
+  for (int i = 0; i < steps; ++i) free_sim.step(free_sim.makeCommand());
+  free_sim.read(drift);
+  EXPECT_LT((after.com - drift.com - pushed).norm(), 1e-6 * pushed.norm());
+}
+
 TEST(SimulatorState, RejectsWrongSizes) {
   Simulator sim(kMercuryUrdf, SimParams{});
   EXPECT_THROW(sim.setState(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(12)), std::invalid_argument);
