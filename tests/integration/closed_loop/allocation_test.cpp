@@ -1,1 +1,53 @@
+// The control tick (estimator + state machine + planner + kinematics
+// controller + swing IK + WBDC + safety) allocates nothing: a replaced global
+// operator new / malloc counts every allocation between the markers, over the
+// whole start-up and ten steps of walking (every phase, swing start, the
+// mid-swing plan, touch-downs), with the oracle and the kinematics estimator.
 #include <gtest/gtest.h>
+
+#include "closed_loop_harness.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace pab::test {
+namespace {
+
+long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* steps, long* plans) {
+  const control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  ClosedLoop loop(params, mercurySimParams(), mode);
+  long allocations = 0;
+  const double until = params.state_machine.startup.release_time + 10 * 0.4;
+  while (loop.backend().simulator().time() < until && loop.controller().phase().steps < 10) {
+    loop.backend().read(loop.sensors());
+    const long before = allocationCount();
+    const JointCommand& command = loop.controller().update(loop.sensors());
+    allocations += allocationCount() - before;
+    if (loop.controller().phase().plan_now) ++*plans;
+    loop.backend().write(command);
+    loop.backend().advance();
+    ++*ticks;
+  }
+  *steps = loop.controller().phase().steps;
+  return allocations;
+}
+
+TEST(ClosedLoopAllocation, ControlTickDoesNotAllocate) {
+  for (auto mode : {estimation::EstimatorMode::Oracle, estimation::EstimatorMode::Kinematics}) {
+    long ticks = 0, steps = 0, plans = 0;
+    const long allocations = countTickAllocations(mode, &ticks, &steps, &plans);
+    EXPECT_EQ(allocations, 0) << estimation::toString(mode);
+    EXPECT_GT(ticks, 6000) << "the loop must cover the start-up and walking";
+    EXPECT_GE(plans, 2) << "at least two mid-swing plans were counted";
+  }
+}
+
+// The counter itself sees allocations (so a zero above means something).
+TEST(ClosedLoopAllocation, CounterSeesAnEigenAllocation) {
+  const long before = allocationCount();
+  Eigen::VectorXd v(100);
+  v.setZero();
+  EXPECT_GE(allocationCount() - before, 1);
+  EXPECT_EQ(v.sum(), 0.0);
+}
+
+}  // namespace
+}  // namespace pab::test

@@ -1,1 +1,64 @@
+// Stage 3: released from the virtual spring at 4.5 s, Mercury steps in place
+// on its passive ankles. Oracle estimator (ground truth) first, then the
+// kinematics estimator (on-board sensing only).
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "closed_loop_harness.hpp"
+
+namespace pab::test {
+namespace {
+
+void report(const char* name, const LoopResult& r) {
+  std::cout << name << ": steps " << r.steps << ", end " << r.end_time << " s"
+            << (r.fall.fallen ? ", FELL at step " + std::to_string(r.fall.step) + " t " + std::to_string(r.fall.time)
+                              : std::string(", no fall"))
+            << ", median landing error " << r.summary.median_landing_error << " m, max "
+            << r.summary.max_landing_error << " m, max |ydot| " << r.summary.max_lateral_velocity
+            << " m/s, max |xdot| " << r.summary.max_forward_velocity << " m/s, cadence " << r.summary.cadence
+            << " steps/s\n";
+}
+
+LoopResult runStepping(estimation::EstimatorMode mode, long steps, const char* log_name) {
+  const control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  ClosedLoop loop(params, mercurySimParams(), mode);
+  if (const char* dir = std::getenv("PAB_CLOSED_LOOP_LOG")) loop.openLog(std::string(dir) + "/" + log_name, 3);
+  const double step_time = 0.4;  // s, upper bound of one step (facts' script)
+  LoopResult r = loop.run(params.state_machine.startup.release_time + step_time * static_cast<double>(steps + 5), steps);
+  if (const char* dir = std::getenv("PAB_CLOSED_LOOP_LOG")) {
+    std::ofstream f(std::string(dir) + "/" + log_name + ".steps.csv");
+    f << "step,t,swing,planned_x,planned_y,foot_x,foot_y,com_y,com_vy,pred_y,pred_vy,err\n";
+    for (const auto& s : loop.metrics().samples())
+      f << s.record.step << ',' << s.record.time << ',' << control::index(s.record.swing) << ','
+        << s.record.planned_landing.x() << ',' << s.record.planned_landing.y() << ',' << s.actual_foot.x() << ','
+        << s.actual_foot.y() << ',' << s.actual_com_position.y() << ',' << s.actual_com_velocity.y() << ','
+        << s.record.predicted_com_position.y() << ',' << s.record.predicted_com_velocity.y() << ','
+        << s.landing_error << '\n';
+  }
+  return r;
+}
+
+TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
+  const long steps = std::getenv("PAB_STEPS") ? std::atol(std::getenv("PAB_STEPS")) : 200;
+  const LoopResult r = runStepping(estimation::EstimatorMode::Oracle, steps, "oracle.csv");
+  report("oracle", r);
+  EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
+  EXPECT_GE(r.steps, steps);
+}
+
+// On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
+// robot fell after six steps this way (case 1, with its kinematic errors of
+// 0.05-0.1 m); the simulated kinematics is far cleaner (rigid links, no
+// backlash), so here it is expected to keep balancing for a shorter run.
+TEST(ClosedLoopStepping, KinematicsEstimatorStepsInPlace) {
+  const long steps = std::getenv("PAB_STEPS") ? std::atol(std::getenv("PAB_STEPS")) : 50;
+  const LoopResult r = runStepping(estimation::EstimatorMode::Kinematics, steps, "kinematics.csv");
+  report("kinematics", r);
+  EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
+  EXPECT_GE(r.steps, steps);
+}
+
+}  // namespace
+}  // namespace pab::test
