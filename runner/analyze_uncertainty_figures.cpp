@@ -139,13 +139,13 @@ FigureOutcome writeUncertaintyFigures(const RunDirectory& run,
      << "set grid lc rgb '#d0d0d0'\nset xzeroaxis lt -1 lc rgb '#808080'\n"
      << "set yzeroaxis lt -1 lc rgb '#808080'\n\n"
      << "set output 'fig5a_phase.png'\n"
-     << "set title \"Fig. 5(a): phase trajectories, " << kPhaseSteps << " steps (" << ax
-     << " axis; " << params_line << ")\"\n"
+     << "set title \"Fig. 5(a): phase trajectories of " << kPhaseSteps << " steps\\n" << ax
+     << " axis; " << params_line << "\"\n"
      << "set xlabel 'CoM position " << ax << " [m]'\nset ylabel 'CoM velocity d" << ax
      << "/dt [m/s]'\n"
      << "set xrange [" << -phase_extent(0) << ':' << phase_extent(0) << "]\n"
      << "set yrange [" << -phase_extent(1) << ':' << phase_extent(1) << "]\n"
-     << "set key outside right top vertical box\n"
+     << "set key at graph 0.02, graph 0.02 left bottom Left reverse box opaque\n"
      << "plot ";
   for (std::size_t i = 0; i < trajectories.size(); ++i) {
     const Eigen::Vector2d& s = trajectories[i].start;
@@ -165,10 +165,10 @@ FigureOutcome writeUncertaintyFigures(const RunDirectory& run,
         "title 'origin (target)'\n\n";
 
   gp << "set output 'fig5b_uncertainty.png'\n"
-     << "set title \"Fig. 5(b): feasible states and uncertainty balls (" << ax << " axis; "
-     << params_line << ")\"\n"
+     << "set title \"Fig. 5(b): feasible states and uncertainty balls (Eq. 30)\\n" << ax
+     << " axis; " << params_line << "\"\n"
      << "set terminal pngcairo size 1000,1000 enhanced font 'Sans,13' linewidth 1.5\n"
-     << "set size ratio -1\nset bmargin at screen 0.25\nset tmargin at screen 0.92\n"
+     << "set size ratio -1\nset bmargin at screen 0.2\nset tmargin at screen 0.92\n"
      << "set xrange [" << -extent << ':' << extent << "]\nset yrange ["
      << -extent << ':' << extent << "]\n"
      << "set key at screen 0.5, screen 0.02 center bottom vertical box opaque\n"

@@ -98,6 +98,10 @@ BallBounds ballBounds(const UncertaintyAnalysis& an, const ErrorBounds& e) {
   return ball;
 }
 
+bool ballInsideFeasibleSet(const UncertaintyAnalysis& analysis, const BallBounds& ball) {
+  return ball.radius <= analysis.feasible.recursive_inscribed_radius;
+}
+
 double lyapunovDifferenceBound(const BallBounds& ball, double x_norm) {
   return -ball.a * x_norm * x_norm + 2.0 * ball.b * x_norm + ball.c;
 }

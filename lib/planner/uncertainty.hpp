@@ -102,6 +102,10 @@ struct BallBounds {
 
 BallBounds ballBounds(const UncertaintyAnalysis& analysis, const ErrorBounds& errors);
 
+// The paper's test (Fig. 5(b)): the ball of Eq. 30 lies inside the feasible
+// set, judged on the recursive radius (no later nominal step infeasible either).
+bool ballInsideFeasibleSet(const UncertaintyAnalysis& analysis, const BallBounds& ball);
+
 // Right-hand side of Eq. 23 at |x| = x_norm: -a |x|^2 + 2 b |x| + c.
 double lyapunovDifferenceBound(const BallBounds& ball, double x_norm);
 
