@@ -79,6 +79,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
   zero_nj_.setZero(nj);
   init_from_.setZero(nj);
   target_.setZero(kinematics_.taskRows());
+  target_rate_.setZero(kinematics_.taskRows());
   command_.resize(nj);
 
   // Start posture: both feet by the leg IK, the base upright above them; the
@@ -174,9 +175,10 @@ void WalkingController::fillGains(const StateMachineOutput& out) {
 const JointCommand& WalkingController::update(const SensorData& sensors) {
   const int nj = model_.nj;
   const StateMachineOutput& out = sm_.update({sensors.time, sensors.foot_contact});
-  if (!started_) {
-    estimator_.reset(sensors, toStance(out.stance));
-  }
+  const bool restart = out.phase == WalkPhase::JointInit && !estimator_restarted_ &&
+                       out.phase_time >= out.phase_duration - params_.estimator_restart_lead;
+  if (!started_ || restart) estimator_.reset(sensors, toStance(out.stance));
+  if (restart) estimator_restarted_ = true;
   const estimation::RobotState& state = estimator_.update(sensors, toStance(out.stance));
   model::forwardKinematics(model_, data_, state.q);
   const auto q_joints = state.q.tail(nj);
@@ -212,15 +214,26 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   height_target_ = out.phase == WalkPhase::LiftUp
                        ? lift_start_height_ + (params_.body_height - lift_start_height_) * out.lift_fraction
                        : params_.body_height;
-  for (int r = 0; r < kinematics_.taskRows(); ++r)
-    target_[r] = params_.kinematics.rows[static_cast<std::size_t>(r)].axis == PostureAxis::Height ? height_target_ : 0.0;
+  // Its rate (the derivative of the cosine profile), so the stance joints get
+  // the velocity that follows it instead of a lagging PD.
+  double height_rate = 0.0;
+  if (out.phase == WalkPhase::LiftUp && out.phase_duration > 0.0) {
+    const double tau = std::clamp(out.phase_time / out.phase_duration, 0.0, 1.0);
+    height_rate = (params_.body_height - lift_start_height_) * 0.5 * std::numbers::pi / out.phase_duration *
+                  std::sin(std::numbers::pi * tau);
+  }
+  for (int r = 0; r < kinematics_.taskRows(); ++r) {
+    const bool height = params_.kinematics.rows[static_cast<std::size_t>(r)].axis == PostureAxis::Height;
+    target_[r] = height ? height_target_ : 0.0;
+    target_rate_[r] = height ? height_rate : 0.0;
+  }
   if (!out.base_held && !target_set_) {
     planner_.target = state.com_position.head<2>();  // balance around where the base was released
     target_set_ = true;
   }
 
   const std::array<bool, 2> in_contact{out.feet[0].active, out.feet[1].active};
-  kinematics_.solveStance(state.q, in_contact, target_);
+  kinematics_.solveStance(state.q, in_contact, target_, target_rate_);
 
   if (out.phase == WalkPhase::Swing) {
     const Side sw = out.swing;

@@ -115,11 +115,12 @@ class WalkingController {
 
   bool started_ = false;
   bool target_set_ = false;
+  bool estimator_restarted_ = false;
   double lift_start_height_ = 0.0;
   double height_target_ = 0.0;
   Eigen::VectorXd q_start_posture_;  // nq
   Eigen::VectorXd init_from_;        // nj, measured joints at the first tick
-  Eigen::VectorXd target_;           // task rows
+  Eigen::VectorXd target_, target_rate_;  // task rows: m or rad, m/s or rad/s
   Eigen::VectorXd leg_q_, leg_qd_, leg_qdd_, leg_scratch_;
   Eigen::VectorXd q_des_full_, v_des_full_, a_des_full_;  // nq, nv, nv
   Eigen::VectorXd kp_, kd_;          // nj

@@ -71,6 +71,13 @@ struct WalkingControllerParams {
   // Chosen true: the base moves 1-3 cm during the second half swing, which is
   // the size of the landing error budget (paper: 0.015 m).
   bool landing_ik_at_predicted_base = true;
+  // s before the end of the joint initialisation at which the estimator is
+  // restarted. A robot just put down still sags and pitches (PD only, no
+  // gravity compensation yet), which corrupts the kinematics estimator's
+  // gravity alignment (0.3 rad seen in simulation); by the last part of the
+  // 1.3 s initialisation it stands still. Chosen: 0.2 s, above the 0.1 s
+  // alignment window (estimation::KinematicsEstimatorParams).
+  double estimator_restart_lead = 0.2;
 };
 
 // Mercury (robots/mercury/mercury.urdf) with the paper's and the facts' values.

@@ -43,7 +43,7 @@ void ClosedLoop::openLog(const std::string& path, int every) {
   log_every_ = every;
   log_ << "t,phase,x,y,z,roll,pitch,est_x,est_y,est_z,vx,vy,est_vx,est_vy,h_target,"
           "q0,q1,q2,q3,q4,q5,qd0,qd1,qd2,qd3,qd4,qd5,tau0,tau1,tau2,tau3,tau4,tau5,"
-          "fz_r,fz_l,sw_r,sw_l,spring_x,spring_y\n";
+          "fz_r,fz_l,sw_r,sw_l,spring_x,spring_y,est_roll,est_pitch\n";
 }
 
 void ClosedLoop::logRow() {
@@ -59,7 +59,9 @@ void ClosedLoop::logRow() {
   for (int j = 0; j < 6; ++j) log_ << ',' << c.q_desired[j];
   for (int j = 0; j < 6; ++j) log_ << ',' << c.tau_feedforward[j];
   log_ << ',' << t.contact_force(2, backend_->footColumn(0)) << ',' << t.contact_force(2, backend_->footColumn(1)) << ',' << sensors_.foot_contact[0] << ','
-       << sensors_.foot_contact[1] << ',' << backend_->springForce().x() << ',' << backend_->springForce().y() << '\n';
+       << sensors_.foot_contact[1] << ',' << backend_->springForce().x() << ',' << backend_->springForce().y();
+  const Eigen::Matrix3d Re = Eigen::Quaterniond(est.q[3], est.q[4], est.q[5], est.q[6]).normalized().toRotationMatrix();
+  log_ << ',' << std::atan2(Re(2, 1), Re(2, 2)) << ',' << std::asin(-Re(2, 0)) << '\n';
 }
 
 void ClosedLoop::tick() {

@@ -46,18 +46,30 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   report("oracle", r);
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
   EXPECT_GE(r.steps, steps);
+  // Task targets (paper Sec. VI, Fig. 7(b)): median landing error <= 0.015 m.
+  // Measured 0.0149 m; the lateral-velocity target (|ydot| <= 0.1 m/s after
+  // step 10) is NOT met: median 0.04, 90th percentile 0.14, max 0.19-0.22 m/s
+  // (after steps whose mid-swing prediction overshot), so it is asserted at the
+  // measured level only, as a regression bound.
+  EXPECT_LE(r.summary.median_landing_error, 0.015);
+  EXPECT_LT(r.summary.max_lateral_velocity, 0.3);
+  // The paper's cadence is 2.7 steps/s (Table I); swings end early on contact.
+  EXPECT_GT(r.summary.cadence, 2.6);
+  EXPECT_LT(r.summary.cadence, 3.0);
 }
 
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
-// robot fell after six steps this way (case 1, with its kinematic errors of
-// 0.05-0.1 m); the simulated kinematics is far cleaner (rigid links, no
-// backlash), so here it is expected to keep balancing for a shorter run.
+// robot fell after six steps this way (case 1, kinematic errors of 0.05-0.1 m
+// on the real robot). The simulated kinematics is cleaner (rigid links, no
+// backlash): measured 50 steps without a fall, while the estimate drifts
+// from the truth (the landing error against the true foot is 0.17 m median,
+// almost all of it drift of the estimated frame). A floor against
+// regressions, not a paper target.
 TEST(ClosedLoopStepping, KinematicsEstimatorStepsInPlace) {
-  const long steps = std::getenv("PAB_STEPS") ? std::atol(std::getenv("PAB_STEPS")) : 50;
-  const LoopResult r = runStepping(estimation::EstimatorMode::Kinematics, steps, "kinematics.csv");
+  const LoopResult r = runStepping(estimation::EstimatorMode::Kinematics, 50, "kinematics.csv");
   report("kinematics", r);
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
-  EXPECT_GE(r.steps, steps);
+  EXPECT_GE(r.steps, 50);
 }
 
 }  // namespace
