@@ -101,6 +101,17 @@ class Builder {
     }
   }
 
+  // The root link, or, for the ROS idiom of a massless `world` root with one
+  // floating joint, that joint's child (the floating base is implied anyway).
+  urdf::LinkConstSharedPtr floatingBase(const urdf::ModelInterface& urdf) const {
+    const urdf::LinkConstSharedPtr root = urdf.getRoot();
+    if (root->name == "world" && !root->inertial && root->child_joints.size() == 1 &&
+        root->child_joints[0]->type == urdf::Joint::FLOATING) {
+      return urdf.getLink(root->child_joints[0]->child_link_name);
+    }
+    return root;
+  }
+
   // Body order: the requested joints first, then the rest depth-first.
   std::vector<int> order(const std::vector<std::string>& requested) const {
     std::vector<int> out;
@@ -187,7 +198,8 @@ class Builder {
   }
 
   Model build(const urdf::ModelInterface& urdf, const ModelOptions& options) {
-    walk(urdf, urdf.getRoot(), -1, Placement{});
+    const urdf::LinkConstSharedPtr base = floatingBase(urdf);
+    walk(urdf, base, -1, Placement{});
     const std::vector<int> bodyOf = [&] {
       const std::vector<int> sequence = order(options.jointOrder);
       std::vector<int> body(movables_.size());
@@ -207,7 +219,7 @@ class Builder {
     model.gravity = options.gravity;
     model.bodies.resize(movables_.size() + 1);
     model.joints.resize(movables_.size());
-    model.bodies[0].name = urdf.getRoot()->name;
+    model.bodies[0].name = base->name;
     for (std::size_t m = 0; m < movables_.size(); ++m) {
       const int b = bodyOf[m];
       Joint joint = makeJoint(movables_[m]);

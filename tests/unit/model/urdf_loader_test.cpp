@@ -94,6 +94,27 @@ TEST(JointOrder, RejectsChildBeforeParentUnknownAndDuplicateNames) {
   EXPECT_EQ(model.joints[1].name, "l_abduction");
 }
 
+TEST(UrdfLoader, WorldRootWithFloatingJointIsTheSameFloatingBase) {
+  const std::string robot = testing::goodLink("base") + testing::goodLink("a") +
+                            testing::joint("j", "base", "a", "continuous", "<origin xyz=\"0.1 0 0.2\"/>");
+  const Model plain = buildModel("<robot name=\"r\">" + robot + "</robot>", "<plain>");
+  const Model withWorld = buildModel(
+      "<robot name=\"r\"><link name=\"world\"/><joint name=\"float\" type=\"floating\"><parent link=\"world\"/>"
+      "<child link=\"base\"/></joint>" + robot + "</robot>", "<world>");
+  EXPECT_EQ(withWorld.bodies[0].name, "base");
+  EXPECT_EQ(withWorld.nv, plain.nv);
+  EXPECT_FALSE(withWorld.findFrame("world").has_value());
+  Data a(plain), b(withWorld);
+  Eigen::VectorXd q = neutralConfiguration(plain);
+  q[7] = 0.3;
+  EXPECT_EQ((crba(plain, a, q) - crba(withWorld, b, q)).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(UrdfLoader, RejectsRotorInertiaForUnknownOrNegative) {
+  EXPECT_THROW(loadUrdf(kMercury, ModelOptions{{}, {{"r_ankle", 0.1}}, {0, 0, -9.81}}), InputError);
+  EXPECT_THROW(loadUrdf(kMercury, ModelOptions{{}, {{"r_knee", -0.1}}, {0, 0, -9.81}}), InputError);
+}
+
 TEST(BadUrdf, MissingFileNamesTheFile) {
   try {
     loadUrdf("/nonexistent/robot.urdf");
