@@ -11,6 +11,10 @@
 
 namespace pab::model {
 
+// Inputs are Eigen::Ref<const VectorXd>: pass vectors or contiguous segments;
+// an expression (q + dq) would be evaluated into a heap temporary.
+// Every algorithm that takes q runs forwardKinematics(q) itself, so body and
+// frame placements are always those of the last q given.
 struct Data {
   explicit Data(const Model& model);
 
@@ -23,10 +27,12 @@ struct Data {
 
   // forwardKinematics(q, v): spatial velocities and the bias accelerations
   // (the acceleration with dv/dt = 0, no gravity), world frame, world origin.
+  // rnea and nonlinearEffects also refresh `velocities` (not the bias terms).
   std::vector<Vector6d> velocities;
   std::vector<Vector6d> biasAccelerations;
 
-  // crba / comJacobian: composite (subtree) inertias, world frame.
+  // crba: composite (subtree) inertias, world frame. comJacobian reuses the
+  // mass and first moment only (scratch; read after crba).
   std::vector<SpatialInertia> compositeInertias;
   // rnea scratch.
   std::vector<Vector6d> accelerations;
