@@ -1,6 +1,7 @@
 #include "backend.hpp"
 
 #include "backends/lip_backend.hpp"
+#include "backends/sim_backend.hpp"
 
 namespace pab::runner {
 
@@ -25,6 +26,8 @@ std::span<const BackendInfo> backends() {
   static const std::vector<BackendInfo> list{
       {"lip", "footstep-level linear inverted pendulum with the planner and bounded errors (Sec. IV)",
        [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<LipBackend>(e); }},
+      {"sim", "closed loop on the ODE simulator: estimator, planner, kinematics controller, WBDC, SEAs (Sec. III, VI)",
+       [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<SimStepBackend>(e); }},
   };
   return list;
 }

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "backends/sim_backend_config.hpp"
 #include "config/describe.hpp"
 #include "planner/lip_planner.hpp"
 #include "planner/uncertainty.hpp"
@@ -102,6 +103,7 @@ struct Experiment {
   LipConfig lip;
   NoiseConfig noise;
   LogConfig log;
+  SimRunConfig sim;
   Expectations expect;
 
   template <class V>
@@ -116,6 +118,7 @@ struct Experiment {
     v.field("lip", lip, {.doc = "footstep-level LIP model (backend lip)"});
     v.field("noise", noise, {.doc = "bounded observation and landing errors (Eq. 19-20)"});
     v.field("log", log, {.doc = "what log.csv holds"});
+    v.field("sim", sim, {.doc = "closed loop on the ODE simulator (backend sim)"});
     v.field("expect", expect, {.doc = "what the run must show; `pab run` exits 1 if any fails"});
   }
 };

@@ -13,6 +13,7 @@
 // read/write/advance allocate nothing.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@
 #include "model/data.hpp"
 #include "model/model.hpp"
 #include "sim/simulator.hpp"
+
+namespace pab::runner {
+struct Experiment;
+}
 
 namespace pab::runner {
 
@@ -44,6 +49,7 @@ struct SimBackendParams {
 class SimBackend final : public TickBackend {
  public:
   SimBackend(const std::string& urdf_path, const SimBackendParams& params);
+  SimBackend(sim::RobotDescription description, const SimBackendParams& params);
 
   double timeStep() const override { return sim_.timeStep(); }
   void read(SensorData& sensors) override;
@@ -80,6 +86,26 @@ class SimBackend final : public TickBackend {
   std::array<int, 2> foot_index_{};  // simulator foot of right, left
   Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();  // m, spring rest position
   Eigen::Vector3d spring_force_ = Eigen::Vector3d::Zero();
+};
+
+// Backend `sim` of `pab run`: the closed loop (SimBackend + the estimator
+// chosen by `sim.estimator` + control::WalkingController), one run of up to
+// `steps` steps per seed, at the control rate. It is a StepBackend to the
+// runner (one log row per completed step); inside, it is the tick loop
+//   read(sensors); controller.update(sensors); write(command); advance().
+// A seed ends at `steps` steps or a fall (base below 0.6 m or tilted past
+// 0.5 rad, control::FallDetector on ground truth).
+class SimStepBackend final : public StepBackend {
+ public:
+  // Throws InputError for a robot without controller parameters.
+  explicit SimStepBackend(const Experiment& experiment);
+  ~SimStepBackend() override;
+  std::vector<LogColumn> columns() const override;
+  Metrics run(LogSink& log, const RunControl& control) override;
+
+ private:
+  struct Setup;
+  std::unique_ptr<Setup> setup_;
 };
 
 }  // namespace pab::runner
