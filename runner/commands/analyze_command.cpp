@@ -57,16 +57,15 @@ std::string number(double v) {
 planner::UncertaintyParams resolve(const UncertaintyOptions& o,
                                    std::vector<planner::ErrorBounds>& settings) {
   require(o.axis == "x" || o.axis == "y", "--axis", "must be x or y (got '" + o.axis + "')");
+  for (double d : o.delta)
+    require(std::isfinite(d) && d >= 0.0, "--delta",
+            "error bounds must be >= 0 (got " + number(d) + ")");
+  for (double e : o.eta)
+    require(std::isfinite(e) && e >= 0.0, "--eta", "error bounds must be >= 0 m (got " + number(e) + ")");
   require(o.delta.size() == o.eta.size(), "--eta",
           "needs one value per --delta value (got " + std::to_string(o.delta.size()) +
               " delta, " + std::to_string(o.eta.size()) + " eta)");
-  for (std::size_t i = 0; i < o.delta.size(); ++i) {
-    require(std::isfinite(o.delta[i]) && o.delta[i] >= 0.0, "--delta",
-            "error bounds must be >= 0 (got " + number(o.delta[i]) + ")");
-    require(std::isfinite(o.eta[i]) && o.eta[i] >= 0.0, "--eta",
-            "error bounds must be >= 0 m (got " + number(o.eta[i]) + ")");
-    settings.push_back({o.delta[i], o.eta[i]});
-  }
+  for (std::size_t i = 0; i < o.delta.size(); ++i) settings.push_back({o.delta[i], o.eta[i]});
   planner::UncertaintyParams p = o.params;
   p.kappa = o.kappa.value_or(o.axis == "x" ? kTableIKappaX : kTableIKappaY);
   require(std::isfinite(p.height) && p.height > 0.0, "--height",
@@ -128,9 +127,10 @@ void runUncertainty(const UncertaintyOptions& o) {
                      "unstable planner: step map A_c = A + BK has eigenvalues " + eig.str() +
                          ", spectral radius " + number(an.spectral_radius) +
                          (an.P_positive_definite ? "" : ", P not positive definite") +
-                         ", a = " + number(an.a) +
-                         "; the analysis needs all |eigenvalues| < 1 (e.g. step period < 2 t' = " +
-                         number(2.0 * p.t_prime) + " s)");
+                         "; the analysis needs all |eigenvalues| < 1" +
+                         (p.step_period >= 2.0 * p.t_prime
+                              ? " (the step period must be < 2 t' = " + number(2.0 * p.t_prime) + " s)"
+                              : std::string()));
   }
 
   std::vector<pab::runner::UncertaintySetting> settings;
