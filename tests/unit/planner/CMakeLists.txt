@@ -11,3 +11,8 @@ if(TARGET pab)
   target_compile_definitions(analyze_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
   add_dependencies(analyze_command_test pab)
 endif()
+
+# Its own binary: it replaces the global allocator to count allocations.
+pab_add_test(planner_allocation_test
+  SOURCES lip_planner_allocation_test.cpp
+  DEPENDS pab::planner)
