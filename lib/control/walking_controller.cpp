@@ -80,6 +80,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
   init_from_.setZero(nj);
   target_.setZero(kinematics_.taskRows());
   target_rate_.setZero(kinematics_.taskRows());
+  expected_swing_duration_ = params.state_machine.walk.swing_duration;
   command_.resize(nj);
 
   // Start posture: both feet by the leg IK, the base upright above them; the
@@ -130,6 +131,7 @@ void WalkingController::startSwing(const estimation::RobotState& state, const St
   leg_ik_.solve(sw, base, yaw, landing, joints, leg_qd_.head(n));
   swing_traj_[at(sw)].plan(leg_scratch_.head(n), leg_q_.head(n), leg_qd_.head(n), out.swing_duration);
 
+  swing_start_time_ = state.time;
   current_step_ = StepRecord{};
   current_step_.swing = sw;
   current_step_.planned_landing = landing.head<2>();
@@ -139,7 +141,7 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   const Side sw = out.swing, st = out.stance;
   const ResolvedLeg& leg = biped_.leg(sw);
   const auto n = static_cast<Eigen::Index>(leg.joints.size());
-  const double time_left = std::max(0.0, out.swing_duration - out.swing_time);
+  const double time_left = std::max(0.0, expected_swing_duration_ - out.swing_time);
   const planner::LandingPlan plan = planner::planLanding(
       planner_, state.com_position.head<2>(), state.com_velocity.head<2>(), footWorld(st).head<2>(), time_left,
       sw == Side::Right ? planner::SwingSide::Right : planner::SwingSide::Left);
@@ -256,6 +258,8 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     current_step_.com_position = state.com_position.head<2>();
     current_step_.com_velocity = state.com_velocity.head<2>();
     current_step_.foot_position = footWorld(out.swing);
+    const double measured = std::min(sensors.time - swing_start_time_, out.swing_duration);
+    expected_swing_duration_ += params_.swing_duration_adaptation * (measured - expected_swing_duration_);
     last_step_ = current_step_;
     step_completed_ = true;
   }

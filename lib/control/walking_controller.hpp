@@ -90,6 +90,7 @@ class WalkingController {
   double heightTarget() const { return height_target_; }
   const WbdcSolution* wbdcSolution() const { return wbdc_solution_; }
   const planner::LipPlannerParams& plannerParams() const { return planner_; }
+  double expectedSwingDuration() const { return expected_swing_duration_; }
 
  private:
   void startSwing(const estimation::RobotState& state, const StateMachineOutput& out);
@@ -116,6 +117,8 @@ class WalkingController {
   bool started_ = false;
   bool target_set_ = false;
   bool estimator_restarted_ = false;
+  double swing_start_time_ = 0.0;        // s
+  double expected_swing_duration_ = 0.0;  // s, see WalkingControllerParams::swing_duration_adaptation
   double lift_start_height_ = 0.0;
   double height_target_ = 0.0;
   Eigen::VectorXd q_start_posture_;  // nq

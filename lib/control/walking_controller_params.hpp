@@ -78,6 +78,15 @@ struct WalkingControllerParams {
   // 1.3 s initialisation it stands still. Chosen: 0.2 s, above the 0.1 s
   // alignment window (estimation::KinematicsEstimatorParams).
   double estimator_restart_lead = 0.2;
+  // The planner predicts the switching state over the time left until the
+  // expected touch-down: the nominal swing time, filtered toward each
+  // measured swing by this factor (0: always nominal, as the release).
+  // Swings end early on the contact switch (simulated Mercury: about
+  // 0.045 s, the spring-loaded ankle holds the sole pitched so heel or toe
+  // touches first), but adapting made the run worse (0.3: fell after 25
+  // steps, max |ydot| 0.95 m/s; 0: 200 steps): the early contact is part of
+  // the closed loop the Table I gains were tuned with. Chosen: 0.
+  double swing_duration_adaptation = 0.0;
 };
 
 // Mercury (robots/mercury/mercury.urdf) with the paper's and the facts' values.

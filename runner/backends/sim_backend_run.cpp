@@ -1,0 +1,184 @@
+// Backend `sim` of `pab run` (SimStepBackend, declared in sim_backend.hpp):
+// the closed-loop tick loop per seed, one log row per completed step.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "backends/sim_backend.hpp"
+#include "common/input_error.hpp"
+#include "control/fall_detector.hpp"
+#include "control/step_metrics.hpp"
+#include "control/walking_controller.hpp"
+#include "estimation/estimator.hpp"
+#include "experiment.hpp"
+#include "model/urdf_loader.hpp"
+#include "robot_config.hpp"
+
+namespace pab::runner {
+
+namespace {
+
+estimation::EstimatorMode estimatorMode(SimEstimator e) {
+  switch (e) {
+    case SimEstimator::kinematics: return estimation::EstimatorMode::Kinematics;
+    case SimEstimator::mocap: return estimation::EstimatorMode::Mocap;
+    case SimEstimator::oracle: return estimation::EstimatorMode::Oracle;
+  }
+  return estimation::EstimatorMode::Oracle;
+}
+
+// s, generous upper bound of one step (facts' script: 0.40 s) for the time limit.
+constexpr double kStepTimeBound = 0.5;
+
+}  // namespace
+
+struct SimStepBackend::Setup {
+  Experiment experiment;
+  LoadedRobot robot;
+  control::WalkingControllerParams controller;
+  SimBackendParams sim;
+};
+
+SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_unique<Setup>()) {
+  Setup& s = *setup_;
+  s.experiment = experiment;
+  s.robot = loadRobot(experiment.robot, SourceLocation{});
+  // Controller data per robot: only Mercury's exists in code so far (robot.yaml
+  // does not carry gains, start posture and limits yet).
+  if (s.robot.config.name != "mercury")
+    throw InputError(SourceLocation{}, "backend sim: no controller parameters for robot '" + s.robot.config.name +
+                                           "' (only mercury so far)");
+  s.controller = control::mercuryWalkingControllerParams();
+  s.controller.planner = experiment.planner;
+  s.controller.swing_adjustment.enabled = experiment.sim.swing_adjustment;
+  const RobotTiming& timing = s.robot.config.timing;
+  control::StartupParams& startup = s.controller.state_machine.startup;
+  startup.joint_init_duration = timing.init_duration;
+  startup.lift_up_duration = timing.lift_duration;
+  startup.release_time = timing.release_time;
+  control::WalkParams& walk = s.controller.state_machine.walk;
+  walk.double_support_duration = timing.double_support;
+  walk.liftoff_transition_duration = timing.transition;
+  walk.touchdown_transition_duration = timing.transition;
+  walk.swing_duration = timing.swing;
+  s.sim.sim.joint_order = s.robot.config.actuated_joints;
+  s.sim.sim.world.time_step = 1.0 / timing.control_rate;
+  s.sim.spring.release_time = timing.release_time;
+  if (s.robot.config.feet.size() == 2) s.sim.feet = {s.robot.config.feet[0], s.robot.config.feet[1]};
+}
+
+SimStepBackend::~SimStepBackend() = default;
+
+std::vector<LogColumn> SimStepBackend::columns() const {
+  return {{"seed", "", "seed of this row"},
+          {"step", "", "completed step, 1, 2, ..."},
+          {"t", "s", "touch-down time"},
+          {"swing", "", "swing leg: 0 right, 1 left"},
+          {"planned_x", "m", "planner's landing location x (world)"},
+          {"planned_y", "m", "planner's landing location y"},
+          {"foot_x", "m", "actual swing foot x at touch-down (ground truth)"},
+          {"foot_y", "m", "actual swing foot y at touch-down"},
+          {"landing_error", "m", "|planned - actual| in x-y"},
+          {"com_x", "m", "base (the planner's CoM) x at the switch, ground truth"},
+          {"com_y", "m", "base y at the switch"},
+          {"com_vx", "m/s", "base x velocity at the switch"},
+          {"com_vy", "m/s", "base y velocity at the switch"},
+          {"est_com_vy", "m/s", "estimated base y velocity at the switch"},
+          {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"}};
+}
+
+Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
+  const Setup& s = *setup_;
+  const Experiment& e = s.experiment;
+  model::ModelOptions options;
+  options.jointOrder = s.robot.config.actuated_joints;
+  const sim::ActuatorParams& act = s.sim.sim.actuators;
+  for (const std::string& j : options.jointOrder)
+    options.rotorInertia[j] = act.rotor_inertia * act.gear_ratio * act.gear_ratio;  // reflected (Eq. 9: A + rotor)
+  const model::Model model = model::buildModel(s.robot.urdf_text, s.robot.urdf_path, options);
+
+  const std::uint64_t total = static_cast<std::uint64_t>(e.steps) * static_cast<std::uint64_t>(e.seeds);
+  std::uint64_t done = 0;
+  int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
+  double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
+  double first_fall_time = -1.0, first_fall_step = -1.0;
+  long qp_failures = 0;
+  std::vector<double> row(columns().size());
+  for (int k = 0; k < e.seeds && !control.stopRequested(); ++k) {
+    SimBackendParams sp = s.sim;
+    sp.sim.seed = e.seed + static_cast<std::uint64_t>(k);
+    SimBackend backend(sim::parseRobotDescription(s.robot.urdf_text, s.robot.urdf_path, sp.sim.ankles,
+                                                  sp.sim.model_mismatch),
+                       sp);
+    estimation::EstimatorParams ep;
+    ep.kinematics.actuated_joints = s.robot.config.actuated_joints;
+    ep.kinematics.foot_frames = {sp.feet[0], sp.feet[1]};
+    ep.kinematics.ground_height = s.controller.foot_frame_height;
+    auto estimator = estimation::makeEstimator(estimatorMode(e.sim.estimator), model, ep, backend.groundTruth());
+    control::WalkingController controller(model, s.controller, *estimator);
+    backend.place(model, controller.startConfiguration());
+    SensorData sensors = backend.makeSensorData();
+    control::FallDetector fall;
+    control::StepMetrics metrics;
+    const double until = s.controller.state_machine.startup.release_time + kStepTimeBound * e.steps;
+    while (backend.simulator().time() < until && !control.stopRequested()) {
+      backend.read(sensors);
+      backend.write(controller.update(sensors));
+      backend.advance();
+      const sim::GroundTruth& truth = backend.simTruth();
+      if (controller.stepCompleted()) {
+        const control::StepRecord& r = controller.lastStep();
+        metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
+                    truth.v.head<2>());
+        const control::StepSample& m = metrics.samples().back();
+        if (k < e.log.seeds) {
+          row = {static_cast<double>(e.seed) + k, static_cast<double>(r.step), r.time,
+                 static_cast<double>(control::index(r.swing)), r.planned_landing.x(), r.planned_landing.y(),
+                 m.actual_foot.x(), m.actual_foot.y(), m.landing_error, m.actual_com_position.x(),
+                 m.actual_com_position.y(), m.actual_com_velocity.x(), m.actual_com_velocity.y(), r.com_velocity.y(),
+                 r.predicted_com_velocity.y()};
+          log.row(row);
+        }
+        if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {
+          max_y = std::max(max_y, std::abs(m.actual_com_position.y() - controller.plannerParams().target.y()));
+          max_step = std::max({max_step, std::abs(m.actual_foot.x() - m.actual_com_position.x()),
+                               std::abs(m.actual_foot.y() - m.actual_com_position.y())});
+        }
+        if (control.progress) control.progress(++done, total);
+      }
+      if (fall.check(truth.q, backend.simulator().time(), controller.phase().steps)) break;
+      if (controller.phase().steps >= e.steps) break;
+    }
+    ++seeds_run;
+    const control::StepSummary summary = metrics.summarize(e.sim.skip_steps);
+    const int steps = static_cast<int>(controller.phase().steps);
+    min_steps = std::min(min_steps, steps);
+    if (!fall.status().fallen && steps >= e.steps) ++survived;
+    if (fall.status().fallen && first_fall_time < 0.0) {
+      first_fall_time = fall.status().time;
+      first_fall_step = static_cast<double>(fall.status().step);
+    }
+    max_ydot = std::max(max_ydot, summary.max_lateral_velocity);
+    worst_median = std::max(worst_median, summary.median_landing_error);
+    max_landing = std::max(max_landing, summary.max_landing_error);
+    cadence += summary.cadence;
+    qp_failures += controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
+                   controller.qpCounts().singular_contact;
+  }
+  Metrics m;
+  m.set("seeds_run", seeds_run);
+  m.set("min_steps_completed", seeds_run > 0 ? min_steps : 0);
+  m.set("survival_rate", seeds_run > 0 ? static_cast<double>(survived) / seeds_run : 0.0);
+  m.set("max_abs_ydot", max_ydot);
+  m.set("max_abs_y", max_y);
+  m.set("max_step", max_step);
+  m.set("median_landing_error", worst_median);
+  m.set("max_landing_error", max_landing);
+  m.set("cadence", seeds_run > 0 ? cadence / seeds_run : 0.0);
+  m.set("wbdc_failures", static_cast<double>(qp_failures));
+  m.set("first_fall_step", first_fall_step);
+  m.set("first_fall_time", first_fall_time);
+  return m;
+}
+
+}  // namespace pab::runner
