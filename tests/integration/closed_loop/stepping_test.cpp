@@ -46,11 +46,12 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   report("oracle", r);
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
   EXPECT_GE(r.steps, steps);
-  // Task targets (paper Sec. VI, Fig. 7(b)): median landing error <= 0.015 m.
-  // Measured 0.0149 m; the lateral-velocity target (|ydot| <= 0.1 m/s after
-  // step 10) is NOT met: median 0.04, 90th percentile 0.14, max 0.19-0.22 m/s
-  // (after steps whose mid-swing prediction overshot), so it is asserted at the
-  // measured level only, as a regression bound.
+  // Task targets (paper Sec. VI, Fig. 7(b)): median landing error <= 0.015 m
+  // (measured 0.0079 m). The lateral-velocity target (|ydot| <= 0.1 m/s at
+  // the switches after step 10) is NOT met: max 0.20 m/s (median about 0.04,
+  // 90th percentile about 0.14); the peaks follow touch-downs with the body
+  // rolled by up to 0.08 rad, whose roll correction in double support pushes
+  // the base sideways. Asserted at the measured level, as a regression bound.
   EXPECT_LE(r.summary.median_landing_error, 0.015);
   EXPECT_LT(r.summary.max_lateral_velocity, 0.3);
   // The paper's cadence is 2.7 steps/s (Table I); swings end early on contact.
