@@ -7,6 +7,7 @@
 #include "backend.hpp"
 #include "config/did_you_mean.hpp"
 #include "config/overrides.hpp"
+#include "config/schema.hpp"
 #include "config/yaml_writer.hpp"
 #include "embedded_files.hpp"
 
@@ -226,5 +227,8 @@ std::string showExperiment(const ResolvedExperiment& experiment) {
   out += "\n# robot defaults: " + experiment.robot.source + "\n";
   return out + config::toYaml(experiment.config);
 }
+
+std::string experimentSchemaMarkdown() { return config::schemaMarkdown(config::schemaOf(Experiment{})); }
+std::string robotSchemaMarkdown() { return config::schemaMarkdown(config::schemaOf(RobotConfig{})); }
 
 }  // namespace pab::runner

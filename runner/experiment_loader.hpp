@@ -46,4 +46,9 @@ std::vector<ExperimentListing> embeddedExperiments();
 // `extends`. Loading it again yields the same configuration.
 std::string showExperiment(const ResolvedExperiment& experiment);
 
+// The schema tables of experiments/README.md, generated from the field lists
+// (`pab schema` prints them; a test keeps the README in step).
+std::string experimentSchemaMarkdown();
+std::string robotSchemaMarkdown();
+
 }  // namespace pab::runner

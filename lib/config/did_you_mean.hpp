@@ -9,7 +9,8 @@
 
 namespace pab::config {
 
-// Levenshtein distance (insertions, deletions, substitutions; case-sensitive).
+// Edit distance with adjacent transpositions (optimal string alignment;
+// case-sensitive).
 std::size_t editDistance(std::string_view a, std::string_view b);
 
 // The candidate closest to `name` if it is close enough to be a likely typo:

@@ -111,11 +111,17 @@ std::string formatString(const std::string& value) {
   return out + "\"";
 }
 
+// Bounds read best as integers when they are ("[1, 100000000]", not "1e+08").
+static std::string formatBound(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  return formatDouble(v);
+}
+
 std::string describeRange(const FieldMeta& meta) {
   if (!meta.min && !meta.max) return "";
-  std::string out = meta.min ? ((meta.min_exclusive ? "(" : "[") + formatDouble(*meta.min)) : "(-inf";
+  std::string out = meta.min ? ((meta.min_exclusive ? "(" : "[") + formatBound(*meta.min)) : "(-inf";
   out += ", ";
-  out += meta.max ? (formatDouble(*meta.max) + "]") : "inf)";
+  out += meta.max ? (formatBound(*meta.max) + "]") : "inf)";
   return out;
 }
 
@@ -125,7 +131,7 @@ void checkRange(const ReadContext& ctx, const YAML::Node& node, double value,
   const bool above = meta.max && value > *meta.max;
   if (below || above) {
     std::string unit = meta.unit.empty() || meta.unit == "-" ? "" : " " + std::string(meta.unit);
-    throwAt(ctx, node, ctx.path + " = " + formatDouble(value) + unit + " is out of range " +
+    throwAt(ctx, node, ctx.path + " = " + formatBound(value) + unit + " is out of range " +
                            describeRange(meta));
   }
 }

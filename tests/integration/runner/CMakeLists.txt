@@ -1,0 +1,6 @@
+# Command-level tests: the built `pab` binary, run in temporary directories
+# outside the source tree.
+pab_add_test(pab_command_test SOURCES pab_command_test.cpp DEPENDS nlohmann_json::nlohmann_json
+             LABELS integration)
+target_compile_definitions(pab_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
+add_dependencies(pab_command_test pab)

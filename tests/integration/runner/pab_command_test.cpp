@@ -1,0 +1,228 @@
+// `pab` as a user runs it: from an empty directory outside the repository.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+class PabCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("pab-cmd-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  struct Result {
+    int code;
+    std::string out, err;
+  };
+  // Runs `pab args` in the temp directory, stdout and stderr captured.
+  Result pab(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stdout.txt"), readFile(dir_ / "stderr.txt")};
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return r;
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  // Files under the directory besides the ones the test wrote itself.
+  bool nothingWritten() const { return !fs::exists(dir_ / "results") && !fs::exists(dir_ / "out"); }
+  fs::path dir_;
+};
+
+TEST_F(PabCommand, UnknownCommandIsNamed) {
+  const auto r = pab("bogus");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown command 'bogus'"), std::string::npos) << r.err;
+}
+
+TEST_F(PabCommand, EveryCommandHasHelp) {
+  for (const char* c : {"list", "show", "run", "compare", "schema", "version"}) {
+    const auto r = pab(std::string(c) + " --help");
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+}
+
+TEST_F(PabCommand, ListShowsTheEmbeddedExperiments) {
+  const auto r = pab("list");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("lip-case1"), std::string::npos);
+  EXPECT_NE(r.out.find("lip-case2"), std::string::npos);
+}
+
+// Each class of bad input: exit 2, one line with file:line:column, nothing written.
+TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
+  struct Case {
+    const char* name;
+    const char* text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"syntax.yaml", "description: d\nsteps: [1,\n", "syntax.yaml:3:1: YAML syntax error"},
+      {"unknown.yaml", "description: d\nstesp: 3\n", "unknown.yaml:2:1: unknown key 'stesp' (did you mean 'steps'?)"},
+      {"type.yaml", "description: d\nsteps: many\n", "type.yaml:2:8: steps: expected an integer"},
+      {"range.yaml", "description: d\nnoise:\n  eta_max: -1\n", "range.yaml:3:12: noise.eta_max = -1 m is out of range [0, 10]"},
+      {"enum.yaml", "description: d\nnoise: {distribution: normal}\n", "enum.yaml:2:23: unknown value 'normal' for noise.distribution; allowed: uniform, extreme"},
+      {"required.yaml", "steps: 3\n", "required.yaml:1:1: missing required key 'description'"},
+      {"extends.yaml", "extends: nowhere\n", "extends.yaml:1:10: unknown experiment 'nowhere'"},
+      {"cycle.yaml", "extends: cycle\n", "cyclic extends"},
+      {"backend.yaml", "description: d\nbackend: ode\n", "backend.yaml:2:10: unknown backend 'ode'"},
+      {"robot.yaml", "description: d\nrobot: atlas\n", "robot.yaml:2:8: unknown robot 'atlas'"},
+  };
+  for (const auto& c : cases) {
+    write(c.name, c.text);
+    const auto r = pab(std::string("run ") + c.name + " --no-figures");
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(nothingWritten()) << c.name;
+  }
+  const auto r = pab("run lip-case2 --set planner.kappa=[0.1] --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("planner.kappa: expected a sequence of 2 numbers"), std::string::npos) << r.err;
+  EXPECT_TRUE(nothingWritten());
+}
+
+TEST_F(PabCommand, ShowOutputRunsAsAFileAndShowsTheSame) {
+  const auto a = pab("show lip-case1 --set noise.eta_max=0.04");
+  ASSERT_EQ(a.code, 0) << a.err;
+  write("shown.yaml", a.out);
+  const auto b = pab("show shown.yaml");
+  ASSERT_EQ(b.code, 0) << b.err;
+  // Identical but for the header comment naming the sources.
+  const auto body = [](const std::string& s) { return s.substr(s.find("\ndescription:")); };
+  EXPECT_EQ(body(a.out), body(b.out));
+}
+
+TEST_F(PabCommand, RunFromAnEmptyDirectoryWritesTheRunDirectory) {
+  const auto r = pab("run lip-case2 --seed 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(dir_ / "results" / "runs")) runs.push_back(e.path());
+  ASSERT_EQ(runs.size(), 1u);
+  const fs::path run = runs[0];
+  EXPECT_TRUE(run.filename().string().starts_with("lip-case2-"));
+  EXPECT_TRUE(run.filename().string().ends_with("Z-s1"));
+  for (const char* f : {"experiment.yaml", "log.csv", "summary.json", "run.json", "figures/lateral_phase.png"})
+    EXPECT_TRUE(fs::exists(run / f)) << f;
+  const auto summary = nlohmann::json::parse(readFile(run / "summary.json"));
+  EXPECT_EQ(summary["passed"], true);
+  EXPECT_EQ(summary["metrics"]["survival_rate"], 1.0);
+  const auto record = nlohmann::json::parse(readFile(run / "run.json"));
+  EXPECT_EQ(record["status"], "completed");
+  EXPECT_EQ(record["exit_code"], 0);
+  const std::string log = readFile(run / "log.csv");
+  EXPECT_TRUE(log.starts_with("seed,step,time [s],x [m],xdot [m/s],y [m]"));
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1 + 1000);  // header + seed 1's steps
+}
+
+TEST_F(PabCommand, SameSeedGivesIdenticalBytesAndNoOverwrite) {
+  ASSERT_EQ(pab("run lip-case1 --seed 5 --out a --quiet --no-figures").code, 0);
+  ASSERT_EQ(pab("run lip-case1 --seed 5 --out b --quiet --no-figures").code, 0);
+  EXPECT_EQ(readFile(dir_ / "a" / "log.csv"), readFile(dir_ / "b" / "log.csv"));
+  EXPECT_EQ(readFile(dir_ / "a" / "summary.json"), readFile(dir_ / "b" / "summary.json"));
+  ASSERT_EQ(pab("run lip-case1 --seed 6 --out c --quiet --no-figures").code, 0);
+  EXPECT_NE(readFile(dir_ / "a" / "log.csv"), readFile(dir_ / "c" / "log.csv"));
+  const std::string before = readFile(dir_ / "a" / "summary.json");
+  const auto again = pab("run lip-case2 --out a --quiet");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("never overwritten"), std::string::npos) << again.err;
+  EXPECT_EQ(readFile(dir_ / "a" / "summary.json"), before);
+}
+
+TEST_F(PabCommand, FailedExpectationExitsOne) {
+  const auto r = pab("run lip-case2 --set expect.max_step=0.01 --out out --no-figures");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("FAIL expect.max_step"), std::string::npos) << r.out;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["passed"], false);
+  bool found = false;
+  for (const auto& v : summary["expectations"])
+    if (v["key"] == "expect.max_step") {
+      found = true;
+      EXPECT_EQ(v["passed"], false);
+      EXPECT_GT(v["value"].get<double>(), 0.01);
+    }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / "out" / "run.json"))["status"], "expectations_failed");
+}
+
+TEST_F(PabCommand, InterruptLeavesAMarkedDirectoryWithAFlushedLog) {
+  // Long enough to be interrupted: 1e5 seeds of 1e4 steps, every seed logged.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (chdir(dir_.c_str()) != 0) _exit(99);
+    execl(PAB_BINARY, PAB_BINARY, "run", "lip-case2", "--set", "seeds=100000", "--set", "steps=10000",
+          "--set", "log.seeds=100000", "--out", "out", "--quiet", static_cast<char*>(nullptr));
+    _exit(98);
+  }
+  // Wait until rows are being written, then Ctrl-C.
+  const auto log = dir_ / "out" / "log.csv";
+  for (int i = 0; i < 200 && !(fs::exists(log) && fs::file_size(log) > 100000); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto record = nlohmann::json::parse(readFile(dir_ / "out" / "run.json"));
+  EXPECT_EQ(record["status"], "interrupted");
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["passed"], false);
+  const std::string text = readFile(log);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');  // flushed whole rows
+  EXPECT_LT(std::count(text.begin(), text.end(), '\n'), 100000LL * 10000LL);
+  // Every row is complete (18 columns).
+  const auto last_start = text.rfind('\n', text.size() - 2) + 1;
+  const std::string last = text.substr(last_start);
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 17) << last;
+}
+
+TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
+  const auto r = pab("compare lip-case1 lip-case2 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| metric"), std::string::npos);
+  EXPECT_NE(r.out.find("lip-case1"), std::string::npos);
+  EXPECT_NE(r.out.find("analysis_ball_radius"), std::string::npos);
+  EXPECT_NE(r.out.find("survival_rate"), std::string::npos);
+  int compares = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "results" / "compare")) {
+    ++compares;
+    EXPECT_TRUE(fs::exists(e.path() / "compare.md"));
+    EXPECT_TRUE(fs::exists(e.path() / "figures" / "lateral_phase.png"));
+  }
+  EXPECT_EQ(compares, 1);
+  // An existing run directory is read, not rerun.
+  fs::path run;
+  for (const auto& e : fs::directory_iterator(dir_ / "results" / "runs")) run = e.path();
+  const auto again = pab("compare '" + run.string() + "' --quiet --no-figures");
+  EXPECT_EQ(again.code, 0) << again.err;
+}
+
+}  // namespace

@@ -1,0 +1,219 @@
+// The strict reader, one test per class of bad input, each asserting the
+// file:line:column it reports; and the writer's round trip.
+#include <gtest/gtest.h>
+
+#include "config/did_you_mean.hpp"
+#include "config/overrides.hpp"
+#include "config/schema.hpp"
+#include "config/yaml_reader.hpp"
+#include "config/yaml_writer.hpp"
+
+namespace {
+
+using pab::InputError;
+namespace config = pab::config;
+
+enum class Mode { slow, fast };
+constexpr std::array<config::EnumEntry<Mode>, 2> kModes{{{Mode::slow, "slow"}, {Mode::fast, "fast"}}};
+constexpr std::span<const config::EnumEntry<Mode>> enumEntries(Mode) { return kModes; }
+
+struct Inner {
+  double gain = 2.0;
+  std::array<double, 2> pair{0.5, -0.5};
+  template <class V>
+  void describe(V& v) {
+    v.field("gain", gain, {.unit = "N/m", .doc = "spring", .min = 0.0, .max = 10.0});
+    v.field("pair", pair, {.unit = "m", .min = -1.0, .max = 1.0});
+  }
+};
+
+struct Params {
+  std::string name;
+  int count = 3;
+  double rate = 100.0;
+  bool enabled = true;
+  Mode mode = Mode::slow;
+  std::optional<double> limit;
+  std::vector<std::string> tags{"a"};
+  Inner inner;
+  template <class V>
+  void describe(V& v) {
+    v.field("name", name, {.unit = "-", .required = true});
+    v.field("count", count, {.min = 1.0, .max = 10.0});
+    v.field("rate", rate, {.unit = "Hz", .min = 0.0, .min_exclusive = true});
+    v.field("enabled", enabled);
+    v.field("mode", mode);
+    v.field("limit", limit, {.unit = "m", .min = 0.0});
+    v.field("tags", tags);
+    v.field("inner", inner, {.doc = "nested"});
+  }
+};
+
+Params load(const std::string& text, config::KeyOrigins* origins = nullptr) {
+  Params p;
+  config::readYaml(config::parseYaml(text, "t.yaml"), "t.yaml", p, origins);
+  return p;
+}
+
+// Runs `f`, expects an InputError, returns it.
+template <class F>
+InputError errorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError({}, "none");
+}
+
+TEST(ConfigReader, AppliesNamedKeysAndKeepsTheRest) {
+  const Params p = load("name: x\ncount: 7\ninner: {gain: 4.5}\nmode: fast\nlimit: 0.25\n");
+  EXPECT_EQ(p.name, "x");
+  EXPECT_EQ(p.count, 7);
+  EXPECT_EQ(p.rate, 100.0);
+  EXPECT_EQ(p.inner.gain, 4.5);
+  EXPECT_EQ(p.inner.pair[0], 0.5);
+  EXPECT_EQ(p.mode, Mode::fast);
+  ASSERT_TRUE(p.limit.has_value());
+  EXPECT_EQ(*p.limit, 0.25);
+}
+
+TEST(ConfigReader, SyntaxErrorHasLineAndColumn) {
+  const auto e = errorOf([] { load("name: x\ncount: [1, 2\n"); });
+  EXPECT_EQ(e.where().file, "t.yaml");
+  EXPECT_EQ(e.where().line, 3);  // yaml-cpp reports the unterminated flow sequence at the end
+  EXPECT_NE(e.reason().find("YAML syntax error"), std::string::npos);
+}
+
+TEST(ConfigReader, UnknownKeySuggestsTheClosest) {
+  const auto e = errorOf([] { load("name: x\ninner:\n  gian: 1\n"); });
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_EQ(e.where().column, 3);
+  EXPECT_EQ(e.reason(), "unknown key 'gian' in 'inner' (did you mean 'gain'?)");
+}
+
+TEST(ConfigReader, UnknownKeyWithoutNeighbourListsTheKeys) {
+  const auto e = errorOf([] { load("zzzzzzzz: 1\n"); });
+  EXPECT_NE(e.reason().find("expected one of: name, count, rate"), std::string::npos) << e.reason();
+}
+
+TEST(ConfigReader, WrongTypeSaysWhatWasExpected) {
+  auto e = errorOf([] { load("count: many\n"); });
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 8);
+  EXPECT_EQ(e.reason(), "count: expected an integer, got 'many'");
+  e = errorOf([] { load("inner:\n  pair: [1, 2, 3]\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.reason(), "inner.pair: expected a sequence of 2 numbers, got a sequence of 3");
+  e = errorOf([] { load("enabled: 1\n"); });
+  EXPECT_EQ(e.reason(), "enabled: expected true or false, got '1'");
+  e = errorOf([] { load("count: 2.5\n"); });
+  EXPECT_EQ(e.reason(), "count: expected an integer, got '2.5'");
+  e = errorOf([] { load("inner: 3\n"); });
+  EXPECT_EQ(e.reason(), "inner: expected a mapping of keys, got '3'");
+}
+
+TEST(ConfigReader, OutOfRangeNamesTheRange) {
+  auto e = errorOf([] { load("inner:\n  gain: 11\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 9);
+  EXPECT_EQ(e.reason(), "inner.gain = 11 N/m is out of range [0, 10]");
+  e = errorOf([] { load("rate: 0\n"); });  // exclusive bound
+  EXPECT_EQ(e.reason(), "rate = 0 Hz is out of range (0, inf)");
+  e = errorOf([] { load("inner: {pair: [0, 1.5]}\n"); });
+  EXPECT_EQ(e.reason(), "inner.pair = 1.5 m is out of range [-1, 1]");
+}
+
+TEST(ConfigReader, UnknownEnumListsTheAllowedValues) {
+  const auto e = errorOf([] { load("mode: fsat\n"); });
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 7);
+  EXPECT_EQ(e.reason(), "unknown value 'fsat' for mode; allowed: slow, fast (did you mean 'fast'?)");
+}
+
+TEST(ConfigReader, MissingRequiredKeyIsReported) {
+  config::KeyOrigins origins;
+  Params p = load("count: 2\n", &origins);
+  const auto e = errorOf([&] { config::requireKeys(p, origins, {"t.yaml", 1, 1}); });
+  EXPECT_EQ(e.reason(), "missing required key 'name'");
+  origins.clear();
+  p = load("name: y\n", &origins);
+  EXPECT_NO_THROW(config::requireKeys(p, origins, {"t.yaml", 1, 1}));
+  EXPECT_EQ(origins.at("name").line, 1);
+}
+
+TEST(ConfigReader, DuplicateKeyIsAnError) {
+  const auto e = errorOf([] { load("count: 2\ncount: 3\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.reason(), "duplicate key 'count'");
+}
+
+TEST(ConfigWriter, OutputReadsBackToTheSameValues) {
+  Params p;
+  p.name = "needs quoting: yes";
+  p.count = 9;
+  p.rate = 0.1 + 0.2;  // not representable in few digits
+  p.enabled = false;
+  p.mode = Mode::fast;
+  p.limit = 1e-300;
+  p.tags = {"x", "true", "1.5"};
+  p.inner.gain = 1.0 / 3.0;
+  p.inner.pair = {-0.0, 0.7};
+  const std::string text = config::toYaml(p);
+  const Params q = load(text);
+  EXPECT_EQ(q.name, p.name);
+  EXPECT_EQ(q.count, p.count);
+  EXPECT_EQ(q.rate, p.rate);  // exact: shortest round-trip formatting
+  EXPECT_EQ(q.enabled, p.enabled);
+  EXPECT_EQ(q.mode, p.mode);
+  EXPECT_EQ(q.limit, p.limit);
+  EXPECT_EQ(q.tags, p.tags);
+  EXPECT_EQ(q.inner.gain, p.inner.gain);
+  EXPECT_EQ(q.inner.pair, p.inner.pair);
+  EXPECT_NE(text.find("gain: 0.3333333333333333  # [N/m] spring"), std::string::npos) << text;
+}
+
+TEST(ConfigOverride, SetBecomesANestedLayerValidatedLikeAFile) {
+  const auto o = config::parseOverride("inner.pair=[0.1,0.2]");
+  Params p;
+  config::readYaml(o.layer, "--set " + o.text, p);
+  EXPECT_EQ(p.inner.pair[0], 0.1);
+  EXPECT_EQ(p.inner.pair[1], 0.2);
+  const auto e = errorOf([] {
+    const auto bad = config::parseOverride("inner.gian=1");
+    Params q;
+    config::readYaml(bad.layer, "--set " + bad.text, q);
+  });
+  EXPECT_EQ(e.reason(), "unknown key 'gian' in 'inner' (did you mean 'gain'?)");
+  EXPECT_EQ(e.where().file, "--set inner.gian=1");
+  EXPECT_THROW(config::parseOverride("novalue"), InputError);
+  EXPECT_THROW(config::parseOverride("a..b=1"), InputError);
+  EXPECT_THROW(config::parseOverride("a=[1,"), InputError);
+}
+
+TEST(DidYouMean, EditDistanceMatchesHandCounts) {
+  EXPECT_EQ(config::editDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(config::editDistance("", "abc"), 3u);
+  EXPECT_EQ(config::editDistance("kappa", "kapa"), 1u);
+  EXPECT_EQ(config::editDistance("gian", "gain"), 1u);  // one transposition
+  EXPECT_EQ(config::editDistance("ca", "abc"), 3u);     // OSA, not full Damerau (2)
+  const std::vector<std::string> names{"kappa", "t_prime", "height"};
+  EXPECT_EQ(config::closestMatch("kapa", names), "kappa");
+  EXPECT_EQ(config::closestMatch("weight", names), "height");
+  EXPECT_FALSE(config::closestMatch("zzz", names).has_value());
+}
+
+TEST(Schema, RowsCarryTypeUnitDefaultAndRange) {
+  const auto rows = config::schemaOf(Params{});
+  ASSERT_EQ(rows.size(), 10u);  // 7 fields + the section + its 2 fields
+  EXPECT_EQ(rows[0].key, "name");
+  EXPECT_TRUE(rows[0].required);
+  EXPECT_EQ(rows[4].type, "one of: slow, fast");
+  EXPECT_EQ(rows[8].key, "inner.gain");
+  EXPECT_EQ(rows[8].allowed, "[0, 10]");
+  EXPECT_EQ(rows[9].type, "[2 x number]");
+  EXPECT_EQ(rows[9].default_value, "[0.5, -0.5]");
+}
+
+}  // namespace

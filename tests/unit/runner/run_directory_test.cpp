@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.hpp"
+#include "run_directory.hpp"
+#include "test_files.hpp"
+
+namespace {
+
+using namespace pab::runner;
+namespace fs = std::filesystem;
+
+TEST(RunDirectory, NamesAreUniqueAndNeverReused) {
+  pab::test::TempDir tmp;
+  const auto t = std::chrono::system_clock::from_time_t(1765526400);  // 2025-12-12T08:00:00Z
+  const auto a = RunDirectory::create(tmp.path() / "runs", "lip-case2", 1, t);
+  const auto b = RunDirectory::create(tmp.path() / "runs", "lip-case2", 1, t);
+  EXPECT_EQ(a.path().filename(), "lip-case2-20251212T080000Z-s1");
+  EXPECT_EQ(b.path().filename(), "lip-case2-20251212T080000Z-s1-2");
+  a.writeAtomic("summary.json", "{}\n");
+  // --out onto an existing directory is refused, and leaves it untouched.
+  EXPECT_THROW(RunDirectory::create(tmp.path(), "x", 1, t, a.path()), pab::InputError);
+  EXPECT_EQ(pab::test::readFile(a.path() / "summary.json"), "{}\n");
+}
+
+TEST(RunDirectory, AtomicWriteLeavesNoTemporaryAndReplacesWhole) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  dir.writeAtomic("a.txt", "first");
+  dir.writeAtomic("a.txt", "second");
+  EXPECT_EQ(pab::test::readFile(dir.path() / "a.txt"), "second");
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 1);
+}
+
+TEST(RunDirectory, RunRecordHasTheBuildAndTheOutcome) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  RunRecord r;
+  r.experiment = "lip-case2";
+  r.seed = 3;
+  r.start = std::chrono::system_clock::from_time_t(0);
+  r.end = r.start + std::chrono::milliseconds(1500);
+  r.status = RunStatus::interrupted;
+  dir.writeRecord(r);
+  const auto j = nlohmann::json::parse(pab::test::readFile(dir.path() / "run.json"));
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_EQ(j["exit_code"], 130);
+  EXPECT_EQ(j["start_utc"], "1970-01-01T00:00:00.000Z");
+  EXPECT_EQ(j["end_utc"], "1970-01-01T00:00:01.500Z");
+  EXPECT_FALSE(j["git"].get<std::string>().empty());
+  EXPECT_FALSE(j["build_type"].get<std::string>().empty());
+}
+
+}  // namespace
