@@ -1,0 +1,1 @@
+pab_add_benchmark(runner_bench SOURCES lip_backend_bench.cpp DEPENDS pab_runner)
