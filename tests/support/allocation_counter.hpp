@@ -8,6 +8,8 @@
 //   const long before = pab::test::allocationCount();
 //   algorithm(...);
 //   EXPECT_EQ(pab::test::allocationCount() - before, 0);
+//
+// or with the scoped AllocationCounter below.
 
 #include <atomic>
 #include <cerrno>
@@ -30,6 +32,18 @@ inline std::atomic<long>& allocationCounter() {
 }
 inline long allocationCount() { return allocationCounter().load(std::memory_order_relaxed); }
 inline void countAllocation() { allocationCounter().fetch_add(1, std::memory_order_relaxed); }
+
+// Allocations since construction (or the last reset()):
+//   AllocationCounter counter;  realTimeFunction();  EXPECT_EQ(counter.count(), 0);
+class AllocationCounter {
+ public:
+  AllocationCounter() : start_(allocationCount()) {}
+  long count() const { return allocationCount() - start_; }
+  void reset() { start_ = allocationCount(); }
+
+ private:
+  long start_;
+};
 }  // namespace pab::test
 
 extern "C" {

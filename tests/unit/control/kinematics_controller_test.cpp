@@ -16,7 +16,7 @@
 #include "model/jacobians.hpp"
 #include "model/kinematics.hpp"
 #include "model/urdf_loader.hpp"
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

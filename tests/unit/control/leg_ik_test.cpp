@@ -14,7 +14,7 @@
 #include "model/configuration.hpp"
 #include "model/kinematics.hpp"
 #include "model/urdf_loader.hpp"
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <limits>
 
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

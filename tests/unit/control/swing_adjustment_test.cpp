@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "control/swing_trajectory.hpp"
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

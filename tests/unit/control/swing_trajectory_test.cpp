@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

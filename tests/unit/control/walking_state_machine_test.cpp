@@ -10,7 +10,7 @@
 #include <numbers>
 #include <vector>
 
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

@@ -18,7 +18,7 @@
 #include "model/kinematics.hpp"
 #include "model/rnea.hpp"
 #include "model/urdf_loader.hpp"
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::control {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "planner/lip_planner.hpp"
-#include "unit/control/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace pab::planner {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "qp/goldfarb_idnani.hpp"
-#include "unit/qp/allocation_counter.hpp"
+#include "support/allocation_counter.hpp"
 #include "unit/qp/random_qp.hpp"
 
 namespace pab::qp {
