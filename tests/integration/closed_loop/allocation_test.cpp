@@ -2,7 +2,7 @@
 // controller + swing IK + WBDC + safety) allocates nothing: a replaced global
 // operator new / malloc counts every allocation between the markers, over the
 // whole start-up and ten steps of walking (every phase, swing start, the
-// mid-swing plan, touch-downs), with the oracle and the kinematics estimator.
+// mid-swing plan, touch-downs), with each estimator (oracle, kinematics, MoCap).
 #include <gtest/gtest.h>
 
 #include "closed_loop_harness.hpp"
@@ -31,7 +31,8 @@ long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* ste
 }
 
 TEST(ClosedLoopAllocation, ControlTickDoesNotAllocate) {
-  for (auto mode : {estimation::EstimatorMode::Oracle, estimation::EstimatorMode::Kinematics}) {
+  for (auto mode : {estimation::EstimatorMode::Oracle, estimation::EstimatorMode::Kinematics,
+                    estimation::EstimatorMode::Mocap}) {
     long ticks = 0, steps = 0, plans = 0;
     const long allocations = countTickAllocations(mode, &ticks, &steps, &plans);
     EXPECT_EQ(allocations, 0) << estimation::toString(mode);
