@@ -8,33 +8,45 @@ namespace pab::control {
 
 void StepMetrics::add(const StepRecord& record, const Eigen::Vector3d& actual_foot,
                       const Eigen::Vector2d& actual_com_position, const Eigen::Vector2d& actual_com_velocity) {
-  StepSample s{record, actual_foot, actual_com_position, actual_com_velocity, 0.0};
-  s.landing_error = record.planned ? (record.planned_landing - actual_foot.head<2>()).norm()
-                                   : std::numeric_limits<double>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  StepSample s{record, actual_foot, actual_com_position, actual_com_velocity, nan, nan};
+  if (record.planned) {
+    s.landing_error = (record.planned_landing - actual_foot.head<2>()).norm();
+    s.landing_error_estimated = (record.planned_landing - record.foot_position.head<2>()).norm();
+  }
   samples_.push_back(s);
 }
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+}  // namespace
 
 StepSummary StepMetrics::summarize(int skip) const {
   StepSummary out;
   out.steps = static_cast<long>(samples_.size());
-  std::vector<double> errors;
+  std::vector<double> errors, errors_estimated;
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     const StepSample& s = samples_[i];
     if (s.record.planned) ++out.planned_steps;
     if (static_cast<int>(i) < skip) continue;
     if (s.record.planned) {
       errors.push_back(s.landing_error);
+      errors_estimated.push_back(s.landing_error_estimated);
       out.max_landing_error = std::max(out.max_landing_error, s.landing_error);
     }
     out.max_lateral_velocity = std::max(out.max_lateral_velocity, std::abs(s.actual_com_velocity.y()));
     out.max_forward_velocity = std::max(out.max_forward_velocity, std::abs(s.actual_com_velocity.x()));
   }
-  if (!errors.empty()) {
-    const auto mid = errors.begin() + static_cast<std::ptrdiff_t>(errors.size() / 2);
-    std::nth_element(errors.begin(), mid, errors.end());
-    out.median_landing_error = *mid;
-    if (errors.size() % 2 == 0) out.median_landing_error = 0.5 * (*mid + *std::max_element(errors.begin(), mid));
-  }
+  out.median_landing_error = median(errors);
+  out.median_landing_error_estimated = median(errors_estimated);
   if (samples_.size() >= 2) {
     const double span = samples_.back().record.time - samples_.front().record.time;
     if (span > 0.0) out.cadence = static_cast<double>(samples_.size() - 1) / span;

@@ -20,6 +20,9 @@ struct StepSample {
   Eigen::Vector2d actual_com_velocity = Eigen::Vector2d::Zero();  // m/s
   // m, |planned - actual| in x-y; NaN when the planner did not run this swing.
   double landing_error = 0.0;
+  // m, |planned - estimated foot| in x-y (the controller's own frame: without
+  // the estimator's drift); NaN when the planner did not run.
+  double landing_error_estimated = 0.0;
 };
 
 struct StepSummary {
@@ -27,6 +30,7 @@ struct StepSummary {
   long planned_steps = 0;
   double median_landing_error = 0.0;  // m, over planned steps after `skip`
   double max_landing_error = 0.0;     // m
+  double median_landing_error_estimated = 0.0;  // m, planned vs estimated foot
   double max_lateral_velocity = 0.0;  // m/s, max |ydot| at the switches after `skip`
   double max_forward_velocity = 0.0;  // m/s, max |xdot| at the switches after `skip`
   double cadence = 0.0;               // steps/s over the recorded steps

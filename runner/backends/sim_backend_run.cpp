@@ -101,6 +101,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   std::uint64_t done = 0;
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
   double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
+  double worst_median_estimated = 0.0;
   double first_fall_time = -1.0, first_fall_step = -1.0;
   long qp_failures = 0;
   std::vector<double> row(columns().size());
@@ -160,6 +161,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     }
     max_ydot = std::max(max_ydot, summary.max_lateral_velocity);
     worst_median = std::max(worst_median, summary.median_landing_error);
+    worst_median_estimated = std::max(worst_median_estimated, summary.median_landing_error_estimated);
     max_landing = std::max(max_landing, summary.max_landing_error);
     cadence += summary.cadence;
     qp_failures += controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
@@ -173,6 +175,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("max_abs_y", max_y);
   m.set("max_step", max_step);
   m.set("median_landing_error", worst_median);
+  m.set("median_landing_error_estimated", worst_median_estimated);
   m.set("max_landing_error", max_landing);
   m.set("cadence", seeds_run > 0 ? cadence / seeds_run : 0.0);
   m.set("wbdc_failures", static_cast<double>(qp_failures));

@@ -49,6 +49,7 @@ TEST(StepMetrics, LandingErrorMedianVelocityBoundAndCadence) {
     r.time = 0.37 * k;
     r.planned = true;
     r.planned_landing = Eigen::Vector2d(0.1, 0.2);
+    r.foot_position = Eigen::Vector3d(0.1, 0.2 + 0.001 * k, 0.0);  // estimated: off by 1 mm per step in y
     // Actual foot off by errors[k] along a 3-4-5 direction.
     const Eigen::Vector3d foot(0.1 + 0.6 * errors[k], 0.2 - 0.8 * errors[k], 0.0);
     const double vy = k < 10 ? 1.0 : 0.05 * (k - 9);  // 0.05, 0.10, 0.15, 0.20 after the skip
@@ -63,6 +64,7 @@ TEST(StepMetrics, LandingErrorMedianVelocityBoundAndCadence) {
   EXPECT_EQ(s.planned_steps, 14);
   EXPECT_NEAR(s.median_landing_error, 0.025, 1e-12);  // median of {0.03, 0.01, 0.02, 0.04}
   EXPECT_NEAR(s.max_landing_error, 0.04, 1e-12);
+  EXPECT_NEAR(s.median_landing_error_estimated, 0.0115, 1e-12);  // median of {0.010, ..., 0.013}
   EXPECT_NEAR(s.max_lateral_velocity, 0.20, 1e-12);
   EXPECT_NEAR(s.max_forward_velocity, 0.01, 1e-12);
   EXPECT_NEAR(s.cadence, 1.0 / 0.37, 1e-9);

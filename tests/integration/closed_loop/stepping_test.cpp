@@ -16,7 +16,8 @@ void report(const char* name, const LoopResult& r) {
             << (r.fall.fallen ? ", FELL at step " + std::to_string(r.fall.step) + " t " + std::to_string(r.fall.time)
                               : std::string(", no fall"))
             << ", median landing error " << r.summary.median_landing_error << " m, max "
-            << r.summary.max_landing_error << " m, max |ydot| " << r.summary.max_lateral_velocity
+            << r.summary.max_landing_error << " m (vs estimated foot: median " << r.summary.median_landing_error_estimated
+            << " m), max |ydot| " << r.summary.max_lateral_velocity
             << " m/s, max |xdot| " << r.summary.max_forward_velocity << " m/s, cadence " << r.summary.cadence
             << " steps/s\n";
 }
@@ -63,14 +64,15 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
 // robot fell after six steps this way (case 1, kinematic errors of 0.05-0.1 m
 // on the real robot). The simulated kinematics is cleaner (rigid links, no
 // backlash): measured 50 steps without a fall, while the estimate drifts
-// from the truth (the landing error against the true foot is 0.17 m median,
-// almost all of it drift of the estimated frame). A floor against
-// regressions, not a paper target.
+// from the truth: the landing error against the true foot is 0.18 m median,
+// against the estimated foot 0.016 m, so nearly all of it is drift of the
+// estimated frame. A floor against regressions, not a paper target.
 TEST(ClosedLoopStepping, KinematicsEstimatorStepsInPlace) {
   const LoopResult r = runStepping(estimation::EstimatorMode::Kinematics, 50, "kinematics.csv");
   report("kinematics", r);
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
   EXPECT_GE(r.steps, 50);
+  EXPECT_LT(r.summary.median_landing_error_estimated, 0.03);  // m, twice the paper's 0.015 budget
 }
 
 }  // namespace
