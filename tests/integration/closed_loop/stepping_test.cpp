@@ -22,8 +22,9 @@ void report(const char* name, const LoopResult& r) {
             << " steps/s\n";
 }
 
-LoopResult runStepping(estimation::EstimatorMode mode, long steps, const char* log_name) {
-  const control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+LoopResult runStepping(estimation::EstimatorMode mode, long steps, const char* log_name, bool swing_adjustment = true) {
+  control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  params.swing_adjustment.enabled = swing_adjustment;
   ClosedLoop loop(params, mercurySimParams(), mode);
   if (const char* dir = std::getenv("PAB_CLOSED_LOOP_LOG")) loop.openLog(std::string(dir) + "/" + log_name, 3);
   const double step_time = 0.4;  // s, upper bound of one step (facts' script)
@@ -58,6 +59,16 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   // The paper's cadence is 2.7 steps/s (Table I); swings end early on contact.
   EXPECT_GT(r.summary.cadence, 2.6);
   EXPECT_LT(r.summary.cadence, 3.0);
+}
+
+// Ablation: perfect state but no Eq. 31. The joint-space swing then lands
+// wherever the tilted body carries it, and the robot falls within a few steps
+// (measured: step 3 at 5.8 s), which is the paper's point of Sec. V-C.
+TEST(ClosedLoopStepping, OracleWithoutSwingAdjustmentFalls) {
+  const LoopResult r = runStepping(estimation::EstimatorMode::Oracle, 30, "oracle_no_adjustment.csv", false);
+  report("oracle, no Eq. 31", r);
+  EXPECT_TRUE(r.fall.fallen);
+  EXPECT_LT(r.steps, 30);
 }
 
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
