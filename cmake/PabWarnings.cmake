@@ -1,6 +1,11 @@
 # pab_target_defaults(target): warnings and include root shared by every PAB target.
 function(pab_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O2
+  # and above (GCC bug 105329); it names libstdc++ code, never ours.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # pab_add_component(name SOURCES ...): a lib/<name> component library,
