@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(pab_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(pab REQUIRED)
+add_executable(pab_consumer main.cpp)
+target_link_libraries(pab_consumer PRIVATE pab::model pab::qp)
