@@ -18,11 +18,12 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
 void YamlReader::rejectUnknownKeys() const {
   std::set<std::string> seen;
   for (auto it = level_.mapping->begin(); it != level_.mapping->end(); ++it) {
-    const YAML::Node& key = it->first;
+    // A copy: yaml-cpp's iterator yields a temporary pair (a reference would dangle).
+    const YAML::Node key = it->first;
     const std::string where = level_.prefix.empty() ? "" : " in '" + level_.prefix + "'";
     const ReadContext ctx{file_, level_.prefix};
     if (!key.IsScalar()) throwAt(ctx, key, "keys must be plain names" + where);
-    const std::string& name = key.Scalar();
+    const std::string name = key.Scalar();
     if (!seen.insert(name).second) throwAt(ctx, key, "duplicate key '" + name + "'" + where);
     bool known = false;
     for (const auto& n : level_.names) known = known || n == name;

@@ -106,8 +106,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
     for (Eigen::Index k = 0; k < legn; ++k)
       q_start_posture_[7 + biped_.leg(s).joints[static_cast<std::size_t>(k)]] = leg_scratch_[k];
   }
-  // A swing-leg IK result must be finite before the first real solve.
-  leg_scratch_.setZero();
+  leg_scratch_.setZero();  // scratch again: the start posture is stored in q_start_posture_
 }
 
 Eigen::Vector3d WalkingController::footWorld(Side side) { return footPosition(data_, biped_.leg(side)); }

@@ -103,7 +103,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
   double worst_median_estimated = 0.0;
   double first_fall_time = -1.0, first_fall_step = -1.0;
-  long qp_failures = 0;
+  long qp_failures = 0, qp_solved = 0;
   std::vector<double> row(columns().size());
   for (int k = 0; k < e.seeds && !control.stopRequested(); ++k) {
     SimBackendParams sp = s.sim;
@@ -164,6 +164,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst_median_estimated = std::max(worst_median_estimated, summary.median_landing_error_estimated);
     max_landing = std::max(max_landing, summary.max_landing_error);
     cadence += summary.cadence;
+    qp_solved += controller.qpCounts().solved;
     qp_failures += controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
                    controller.qpCounts().singular_contact;
   }
@@ -178,6 +179,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("median_landing_error_estimated", worst_median_estimated);
   m.set("max_landing_error", max_landing);
   m.set("cadence", seeds_run > 0 ? cadence / seeds_run : 0.0);
+  m.set("wbdc_solved", static_cast<double>(qp_solved));
   m.set("wbdc_failures", static_cast<double>(qp_failures));
   m.set("first_fall_step", first_fall_step);
   m.set("first_fall_time", first_fall_time);

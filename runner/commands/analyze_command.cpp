@@ -18,6 +18,8 @@
 #include "analyze_uncertainty_figures.hpp"
 #include "command_registry.hpp"
 #include "common/input_error.hpp"
+#include "experiment.hpp"
+#include "experiment_loader.hpp"
 #include "planner/uncertainty.hpp"
 #include "run_directory.hpp"
 
@@ -36,7 +38,47 @@ struct UncertaintyOptions {
   std::optional<double> kappa;        // default: Table I for the axis
   std::optional<std::string> out;
   bool figures = true;
+  // Experiments (names or files) whose planner and noise settings drive the
+  // analysis instead of the flags: one error setting per experiment.
+  std::vector<std::string> experiments;
+  bool errors_given = false;  // --delta or --eta on the command line
+  bool params_given = false;  // any planner flag on the command line
 };
+
+bool sameParams(const planner::UncertaintyParams& a, const planner::UncertaintyParams& b) {
+  return a.gravity == b.gravity && a.height == b.height && a.t_prime == b.t_prime &&
+         a.kappa == b.kappa && a.step_period == b.step_period && a.step_limit == b.step_limit;
+}
+
+// Replaces the flag values by those of the experiments (lateral axis, as the
+// experiments' LIP backend reports). All must share one planner: the analysis
+// compares error settings on one step map.
+UncertaintyOptions fromExperiments(const UncertaintyOptions& flags) {
+  if (flags.errors_given || flags.params_given)
+    throw InputError({"--experiment", 0, 0},
+                     "takes the planner and error bounds from the experiments; drop the "
+                     "planner, --delta and --eta flags");
+  UncertaintyOptions o = flags;
+  o.axis = "y";
+  o.delta.clear();
+  o.eta.clear();
+  std::optional<planner::UncertaintyParams> first;
+  for (const std::string& name : flags.experiments) {
+    const auto resolved = pab::runner::resolveExperiment(name);
+    const planner::UncertaintyParams p = pab::runner::uncertaintyParams(resolved.config);
+    if (first && !sameParams(*first, p))
+      throw InputError({name, 0, 0}, "planner parameters differ from those of '" +
+                                         flags.experiments.front() +
+                                         "'; the analysis needs one planner");
+    first = p;
+    const planner::ErrorBounds e = pab::runner::errorBounds(resolved.config);
+    o.delta.push_back(e.delta_max);
+    o.eta.push_back(e.eta_max);
+  }
+  o.params = *first;
+  o.kappa = first->kappa;
+  return o;
+}
 
 // Table I: kappa = (0.12, 0.09) for (x, y).
 constexpr double kTableIKappaX = 0.12;
@@ -106,13 +148,15 @@ std::string canonicalCommandLine(const UncertaintyOptions& o, const planner::Unc
   cmd << " --t-prime " << p.t_prime << " --kappa " << p.kappa << " --height " << p.height
       << " --gravity " << p.gravity << " --step-period " << p.step_period << " --step-limit "
       << p.step_limit;
+  for (const std::string& e : o.experiments) cmd << " --experiment " << e;
   if (o.out) cmd << " --out " << *o.out;
   if (!o.figures) cmd << " --no-figures";
   return cmd.str();
 }
 
-void runUncertainty(const UncertaintyOptions& o) {
+void runUncertainty(const UncertaintyOptions& flags) {
   const auto start = std::chrono::system_clock::now();
+  const UncertaintyOptions o = flags.experiments.empty() ? flags : fromExperiments(flags);
   std::vector<planner::ErrorBounds> errors;
   const planner::UncertaintyParams p = resolve(o, errors);
   const planner::UncertaintyAnalysis an = planner::analyzeUncertainty(p);
@@ -249,7 +293,16 @@ void addAnalyzeCommand(CLI::App& app) {
       "run directory to create (default results/runs/uncertainty-<UTC>-s0; never overwritten)");
   cmd->add_flag_callback("--no-figures", [o] { o->figures = false; },
                          "skip the data files, gnuplot script and PNGs");
-  cmd->callback([o] { runUncertainty(*o); });
+  cmd->add_option("--experiment", o->experiments,
+                  "take planner and error bounds from experiments (names or files, e.g. "
+                  "lip-case1 lip-case2): one error setting each, lateral axis");
+  cmd->callback([o, cmd] {
+    o->errors_given = cmd->count("--delta") + cmd->count("--eta") > 0;
+    o->params_given = cmd->count("--t-prime") + cmd->count("--kappa") + cmd->count("--height") +
+                          cmd->count("--gravity") + cmd->count("--step-period") +
+                          cmd->count("--step-limit") + cmd->count("--axis") > 0;
+    runUncertainty(*o);
+  });
 }
 
 pab::cli::CommandRegistration registration{"analyze", 40, &addAnalyzeCommand};

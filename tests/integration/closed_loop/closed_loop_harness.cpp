@@ -91,6 +91,7 @@ LoopResult ClosedLoop::run(double until, long max_steps) {
   out.steps = controller_->phase().steps;
   out.fall = fall_.status();
   out.summary = metrics_.summarize();
+  out.qp = controller_->qpCounts();
   if (log_.is_open()) log_.flush();
   return out;
 }

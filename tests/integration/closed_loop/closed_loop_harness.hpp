@@ -35,6 +35,7 @@ struct LoopResult {
   long steps = 0;
   control::FallStatus fall;
   control::StepSummary summary;
+  control::QpCounts qp;  // WBDC outcomes over the whole run
 };
 
 class ClosedLoop {

@@ -19,7 +19,8 @@ void report(const char* name, const LoopResult& r) {
             << r.summary.max_landing_error << " m (vs estimated foot: median " << r.summary.median_landing_error_estimated
             << " m), max |ydot| " << r.summary.max_lateral_velocity
             << " m/s, max |xdot| " << r.summary.max_forward_velocity << " m/s, cadence " << r.summary.cadence
-            << " steps/s\n";
+            << " steps/s, WBDC solved " << r.qp.solved << " / failed " << r.qp.qp_failed << " / bad input "
+            << r.qp.bad_input << " / singular " << r.qp.singular_contact << "\n";
 }
 
 LoopResult runStepping(estimation::EstimatorMode mode, long steps, const char* log_name, bool swing_adjustment = true) {
@@ -55,6 +56,7 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   // rolled by up to 0.08 rad, whose roll correction in double support pushes
   // the base sideways. Asserted at the measured level, as a regression bound.
   EXPECT_LE(r.summary.median_landing_error, 0.015);
+  EXPECT_EQ(r.qp.qp_failed + r.qp.bad_input + r.qp.singular_contact, 0) << "every WBDC QP solved";
   EXPECT_LT(r.summary.max_lateral_velocity, 0.3);
   // The paper's cadence is 2.7 steps/s (Table I); swings end early on contact.
   EXPECT_GT(r.summary.cadence, 2.6);

@@ -122,4 +122,25 @@ TEST_F(AnalyzeCommand, DefaultRunReproducesThePaperAndMatchesTheLibrary) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
 }
 
+// An experiment file drives the analysis: its planner and error bounds, one
+// setting per experiment, the same numbers as the flags that spell them out.
+TEST_F(AnalyzeCommand, ExperimentsDriveTheAnalysisLikeTheEquivalentFlags) {
+  ASSERT_EQ(run("--no-figures --experiment lip-case1 --experiment lip-case2 --out from_experiments"), 0)
+      << read("stderr.txt");
+  ASSERT_EQ(run("--no-figures --delta 0.03,0.002 --eta 0.045,0.015 --out from_flags"), 0)
+      << read("stderr.txt");
+  std::ifstream a(dir_ / "from_experiments" / "uncertainty.json");
+  std::ifstream b(dir_ / "from_flags" / "uncertainty.json");
+  const nlohmann::json ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+  EXPECT_EQ(ja["settings"], jb["settings"]);
+  EXPECT_FALSE(ja["settings"][0]["inside_feasible_set"].get<bool>());
+  EXPECT_TRUE(ja["settings"][1]["inside_feasible_set"].get<bool>());
+
+  // Mixing the two sources is ambiguous: refused, nothing written.
+  EXPECT_EQ(run("--experiment lip-case1 --delta 0.01 --out mixed"), 2);
+  EXPECT_EQ(run("--experiment no-such-experiment --out missing"), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "mixed"));
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
+
 }  // namespace
