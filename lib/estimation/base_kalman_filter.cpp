@@ -21,10 +21,12 @@ Eigen::Matrix2d BaseKalmanFilter::processNoise(double q, double dt) {
   return q * Q;
 }
 
-void BaseKalmanFilter::predict(double dt) {
+void BaseKalmanFilter::predict(double dt, const Eigen::Vector3d& acceleration) {
   if (dt == 0.0) return;
   const Eigen::Matrix2d F = transition(dt);
   state_ = F * state_;
+  state_.row(0) += (0.5 * dt * dt) * acceleration.transpose();
+  state_.row(1) += dt * acceleration.transpose();
   covariance_ = F * covariance_ * F.transpose() + processNoise(acceleration_psd_, dt);
 }
 

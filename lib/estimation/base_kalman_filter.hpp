@@ -1,9 +1,12 @@
 #pragma once
-// Kalman filter of the base translation: per world axis, state [position;
-// velocity] with white-noise acceleration (the discretised continuous
-// white-noise-acceleration model, Bar-Shalom, "Estimation with Applications
-// to Tracking and Navigation", 6.2.2):
-//   x_{k+1} = F x_k + w,  F = [1 dt; 0 1],  Q = q [dt^3/3 dt^2/2; dt^2/2 dt].
+// Kalman filter of a point's translation: per world axis, state [position;
+// velocity] driven by a measured acceleration a (the accelerometer, as in
+// Cheetah-Software's PositionVelocityEstimator) whose error is white (the
+// discretised continuous white-noise-acceleration model, Bar-Shalom,
+// "Estimation with Applications to Tracking and Navigation", 6.2.2):
+//   x_{k+1} = F x_k + G a + w,  F = [1 dt; 0 1],  G = [dt^2/2; dt],
+//   Q = q [dt^3/3 dt^2/2; dt^2/2 dt].
+// With a = 0 it is the plain white-noise-acceleration tracker.
 // Measurements are positions (z = p + n) or velocities (z = v + n) of all
 // three axes at once with one isotropic variance, so the three axes share one
 // 2 x 2 covariance and the filter costs a handful of flops per update.
@@ -18,12 +21,13 @@ class BaseKalmanFilter {
  public:
   using State = Eigen::Matrix<double, 2, 3>;  // rows (position, velocity), columns (x, y, z)
 
-  // q: acceleration spectral density [m^2/s^3].
+  // q: spectral density of the acceleration error [m^2/s^3].
   explicit BaseKalmanFilter(double acceleration_psd = 0.0) : acceleration_psd_(acceleration_psd) {}
 
   void reset(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
              double position_variance, double velocity_variance);
-  void predict(double dt);
+  // acceleration: [m/s^2] world, held over the interval.
+  void predict(double dt, const Eigen::Vector3d& acceleration = Eigen::Vector3d::Zero());
   void updatePosition(const Eigen::Vector3d& measured, double variance) { update(0, measured, variance); }
   void updateVelocity(const Eigen::Vector3d& measured, double variance) { update(1, measured, variance); }
 

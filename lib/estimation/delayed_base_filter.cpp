@@ -19,17 +19,19 @@ void DelayedBaseFilter::reset(double time, const Eigen::Vector3d& position,
   count_ = 1;
   Tick& tick = ticks_[0];
   tick.time = time;
+  tick.acceleration.setZero();
   tick.velocity.setZero();
   tick.velocity_variance = 0.0;
   tick.base_rotation = base_rotation;
   tick.filter.reset(position, velocity, position_variance, velocity_variance);
 }
 
-void DelayedBaseFilter::advance(double time, const Eigen::Vector3d& velocity,
-                                double velocity_variance, const Eigen::Matrix3d& base_rotation) {
+void DelayedBaseFilter::advance(double time, const Eigen::Vector3d& acceleration,
+                                const Eigen::Vector3d& velocity, double velocity_variance,
+                                const Eigen::Matrix3d& base_rotation) {
   const Tick& previous = newest();
   BaseKalmanFilter filter = previous.filter;
-  filter.predict(time - previous.time);
+  filter.predict(time - previous.time, acceleration);
   if (velocity_variance > 0.0) filter.updateVelocity(velocity, velocity_variance);
 
   if (count_ < capacity()) {
@@ -39,6 +41,7 @@ void DelayedBaseFilter::advance(double time, const Eigen::Vector3d& velocity,
   }
   Tick& tick = ticks_[slot(count_ - 1)];
   tick.time = time;
+  tick.acceleration = acceleration;
   tick.velocity = velocity;
   tick.velocity_variance = velocity_variance;
   tick.base_rotation = base_rotation;
@@ -79,7 +82,7 @@ bool DelayedBaseFilter::correct(double capture_time, std::span<const PositionMea
     const Tick& before = ticks_[slot(i - 1)];
     Tick& tick = ticks_[slot(i)];
     tick.filter = before.filter;
-    tick.filter.predict(tick.time - before.time);
+    tick.filter.predict(tick.time - before.time, tick.acceleration);
     if (tick.velocity_variance > 0.0) tick.filter.updateVelocity(tick.velocity, tick.velocity_variance);
   }
   return true;

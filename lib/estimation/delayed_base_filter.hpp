@@ -4,9 +4,9 @@
 // by re-filtering, Bar-Shalom, "Update with out-of-sequence measurements in
 // tracking: exact solution", 2002, the "reprocessing" baseline).
 //
-// Every control tick advance() predicts to the tick, fuses the kinematic base
-// velocity and records the tick (its inputs, its base orientation and the
-// filter after it). A packet captured at t_c is fused at the recorded tick j
+// Every control tick advance() predicts to the tick with the measured
+// acceleration, fuses the kinematic velocity and records the tick (its inputs,
+// its base orientation and the filter after it). A packet captured at t_c is fused at the recorded tick j
 // nearest to t_c, and the ticks after j are re-filtered from their recorded
 // inputs. Exact when t_c falls on a tick (a delayed packet then gives the same
 // estimate as an undelayed one, to rounding). Otherwise the LED position is
@@ -35,6 +35,7 @@ class DelayedBaseFilter {
  public:
   struct Tick {
     double time = 0.0;                                   // [s]
+    Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // [m/s^2] world, over the interval ending here
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // [m/s] fused velocity measurement
     double velocity_variance = 0.0;                      // [m^2/s^2]; 0: none fused
     Eigen::Matrix3d base_rotation = Eigen::Matrix3d::Identity();  // maps LEDs captured at this tick
@@ -46,10 +47,10 @@ class DelayedBaseFilter {
   // Starts the history with one tick at `time`.
   void reset(double time, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
              double position_variance, double velocity_variance, const Eigen::Matrix3d& base_rotation);
-  // Predicts to `time` (after the newest tick), fuses the velocity measurement
-  // (skipped when velocity_variance <= 0) and records the tick.
-  void advance(double time, const Eigen::Vector3d& velocity, double velocity_variance,
-               const Eigen::Matrix3d& base_rotation);
+  // Predicts to `time` (after the newest tick) with `acceleration`, fuses the
+  // velocity measurement (skipped when velocity_variance <= 0) and records the tick.
+  void advance(double time, const Eigen::Vector3d& acceleration, const Eigen::Vector3d& velocity,
+               double velocity_variance, const Eigen::Matrix3d& base_rotation);
 
   // The recorded tick nearest to `capture_time` (the newest for a stamp after
   // it); nullptr when the stamp is before the oldest recorded tick.

@@ -47,19 +47,22 @@ struct MocapFusionParams {
   // the alignment error (0.4 mrad) and flexibility.
   double orientation_sigma = 0.002;
   // [m/s] noise of the stance-leg kinematic base velocity, per tick. Its
-  // errors are coloured (they follow the gait: ignored spring deflection,
-  // ankle roll, Fig. 6(b)), so the per-tick samples are not independent. A
-  // coloured error of std s and correlation time tau carries the information
-  // of white samples with sigma^2 dt = s^2 tau; s = 0.05 m/s (Fig. 6(b),
-  // several cm/s) and tau = 0.1 s (a quarter step) at dt = 1/1500 s give
-  // sigma = 0.6 m/s. Chosen 0.5. (0.05, i.e. trusting every sample, made the
-  // fused velocity as bad as the kinematic one in the synthetic test.)
-  double kinematic_velocity_sigma = 0.5;
-  // [m^2/s^3] spectral density of the white base acceleration: over a step
-  // T = 0.37 s (paper, 2.7 steps/s) the lateral velocity of Mercury's sway
-  // changes by ~0.3-0.6 m/s (Fig. 7(b): bounded by 0.1-0.5 m/s), q T ~ 0.3 ->
-  // q ~ 1. Chosen 1.
-  double acceleration_psd = 1.0;
+  // errors are coloured: bursts of 0.2-0.5 m/s while the load moves between
+  // the legs (the ignored SEA deflection changes at ~1 rad/s through the 0.03 s
+  // transition) and a gait-following fluctuation (Fig. 6(b)). A coloured error
+  // of std s and correlation time tau carries the information of white samples
+  // with sigma^2 dt = s^2 tau: s = 0.3 m/s, tau = 0.03 s at dt = 1/1500 s give
+  // sigma = 2.0. Chosen 2.0.
+  double kinematic_velocity_sigma = 2.0;
+  // [m^2/s^3] spectral density of the error of the accelerometer-predicted
+  // acceleration. White noise alone is 1.4e-6 (sim::ImuParams, STIM-300
+  // class); it is dominated by slow errors: the tilt error leaks gravity
+  // (orientation_sigma 2 mrad x 9.81 = 0.02 m/s^2) plus the 1 mg bias,
+  // ~0.03 m/s^2 that decorrelates over ~3 s (the gyro drift and the MoCap
+  // corrections): q = 0.03^2 x 3 = 0.003. Measured in the closed loop
+  // (100 steps, Mercury): q 0.001-0.01 balance with 4-9 mm/s velocity error;
+  // 1 (white-noise tracker scale) fell.
+  double acceleration_psd = 0.003;
   double initial_position_sigma = 1.0;  // [m] kinematic start vs MoCap frame: unknown to ~1 m (chosen)
   double initial_velocity_sigma = 0.1;  // [m/s] the robot starts still (chosen)
   // Ticks of filter history kept for delayed packets. Chosen: 96 ticks = 64 ms

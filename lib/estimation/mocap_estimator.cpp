@@ -27,12 +27,19 @@ MocapEstimator::MocapEstimator(const model::Model& model, const EstimatorParams&
   const std::vector<std::string> leds =
       params_.led_frames.empty() ? ledFramesMatching(model, params_.led_name_pattern) : params_.led_frames;
   led_count_ = leds.size();
+  const std::optional<int> imu = model.findFrame(params.kinematics.imu_frame);
+  if (!imu || model.frames[static_cast<std::size_t>(*imu)].body != 0)
+    throw std::invalid_argument("estimator: mocap mode needs the IMU frame '" + params.kinematics.imu_frame +
+                                "' on the base body of '" + model.name + "'");
+  imu_offset_ = model.frames[static_cast<std::size_t>(*imu)].placementInBody.translation;
+  imu_to_body_ = model.frames[static_cast<std::size_t>(*imu)].placementInBody.rotation;
+  gravity_ = model.gravity;
   for (std::size_t column = 0; column < leds.size(); ++column) {
     const std::optional<int> frame = model.findFrame(leds[column]);
     if (!frame) throw std::invalid_argument("estimator: no LED frame '" + leds[column] + "' in model '" + model.name + "'");
     const model::Frame& f = model.frames[static_cast<std::size_t>(*frame)];
     if (f.body != 0) continue;  // leg LED (see header)
-    const Eigen::Vector3d offset = f.placementInBody.translation;
+    const Eigen::Vector3d offset = f.placementInBody.translation - imu_offset_;  // IMU point to LED
     const double tilt = params_.orientation_sigma * offset.norm();
     body_leds_.push_back({static_cast<int>(column), offset, params_.led_sigma * params_.led_sigma + tilt * tilt});
   }
@@ -47,8 +54,9 @@ void MocapEstimator::reset(const SensorData& sensors, StanceSide stance) {
     throw std::invalid_argument("estimator: SensorData has " + std::to_string(sensors.leds.size()) +
                                 " LEDs, the estimator expects " + std::to_string(led_count_));
   kinematics_.reset(sensors, stance);
-  filter_.reset(sensors.time, kinematics_.state().kinematic_base_position,
-                kinematics_.state().kinematic_base_velocity,
+  updateRigidBody(sensors);
+  filter_.reset(sensors.time, kinematics_.state().kinematic_base_position + imu_lever_world_,
+                kinematics_.state().kinematic_base_velocity + angular_velocity_world_.cross(imu_lever_world_),
                 params_.initial_position_sigma * params_.initial_position_sigma,
                 params_.initial_velocity_sigma * params_.initial_velocity_sigma,
                 kinematics_.orientation().toRotationMatrix());
@@ -62,9 +70,13 @@ void MocapEstimator::reset(const SensorData& sensors, StanceSide stance) {
 
 const RobotState& MocapEstimator::update(const SensorData& sensors, StanceSide stance) {
   const RobotState& kin = kinematics_.update(sensors, stance);
+  updateRigidBody(sensors);
+  const Eigen::Matrix3d R = kinematics_.orientation().toRotationMatrix();
+  const Eigen::Vector3d acceleration = R * (imu_to_body_ * sensors.imu.linear_acceleration) + gravity_;
   const double velocity_variance = params_.kinematic_velocity_sigma * params_.kinematic_velocity_sigma;
-  filter_.advance(sensors.time, kin.kinematic_base_velocity, velocity_variance,
-                  kinematics_.orientation().toRotationMatrix());
+  filter_.advance(sensors.time, acceleration,
+                  kin.kinematic_base_velocity + angular_velocity_world_.cross(imu_lever_world_),
+                  velocity_variance, R);
   if (sensors.mocap_time >= 0.0 && sensors.mocap_time > last_capture_time_) fusePacket(sensors);
   writeState();
   return state_;
@@ -90,6 +102,12 @@ void MocapEstimator::fusePacket(const SensorData& sensors) {
   state_.mocap_leds_fused = static_cast<int>(measurements_.size());
 }
 
+void MocapEstimator::updateRigidBody(const SensorData& sensors) {
+  const Eigen::Matrix3d R = kinematics_.orientation().toRotationMatrix();
+  imu_lever_world_ = R * imu_offset_;
+  angular_velocity_world_ = R * (imu_to_body_ * sensors.imu.angular_velocity);
+}
+
 void MocapEstimator::writeState() {
   const RobotState& kin = kinematics_.state();
   const BaseKalmanFilter& fused = filter_.current();
@@ -99,11 +117,13 @@ void MocapEstimator::writeState() {
   state_.stance = kin.stance;
   state_.q = kin.q;
   state_.v = kin.v;
-  state_.q.head<3>() = fused.position();
-  state_.v.head<3>() = fused.velocity();
-  state_.com_position = fused.position();
-  state_.com_velocity = fused.velocity();
-  state_.model_com = kin.model_com - kin.kinematic_base_position + fused.position();
+  const Eigen::Vector3d base_position = fused.position() - imu_lever_world_;
+  const Eigen::Vector3d base_velocity = fused.velocity() - angular_velocity_world_.cross(imu_lever_world_);
+  state_.q.head<3>() = base_position;
+  state_.v.head<3>() = base_velocity;
+  state_.com_position = base_position;
+  state_.com_velocity = base_velocity;
+  state_.model_com = kin.model_com - kin.kinematic_base_position + base_position;
   state_.kinematic_base_position = kin.kinematic_base_position;
   state_.kinematic_base_velocity = kin.kinematic_base_velocity;
   state_.mocap_capture_time = capture_time;

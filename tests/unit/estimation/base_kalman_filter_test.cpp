@@ -26,6 +26,7 @@ struct Measurement {
 // minimiser of
 //   |x0 - m0|^2_{P0^-1} + sum_k |x_k - F_k x_{k-1}|^2_{Q_k^-1} + sum |z - H x_k|^2_{r^-1},
 // and the filter covariance the last diagonal block of the inverse normal matrix.
+// The acceleration input a_k enters the residual as x_k - F_k x_{k-1} - G_k a_k.
 TEST(BaseKalmanFilter, MatchesBatchWeightedLeastSquares) {
   const double q = 10.0;  // [m^2/s^3]
   const int N = 60;
@@ -41,6 +42,8 @@ TEST(BaseKalmanFilter, MatchesBatchWeightedLeastSquares) {
       measurements.push_back({k, 0, Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)), 0.02 * 0.02});
     }
   }
+  std::vector<Eigen::Vector3d> acceleration(N + 1, Eigen::Vector3d::Zero());  // [m/s^2] measured input
+  for (int k = 1; k <= N; ++k) acceleration[k] = 3.0 * Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng));
   const Eigen::Vector3d p0(0.3, -0.2, 0.9), v0(0.1, 0.0, -0.1);
   const double var_p0 = 0.5, var_v0 = 0.04;
 
@@ -48,7 +51,7 @@ TEST(BaseKalmanFilter, MatchesBatchWeightedLeastSquares) {
   filter.reset(p0, v0, var_p0, var_v0);
   std::size_t next = 0;
   for (int k = 1; k <= N; ++k) {
-    filter.predict(time[k] - time[k - 1]);
+    filter.predict(time[k] - time[k - 1], acceleration[k]);
     for (; next < measurements.size() && measurements[next].tick == k; ++next) {
       const Measurement& m = measurements[next];
       if (m.row == 0) filter.updatePosition(m.value, m.variance);
@@ -68,6 +71,8 @@ TEST(BaseKalmanFilter, MatchesBatchWeightedLeastSquares) {
     A << -Eigen::Matrix2d{{1.0, dt}, {0.0, 1.0}}, Eigen::Matrix2d::Identity();
     const Eigen::Matrix2d Qinv = (q * Eigen::Matrix2d{{dt * dt * dt / 3, dt * dt / 2}, {dt * dt / 2, dt}}).inverse();
     normal.block<4, 4>(2 * (k - 1), 2 * (k - 1)) += A.transpose() * Qinv * A;
+    const Eigen::Matrix<double, 2, 3> input = Eigen::Vector2d(dt * dt / 2, dt) * acceleration[k].transpose();
+    rhs.block<4, 3>(2 * (k - 1), 0) += A.transpose() * Qinv * input;
   }
   for (const Measurement& m : measurements) {
     normal(2 * m.tick + m.row, 2 * m.tick + m.row) += 1.0 / m.variance;
@@ -123,7 +128,7 @@ TEST(DelayedBaseFilter, DelayedPacketEqualsUndelayedOnTheTickGrid) {
     int compared = 0;
     for (int k = 1; k <= s.ticks; ++k) {
       const double t = k * s.dt;
-      for (DelayedBaseFilter* f : {&undelayed, &delayed}) f->advance(t, s.velocity[k], kVelocityVariance, Eigen::Matrix3d::Identity());
+      for (DelayedBaseFilter* f : {&undelayed, &delayed}) f->advance(t, Eigen::Vector3d::Zero(), s.velocity[k], kVelocityVariance, Eigen::Matrix3d::Identity());
       if (k % s.packet_ticks == 0) {
         const PositionMeasurement m{s.position[k], kPositionVariance};
         ASSERT_TRUE(undelayed.correct(t, std::span(&m, 1)));
@@ -171,7 +176,7 @@ TEST(DelayedBaseFilter, OffGridCaptureWithinTolerance) {
     exact.updateVelocity(s.velocity[k], kVelocityVariance);
     exact_history[k] = exact.state();
 
-    delayed.advance(t, s.velocity[k], kVelocityVariance, Eigen::Matrix3d::Identity());
+    delayed.advance(t, Eigen::Vector3d::Zero(), s.velocity[k], kVelocityVariance, Eigen::Matrix3d::Identity());
     const int captured = k - latency;
     if (captured > 0 && captured % s.packet_ticks == 0) {
       const PositionMeasurement m{s.position[captured], kPositionVariance};
@@ -194,7 +199,7 @@ TEST(DelayedBaseFilter, OffGridCaptureWithinTolerance) {
 TEST(DelayedBaseFilter, PacketOlderThanHistoryChangesNothing) {
   DelayedBaseFilter filter(10.0, 8);
   filter.reset(0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 1.0, 1.0, Eigen::Matrix3d::Identity());
-  for (int k = 1; k <= 20; ++k) filter.advance(k * 0.001, Eigen::Vector3d::Zero(), 0.01, Eigen::Matrix3d::Identity());
+  for (int k = 1; k <= 20; ++k) filter.advance(k * 0.001, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.01, Eigen::Matrix3d::Identity());
   const auto before = filter.current().state();
   const PositionMeasurement m{Eigen::Vector3d(1, 1, 1), 1e-6};
   EXPECT_FALSE(filter.correct(0.005, std::span(&m, 1)));  // oldest kept tick is 0.013 s
