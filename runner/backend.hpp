@@ -72,6 +72,10 @@ class StepBackend {
  public:
   virtual ~StepBackend() = default;
   virtual std::vector<LogColumn> columns() const = 0;
+  // Optional per-tick trace (trace.csv) for figures; empty: none. The runner
+  // passes its sink to setTrace() before run().
+  virtual std::vector<LogColumn> traceColumns() const { return {}; }
+  virtual void setTrace(LogSink* /*trace*/) {}
   // Runs the whole experiment (all seeds), streaming rows to `log`. Returns
   // the metrics; a stopped run returns the metrics of what was done.
   virtual Metrics run(LogSink& log, const RunControl& control) = 0;

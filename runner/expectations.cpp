@@ -34,6 +34,25 @@ std::vector<Verdict> evaluate(const Expectations& e, const Metrics& m) {
   if (e.ball_inside_feasible)
     check(out, m, "ball_inside_feasible", "analysis_ball_inside_feasible", Relation::equal,
           *e.ball_inside_feasible ? 1.0 : 0.0);
+  if (e.min_fall_step) check(out, m, "min_fall_step", "min_fall_step", Relation::at_least, *e.min_fall_step);
+  if (e.max_fall_step) {
+    // No seed fell: the metric is -1, which must not pass an upper bound.
+    check(out, m, "max_fall_step", "max_fall_step", Relation::at_most, *e.max_fall_step);
+    if (*m.find("max_fall_step") < 0.0) out.back().passed = false;
+  }
+  if (e.min_peak_lateral_velocity)
+    check(out, m, "min_peak_lateral_velocity", "min_peak_abs_ydot", Relation::at_least, *e.min_peak_lateral_velocity);
+  if (e.min_lateral_estimation_error)
+    check(out, m, "min_lateral_estimation_error", "min_lateral_estimation_error", Relation::at_least,
+          *e.min_lateral_estimation_error);
+  if (e.max_lateral_estimation_error)
+    check(out, m, "max_lateral_estimation_error", "max_lateral_estimation_error", Relation::at_most,
+          *e.max_lateral_estimation_error);
+  if (e.min_median_landing_error)
+    check(out, m, "min_median_landing_error", "min_median_landing_error", Relation::at_least,
+          *e.min_median_landing_error);
+  if (e.max_median_landing_error)
+    check(out, m, "max_median_landing_error", "median_landing_error", Relation::at_most, *e.max_median_landing_error);
   return out;
 }
 

@@ -63,10 +63,12 @@ struct LipConfig {
 
 struct LogConfig {
   int seeds = 1;  // per-step rows are written for the first `seeds` seeds only
+  int trace_every = 0;  // [ticks] backend sim: a trace.csv row every this many ticks (0: no trace)
 
   template <class V>
   void describe(V& v) {
     v.field("seeds", seeds, {.unit = "", .doc = "how many seeds (from the first) log every step to log.csv; metrics cover all", .min = 0.0, .max = 100000.0});
+    v.field("trace_every", trace_every, {.unit = "ticks", .doc = "backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none", .min = 0.0, .max = 1e6});
   }
 };
 
@@ -79,6 +81,14 @@ struct Expectations {
   std::optional<double> max_lateral_position;
   std::optional<double> max_step;
   std::optional<bool> ball_inside_feasible;
+  // Closed-loop claims (backend sim, paper Sec. VI).
+  std::optional<int> min_fall_step;
+  std::optional<int> max_fall_step;
+  std::optional<double> min_peak_lateral_velocity;
+  std::optional<double> min_lateral_estimation_error;
+  std::optional<double> max_lateral_estimation_error;
+  std::optional<double> min_median_landing_error;
+  std::optional<double> max_median_landing_error;
 
   template <class V>
   void describe(V& v) {
@@ -89,6 +99,13 @@ struct Expectations {
     v.field("max_lateral_position", max_lateral_position, {.unit = "m", .doc = "max |y| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
     v.field("max_step", max_step, {.unit = "m", .doc = "largest |p - x| over all steps and axes, at most", .min = 0.0, .max = 100.0});
     v.field("ball_inside_feasible", ball_inside_feasible, {.unit = "-", .doc = "the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false"});
+    v.field("min_fall_step", min_fall_step, {.unit = "", .doc = "sim: every seed that fell did so at this step or later (fails if none fell)", .min = 0.0, .max = 1e9});
+    v.field("max_fall_step", max_fall_step, {.unit = "", .doc = "sim: every seed that fell did so by this step (fails if none fell)", .min = 0.0, .max = 1e9});
+    v.field("min_peak_lateral_velocity", min_peak_lateral_velocity, {.unit = "m/s", .doc = "sim: peak |y velocity| through the completed steps, at least (worst seed: smallest)", .min = 0.0, .max = 100.0});
+    v.field("min_lateral_estimation_error", min_lateral_estimation_error, {.unit = "m", .doc = "sim: max |estimated - true base y| through the completed steps, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
+    v.field("max_lateral_estimation_error", max_lateral_estimation_error, {.unit = "m", .doc = "sim: max |estimated - true base y| through the completed steps, at most (largest over seeds)", .min = 0.0, .max = 100.0});
+    v.field("min_median_landing_error", min_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
+    v.field("max_median_landing_error", max_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at most (largest over seeds)", .min = 0.0, .max = 100.0});
   }
 };
 

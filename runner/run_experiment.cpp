@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
@@ -122,6 +123,11 @@ RunResult runExperiment(const RunOptions& options) {
   RunResult result;
   result.directory = dir.path();
   CsvLog log(dir.path() / "log.csv", backend->columns());
+  std::optional<CsvLog> trace;
+  if (const auto columns = backend->traceColumns(); !columns.empty()) {
+    trace.emplace(dir.path() / "trace.csv", columns);
+    backend->setTrace(&*trace);
+  }
   Progress progress(experiment.name, Progress::detect(options.quiet));
   {
     InterruptScope interrupt;
@@ -131,6 +137,7 @@ RunResult runExperiment(const RunOptions& options) {
     result.metrics = backend->run(log, control);
     progress.finish();
     log.close();
+    if (trace) trace->close();
     const bool interrupted = interruptFlag().load();
     result.status = interrupted ? RunStatus::interrupted : RunStatus::completed;
   }

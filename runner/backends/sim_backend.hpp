@@ -101,11 +101,14 @@ class SimStepBackend final : public StepBackend {
   explicit SimStepBackend(const Experiment& experiment);
   ~SimStepBackend() override;
   std::vector<LogColumn> columns() const override;
+  std::vector<LogColumn> traceColumns() const override;  // when log.trace_every > 0
+  void setTrace(LogSink* trace) override { trace_ = trace; }
   Metrics run(LogSink& log, const RunControl& control) override;
 
  private:
   struct Setup;
   std::unique_ptr<Setup> setup_;
+  LogSink* trace_ = nullptr;
 };
 
 }  // namespace pab::runner

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "backends/sim_backend.hpp"
+#include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 #include "control/fall_detector.hpp"
 #include "control/step_metrics.hpp"
@@ -12,6 +13,7 @@
 #include "estimation/estimator.hpp"
 #include "experiment.hpp"
 #include "model/urdf_loader.hpp"
+#include "planner/uncertainty.hpp"
 #include "robot_config.hpp"
 
 namespace pab::runner {
@@ -87,6 +89,25 @@ std::vector<LogColumn> SimStepBackend::columns() const {
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"}};
 }
 
+std::vector<LogColumn> SimStepBackend::traceColumns() const {
+  if (setup_->experiment.log.trace_every <= 0) return {};
+  return {{"seed", "", "seed of this row"},
+          {"t", "s", "time since start"},
+          {"phase", "", "walking phase (control::WalkPhase)"},
+          {"x", "m", "true base x"},
+          {"y", "m", "true base y"},
+          {"vx", "m/s", "true base x velocity"},
+          {"vy", "m/s", "true base y velocity"},
+          {"est_x", "m", "estimated base x (what the planner sees)"},
+          {"est_y", "m", "estimated base y"},
+          {"est_vx", "m/s", "estimated base x velocity"},
+          {"est_vy", "m/s", "estimated base y velocity"},
+          {"kin_x", "m", "kinematics-only base x (Fig. 6)"},
+          {"kin_y", "m", "kinematics-only base y"},
+          {"kin_vx", "m/s", "kinematics-only base x velocity"},
+          {"kin_vy", "m/s", "kinematics-only base y velocity"}};
+}
+
 Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   const Setup& s = *setup_;
   const Experiment& e = s.experiment;
@@ -103,8 +124,15 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
   double worst_median_estimated = 0.0;
   double first_fall_time = -1.0, first_fall_step = -1.0;
+  double min_fall_step = -1.0, max_fall_step = -1.0;
+  double min_peak_ydot = std::numeric_limits<double>::infinity(), max_estimation = 0.0;
+  double min_estimation = std::numeric_limits<double>::infinity(), min_median = std::numeric_limits<double>::infinity();
+  double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
+  double nominal_landing = 0.0, high_landing = 0.0;
   long qp_failures = 0, qp_solved = 0;
   std::vector<double> row(columns().size());
+  std::vector<double> trace_row(traceColumns().size());
+  const double release = s.controller.state_machine.startup.release_time;
   for (int k = 0; k < e.seeds && !control.stopRequested(); ++k) {
     SimBackendParams sp = s.sim;
     sp.sim.seed = e.seed + static_cast<std::uint64_t>(k);
@@ -121,13 +149,27 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     SensorData sensors = backend.makeSensorData();
     control::FallDetector fall;
     control::StepMetrics metrics;
-    const double until = s.controller.state_machine.startup.release_time + kStepTimeBound * e.steps;
+    const double until = release + kStepTimeBound * e.steps;
+    SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);
+    const bool traced = trace_ != nullptr && k < e.log.seeds;
+    long tick = 0;
     while (backend.simulator().time() < until && !control.stopRequested()) {
       backend.read(sensors);
       backend.write(controller.update(sensors));
+      const estimation::RobotState& est = controller.state();
+      const sim::GroundTruth& before = backend.simTruth();  // the state the estimate is for
+      if (sensors.time >= release) stats.tick(before.q[1], before.v[1], est.q[1], est.v[1]);
+      if (traced && tick++ % e.log.trace_every == 0) {
+        trace_row = {static_cast<double>(e.seed) + k, sensors.time, static_cast<double>(controller.phase().phase),
+                     before.q[0], before.q[1], before.v[0], before.v[1], est.q[0], est.q[1], est.v[0], est.v[1],
+                     est.kinematic_base_position.x(), est.kinematic_base_position.y(),
+                     est.kinematic_base_velocity.x(), est.kinematic_base_velocity.y()};
+        trace_->row(trace_row);
+      }
       backend.advance();
       const sim::GroundTruth& truth = backend.simTruth();
       if (controller.stepCompleted()) {
+        stats.stepCompleted();
         const control::StepRecord& r = controller.lastStep();
         metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
                     truth.v.head<2>());
@@ -159,6 +201,25 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
       first_fall_time = fall.status().time;
       first_fall_step = static_cast<double>(fall.status().step);
     }
+    if (fall.status().fallen) {
+      const double at = static_cast<double>(fall.status().step);
+      min_fall_step = min_fall_step < 0.0 ? at : std::min(min_fall_step, at);
+      max_fall_step = std::max(max_fall_step, at);
+    }
+    min_peak_ydot = std::min(min_peak_ydot, stats.peakLateralVelocity());
+    max_estimation = std::max(max_estimation, stats.maxLateralEstimationError());
+    min_estimation = std::min(min_estimation, stats.maxLateralEstimationError());
+    min_median = std::min(min_median, summary.median_landing_error);
+    nominal_observation = std::max(nominal_observation, stats.observationErrorQuantile(kNominalQuantile));
+    high_observation = std::max(high_observation, stats.observationErrorQuantile(kHighQuantile));
+    max_observation = std::max(max_observation, stats.maxObservationError());
+    {
+      std::vector<double> landing;
+      for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i)
+        landing.push_back(metrics.samples()[i].landing_error);
+      nominal_landing = std::max(nominal_landing, quantile(landing, kNominalQuantile));
+      high_landing = std::max(high_landing, quantile(landing, kHighQuantile));
+    }
     max_ydot = std::max(max_ydot, summary.max_lateral_velocity);
     worst_median = std::max(worst_median, summary.median_landing_error);
     worst_median_estimated = std::max(worst_median_estimated, summary.median_landing_error_estimated);
@@ -183,6 +244,29 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("wbdc_failures", static_cast<double>(qp_failures));
   m.set("first_fall_step", first_fall_step);
   m.set("first_fall_time", first_fall_time);
+  m.set("min_fall_step", min_fall_step);
+  m.set("max_fall_step", max_fall_step);
+  m.set("min_peak_abs_ydot", seeds_run > 0 ? min_peak_ydot : 0.0);
+  m.set("max_lateral_estimation_error", max_estimation);
+  m.set("min_lateral_estimation_error", seeds_run > 0 ? min_estimation : 0.0);
+  m.set("min_median_landing_error", seeds_run > 0 ? min_median : 0.0);
+  // The paper's analysis fed with what this run measured (Sec. VI: "with a
+  // state observation error of 2 mm and nominal foot landing locations of
+  // 0.015 m, our uncertainty analysis predicts a stable walking behavior"):
+  // nominal = median over the walking ticks / steps (sim_seed_stats.hpp), worst
+  // seed; the ball fed with the 90th percentiles is reported beside it.
+  m.set("nominal_observation_error", nominal_observation);
+  m.set("p90_observation_error", high_observation);
+  m.set("max_observation_error", max_observation);
+  m.set("nominal_landing_error", nominal_landing);
+  m.set("p90_landing_error", high_landing);
+  const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(uncertaintyParams(e));
+  const planner::BallBounds ball = planner::ballBounds(analysis, {nominal_observation, nominal_landing});
+  const planner::BallBounds high_ball = planner::ballBounds(analysis, {high_observation, high_landing});
+  m.set("analysis_ball_radius", ball.radius);
+  m.set("analysis_p90_ball_radius", high_ball.radius);
+  m.set("analysis_feasible_radius", analysis.feasible.recursive_inscribed_radius);
+  m.set("analysis_ball_inside_feasible", ball.radius <= analysis.feasible.recursive_inscribed_radius ? 1.0 : 0.0);
   return m;
 }
 

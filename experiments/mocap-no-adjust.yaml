@@ -1,0 +1,14 @@
+# Ablation, the fourth corner of the 2 x 2: MoCap fusion without Eq. 31.
+# Reported, no claim from the paper (Sec. V-C argues Eq. 31 is needed).
+extends: case2
+description: "Mercury sim, ablation: MoCap fusion without Eq. 31"
+steps: 30
+sim:
+  swing_adjustment: false
+  skip_steps: 0
+expect:
+  min_steps: ~
+  max_median_landing_error: ~
+  max_lateral_estimation_error: ~
+  max_lateral_velocity: ~
+  ball_inside_feasible: ~

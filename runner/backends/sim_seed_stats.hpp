@@ -1,0 +1,66 @@
+#pragma once
+// Per-seed statistics of a closed-loop run that the paper's claims are about
+// (Sec. VI, Fig. 7), from ground truth and the estimate, tick by tick:
+//  - the peak lateral base velocity (Fig. 7(a): case 1 over 0.5 m/s);
+//  - the lateral estimation error (Fig. 7(c): case 1 over 0.05 m);
+//  - the planner's observation error |(y, ydot)_est - (y, ydot)_true|, the
+//    delta of Eq. 19, as nominal (median), 90th percentile and maximum.
+// A tick counts only once the step it belongs to completes: the motion of a
+// fall (after the last touch-down) is not the walking the claims describe.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace pab::runner {
+
+// q-quantile (0..1) by nearest rank; NaN entries ignored; 0 when empty.
+inline double quantile(std::vector<double> values, double q) {
+  std::erase_if(values, [](double v) { return std::isnan(v); });
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - (q > 0.0 ? 1 : 0);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+// The paper's "nominal" error is a typical value (Sec. VI: landing errors
+// "typically less than 0.015 m", "nominal foot landing locations of 0.015 m"
+// fed to the analysis): the median. The 90th percentile is reported beside it.
+inline constexpr double kNominalQuantile = 0.5;
+inline constexpr double kHighQuantile = 0.9;
+
+class SeedStats {
+ public:
+  explicit SeedStats(std::size_t expected_ticks) { pending_observation_.reserve(1024), observation_.reserve(expected_ticks); }
+
+  // One tick of walking (after release): true and estimated base y, ydot.
+  void tick(double y, double ydot, double est_y, double est_ydot) {
+    pending_peak_velocity_ = std::max(pending_peak_velocity_, std::abs(ydot));
+    pending_estimation_error_ = std::max(pending_estimation_error_, std::abs(est_y - y));
+    pending_observation_.push_back(std::hypot(est_y - y, est_ydot - ydot));
+  }
+  // A step completed: the ticks since the last one count.
+  void stepCompleted() {
+    peak_velocity_ = std::max(peak_velocity_, pending_peak_velocity_);
+    estimation_error_ = std::max(estimation_error_, pending_estimation_error_);
+    observation_.insert(observation_.end(), pending_observation_.begin(), pending_observation_.end());
+    pending_observation_.clear();
+    pending_peak_velocity_ = pending_estimation_error_ = 0.0;
+  }
+
+  double peakLateralVelocity() const { return peak_velocity_; }         // [m/s]
+  double maxLateralEstimationError() const { return estimation_error_; }  // [m]
+  double observationErrorQuantile(double q) const { return quantile(observation_, q); }
+  double maxObservationError() const {
+    return observation_.empty() ? 0.0 : *std::max_element(observation_.begin(), observation_.end());
+  }
+
+ private:
+  double peak_velocity_ = 0.0, estimation_error_ = 0.0;
+  double pending_peak_velocity_ = 0.0, pending_estimation_error_ = 0.0;
+  std::vector<double> pending_observation_, observation_;
+};
+
+}  // namespace pab::runner

@@ -1,0 +1,306 @@
+#include "reproduce.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "figures.hpp"
+#include "run_directory.hpp"
+#include "run_experiment.hpp"
+
+extern char** environ;
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+// Longest first, so two jobs finish together. `args` follow the binary.
+struct Job {
+  std::string name;
+  std::vector<std::string> args;
+};
+
+std::vector<Job> jobs(const fs::path& runs) {
+  auto run = [&](const char* name) {
+    return Job{name, {"run", name, "--out", (runs / name).string(), "--quiet"}};
+  };
+  return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
+          run("kinematics-adjust"), run("mocap-no-adjust"), run("case1"), run("lip-case2"), run("lip-case1"),
+          Job{"uncertainty", {"analyze", "uncertainty", "--out", (runs / "uncertainty").string()}}};
+}
+
+// What each asserted expectation means in the paper's words.
+struct ClaimText {
+  const char* claim;
+  const char* paper;
+};
+const std::map<std::string, ClaimText>& claimTexts() {
+  static const std::map<std::string, ClaimText> texts{
+      {"case1:expect.max_survival_rate", {"case 1 falls (kinematics only, no Eq. 31)", "falls"}},
+      {"case1:expect.min_fall_step", {"case 1 falls at step, at least", "after 6 steps"}},
+      {"case1:expect.max_fall_step", {"case 1 falls at step, at most", "after 6 steps"}},
+      {"case1:expect.min_peak_lateral_velocity", {"case 1 peak lateral velocity before the fall [m/s]", "over 0.5"}},
+      {"case1:expect.min_lateral_estimation_error", {"case 1 lateral estimation error [m]", "over 0.05, up to 0.1"}},
+      {"case1:expect.ball_inside_feasible", {"analysis fed with case 1's errors: ball inside the feasible set", "no"}},
+      {"case2:expect.min_steps", {"case 2 steps without a fall (MoCap fusion, Eq. 31)", "50-step run"}},
+      {"case2:expect.max_median_landing_error", {"case 2 median landing error [m]", "nominally < 0.015"}},
+      {"case2:expect.max_lateral_estimation_error", {"case 2 lateral estimation error [m]", "2 mm (MoCap)"}},
+      {"case2:expect.ball_inside_feasible", {"analysis fed with case 2's errors: ball inside the feasible set", "yes"}},
+      {"case2:expect.max_lateral_velocity",
+       {"case 2 max lateral velocity after step 10 [m/s] (regression bound 0.25)", "within 0.1"}},
+      {"case1-seeds:expect.max_survival_rate", {"case 1 over 20 seeds: fraction that survives", "fails"}},
+      {"case2-seeds:expect.min_survival_rate", {"case 2 over 20 seeds: fraction that balances 50 steps", "balances"}},
+      {"lip-case1:expect.max_survival_rate", {"LIP, case 1 errors (0.03 / 0.045): fraction surviving 1000 steps", "-"}},
+      {"lip-case1:expect.ball_inside_feasible", {"analysis, case 1 errors 0.03 / 0.045: ball inside", "no (Fig. 5b)"}},
+      {"lip-case2:expect.min_steps", {"LIP, case 2 errors (0.002 / 0.015): steps of every seed", "-"}},
+      {"lip-case2:expect.min_survival_rate", {"LIP, case 2 errors: fraction surviving 1000 steps", "-"}},
+      {"lip-case2:expect.max_lateral_velocity", {"LIP, case 2 errors: max lateral velocity [m/s]", "-"}},
+      {"lip-case2:expect.ball_inside_feasible", {"analysis, case 2 errors 0.002 / 0.015: ball inside", "yes (Fig. 5b)"}},
+  };
+  return texts;
+}
+
+// Paper figures the experiments do not assert, because PAB does not reach
+// them: measured and shown, never hidden, never counted as a pass.
+struct Deviation {
+  const char* run;
+  const char* metric;
+  const char* claim;
+  const char* paper;
+  double low, high;  // the paper's band
+};
+constexpr Deviation kDeviations[] = {
+    {"case2", "max_abs_ydot", "case 2 max lateral velocity at the switches after step 10 [m/s]", "within 0.1", 0.0, 0.1},
+    {"case1", "median_landing_error", "case 1 median landing error [m]", "0.01 to 0.05", 0.01, 0.05},
+};
+
+std::string format(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+Json readJson(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("reproduce: missing " + path.string());
+  return Json::parse(in);
+}
+
+// Runs the jobs, `parallel` at a time; each child's output goes to runs/<name>.log.
+void runJobs(const std::vector<Job>& list, const ReproduceOptions& o, const fs::path& runs,
+             std::chrono::steady_clock::time_point start) {
+  std::map<pid_t, std::string> running;
+  std::size_t next = 0, done = 0;
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  while (done < list.size()) {
+    while (next < list.size() && static_cast<int>(running.size()) < o.jobs) {
+      const Job& job = list[next++];
+      std::vector<std::string> argv_strings{o.self};
+      argv_strings.insert(argv_strings.end(), job.args.begin(), job.args.end());
+      std::vector<char*> argv;
+      for (std::string& a : argv_strings) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      posix_spawn_file_actions_t actions;
+      posix_spawn_file_actions_init(&actions);
+      const std::string log = (runs / (job.name + ".log")).string();
+      posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_adddup2(&actions, 1, 2);
+      pid_t pid = 0;
+      const int rc = posix_spawn(&pid, o.self.c_str(), &actions, nullptr, argv.data(), environ);
+      posix_spawn_file_actions_destroy(&actions);
+      if (rc != 0) throw std::runtime_error("reproduce: cannot start " + o.self);
+      running[pid] = job.name;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) throw std::runtime_error("reproduce: waitpid failed");
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const std::string name = it->second;
+    running.erase(it);
+    ++done;
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (code == 130) throw std::runtime_error("reproduce: interrupted");
+    // 0: passed, 1: an expectation failed (a verdict in the table); anything else is a broken run.
+    if (code != 0 && code != 1)
+      throw std::runtime_error("reproduce: " + name + " exited " + std::to_string(code) + ", see " +
+                               (runs / (name + ".log")).string());
+    if (!o.quiet)
+      std::fprintf(stderr, "reproduce: %-18s done (%zu/%zu, %.0f s)\n", name.c_str(), done, list.size(), elapsed());
+  }
+}
+
+// Touch-down time of `step` in a sim run's log.csv (column 3), or NaN.
+double stepTime(const fs::path& log, int step) {
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string seed, s, t;
+    std::getline(row, seed, ',');
+    std::getline(row, s, ',');
+    std::getline(row, t, ',');
+    if (std::stoi(s) == step) return std::stod(t);
+  }
+  return std::nan("");
+}
+
+std::string quoted(const fs::path& p) {
+  std::string out = "'";
+  for (char c : p.string()) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Fig. 6 and 7 from the traces (trace.csv columns, 1-based: 2 t, 4 x, 5 y,
+// 7 vy, 9 est_y, 11 est_vy, 13 kin_y, 15 kin_vy).
+void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, double release) {
+  const fs::path fig = out / "figures";
+  fs::create_directories(fig);
+  const fs::path t1 = runs / "case1" / "trace.csv", t2 = runs / "case2" / "trace.csv";
+  const double fall = case1["metrics"].value("first_fall_time", -1.0);
+  const double a0 = release, a1 = fall > 0.0 ? fall : release + 2.0;
+  const double b0 = stepTime(runs / "case2" / "log.csv", 20), b1 = stepTime(runs / "case2" / "log.csv", 24);
+  std::ostringstream s;
+  s << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset grid\nset key top right\n";
+  s << "set output " << quoted(fig / "fig6a_base_position.png") << "\n"
+    << "set title 'Fig. 6(a) case 2: lateral base position, kinematics vs truth'\n"
+    << "set xlabel 'time [s]'\nset ylabel 'y [m]'\n"
+    << "plot " << quoted(t2) << " every ::1 using 2:5 with lines lw 2 title 'true', '' every ::1 using 2:13 with lines title 'kinematics only', '' every ::1 using 2:9 with lines dt 2 title 'fused (MoCap)'\n";
+  s << "set output " << quoted(fig / "fig6b_base_velocity.png") << "\n"
+    << "set title 'Fig. 6(b) case 2: lateral base velocity, kinematics vs truth'\n"
+    << "set xlabel 'time [s]'\nset ylabel 'ydot [m/s]'\nset xrange [" << release + 5.0 << ":" << release + 8.0 << "]\n"
+    << "plot " << quoted(t2) << " every ::1 using 2:7 with lines lw 2 title 'true', '' every ::1 using 2:15 with lines title 'kinematics only', '' every ::1 using 2:11 with lines dt 2 title 'fused (MoCap)'\n"
+    << "unset xrange\n";
+  s << "set output " << quoted(fig / "fig7a_case1_phase.png") << "\n"
+    << "set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'\n"
+    << "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\n"
+    << "plot " << quoted(t1) << " every ::1 using ($2>=" << a0 << " && $2<=" << a1 << " ? $5 : NaN):7 with lines title 'true base'\n";
+  s << "set output " << quoted(fig / "fig7b_case2_phase.png") << "\n"
+    << "set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'\n"
+    << "plot " << quoted(t2) << " every ::1 using ($2>=" << b0 << " && $2<=" << b1 << " ? $5 : NaN):7 with lines title 'true base'\n";
+  s << "set output " << quoted(fig / "fig7c_estimation_error.png") << "\n"
+    << "set title 'Fig. 7(c): lateral base estimation error'\n"
+    << "set xlabel 'time [s]'\nset ylabel 'estimate - true y [m]'\n"
+    << "plot " << quoted(t1) << " every ::1 using 2:($13-$5) with lines title 'case 1: kinematics (used)', "
+    << quoted(t2) << " every ::1 using 2:($13-$5) with lines title 'case 2: kinematics (not used)', "
+    << quoted(t2) << " every ::1 using 2:($9-$5) with lines lw 2 title 'case 2: fused (used)'\n";
+  s << "set output " << quoted(fig / "fig7d_case2_position.png") << "\n"
+    << "set title 'Fig. 7(d) case 2: base position'\n"
+    << "set xlabel 'time [s]'\nset ylabel 'position [m]'\n"
+    << "plot " << quoted(t2) << " every ::1 using 2:4 with lines title 'x', '' every ::1 using 2:5 with lines title 'y'\n";
+  fs::path gp = fig / "figures.gp";
+  std::ofstream(gp) << s.str();
+  runGnuplot(s.str());
+  for (const char* png : {"fig5a_phase.png", "fig5b_uncertainty.png"}) {
+    const fs::path from = runs / "uncertainty" / "figures" / png;
+    if (fs::exists(from)) fs::copy_file(from, fig / png, fs::copy_options::overwrite_existing);
+  }
+}
+
+}  // namespace
+
+ReproduceResult reproducePaper(const ReproduceOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (o.jobs < 1) throw std::invalid_argument("reproduce: --jobs must be >= 1");
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "reproduce-%Y%m%dT%H%M%SZ", std::gmtime(&t));
+  const RunDirectory dir = RunDirectory::createNamed(o.root, stamp, o.out);
+  const fs::path runs = dir.path() / "runs";
+  fs::create_directories(runs);
+
+  const std::vector<Job> list = jobs(runs);
+  runJobs(list, o, runs, start);
+
+  std::map<std::string, Json> summaries;
+  for (const Job& job : list)
+    if (job.name != "uncertainty") summaries[job.name] = readJson(runs / job.name / "summary.json");
+
+  Json claims = Json::array();
+  bool passed = true;
+  std::ostringstream table;
+  table << "| claim | paper | measured | verdict |\n|---|---|---|---|\n";
+  for (const char* run : {"case1", "case2", "case1-seeds", "case2-seeds", "lip-case1", "lip-case2"}) {
+    for (const Json& v : summaries[run]["expectations"]) {
+      const std::string key = std::string(run) + ":" + v["key"].get<std::string>();
+      const auto text = claimTexts().find(key);
+      const std::string claim = text != claimTexts().end() ? text->second.claim : key;
+      const std::string paper = text != claimTexts().end() ? text->second.paper : "-";
+      const bool ok = v["passed"].get<bool>();
+      passed = passed && ok;
+      const std::string measured = format(v["value"].get<double>()) + " (" + v["relation"].get<std::string>() +
+                                   " " + format(v["limit"].get<double>()) + ")";
+      table << "| " << claim << " | " << paper << " | " << measured << " | " << (ok ? "pass" : "FAIL") << " |\n";
+      claims.push_back({{"run", run}, {"key", v["key"]}, {"claim", claim}, {"paper", paper},
+                        {"value", v["value"]}, {"relation", v["relation"]}, {"limit", v["limit"]},
+                        {"verdict", ok ? "pass" : "fail"}});
+    }
+  }
+  for (const Deviation& d : kDeviations) {
+    const double value = summaries[d.run]["metrics"].value(d.metric, std::nan(""));
+    const bool within = value >= d.low && value <= d.high;
+    table << "| " << d.claim << " | " << d.paper << " | " << format(value) << " | "
+          << (within ? "matches (not asserted)" : "deviation (not asserted)") << " |\n";
+    claims.push_back({{"run", d.run}, {"key", d.metric}, {"claim", d.claim}, {"paper", d.paper},
+                      {"value", value}, {"verdict", within ? "matches" : "deviation"}});
+  }
+
+  // The 2 x 2 and the oracle row, as measured (no claims).
+  std::ostringstream ablation;
+  ablation << "| experiment | steps | fell at step | median landing error [m] | max lateral velocity after step 10 [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|\n";
+  Json rows = Json::object();
+  for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
+    const Json& m = summaries[run]["metrics"];
+    ablation << "| " << run << " | " << format(m.value("min_steps_completed", 0.0)) << " | "
+             << format(m.value("first_fall_step", -1.0)) << " | " << format(m.value("median_landing_error", 0.0))
+             << " | " << format(m.value("max_abs_ydot", 0.0)) << " | "
+             << format(m.value("max_lateral_estimation_error", 0.0)) << " |\n";
+    rows[run] = m;
+  }
+
+  const double release = summaries["case2"]["metrics"].value("release_time", 4.5);
+  if (o.figures) drawFigures(dir.path(), runs, summaries["case1"], release);
+
+  ReproduceResult result;
+  result.directory = dir.path();
+  result.table = table.str();
+  result.passed = passed;
+  result.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  Json summary;
+  summary["passed"] = passed;
+  summary["claims"] = claims;
+  summary["runs"] = rows;
+  for (const char* run : {"case1-seeds", "case2-seeds", "lip-case1", "lip-case2"}) summary["runs"][run] = summaries[run]["metrics"];
+  dir.writeJson("summary.json", summary);
+
+  std::ostringstream report;
+  report << "# PAB reproduction of Kim et al. 2018\n\n"
+         << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << " jobs). "
+         << "Every run is in `runs/`; `summary.json` has the numbers.\n\n## Claims\n\n"
+         << result.table << "\n## The 2 x 2 and the oracle\n\n" << ablation.str() << "\n## Figures\n\n";
+  for (const char* f : {"fig5a_phase", "fig5b_uncertainty", "fig6a_base_position", "fig6b_base_velocity",
+                        "fig7a_case1_phase", "fig7b_case2_phase", "fig7c_estimation_error", "fig7d_case2_position"})
+    report << "![" << f << "](figures/" << f << ".png)\n";
+  dir.writeAtomic("report.md", report.str());
+  result.table += "\n" + ablation.str();
+  return result;
+}
+
+}  // namespace pab::runner
