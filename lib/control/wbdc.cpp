@@ -134,11 +134,11 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
   if (result.status != WbdcStatus::kOk) return result;
   const int nv = nv_;
 
-  // Dynamics: A (rotor inertia included) and b + g; then the kinematics with
-  // velocities that the contact Jacobians and Jdot v need.
-  A_ = model::crba(model_, data_, input.q);
-  h_ = model::nonlinearEffects(model_, data_, input.q, input.v);
+  // One kinematics pass with velocities (the contact Jacobians and Jdot v
+  // need them), shared by A (rotor inertia included) and b + g.
   model::forwardKinematics(model_, data_, input.q, input.v);
+  A_ = model::crbaFromKinematics(model_, data_);
+  h_ = model::nonlinearEffectsFromKinematics(model_, data_, input.v);
 
   // Zero the contact block of the QP before refilling it (sizes change with
   // the contact set).

@@ -6,6 +6,10 @@ namespace pab::model {
 
 const Eigen::MatrixXd& crba(const Model& model, Data& data, ConstVectorRef q) {
   forwardKinematics(model, data, q);
+  return crbaFromKinematics(model, data);
+}
+
+const Eigen::MatrixXd& crbaFromKinematics(const Model& model, Data& data) {
   Eigen::MatrixXd& A = data.massMatrix;
   const std::size_t bodyCount = model.bodies.size();
   for (std::size_t b = 0; b < bodyCount; ++b) data.compositeInertias[b] = data.worldInertias[b];

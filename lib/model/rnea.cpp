@@ -7,11 +7,10 @@ namespace pab::model {
 namespace {
 
 // One recursion for all variants; the flags drop the terms that are zero so
-// gravityForces and coriolisCentrifugal cost no more than they need.
+// gravityForces and coriolisCentrifugal cost no more than they need. Reads
+// the placements, subspaces and world inertias of the last forwardKinematics.
 template <bool WithVelocity, bool WithAcceleration, bool WithGravity>
-void inverseDynamics(const Model& model, Data& data, ConstVectorRef q, const double* v,
-                     const double* a, Eigen::VectorXd& tau) {
-  forwardKinematics(model, data, q);
+void inverseDynamics(const Model& model, Data& data, const double* v, const double* a, Eigen::VectorXd& tau) {
   const Eigen::Vector3d& p = data.bodyPlacements[0].translation;
 
   // Base motion, world origin: v_O = v_world + p x w; a_O = dv_world/dt +
@@ -69,24 +68,32 @@ void inverseDynamics(const Model& model, Data& data, ConstVectorRef q, const dou
 
 const Eigen::VectorXd& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
                             ConstVectorRef a) {
-  inverseDynamics<true, true, true>(model, data, q, v.data(), a.data(), data.tau);
+  forwardKinematics(model, data, q);
+  inverseDynamics<true, true, true>(model, data, v.data(), a.data(), data.tau);
   return data.tau;
 }
 
 const Eigen::VectorXd& nonlinearEffects(const Model& model, Data& data, ConstVectorRef q,
                                         ConstVectorRef v) {
-  inverseDynamics<true, false, true>(model, data, q, v.data(), nullptr, data.nonlinearEffects);
+  forwardKinematics(model, data, q);
+  return nonlinearEffectsFromKinematics(model, data, v);
+}
+
+const Eigen::VectorXd& nonlinearEffectsFromKinematics(const Model& model, Data& data, ConstVectorRef v) {
+  inverseDynamics<true, false, true>(model, data, v.data(), nullptr, data.nonlinearEffects);
   return data.nonlinearEffects;
 }
 
 const Eigen::VectorXd& coriolisCentrifugal(const Model& model, Data& data, ConstVectorRef q,
                                            ConstVectorRef v) {
-  inverseDynamics<true, false, false>(model, data, q, v.data(), nullptr, data.coriolis);
+  forwardKinematics(model, data, q);
+  inverseDynamics<true, false, false>(model, data, v.data(), nullptr, data.coriolis);
   return data.coriolis;
 }
 
 const Eigen::VectorXd& gravityForces(const Model& model, Data& data, ConstVectorRef q) {
-  inverseDynamics<false, false, true>(model, data, q, nullptr, nullptr, data.gravity);
+  forwardKinematics(model, data, q);
+  inverseDynamics<false, false, true>(model, data, nullptr, nullptr, data.gravity);
   return data.gravity;
 }
 

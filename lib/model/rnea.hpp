@@ -15,6 +15,9 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, ConstVectorRef q, Co
 // b + g (rnea with a = 0) -> data.nonlinearEffects.
 const Eigen::VectorXd& nonlinearEffects(const Model& model, Data& data, ConstVectorRef q,
                                         ConstVectorRef v);
+// b + g from the placements of the last forwardKinematics on `data` (no
+// kinematics pass of its own), for callers that already ran it at this q.
+const Eigen::VectorXd& nonlinearEffectsFromKinematics(const Model& model, Data& data, ConstVectorRef v);
 // b alone (Coriolis and centrifugal; no gravity) -> data.coriolis.
 const Eigen::VectorXd& coriolisCentrifugal(const Model& model, Data& data, ConstVectorRef q,
                                            ConstVectorRef v);
