@@ -110,10 +110,12 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
     null_space_.noalias() -= pinv.result() * Jc;
   }
 
-  // J_b, one row per posture task row.
+  // J_b, one row per posture task row (rows of one frame share its Jacobian).
+  int jacobian_frame = -1;
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const Row& r = rows_[i];
-    model::frameJacobian(model_, data_, r.frame, frame_jacobian_);
+    if (r.frame != jacobian_frame) model::frameJacobian(model_, data_, r.frame, frame_jacobian_);
+    jacobian_frame = r.frame;
     const int source = r.axis == PostureAxis::Height ? 2 : r.axis == PostureAxis::Roll ? 3 : 4;
     task_jacobian_.row(static_cast<Eigen::Index>(i)) = frame_jacobian_.row(source);
   }

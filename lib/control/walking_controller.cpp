@@ -109,7 +109,15 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
   leg_scratch_.setZero();  // scratch again: the start posture is stored in q_start_posture_
 }
 
-Eigen::Vector3d WalkingController::footWorld(Side side) { return footPosition(data_, biped_.leg(side)); }
+Eigen::Vector3d WalkingController::footWorld(Side side) {
+  // Only the swing start, the plan and the touch-down read the feet: the
+  // kinematics of this tick's state runs on the first of them.
+  if (!kinematics_fresh_) {
+    model::forwardKinematics(model_, data_, estimator_.state().q);
+    kinematics_fresh_ = true;
+  }
+  return footPosition(data_, biped_.leg(side));
+}
 
 double WalkingController::groundHeight(Side stance) { return footWorld(stance).z(); }
 
@@ -181,7 +189,7 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   if (!started_ || restart) estimator_.reset(sensors, toStance(out.stance));
   if (restart) estimator_restarted_ = true;
   const estimation::RobotState& state = estimator_.update(sensors, toStance(out.stance));
-  model::forwardKinematics(model_, data_, state.q);
+  kinematics_fresh_ = false;  // data_ is refreshed by footWorld when needed
   const auto q_joints = state.q.tail(nj);
   const auto v_joints = state.v.tail(nj);
   step_completed_ = false;

@@ -114,6 +114,7 @@ class WalkingController {
   std::array<int, 2> abduction_in_leg_{};  // index of the abduction joint in the leg's joint list
   std::array<int, 2> hip_in_leg_{};
 
+  bool kinematics_fresh_ = false;  // data_ holds this tick's forward kinematics
   bool started_ = false;
   bool target_set_ = false;
   bool estimator_restarted_ = false;
