@@ -48,6 +48,16 @@ void rotate_columns(Eigen::MatrixXd& M, int n, int i, int k, const Givens& G) {
   }
 }
 
+// True when every entry below the diagonal is +0.0 (the only zeros for which
+// the general Cholesky recursion yields exactly +0.0 in L).
+bool lower_triangle_is_zero(const Eigen::Ref<const Eigen::MatrixXd>& G) {
+  const Eigen::Index n = G.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 1; i < n; ++i)
+      if (G(i, j) != 0.0 || std::signbit(G(i, j))) return false;
+  return true;
+}
+
 }  // namespace
 
 Solution::Solution(const Capacity& capacity)
@@ -101,6 +111,22 @@ Status GoldfarbIdnaniSolver::check_input(const Eigen::Ref<const Eigen::MatrixXd>
 
 bool GoldfarbIdnaniSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& G) {
   const int n = n_;
+  if (lower_triangle_is_zero(G)) {
+    // Diagonal G (weighted least squares, e.g. the WBDC's QP): the recursions
+    // below reduce to L = sqrt(diag G), J = 1/L with -0.0 above the diagonal
+    // (their -(+0)/L), written directly so both paths give the same bits.
+    for (int j = 0; j < n; ++j) {
+      if (!(G(j, j) > kPivotTol * std::abs(G(j, j)))) return false;
+      L_(j, j) = std::sqrt(G(j, j));
+      for (int i = j + 1; i < n; ++i) L_(i, j) = 0.0;
+    }
+    for (int c = 0; c < n; ++c) {
+      for (int i = 0; i < c; ++i) J_(c, i) = 0.0;
+      J_(c, c) = 1.0 / L_(c, c);
+      for (int i = c + 1; i < n; ++i) J_(c, i) = -0.0;
+    }
+    return true;
+  }
   // Cholesky, column by column (only the lower triangle of G is read).
   for (int j = 0; j < n; ++j) {
     double pivot = G(j, j);
