@@ -84,6 +84,7 @@ OdeRobot::OdeRobot(const RobotDescription& description, const WorldParams& world
       if (std::isfinite(spec.upper) && spec.upper < 1e8) dJointSetHingeParam(hinge, dParamHiStop, spec.upper);
       dJointSetHingeParam(hinge, dParamBounce, 0.0);
       hinges_[joint_to_actuated_[j]] = hinge;
+      raw_angle_[joint_to_actuated_[j]] = dJointGetHingeAngle(hinge);
       damping_[joint_to_actuated_[j]] = spec.damping;
     } else {
       dJointID ankle = dJointCreateUniversal(world_, nullptr);

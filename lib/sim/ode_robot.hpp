@@ -47,8 +47,10 @@ class OdeRobot {
   void readAnkles(Eigen::VectorXd& angles, Eigen::VectorXd& rates) const;
 
   // ODE's hinge angle lives in (-pi, pi]; continuous joints are unwrapped
-  // (updated every step: a joint turns far less than pi per step).
-  double jointAngle(int joint) const { return dJointGetHingeAngle(hinges_[joint]) + turns_[joint]; }
+  // (updated every step: a joint turns far less than pi per step). ODE's angle
+  // is read once per step and per setState (the bodies move nowhere else), not
+  // on every call: it costs a quaternion product and an atan2.
+  double jointAngle(int joint) const { return raw_angle_[joint] + turns_[joint]; }
   double jointRate(int joint) const { return dJointGetHingeAngleRate(hinges_[joint]); }
   double jointDamping(int joint) const { return damping_[joint]; }
   void addJointTorque(int joint, double torque) { dJointAddHingeTorque(hinges_[joint], torque); }
@@ -86,7 +88,7 @@ class OdeRobot {
   dJointID base_weld_ = nullptr;   // WorldParams::fixed_base
   std::vector<double> damping_;    // per actuated joint, URDF <dynamics damping>
   std::vector<double> turns_;      // per actuated joint: 2 pi k added to ODE's angle
-  std::vector<double> raw_angle_;  // ODE's angle after the last step
+  std::vector<double> raw_angle_;  // ODE's angle after the last step or setState
   unsigned long steps_ = 0;        // seeds ODE's constraint-order shuffle (determinism)
   std::vector<Eigen::Isometry3d> pose_scratch_;
   std::vector<Eigen::Vector3d> velocity_scratch_, omega_scratch_;
