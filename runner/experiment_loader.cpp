@@ -142,6 +142,16 @@ std::vector<Layer> layersOf(Source leaf) {
   return std::vector<Layer>(layers.rbegin(), layers.rend());
 }
 
+// A robot file named in an experiment file is relative to that file (as
+// `extends` is); named on the command line (--set) or in an embedded
+// experiment, relative to the working directory. Robot names stay names.
+std::string robotRelativeTo(const std::string& layer_label, const std::string& robot) {
+  if (!isRobotPath(robot) || fs::path(robot).is_absolute()) return robot;
+  const bool from_file = !layer_label.starts_with("<embedded:") && !layer_label.starts_with("--set");
+  if (!from_file) return robot;
+  return (fs::path(layer_label).parent_path() / robot).lexically_normal().string();
+}
+
 ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> layers,
                                  const std::vector<std::string>& overrides) {
   for (const auto& text : overrides) {
@@ -161,16 +171,19 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     const YAML::Node node = layer.node["robot"];
     if (node.IsDefined()) {
       const std::string path = "robot";
-      robot = config::readString({layer.label, path}, node);
+      robot = robotRelativeTo(layer.label, config::readString({layer.label, path}, node));
       robot_where = config::locate(layer.label, node);
     }
   }
   out.robot = loadRobot(robot, robot_where);
-  out.config.robot = robot;
+  // A robot file is kept as an absolute path, so `pab show` output (and the
+  // run directory's experiment.yaml) finds it again from anywhere.
+  const std::string robot_in_force = isRobotPath(robot) ? fs::absolute(robot).lexically_normal().string() : robot;
   out.config.planner = out.robot.config.planner;
   out.config.lip.step_period = out.robot.config.timing.swing;
 
   for (const auto& layer : layers) config::readYaml(layer.node, layer.label, out.config, &out.origins);
+  out.config.robot = robot_in_force;
 
   const SourceLocation top{layers.empty() ? name : layers.back().label, 1, 1};
   // The experiment file (not a --set) is the natural place to report a missing key.
@@ -194,6 +207,8 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     throw InputError(where("backend"), why + "; this pab has: " + config::joinNames(names));
   }
   planner::validate(out.config.planner, where("planner"));
+  // The robot as backend `sim` will simulate it, before anything runs.
+  if (out.config.backend == "sim") validateSimExperiment(out.robot, out.config, out.origins);
   return out;
 }
 

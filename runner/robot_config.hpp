@@ -1,10 +1,14 @@
 #pragma once
 // A robot is data: robots/<name>/robot.yaml (this schema) plus its URDF, both
-// embedded in the binary. Experiments take their planner parameters and
-// timings from here unless they override them.
+// embedded in the binary, or a robot.yaml on disk with its URDF beside it.
+// Experiments take their planner parameters and timings from here unless they
+// override them.
 
+#include <map>
 #include <string>
 #include <vector>
+
+#include "common/input_error.hpp"
 
 #include "config/describe.hpp"
 #include "planner/lip_planner.hpp"
@@ -26,7 +30,9 @@ struct RobotTiming {
   void describe(V& v) {
     v.field("control_rate", control_rate, {.unit = "Hz", .doc = "controller and simulator rate", .min = 1.0, .max = 100000.0});
     v.field("init_duration", init_duration, {.unit = "s", .doc = "joint-position initialisation", .min = 0.0, .max = 60.0});
-    v.field("lift_duration", lift_duration, {.unit = "s", .doc = "lift-up (contact transition) to body height", .min = 0.0, .max = 60.0});
+    // > 0: the lift-up ramps the foot force bounds over this time
+    // (control::WalkingStateMachine refuses 0).
+    v.field("lift_duration", lift_duration, {.unit = "s", .doc = "lift-up (contact transition) to body height", .min = 0.0, .max = 60.0, .min_exclusive = true});
     v.field("release_time", release_time, {.unit = "s", .doc = "base released from the virtual spring", .min = 0.0, .max = 600.0});
     v.field("double_support", double_support, {.unit = "s", .doc = "double-support phase of the walking loop", .min = 0.0, .max = 5.0});
     v.field("transition", transition, {.unit = "s", .doc = "contact transition before lift-off and after touch-down", .min = 0.0, .max = 5.0});
@@ -55,14 +61,31 @@ struct RobotConfig {
 
 struct LoadedRobot {
   RobotConfig config;
-  std::string source;     // "robots/<name>/robot.yaml" (embedded path)
-  std::string urdf_path;  // embedded path of the URDF
+  std::string source;      // "robots/<name>/robot.yaml" (embedded path) or the file's path
+  std::string label;       // the robot file in messages: "<embedded:robots/...>" or its path
+  std::string urdf_path;   // embedded path or path on disk of the URDF
+  std::string urdf_label;  // the URDF in messages
   std::string urdf_text;
+  // Where each key of the robot file is: dotted paths as config::KeyOrigins
+  // ("timing.swing"), list entries as "feet[1]". Keys the file leaves out are
+  // absent.
+  std::map<std::string, SourceLocation> origins;
+  // The location of `key`, or the top of the robot file when it is not set there.
+  SourceLocation where(const std::string& key) const;
 };
 
 std::vector<std::string> robotNames();  // embedded robots, sorted
-// Throws InputError at `where` for an unknown robot (with did-you-mean) and at
-// the robot file's lines for a bad robot file.
-LoadedRobot loadRobot(const std::string& name, const SourceLocation& where);
+
+// A robot given as a file rather than by name: has a '/' or ends in .yaml/.yml.
+bool isRobotPath(const std::string& name_or_path);
+
+// An embedded robot by name, or a robot file on disk (isRobotPath; its `urdf`
+// is relative to it). Throws InputError at `where` for an unknown robot (with
+// did-you-mean) or a missing file, and at the robot file's lines for a bad
+// robot file. Checks, against the URDF (which must parse): `actuated_joints`
+// lists every movable joint exactly once and nothing else, parents before
+// children; `feet` are two distinct links; the timings fit the walking state
+// machine (release after initialisation and lift-up).
+LoadedRobot loadRobot(const std::string& name_or_path, const SourceLocation& where);
 
 }  // namespace pab::runner

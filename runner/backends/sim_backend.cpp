@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "config/did_you_mean.hpp"
 #include "model/kinematics.hpp"
 
 namespace pab::runner {
@@ -12,7 +13,8 @@ int footIndex(const sim::Simulator& sim, const std::string& name) {
   const auto& feet = sim.footNames();
   for (std::size_t i = 0; i < feet.size(); ++i)
     if (feet[i] == name) return static_cast<int>(i);
-  throw std::invalid_argument("sim backend: foot '" + name + "' has no contact box in the URDF");
+  throw std::invalid_argument("sim backend: foot '" + name + "' is not one of the simulator's feet (the links with a "
+                              "<collision> box: " + config::joinNames(feet) + ")");
 }
 
 }  // namespace

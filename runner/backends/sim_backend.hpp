@@ -28,6 +28,7 @@
 
 namespace pab::runner {
 struct Experiment;
+struct RobotConfig;
 }
 
 namespace pab::runner {
@@ -45,6 +46,12 @@ struct SimBackendParams {
   std::array<std::string, 2> feet{"r_foot", "l_foot"};  // contact-switch links, right then left
   VirtualSpringParams spring;
 };
+
+// The parameters SimStepBackend's constructor (sim_backend_run.cpp) gives the
+// simulator for `robot`: the defaults of lib/sim with the robot's joint order,
+// its control rate as the time step, its release time and its feet. Used to
+// check an experiment before it runs (validateSimExperiment).
+SimBackendParams simBackendParams(const RobotConfig& robot);
 
 class SimBackend final : public TickBackend {
  public:

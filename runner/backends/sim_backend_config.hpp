@@ -4,8 +4,11 @@
 // includes it.
 
 #include <array>
+#include <map>
 #include <span>
+#include <string>
 
+#include "common/input_error.hpp"
 #include "config/describe.hpp"
 
 namespace pab::runner {
@@ -28,5 +31,21 @@ struct SimRunConfig {
     v.field("skip_steps", skip_steps, {.unit = "", .doc = "first steps left out of the landing and velocity statistics", .min = 0.0, .max = 1e6});
   }
 };
+
+struct Experiment;
+struct LoadedRobot;
+
+// Everything backend `sim` needs of an experiment and its robot, checked when
+// the experiment is resolved, before a run directory exists: the robot is
+// Mercury (the only controller parameters so far); timing.control_rate, the
+// simulator's rate, suits the simulator's parameters (sim::SimParams::validate);
+// the feet are the controller's and have <collision> boxes; every URDF name the
+// simulator and the estimator use (IMU, LEDs, ankles, model mismatch) exists;
+// sim.skip_steps leaves steps for the statistics an expectation checks.
+// Throws InputError at the robot or experiment key at fault (`origins`: the
+// experiment's key locations), or at the URDF for names it lacks.
+// Defined in sim_backend_validation.cpp.
+void validateSimExperiment(const LoadedRobot& robot, const Experiment& experiment,
+                           const std::map<std::string, SourceLocation>& origins);
 
 }  // namespace pab::runner

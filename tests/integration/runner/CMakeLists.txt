@@ -4,3 +4,8 @@ pab_add_test(pab_command_test SOURCES pab_command_test.cpp DEPENDS nlohmann_json
              LABELS integration)
 target_compile_definitions(pab_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
 add_dependencies(pab_command_test pab)
+
+# Robot files that do not fit their URDF or the sim backend: refused before a run.
+pab_add_test(robot_validation_test SOURCES robot_validation_test.cpp LABELS integration)
+target_compile_definitions(robot_validation_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
+add_dependencies(robot_validation_test pab)

@@ -1,0 +1,237 @@
+// A robot file that does not fit its URDF, or that backend `sim` cannot
+// simulate, is refused by the built `pab` before anything runs: exit 2, one
+// line on stderr naming the file (line:column where there is a YAML node) and
+// the offending name, and no run directory.
+//
+// Each test writes a robot file on disk (robot: bot/robot.yaml) beside a copy
+// of Mercury's URDF, breaks one thing, and runs `pab run` on an experiment
+// that selects it. Locations are counted by hand in the texts below.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Mercury's robot file, minimal: the keys that name URDF entities (planner and
+// timing default to Mercury's in code).
+constexpr const char* kRobot =
+    "name: mercury\n"
+    "urdf: mercury.urdf\n"
+    "actuated_joints: [r_abduction, r_hip, r_knee, l_abduction, l_hip, l_knee]\n"
+    "feet: [r_foot, l_foot]\n";
+// Columns in kRobot line 3: r_abduction 19, r_hip 32, r_knee 39, l_abduction 47,
+// l_hip 60, l_knee 67; line 4: r_foot 8, l_foot 16.
+
+class RobotValidation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("pab-robot-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(dir_ / "bot");
+    urdf_ = readFile(PAB_SOURCE_DIR "/robots/mercury/mercury.urdf");
+    ASSERT_FALSE(urdf_.empty());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Replaces `from` (which must occur) by `to` in `text`, every occurrence.
+  static std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    EXPECT_NE(text.find(from), std::string::npos) << "the test's edit does not apply: " << from;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+    return text;
+  }
+
+  struct Result {
+    int code;
+    std::string out, err;
+  };
+  // Writes bot/robot.yaml, bot/mercury.urdf and exp.yaml (backend `backend`,
+  // plus `extra` keys), then runs `pab run exp.yaml` in the directory.
+  Result run(const std::string& robot, const std::string& urdf, const std::string& backend = "sim",
+             const std::string& extra = "") {
+    std::ofstream(dir_ / "bot" / "robot.yaml") << robot;
+    std::ofstream(dir_ / "bot" / "mercury.urdf") << urdf;
+    std::ofstream(dir_ / "exp.yaml") << "description: d\nrobot: bot/robot.yaml\nbackend: " << backend
+                                     << "\nsteps: 2\n" << extra;
+    const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY
+                            "' run exp.yaml --no-figures --quiet >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stdout.txt"),
+             readFile(dir_ / "stderr.txt")};
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return r;
+  }
+
+  // Exit 2, one line "pab: <where>: ..." holding every piece of `says`, and
+  // nothing besides the files the test wrote.
+  void expectRefused(const Result& r, const std::string& where, std::initializer_list<std::string> says) const {
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("pab: " + where + ": ", 0), 0u) << r.err;
+    for (const std::string& s : says) EXPECT_NE(r.err.find(s), std::string::npos) << "'" << s << "' in: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "");
+    std::vector<std::string> entries;
+    for (const auto& e : fs::directory_iterator(dir_)) entries.push_back(e.path().filename().string());
+    std::sort(entries.begin(), entries.end());
+    EXPECT_EQ(entries, (std::vector<std::string>{"bot", "exp.yaml"})) << "a run wrote files";
+  }
+
+  fs::path dir_;
+  std::string urdf_;
+};
+
+// The harness itself: the unbroken copy passes every check (shown, not run).
+TEST_F(RobotValidation, TheIntactCopyIsAccepted) {
+  std::ofstream(dir_ / "bot" / "robot.yaml") << kRobot;
+  std::ofstream(dir_ / "bot" / "mercury.urdf") << urdf_;
+  std::ofstream(dir_ / "exp.yaml") << "description: d\nrobot: bot/robot.yaml\nbackend: sim\n";
+  const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' show exp.yaml >stdout.txt 2>stderr.txt";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << readFile(dir_ / "stderr.txt");
+  // Kept absolute, so the shown experiment finds the robot from anywhere.
+  EXPECT_NE(readFile(dir_ / "stdout.txt").find("robot: " + (dir_ / "bot" / "robot.yaml").string()), std::string::npos);
+}
+
+TEST_F(RobotValidation, ActuatedJointNotInTheUrdfGetsDidYouMean) {
+  const auto r = run(replaced(kRobot, "r_knee,", "r_kneee,"), urdf_);
+  expectRefused(r, "bot/robot.yaml:3:39", {"joint 'r_kneee'", "bot/mercury.urdf", "did you mean 'r_knee'?"});
+}
+
+TEST_F(RobotValidation, ActuatedJointThatIsFixedInTheUrdf) {
+  const auto r = run(replaced(kRobot, "r_knee,", "r_ankle,"), urdf_);
+  expectRefused(r, "bot/robot.yaml:3:39", {"joint 'r_ankle'", "bot/mercury.urdf", "is fixed"});
+}
+
+TEST_F(RobotValidation, ActuatedJointListedTwice) {
+  const auto r = run(replaced(kRobot, "r_knee,", "r_hip,"), urdf_);
+  expectRefused(r, "bot/robot.yaml:3:39", {"joint 'r_hip' is listed twice", "line 3, column 32"});
+}
+
+TEST_F(RobotValidation, MovableJointMissingFromTheList) {
+  const auto r = run(replaced(kRobot, ", l_knee]", "]"), urdf_);
+  expectRefused(r, "bot/robot.yaml:3:18", {"lacks joint 'l_knee'", "bot/mercury.urdf"});
+}
+
+TEST_F(RobotValidation, ChildJointBeforeItsParent) {
+  const auto r = run(replaced(kRobot, "r_hip, r_knee", "r_knee, r_hip"), urdf_);
+  expectRefused(r, "bot/robot.yaml:3:18", {"'r_knee' before its parent joint 'r_hip'"});
+}
+
+TEST_F(RobotValidation, FootThatIsNotALinkGetsDidYouMean) {
+  const auto r = run(replaced(kRobot, "l_foot]", "l_fot]"), urdf_);
+  expectRefused(r, "bot/robot.yaml:4:16", {"foot frame 'l_fot'", "bot/mercury.urdf", "did you mean 'l_foot'?"});
+}
+
+TEST_F(RobotValidation, NotExactlyTwoFeet) {
+  const auto r = run(replaced(kRobot, "[r_foot, l_foot]", "[r_foot, l_foot, r_shank]"), urdf_, "lip");
+  expectRefused(r, "bot/robot.yaml:4:7", {"exactly two foot frames", "got 3"});
+}
+
+TEST_F(RobotValidation, TheSameFootTwice) {
+  const auto r = run(replaced(kRobot, "l_foot]", "r_foot]"), urdf_, "lip");
+  expectRefused(r, "bot/robot.yaml:4:16", {"feet names 'r_foot' twice"});
+}
+
+// 1-based line of the first `needle` in `text`.
+int lineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// The URDF is checked for every backend, also the footstep-level one.
+TEST_F(RobotValidation, UrdfWithMalformedXml) {
+  // Without its '>', the body link's attributes run on into the next line,
+  // whose first element (indented 4) cannot be an attribute.
+  const std::string link = "  <link name=\"body\">\n    <";
+  const int line = lineOf(urdf_, link) + 1;
+  const auto r = run(kRobot, replaced(urdf_, link, "  <link name=\"body\"\n    <"), "lip");
+  expectRefused(r, "bot/mercury.urdf:" + std::to_string(line) + ":5", {"malformed XML"});
+}
+
+TEST_F(RobotValidation, UrdfThatUrdfdomRejects) {
+  // A revolute joint needs <limit>; the error points at the joint's line.
+  const std::string fixed = "name=\"r_ankle\" type=\"fixed\"";
+  const int line = lineOf(urdf_, fixed);
+  const auto r = run(kRobot, replaced(urdf_, fixed, "name=\"r_ankle\" type=\"revolute\""), "lip");
+  expectRefused(r, "bot/mercury.urdf:" + std::to_string(line), {"not a valid URDF", "r_ankle", "limits"});
+}
+
+TEST_F(RobotValidation, ReleaseBeforeTheLiftUpEnds) {
+  const auto r = run(std::string(kRobot) + "timing:\n  release_time: 3.0\n", urdf_, "lip");
+  expectRefused(r, "bot/robot.yaml:6:17", {"timing.release_time = 3 s", "3.3 s"});
+}
+
+TEST_F(RobotValidation, ControlRateTheSimulatorCannotStepAt) {
+  // 500 Hz: the SEA servo (1000 Hz) would be latched less often than it runs.
+  const auto r = run(std::string(kRobot) + "timing:\n  control_rate: 500\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:6:17", {"timing.control_rate = 500 Hz", "sim.actuators.servo_rate"});
+}
+
+TEST_F(RobotValidation, FeetOtherThanTheControllersForBackendSim) {
+  const auto r = run(replaced(kRobot, "[r_foot, l_foot]", "[l_foot, r_foot]"), urdf_);
+  expectRefused(r, "bot/robot.yaml:4:8", {"right foot at 'r_foot'", "not 'l_foot'"});
+}
+
+TEST_F(RobotValidation, FootWithoutACollisionBoxForBackendSim) {
+  const std::string box = "<collision><origin xyz=\"0 0 -0.018\"/><geometry><box size=\"0.2 0.01 0.01\"/></geometry></collision>";
+  const std::size_t foot = urdf_.find("<link name=\"r_foot\">");
+  ASSERT_NE(foot, std::string::npos);
+  std::string urdf = urdf_;
+  urdf.erase(urdf.find(box, foot), box.size());
+  const auto r = run(kRobot, urdf);
+  expectRefused(r, "bot/robot.yaml:4:8", {"foot 'r_foot' has no <collision> box", "bot/mercury.urdf"});
+}
+
+TEST_F(RobotValidation, ImuFrameMissingFromTheUrdf) {
+  const auto r = run(kRobot, replaced(urdf_, "\"imu\"", "\"imu_board\""));
+  expectRefused(r, "bot/mercury.urdf", {"sim.imu.frame", "'imu'"});
+}
+
+TEST_F(RobotValidation, ModelMismatchLinkMissingFromTheUrdf) {
+  // sim.model_mismatch (the authors' body CoM offset) names the link `body`.
+  const auto r = run(kRobot, replaced(urdf_, "\"body\"", "\"torso\""));
+  expectRefused(r, "bot/mercury.urdf", {"sim.model_mismatch", "'body'"});
+}
+
+TEST_F(RobotValidation, OccludedLedMissingFromTheUrdf) {
+  const auto r = run(kRobot, replaced(urdf_, "\"r_led3\"", "\"r_led9\""));
+  expectRefused(r, "bot/mercury.urdf", {"sim.mocap.occlusions", "'r_led3'"});
+}
+
+TEST_F(RobotValidation, MocapEstimatorWithoutABodyLed) {
+  const auto r = run(kRobot, replaced(urdf_, "\"body_led", "\"bodymarker"), "sim", "sim: {estimator: mocap}\n");
+  expectRefused(r, "bot/mercury.urdf", {"mocap", "LED on the base body"});
+}
+
+TEST_F(RobotValidation, SkipStepsLeaveNoStepForAnExpectation) {
+  // exp.yaml: line 5 is "sim: {skip_steps: 2}" (steps: 2 on line 4).
+  const auto r = run(kRobot, urdf_, "sim", "sim: {skip_steps: 2}\nexpect: {max_lateral_velocity: 0.3}\n");
+  expectRefused(r, "exp.yaml:5:19", {"sim.skip_steps = 2", "expect.max_lateral_velocity", "< steps"});
+}
+
+TEST_F(RobotValidation, RobotFileThatDoesNotExist) {
+  std::ofstream(dir_ / "exp.yaml") << "description: d\nrobot: nowhere/robot.yaml\n";
+  const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' run exp.yaml >stdout.txt 2>stderr.txt";
+  const int status = std::system(cmd.c_str());
+  const std::string err = readFile(dir_ / "stderr.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 2) << err;
+  EXPECT_EQ(err.rfind("pab: exp.yaml:2:8: no such robot file 'nowhere/robot.yaml'", 0), 0u) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "results"));
+}
+
+}  // namespace
