@@ -63,10 +63,7 @@ SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_
   walk.liftoff_transition_duration = timing.transition;
   walk.touchdown_transition_duration = timing.transition;
   walk.swing_duration = timing.swing;
-  s.sim.sim.joint_order = s.robot.config.actuated_joints;
-  s.sim.sim.world.time_step = 1.0 / timing.control_rate;
-  s.sim.spring.release_time = timing.release_time;
-  if (s.robot.config.feet.size() == 2) s.sim.feet = {s.robot.config.feet[0], s.robot.config.feet[1]};
+  s.sim = simBackendParams(s.robot.config);  // the same parameters validateSimExperiment checked
 }
 
 SimStepBackend::~SimStepBackend() = default;
