@@ -107,7 +107,7 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
     PseudoInverse& pinv = *contact_pinv_[static_cast<std::size_t>(active_set_)];
     pinv.compute(Jc, threshold);
     null_space_.setIdentity();
-    null_space_.noalias() -= pinv.result() * Jc;
+    null_space_.noalias() -= pinv.result().lazyProduct(Jc);  // small: no GEMM packing
   }
 
   // J_b, one row per posture task row (rows of one frame share its Jacobian).
@@ -122,7 +122,7 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
   fillTaskError(target, task_error_);
 
   // Eq. 1.
-  projected_task_.noalias() = task_jacobian_ * null_space_;
+  projected_task_.noalias() = task_jacobian_.lazyProduct(null_space_);  // small: no GEMM packing
   task_rank_ = task_pinv_.compute(projected_task_, threshold);
   delta_q_.noalias() = task_pinv_.result() * task_error_;
 

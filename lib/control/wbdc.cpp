@@ -171,7 +171,7 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
     Jc_bar_T = Ainv_JcT.transpose();
     Lambda_inv_llt.matrixL().solveInPlace(Jc_bar_T);
     Lambda_inv_llt.matrixU().solveInPlace(Jc_bar_T);
-    Nc_.noalias() -= Jc_bar * Jc;
+    Nc_.noalias() -= Jc_bar.lazyProduct(Jc);  // coefficient-wise: no GEMM packing for 12 x 6 x 12
   }
 
   // qdd_cmd: PD on the joints; floating-base rows use Kp = Kd = 0 (facts),
