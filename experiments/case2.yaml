@@ -11,7 +11,7 @@ sim:
   swing_adjustment: true
   skip_steps: 10      # release transient left out of the landing and velocity statistics
 log:
-  trace_every: 3      # [ticks] 500 Hz trace for Fig. 6 and 7
+  trace_every: 6      # [ticks] 250 Hz trace for Fig. 6 and 7
 expect:
   min_steps: 100                       # paper: a 50-step run; asked: at least 100
   max_median_landing_error: 0.015      # [m] paper: "nominally less than 0.015 m"

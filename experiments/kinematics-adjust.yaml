@@ -4,6 +4,8 @@ extends: case2
 description: "Mercury sim, ablation: kinematics estimator with Eq. 31"
 sim:
   estimator: kinematics
+log:
+  trace_every: 0   # no figure needs it
 expect:
   min_steps: ~
   max_median_landing_error: ~

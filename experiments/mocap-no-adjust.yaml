@@ -6,6 +6,8 @@ steps: 30
 sim:
   swing_adjustment: false
   skip_steps: 0
+log:
+  trace_every: 0   # no figure needs it
 expect:
   min_steps: ~
   max_median_landing_error: ~

@@ -263,7 +263,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   // The 2 x 2 and the oracle row, as measured (no claims).
   std::ostringstream ablation;
-  ablation << "| experiment | steps | fell at step | median landing error [m] | max lateral velocity after step 10 [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|\n";
+  ablation << "| experiment | steps | fell at step | median landing error [m] | max lateral velocity at the switches after sim.skip_steps [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|\n";
   Json rows = Json::object();
   for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
     const Json& m = summaries[run]["metrics"];

@@ -2,10 +2,10 @@ find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 include(GoogleTest)
 
-# pab_add_test(name SOURCES ... DEPENDS ... [LABELS ...]): one gtest binary,
-# its cases discovered into ctest.
+# pab_add_test(name SOURCES ... DEPENDS ... [LABELS ...] [TIMEOUT s]): one
+# gtest binary, its cases discovered into ctest (TIMEOUT per case, default 1500 s).
 function(pab_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -15,7 +15,10 @@ function(pab_add_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 1500)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 foreach(folder IN ITEMS unit integration paper)

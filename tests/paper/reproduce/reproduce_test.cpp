@@ -1,0 +1,82 @@
+// `pab reproduce` end to end: every asserted claim of the paper holds, the
+// report and figures are written, and the numbers agree with the committed
+// reference (results/paper/summary.json) within the tolerances below, so a
+// regression in any layer (dynamics, controller, estimator, planner) shows.
+// One test: the reproduction runs once (about two minutes on two cores).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+Json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return Json::parse(in);
+}
+
+// Tolerance of a claim's value against the reference. The closed loop is
+// deterministic for one binary, but another compiler or libm moves the
+// trajectories (the walking is chaotic over tens of steps), so: verdicts
+// exact, counts and fractions within one seed or a few steps, continuous
+// errors within 50 % (or 2 mm / 0.05 m/s absolute, whichever is larger).
+double tolerance(const std::string& key, double reference) {
+  if (key.find("survival_rate") != std::string::npos) return 0.1;   // 2 of 20 seeds
+  if (key.find("fall_step") != std::string::npos) return 3.0;       // steps
+  if (key.find("min_steps") != std::string::npos) return 0.0;       // a run length: exact
+  if (key.find("ball_inside") != std::string::npos) return 0.0;     // a verdict
+  if (key.find("velocity") != std::string::npos || key.find("ydot") != std::string::npos)
+    return std::max(0.5 * std::abs(reference), 0.05);
+  return std::max(0.5 * std::abs(reference), 0.002);
+}
+
+TEST(PaperReproduction, ClaimsHoldAndMatchTheCommittedReference) {
+  const fs::path dir = fs::temp_directory_path() / ("pab-paper-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string cmd = "'" PAB_BINARY "' reproduce --quiet --out '" + dir.string() + "' > '" + dir.string() +
+                          ".stdout' 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream out(dir.string() + ".stdout");
+  const std::string printed{std::istreambuf_iterator<char>(out), std::istreambuf_iterator<char>()};
+  ASSERT_TRUE(WIFEXITED(status)) << printed;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << printed;
+
+  const Json fresh = readJson(dir / "summary.json");
+  EXPECT_TRUE(fresh["passed"].get<bool>());
+  for (const Json& c : fresh["claims"]) {
+    if (c.contains("limit")) {  // asserted claims; "deviation" rows have no limit
+      EXPECT_EQ(c["verdict"], "pass") << c["claim"] << ": " << c["value"];
+    }
+  }
+
+  for (const char* f : {"report.md", "figures/fig5b_uncertainty.png", "figures/fig6a_base_position.png",
+                        "figures/fig7a_case1_phase.png", "figures/fig7b_case2_phase.png",
+                        "figures/fig7c_estimation_error.png", "figures/fig7d_case2_position.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+
+  const fs::path reference_path = PAB_SOURCE_DIR "/results/paper/summary.json";
+  ASSERT_TRUE(fs::exists(reference_path)) << "no committed reference; create it with pab reproduce --out results/paper";
+  const Json reference = readJson(reference_path);
+  ASSERT_EQ(fresh["claims"].size(), reference["claims"].size()) << "the set of claims changed: refresh the reference";
+  for (std::size_t i = 0; i < fresh["claims"].size(); ++i) {
+    const Json& f = fresh["claims"][i];
+    const Json& r = reference["claims"][i];
+    ASSERT_EQ(f["claim"], r["claim"]);
+    const std::string key = f["run"].get<std::string>() + ":" + f["key"].get<std::string>();
+    const double fv = f["value"].get<double>(), rv = r["value"].get<double>();
+    EXPECT_NEAR(fv, rv, tolerance(key, rv)) << key << " (" << f["claim"] << ")";
+  }
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".stdout");
+}
+
+}  // namespace
