@@ -20,8 +20,10 @@
 #include <Eigen/Core>
 
 #include "backend.hpp"
+#include "backends/sim_backend_config.hpp"
 #include "common/signals.hpp"
 #include "control/low_level_controller.hpp"
+#include "estimation/estimator.hpp"
 #include "model/data.hpp"
 #include "model/model.hpp"
 #include "sim/simulator.hpp"
@@ -52,6 +54,16 @@ struct SimBackendParams {
 // its control rate as the time step, its release time and its feet. Used to
 // check an experiment before it runs (validateSimExperiment).
 SimBackendParams simBackendParams(const RobotConfig& robot);
+
+// The estimator an experiment's `sim.estimator` selects.
+constexpr estimation::EstimatorMode estimatorMode(SimEstimator e) {
+  switch (e) {
+    case SimEstimator::kinematics: return estimation::EstimatorMode::Kinematics;
+    case SimEstimator::mocap: return estimation::EstimatorMode::Mocap;
+    case SimEstimator::oracle: return estimation::EstimatorMode::Oracle;
+  }
+  return estimation::EstimatorMode::Oracle;
+}
 
 class SimBackend final : public TickBackend {
  public:

@@ -20,15 +20,6 @@ namespace pab::runner {
 
 namespace {
 
-estimation::EstimatorMode estimatorMode(SimEstimator e) {
-  switch (e) {
-    case SimEstimator::kinematics: return estimation::EstimatorMode::Kinematics;
-    case SimEstimator::mocap: return estimation::EstimatorMode::Mocap;
-    case SimEstimator::oracle: return estimation::EstimatorMode::Oracle;
-  }
-  return estimation::EstimatorMode::Oracle;
-}
-
 // s, generous upper bound of one step (facts' script: 0.40 s) for the time limit.
 constexpr double kStepTimeBound = 0.5;
 

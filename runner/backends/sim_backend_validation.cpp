@@ -16,15 +16,6 @@ namespace pab::runner {
 
 namespace {
 
-estimation::EstimatorMode estimatorMode(SimEstimator e) {
-  switch (e) {
-    case SimEstimator::kinematics: return estimation::EstimatorMode::Kinematics;
-    case SimEstimator::mocap: return estimation::EstimatorMode::Mocap;
-    case SimEstimator::oracle: return estimation::EstimatorMode::Oracle;
-  }
-  return estimation::EstimatorMode::Oracle;
-}
-
 SourceLocation at(const std::map<std::string, SourceLocation>& origins, const std::string& key,
                   const SourceLocation& otherwise) {
   const auto it = origins.find(key);
