@@ -1,5 +1,7 @@
 #include "experiment.hpp"
 
+#include "backend.hpp"
+
 namespace pab::runner {
 
 planner::UncertaintyParams uncertaintyParams(const Experiment& e) {
@@ -14,5 +16,13 @@ planner::UncertaintyParams uncertaintyParams(const Experiment& e) {
 }
 
 planner::ErrorBounds errorBounds(const Experiment& e) { return {e.noise.delta_max, e.noise.eta_max}; }
+
+void setBallMetrics(Metrics& m, const planner::UncertaintyAnalysis& analysis, const planner::ErrorBounds& bounds) {
+  const double radius = planner::ballBounds(analysis, bounds).radius;
+  const double feasible = analysis.feasible.recursive_inscribed_radius;
+  m.set("analysis_ball_radius", radius);
+  m.set("analysis_feasible_radius", feasible);
+  m.set("analysis_ball_inside_feasible", radius <= feasible ? 1.0 : 0.0);
+}
 
 }  // namespace pab::runner

@@ -20,6 +20,8 @@
 
 namespace pab::runner {
 
+struct Metrics;  // backend.hpp
+
 // How the bounded observation and landing errors are drawn each step.
 enum class ErrorDistribution {
   uniform,  // uniform in the ball |delta| <= delta_max and in [-eta_max, eta_max]
@@ -149,5 +151,11 @@ inline constexpr int kAnalysisAxis = 1;
 // lateral axis, the LIP step period and step limit, and the noise bounds.
 planner::UncertaintyParams uncertaintyParams(const Experiment& experiment);
 planner::ErrorBounds errorBounds(const Experiment& experiment);
+
+// The Eq. 30 ball for `bounds` against the feasible set: metrics
+// analysis_ball_radius, analysis_feasible_radius, analysis_ball_inside_feasible
+// (what `expect.ball_inside_feasible` checks), for every backend alike.
+void setBallMetrics(Metrics& metrics, const planner::UncertaintyAnalysis& analysis,
+                    const planner::ErrorBounds& bounds);
 
 }  // namespace pab::runner

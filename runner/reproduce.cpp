@@ -17,7 +17,6 @@
 
 #include "figures.hpp"
 #include "run_directory.hpp"
-#include "run_experiment.hpp"
 
 extern char** environ;
 

@@ -97,12 +97,8 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   // The paper's analysis for the same parameters (lateral axis), beside the
   // simulation: the Eq. 30 ball and the feasible set it must fit in.
   const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(analysis_);
-  const planner::BallBounds ball = planner::ballBounds(analysis, bounds_);
   m.set("analysis_spectral_radius", analysis.spectral_radius);
-  m.set("analysis_ball_radius", ball.radius);
-  m.set("analysis_feasible_radius", analysis.feasible.recursive_inscribed_radius);
-  m.set("analysis_ball_inside_feasible",
-        ball.radius <= analysis.feasible.recursive_inscribed_radius ? 1.0 : 0.0);
+  setBallMetrics(m, analysis, bounds_);
   return m;
 }
 

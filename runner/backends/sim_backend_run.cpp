@@ -201,11 +201,11 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     nominal_observation = std::max(nominal_observation, stats.observationErrorQuantile(kNominalQuantile));
     high_observation = std::max(high_observation, stats.observationErrorQuantile(kHighQuantile));
     max_observation = std::max(max_observation, stats.maxObservationError());
+    nominal_landing = std::max(nominal_landing, summary.median_landing_error);
     {
       std::vector<double> landing;
       for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i)
         landing.push_back(metrics.samples()[i].landing_error);
-      nominal_landing = std::max(nominal_landing, quantile(landing, kNominalQuantile));
       high_landing = std::max(high_landing, quantile(landing, kHighQuantile));
     }
     max_ydot = std::max(max_ydot, summary.max_lateral_velocity);
@@ -241,20 +241,17 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // The paper's analysis fed with what this run measured (Sec. VI: "with a
   // state observation error of 2 mm and nominal foot landing locations of
   // 0.015 m, our uncertainty analysis predicts a stable walking behavior"):
-  // nominal = median over the walking ticks / steps (sim_seed_stats.hpp), worst
-  // seed; the ball fed with the 90th percentiles is reported beside it.
+  // nominal = median over the walking ticks / steps (sim_seed_stats.hpp; the
+  // landing median is StepMetrics' own), worst seed; the ball fed with the
+  // 90th percentiles is reported beside it.
   m.set("nominal_observation_error", nominal_observation);
   m.set("p90_observation_error", high_observation);
   m.set("max_observation_error", max_observation);
   m.set("nominal_landing_error", nominal_landing);
   m.set("p90_landing_error", high_landing);
   const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(uncertaintyParams(e));
-  const planner::BallBounds ball = planner::ballBounds(analysis, {nominal_observation, nominal_landing});
-  const planner::BallBounds high_ball = planner::ballBounds(analysis, {high_observation, high_landing});
-  m.set("analysis_ball_radius", ball.radius);
-  m.set("analysis_p90_ball_radius", high_ball.radius);
-  m.set("analysis_feasible_radius", analysis.feasible.recursive_inscribed_radius);
-  m.set("analysis_ball_inside_feasible", ball.radius <= analysis.feasible.recursive_inscribed_radius ? 1.0 : 0.0);
+  setBallMetrics(m, analysis, {nominal_observation, nominal_landing});
+  m.set("analysis_p90_ball_radius", planner::ballBounds(analysis, {high_observation, high_landing}).radius);
   return m;
 }
 

@@ -8,8 +8,6 @@
 // A tick counts only once the step it belongs to completes: the motion of a
 // fall (after the last touch-down) is not the walking the claims describe.
 
-#include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -28,12 +26,17 @@ inline double quantile(std::vector<double> values, double q) {
 // The paper's "nominal" error is a typical value (Sec. VI: landing errors
 // "typically less than 0.015 m", "nominal foot landing locations of 0.015 m"
 // fed to the analysis): the median. The 90th percentile is reported beside it.
+// (The landing median is control::StepSummary's.)
 inline constexpr double kNominalQuantile = 0.5;
 inline constexpr double kHighQuantile = 0.9;
 
 class SeedStats {
  public:
-  explicit SeedStats(std::size_t expected_ticks) { pending_observation_.reserve(1024), observation_.reserve(expected_ticks); }
+  // expected_ticks: walking ticks of one seed, so the run loop seldom reallocates.
+  explicit SeedStats(std::size_t expected_ticks) {
+    pending_observation_.reserve(1024);  // one step is ~560 ticks at 1500 Hz
+    observation_.reserve(expected_ticks);
+  }
 
   // One tick of walking (after release): true and estimated base y, ydot.
   void tick(double y, double ydot, double est_y, double est_ydot) {

@@ -51,3 +51,34 @@ TEST(Expectations, AMetricTheBackendLacksIsAProgrammingError) {
 }
 
 }  // namespace
+
+// The closed-loop claims (backend sim): each key reads its metric, and an
+// upper bound on the fall step never passes when no seed fell (metric -1).
+TEST(Expectations, ClosedLoopClaimsReadTheirMetrics) {
+  Metrics m;
+  m.set("min_fall_step", 4);
+  m.set("max_fall_step", 6);
+  m.set("min_peak_abs_ydot", 0.4);
+  m.set("min_lateral_estimation_error", 0.03);
+  m.set("max_lateral_estimation_error", 0.05);
+  m.set("median_landing_error", 0.012);
+  m.set("min_median_landing_error", 0.01);
+  Expectations e;
+  e.min_fall_step = 3;
+  e.max_fall_step = 6;
+  e.min_peak_lateral_velocity = 0.5;    // 0.4 fails
+  e.min_lateral_estimation_error = 0.03;
+  e.max_lateral_estimation_error = 0.04;  // 0.05 fails
+  e.min_median_landing_error = 0.01;
+  e.max_median_landing_error = 0.015;
+  const auto v = evaluate(e, m);
+  ASSERT_EQ(v.size(), 7u);
+  const bool expected[] = {true, true, false, true, false, true, true};
+  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i].passed, expected[i]) << v[i].key;
+  EXPECT_EQ(v[4].value, 0.05);
+
+  m.set("max_fall_step", -1);  // nothing fell: "falls by step 15" is false
+  Expectations by_15;
+  by_15.max_fall_step = 15;
+  EXPECT_FALSE(evaluate(by_15, m).front().passed);
+}

@@ -1,0 +1,47 @@
+// The per-seed statistics behind the closed-loop claims, against a sort-based
+// nearest-rank quantile and hand-counted maxima.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "backends/sim_seed_stats.hpp"
+
+namespace {
+
+using pab::runner::quantile;
+using pab::runner::SeedStats;
+
+// Nearest rank: the ceil(q n)-th smallest (1-based), the smallest for q = 0.
+double sortedQuantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const std::size_t rank = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(q * v.size())));
+  return v[rank - 1];
+}
+
+TEST(SimSeedStats, QuantileIsTheNearestRank) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {1, 2, 3, 10, 101}) {
+    std::vector<double> v(static_cast<std::size_t>(n));
+    for (double& x : v) x = u(rng);
+    for (double q : {0.0, 0.1, 0.5, 0.9, 1.0}) EXPECT_EQ(quantile(v, q), sortedQuantile(v, q)) << n << " " << q;
+  }
+  EXPECT_EQ(quantile({1.0, NAN, 3.0, 2.0}, 0.5), 2.0);  // NaN (unplanned step) ignored
+  EXPECT_EQ(quantile({}, 0.5), 0.0);
+}
+
+TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
+  SeedStats s(16);
+  s.tick(0.0, 0.2, 0.01, 0.2);   // error (0.01, 0)
+  s.tick(0.0, -0.3, 0.0, -0.26); // error (0, 0.04)
+  s.stepCompleted();
+  s.tick(0.0, 2.0, 0.5, 0.0);    // a fall: no touch-down follows
+  EXPECT_DOUBLE_EQ(s.peakLateralVelocity(), 0.3);
+  EXPECT_DOUBLE_EQ(s.maxLateralEstimationError(), 0.01);
+  EXPECT_NEAR(s.maxObservationError(), 0.04, 1e-15);
+  EXPECT_NEAR(s.observationErrorQuantile(0.5), 0.01, 1e-15);
+}
+
+}  // namespace
