@@ -12,3 +12,5 @@ expect:
   min_peak_lateral_velocity: ~
   min_lateral_estimation_error: ~
   ball_inside_feasible: ~
+  min_median_landing_error_within_reach: ~   # measured and shown by pab reproduce
+  max_median_landing_error_within_reach: ~

@@ -8,7 +8,11 @@ steps: 30
 sim:
   estimator: kinematics
   swing_adjustment: false
-  skip_steps: 0       # it falls within a few steps: every step counts
+  # The release step is left out of the landing statistics, as case 2 leaves
+  # out its first 10: every run's first target is beyond reach (the robot
+  # starts from standing, its CoM 0.13 m beside the stance foot; case 2 and
+  # the oracle miss it by 0.11-0.13 m too). Case 1 falls within a few steps.
+  skip_steps: 1
 expect:
   min_steps: ~
   max_median_landing_error: ~
@@ -19,4 +23,9 @@ expect:
   max_fall_step: 15
   min_peak_lateral_velocity: 0.3       # [m/s] paper: over 0.5 m/s
   min_lateral_estimation_error: 0.03   # [m] paper: over 0.05 m
+  # [m] the landing errors of the steps before the fall, i.e. before the first
+  # target beyond the leg's reach (from there on the foot chases a point it
+  # cannot reach). Facts: 0.045 m without Eq. 31; asked: 0.01-0.05.
+  min_median_landing_error_within_reach: 0.01
+  max_median_landing_error_within_reach: 0.05
   ball_inside_feasible: false          # the analysis predicts the failure

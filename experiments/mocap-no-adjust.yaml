@@ -5,7 +5,7 @@ description: "Mercury sim, ablation: MoCap fusion without Eq. 31"
 steps: 30
 sim:
   swing_adjustment: false
-  skip_steps: 0
+  skip_steps: 1     # as case1: the release step left out (its target is beyond reach in every run)
 log:
   trace_every: 0   # no figure needs it
 expect:

@@ -53,6 +53,12 @@ std::vector<Verdict> evaluate(const Expectations& e, const Metrics& m) {
           *e.min_median_landing_error);
   if (e.max_median_landing_error)
     check(out, m, "max_median_landing_error", "median_landing_error", Relation::at_most, *e.max_median_landing_error);
+  if (e.min_median_landing_error_within_reach)
+    check(out, m, "min_median_landing_error_within_reach", "min_median_landing_error_within_reach", Relation::at_least,
+          *e.min_median_landing_error_within_reach);
+  if (e.max_median_landing_error_within_reach)
+    check(out, m, "max_median_landing_error_within_reach", "median_landing_error_within_reach", Relation::at_most,
+          *e.max_median_landing_error_within_reach);
   return out;
 }
 

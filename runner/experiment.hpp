@@ -91,6 +91,8 @@ struct Expectations {
   std::optional<double> max_lateral_estimation_error;
   std::optional<double> min_median_landing_error;
   std::optional<double> max_median_landing_error;
+  std::optional<double> min_median_landing_error_within_reach;
+  std::optional<double> max_median_landing_error_within_reach;
 
   template <class V>
   void describe(V& v) {
@@ -108,6 +110,8 @@ struct Expectations {
     v.field("max_lateral_estimation_error", max_lateral_estimation_error, {.unit = "m", .doc = "sim: max |estimated - true base y| through the completed steps, at most (largest over seeds)", .min = 0.0, .max = 100.0});
     v.field("min_median_landing_error", min_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
     v.field("max_median_landing_error", max_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at most (largest over seeds)", .min = 0.0, .max = 100.0});
+    v.field("min_median_landing_error_within_reach", min_median_landing_error_within_reach, {.unit = "m", .doc = "sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
+    v.field("max_median_landing_error_within_reach", max_median_landing_error_within_reach, {.unit = "m", .doc = "sim: the same median, at most (largest over seeds)", .min = 0.0, .max = 100.0});
   }
 };
 

@@ -54,6 +54,10 @@ const std::map<std::string, ClaimText>& claimTexts() {
       {"case1:expect.max_fall_step", {"case 1 falls at step, at most", "after 6 steps"}},
       {"case1:expect.min_peak_lateral_velocity", {"case 1 peak lateral velocity before the fall [m/s]", "over 0.5"}},
       {"case1:expect.min_lateral_estimation_error", {"case 1 lateral estimation error [m]", "over 0.05, up to 0.1"}},
+      {"case1:expect.min_median_landing_error_within_reach",
+       {"case 1 median landing error before the fall, at least [m]", "0.045 without Eq. 31"}},
+      {"case1:expect.max_median_landing_error_within_reach",
+       {"case 1 median landing error before the fall, at most [m]", "0.045 without Eq. 31"}},
       {"case1:expect.ball_inside_feasible", {"analysis fed with case 1's errors: ball inside the feasible set", "no"}},
       {"case2:expect.min_steps", {"case 2 steps without a fall (MoCap fusion, Eq. 31)", "50-step run"}},
       {"case2:expect.max_median_landing_error", {"case 2 median landing error [m]", "nominally < 0.015"}},
@@ -84,7 +88,10 @@ struct Deviation {
 };
 constexpr Deviation kDeviations[] = {
     {"case2", "max_abs_ydot", "case 2 max lateral velocity at the switches after step 10 [m/s]", "within 0.1", 0.0, 0.1},
-    {"case1", "median_landing_error", "case 1 median landing error [m]", "0.01 to 0.05", 0.01, 0.05},
+    {"case1-seeds", "median_landing_error_within_reach",
+     "case 1 over 20 seeds: worst seed's median landing error before the fall [m]", "0.01 to 0.05", 0.01, 0.05},
+    {"case1", "median_landing_error", "case 1 median landing error over every step after the release, the fall included [m]",
+     "0.01 to 0.05", 0.01, 0.05},
 };
 
 std::string format(double v) {
@@ -262,13 +269,14 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   // The 2 x 2 and the oracle row, as measured (no claims).
   std::ostringstream ablation;
-  ablation << "| experiment | steps | fell at step | median landing error [m] | max lateral velocity at the switches after sim.skip_steps [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|\n";
+  ablation << "| experiment | steps | fell at step | median landing error [m] | the same, steps before the fall [m] | max lateral velocity at the switches after sim.skip_steps [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|---|\n";
   Json rows = Json::object();
   for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
     const Json& m = summaries[run]["metrics"];
     ablation << "| " << run << " | " << format(m.value("min_steps_completed", 0.0)) << " | "
              << format(m.value("first_fall_step", -1.0)) << " | " << format(m.value("median_landing_error", 0.0))
-             << " | " << format(m.value("max_abs_ydot", 0.0)) << " | "
+             << " | " << format(m.value("median_landing_error_within_reach", 0.0)) << " | "
+             << format(m.value("max_abs_ydot", 0.0)) << " | "
              << format(m.value("max_lateral_estimation_error", 0.0)) << " |\n";
     rows[run] = m;
   }

@@ -32,12 +32,15 @@ double median(std::vector<double> v) {
 StepSummary StepMetrics::summarize(int skip) const {
   StepSummary out;
   out.steps = static_cast<long>(samples_.size());
-  std::vector<double> errors, errors_estimated;
+  std::vector<double> errors, errors_estimated, errors_within_reach;
+  bool out_of_reach = false;
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     const StepSample& s = samples_[i];
     if (s.record.planned) ++out.planned_steps;
     if (static_cast<int>(i) < skip) continue;
+    out_of_reach = out_of_reach || (s.record.planned && (s.record.beyond_reach[0] || s.record.beyond_reach[1]));
     if (s.record.planned) {
+      if (!out_of_reach) errors_within_reach.push_back(s.landing_error);
       errors.push_back(s.landing_error);
       errors_estimated.push_back(s.landing_error_estimated);
       out.max_landing_error = std::max(out.max_landing_error, s.landing_error);
@@ -47,6 +50,8 @@ StepSummary StepMetrics::summarize(int skip) const {
   }
   out.median_landing_error = median(errors);
   out.median_landing_error_estimated = median(errors_estimated);
+  out.median_landing_error_within_reach = median(errors_within_reach);
+  out.steps_within_reach = static_cast<long>(errors_within_reach.size());
   if (samples_.size() >= 2) {
     const double span = samples_.back().record.time - samples_.front().record.time;
     if (span > 0.0) out.cadence = static_cast<double>(samples_.size() - 1) / span;

@@ -29,6 +29,13 @@ struct StepSummary {
   long steps = 0;
   long planned_steps = 0;
   double median_landing_error = 0.0;  // m, over planned steps after `skip`
+  // m, the same median over the steps after `skip` that came before the
+  // first one whose target was beyond the leg's reach (StepRecord::
+  // beyond_reach): from there on the state has left what one step can
+  // recover, the fall has begun and the foot chases a point it cannot reach.
+  // Equals median_landing_error when no target was; 0 when no step qualifies.
+  double median_landing_error_within_reach = 0.0;
+  long steps_within_reach = 0;  // planned steps that median is over
   double max_landing_error = 0.0;     // m
   double median_landing_error_estimated = 0.0;  // m, planned vs estimated foot
   double max_lateral_velocity = 0.0;  // m/s, max |ydot| at the switches after `skip`

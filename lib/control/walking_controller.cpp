@@ -163,6 +163,7 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   current_step_.planned = true;
   current_step_.planned_landing = plan.position;
   current_step_.clipped = plan.clipped;
+  current_step_.beyond_reach = plan.beyond_reach;
   current_step_.predicted_com_position = plan.predicted_switch_pos;
   current_step_.predicted_com_velocity = plan.predicted_switch_vel;
 }

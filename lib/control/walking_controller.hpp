@@ -46,6 +46,7 @@ struct StepRecord {
   bool ended_early = false;       // contact switch closed before the nominal end
   Eigen::Vector2d planned_landing = Eigen::Vector2d::Zero();  // m, world, planner output (after limits)
   std::array<bool, 2> clipped{false, false};                   // step limits active (x, y)
+  std::array<bool, 2> beyond_reach{false, false};              // past the outer limits (planner::LandingPlan)
   Eigen::Vector2d predicted_com_position = Eigen::Vector2d::Zero();  // m, planner's switch prediction
   Eigen::Vector2d predicted_com_velocity = Eigen::Vector2d::Zero();  // m/s
   Eigen::Vector2d com_position = Eigen::Vector2d::Zero();  // m, estimated base at the switch

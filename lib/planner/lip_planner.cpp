@@ -70,6 +70,7 @@ LandingPlan planLanding(const LipPlannerParams& params, const Eigen::Vector2d& c
     const double step = sign[axis] * (p - stance_foot[axis]);
     const double step_clipped = std::clamp(step, lo[axis], hi[axis]);
     plan.clipped[axis] = step_clipped != step;
+    plan.beyond_reach[axis] = step > hi[axis] || (axis == 0 && step < lo[axis]);
     plan.position[axis] = stance_foot[axis] + sign[axis] * step_clipped;
   }
   return plan;

@@ -81,6 +81,10 @@ double velocityReversalLanding(double position, double velocity, double omega,
 struct LandingPlan {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m] world landing location (x, y)
   std::array<bool, 2> clipped{false, false};  // step limit active, per axis (x, y)
+  // The unclipped step went past the outer limits (x below x_min or above
+  // x_max, y beyond y_max): the leg cannot reach what the velocity reversal
+  // asks for. The inner lateral limit y_min (feet apart) does not count.
+  std::array<bool, 2> beyond_reach{false, false};
   std::array<bool, 2> velocity_clipped{false, false};  // velocity limit active, per axis
   Eigen::Vector2d predicted_switch_pos = Eigen::Vector2d::Zero();  // [m] CoM at the switch
   Eigen::Vector2d predicted_switch_vel = Eigen::Vector2d::Zero();  // [m/s] CoM at the switch

@@ -74,7 +74,8 @@ std::vector<LogColumn> SimStepBackend::columns() const {
           {"com_vx", "m/s", "base x velocity at the switch"},
           {"com_vy", "m/s", "base y velocity at the switch"},
           {"est_com_vy", "m/s", "estimated base y velocity at the switch"},
-          {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"}};
+          {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
 }
 
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
@@ -111,6 +112,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
   double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
   double worst_median_estimated = 0.0;
+  double worst_median_within_reach = 0.0, min_median_within_reach = std::numeric_limits<double>::infinity();
   double first_fall_time = -1.0, first_fall_step = -1.0;
   double min_fall_step = -1.0, max_fall_step = -1.0;
   double min_peak_ydot = std::numeric_limits<double>::infinity(), max_estimation = 0.0;
@@ -167,7 +169,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
                  static_cast<double>(control::index(r.swing)), r.planned_landing.x(), r.planned_landing.y(),
                  m.actual_foot.x(), m.actual_foot.y(), m.landing_error, m.actual_com_position.x(),
                  m.actual_com_position.y(), m.actual_com_velocity.x(), m.actual_com_velocity.y(), r.com_velocity.y(),
-                 r.predicted_com_velocity.y()};
+                 r.predicted_com_velocity.y(), r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0};
           log.row(row);
         }
         if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {
@@ -198,6 +200,8 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     max_estimation = std::max(max_estimation, stats.maxLateralEstimationError());
     min_estimation = std::min(min_estimation, stats.maxLateralEstimationError());
     min_median = std::min(min_median, summary.median_landing_error);
+    worst_median_within_reach = std::max(worst_median_within_reach, summary.median_landing_error_within_reach);
+    min_median_within_reach = std::min(min_median_within_reach, summary.median_landing_error_within_reach);
     nominal_observation = std::max(nominal_observation, stats.observationErrorQuantile(kNominalQuantile));
     high_observation = std::max(high_observation, stats.observationErrorQuantile(kHighQuantile));
     max_observation = std::max(max_observation, stats.maxObservationError());
@@ -238,6 +242,11 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("max_lateral_estimation_error", max_estimation);
   m.set("min_lateral_estimation_error", seeds_run > 0 ? min_estimation : 0.0);
   m.set("min_median_landing_error", seeds_run > 0 ? min_median : 0.0);
+  // The landing error of the steps the planner could still ask of the leg
+  // (StepSummary::median_landing_error_within_reach): the paper's case 1
+  // figure describes the steps before the fall, not the fall itself.
+  m.set("median_landing_error_within_reach", worst_median_within_reach);
+  m.set("min_median_landing_error_within_reach", seeds_run > 0 ? min_median_within_reach : 0.0);
   // The paper's analysis fed with what this run measured (Sec. VI: "with a
   // state observation error of 2 mm and nominal foot landing locations of
   // 0.015 m, our uncertainty analysis predicts a stable walking behavior"):

@@ -82,6 +82,8 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                         : e.expect.max_step                 ? "expect.max_step"
                         : e.expect.min_median_landing_error ? "expect.min_median_landing_error"
                         : e.expect.max_median_landing_error ? "expect.max_median_landing_error"
+                        : e.expect.min_median_landing_error_within_reach ? "expect.min_median_landing_error_within_reach"
+                        : e.expect.max_median_landing_error_within_reach ? "expect.max_median_landing_error_within_reach"
                                                             : nullptr;
   if (!checked) return;
   throw InputError(at(origins, "sim.skip_steps", at(origins, "steps", at(origins, checked, {}))),

@@ -39,6 +39,35 @@ TEST(FallDetector, HeightAndTiltBoundsWithYawIgnored) {
   EXPECT_FALSE(low.status().tilted);
 }
 
+TEST(StepMetrics, WithinReachMedianStopsAtTheFirstTargetBeyondReachAfterTheSkip) {
+  // Errors 0.5 (skipped, beyond reach: the release), 0.04, 0.06, 0.02, then a
+  // target beyond reach (0.3) and one more step (0.2): within reach are the
+  // three after the skip and before the beyond-reach one, median 0.04; the
+  // plain median covers all five after the skip, 0.06.
+  const double errors[6] = {0.5, 0.04, 0.06, 0.02, 0.3, 0.2};
+  StepMetrics m;
+  for (int k = 0; k < 6; ++k) {
+    StepRecord r;
+    r.step = k + 1;
+    r.time = 0.37 * k;
+    r.planned = true;
+    r.beyond_reach = {false, k == 0 || k == 4};
+    m.add(r, Eigen::Vector3d(errors[k], 0.0, 0.0), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  }
+  const StepSummary s = m.summarize(1);
+  EXPECT_EQ(s.steps_within_reach, 3);
+  EXPECT_DOUBLE_EQ(s.median_landing_error_within_reach, 0.04);
+  EXPECT_DOUBLE_EQ(s.median_landing_error, 0.06);
+  // Nothing beyond reach after the skip: the two medians agree.
+  const StepSummary all = m.summarize(5);
+  EXPECT_EQ(all.steps_within_reach, 1);
+  EXPECT_DOUBLE_EQ(all.median_landing_error_within_reach, all.median_landing_error);
+  // A beyond-reach target right after the skip leaves nothing: 0, no steps.
+  const StepSummary none = m.summarize(4);
+  EXPECT_EQ(none.steps_within_reach, 0);
+  EXPECT_DOUBLE_EQ(none.median_landing_error_within_reach, 0.0);
+}
+
 TEST(StepMetrics, LandingErrorMedianVelocityBoundAndCadence) {
   StepMetrics m;
   // 14 steps, 0.37 s apart; the first 10 are skipped by summarize(10).

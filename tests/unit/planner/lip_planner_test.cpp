@@ -130,6 +130,16 @@ TEST(LipPlanner, ClipsToTheStepLimitsOnTheSwingSide) {
   const LandingPlan l2 = planLanding(params, stance, back, stance, 0.0, SwingSide::Left);
   EXPECT_TRUE(l2.clipped[1]);
   EXPECT_NEAR(l2.position.y() - stance.y(), 0.08, 1e-15);
+
+  // Beyond reach: past the outer limits only. The 0.56 m steps are; the
+  // inner lateral limit (legs would cross) is not, and neither is a step
+  // inside the limits.
+  EXPECT_TRUE(left.beyond_reach[0]);
+  EXPECT_TRUE(left.beyond_reach[1]);
+  EXPECT_FALSE(right.beyond_reach[1]);
+  EXPECT_TRUE(r2.beyond_reach[0]);  // x below x_min
+  EXPECT_FALSE(r2.beyond_reach[1]);
+  EXPECT_FALSE(l2.beyond_reach[1]);
 }
 
 TEST(LipPlanner, VelocityLimitCapsTheVelocityTheFootIsPlannedFor) {

@@ -63,6 +63,8 @@ TEST(Expectations, ClosedLoopClaimsReadTheirMetrics) {
   m.set("max_lateral_estimation_error", 0.05);
   m.set("median_landing_error", 0.012);
   m.set("min_median_landing_error", 0.01);
+  m.set("min_median_landing_error_within_reach", 0.048);
+  m.set("median_landing_error_within_reach", 0.053);
   Expectations e;
   e.min_fall_step = 3;
   e.max_fall_step = 6;
@@ -71,9 +73,11 @@ TEST(Expectations, ClosedLoopClaimsReadTheirMetrics) {
   e.max_lateral_estimation_error = 0.04;  // 0.05 fails
   e.min_median_landing_error = 0.01;
   e.max_median_landing_error = 0.015;
+  e.min_median_landing_error_within_reach = 0.01;
+  e.max_median_landing_error_within_reach = 0.05;  // 0.053 (worst seed) fails
   const auto v = evaluate(e, m);
-  ASSERT_EQ(v.size(), 7u);
-  const bool expected[] = {true, true, false, true, false, true, true};
+  ASSERT_EQ(v.size(), 9u);
+  const bool expected[] = {true, true, false, true, false, true, true, true, false};
   for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i].passed, expected[i]) << v[i].key;
   EXPECT_EQ(v[4].value, 0.05);
 

@@ -36,7 +36,7 @@ log:  # what log.csv holds
 sim:  # closed loop on the ODE simulator (backend sim)
   estimator: kinematics  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
   swing_adjustment: false  # swing-leg trajectory adjustment of paper Eq. 31
-  skip_steps: 0  # first steps left out of the landing and velocity statistics
+  skip_steps: 1  # first steps left out of the landing and velocity statistics
 expect:  # what the run must show; `pab run` exits 1 if any fails
   min_steps: ~  # every seed completes at least this many steps
   min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
@@ -52,3 +52,5 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   max_lateral_estimation_error: ~  # [m] sim: max |estimated - true base y| through the completed steps, at most (largest over seeds)
   min_median_landing_error: ~  # [m] sim: median landing error, at least (smallest over seeds)
   max_median_landing_error: ~  # [m] sim: median landing error, at most (largest over seeds)
+  min_median_landing_error_within_reach: ~  # [m] sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)
+  max_median_landing_error_within_reach: ~  # [m] sim: the same median, at most (largest over seeds)

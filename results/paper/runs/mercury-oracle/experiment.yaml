@@ -50,3 +50,5 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   max_lateral_estimation_error: ~  # [m] sim: max |estimated - true base y| through the completed steps, at most (largest over seeds)
   min_median_landing_error: ~  # [m] sim: median landing error, at least (smallest over seeds)
   max_median_landing_error: ~  # [m] sim: median landing error, at most (largest over seeds)
+  min_median_landing_error_within_reach: ~  # [m] sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)
+  max_median_landing_error_within_reach: ~  # [m] sim: the same median, at most (largest over seeds)
