@@ -19,10 +19,13 @@
 //
 // Field types: bool, integers, double, std::string, enums (with an
 // `enumEntries(E)` function, see below), std::array<double, N>, fixed-size
-// Eigen vectors, std::vector of scalars, std::optional of any of these, and
-// nested structs that are themselves describable.
+// Eigen vectors, std::vector of scalars, std::optional of any of these,
+// nested structs that are themselves describable, and std::vector of such
+// structs (a YAML sequence of mappings; a list given in a layer replaces the
+// whole list, each entry starting from the element type's defaults).
 
 #include <optional>
+#include <vector>
 #include <span>
 #include <string_view>
 #include <type_traits>
@@ -60,6 +63,12 @@ concept FreeDescribable = requires(T& t, V& v) { describe(v, t); };
 // A describable struct, for any visitor type V.
 template <class T, class V>
 concept Describable = MemberDescribable<T, V> || FreeDescribable<T, V>;
+
+// std::vector of a describable struct, for visitor type V.
+template <class T, class V>
+struct IsDescribableList : std::false_type {};
+template <class E, class A, class V>
+struct IsDescribableList<std::vector<E, A>, V> : std::bool_constant<Describable<E, V>> {};
 
 // Calls the struct's field list with visitor `v`.
 template <class V, class T>

@@ -36,6 +36,16 @@ class SchemaCollector {
       SchemaCollector nested(path);
       visitFields(nested, value);
       for (auto& row : nested.rows_) rows_.push_back(std::move(row));
+    } else if constexpr (IsDescribableList<T, SchemaCollector>::value) {
+      // One row for the list (its default: the number of entries), then the
+      // fields of one entry as path[].field with the element type's defaults.
+      const std::size_t n = value.size();
+      rows_.push_back({path, "list of mappings", "", std::to_string(n) + (n == 1 ? " entry" : " entries"), "",
+                       std::string(meta.doc), meta.required, false});
+      typename T::value_type element{};
+      SchemaCollector nested(path + "[]");
+      visitFields(nested, element);
+      for (auto& row : nested.rows_) rows_.push_back(std::move(row));
     } else {
       rows_.push_back({path, ValueCodec<T>::typeName(), std::string(meta.unit),
                        ValueCodec<T>::write(value), describeRange(meta), std::string(meta.doc),

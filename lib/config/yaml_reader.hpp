@@ -60,6 +60,8 @@ class YamlReader {
                                                    : level_.prefix + "." + std::string(name);
     if constexpr (Describable<T, YamlReader>) {
       read(child, value, path);
+    } else if constexpr (IsDescribableList<T, YamlReader>::value) {
+      readList(child, value, path);
     } else {
       const ReadContext ctx{file_, path};
       ValueCodec<T>::read(ctx, child, value, meta);
@@ -70,6 +72,22 @@ class YamlReader {
   const std::string& file() const { return file_; }
 
  private:
+  // A sequence of mappings; entry i is read onto a default element at path[i].
+  template <class E>
+  void readList(const YAML::Node& sequence, std::vector<E>& list, const std::string& path) {
+    if (!sequence.IsSequence()) {
+      const ReadContext ctx{file_, path};
+      throwAt(ctx, sequence, path + ": expected a sequence of mappings, got " + nodeKind(sequence));
+    }
+    std::vector<E> parsed(sequence.size());
+    for (std::size_t i = 0; i < sequence.size(); ++i) {
+      const std::string entry = path + "[" + std::to_string(i) + "]";
+      read(sequence[i], parsed[i], entry);
+      if (origins_) (*origins_)[entry] = locate(file_, sequence[i]);
+    }
+    list = std::move(parsed);
+  }
+
   struct Level {
     const YAML::Node* mapping = nullptr;
     std::string prefix;
@@ -102,6 +120,9 @@ class RequiredFinder {
       prefix_ = path;
       visitFields(*this, value);
       prefix_ = saved;
+    } else if constexpr (IsDescribableList<T, RequiredFinder>::value) {
+      // Entries are read whole from one layer: their required keys are the
+      // reader's business, not a later layer's.
     } else {
       if (meta.required && missing_.empty() && !origins_.contains(path)) missing_ = path;
     }

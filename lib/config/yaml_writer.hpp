@@ -24,6 +24,19 @@ class YamlWriter {
       YamlWriter nested(comments_, indent_ + 2);
       visitFields(nested, value);
       out_ += nested.text();
+    } else if constexpr (IsDescribableList<T, YamlWriter>::value) {
+      // Block sequence of mappings: each entry's fields two deeper, the first
+      // one after "- ".
+      out_ += pad + std::string(name) + ":" + (value.empty() ? " []" : "");
+      if (comments_ && !meta.doc.empty()) out_ += "  # " + std::string(meta.doc);
+      out_ += "\n";
+      for (auto& entry : value) {
+        YamlWriter nested(comments_, indent_ + 4);
+        visitFields(nested, entry);
+        std::string text = nested.text();
+        text.replace(0, static_cast<std::size_t>(indent_ + 4), pad + "  - ");
+        out_ += text;
+      }
     } else {
       std::string line = pad + std::string(name) + ": " + ValueCodec<T>::write(value);
       if (comments_) {

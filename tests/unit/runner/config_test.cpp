@@ -216,4 +216,90 @@ TEST(Schema, RowsCarryTypeUnitDefaultAndRange) {
   EXPECT_EQ(rows[9].default_value, "[0.5, -0.5]");
 }
 
+// Lists of mappings (a robot's contact boxes, occlusion windows, mismatched
+// links): each entry starts from the element's defaults, a layer replaces the
+// whole list, an entry's errors name path[i], and the writer's block sequence
+// reads back.
+struct Box {
+  std::string link;
+  double size = 1.0;
+  Inner inner;
+  template <class V>
+  void describe(V& v) {
+    v.field("link", link, {.unit = "-", .doc = "link"});
+    v.field("size", size, {.unit = "m", .doc = "edge", .min = 0.0, .min_exclusive = true});
+    v.field("inner", inner, {.doc = "nested"});
+  }
+};
+
+struct WithBoxes {
+  double scale = 1.0;
+  std::vector<Box> boxes{{"body", 0.3, {}}};
+  template <class V>
+  void describe(V& v) {
+    v.field("scale", scale);
+    v.field("boxes", boxes, {.doc = "extra boxes"});
+  }
+};
+
+WithBoxes loadBoxes(const std::string& text, config::KeyOrigins* origins = nullptr) {
+  WithBoxes w;
+  config::readYaml(config::parseYaml(text, "b.yaml"), "b.yaml", w, origins);
+  return w;
+}
+
+TEST(ConfigList, EntriesStartFromTheDefaultsAndReplaceTheList) {
+  config::KeyOrigins origins;
+  const WithBoxes w = loadBoxes("boxes:\n  - link: a\n  - link: b\n    size: 2.5\n    inner: {gain: 3}\n", &origins);
+  ASSERT_EQ(w.boxes.size(), 2u);
+  EXPECT_EQ(w.boxes[0].link, "a");
+  EXPECT_EQ(w.boxes[0].size, 1.0);  // the element default, not the old entry's 0.3
+  EXPECT_EQ(w.boxes[1].size, 2.5);
+  EXPECT_EQ(w.boxes[1].inner.gain, 3.0);
+  EXPECT_EQ(w.boxes[1].inner.pair[1], -0.5);
+  EXPECT_EQ(origins.at("boxes[1]").line, 3);
+  EXPECT_EQ(origins.at("boxes[1].size").line, 4);
+  EXPECT_TRUE(loadBoxes("boxes: []\n").boxes.empty());
+  EXPECT_EQ(loadBoxes("scale: 2\n").boxes.size(), 1u);  // not named: kept
+}
+
+TEST(ConfigList, ErrorsNameTheEntry) {
+  auto e = errorOf([] { loadBoxes("boxes:\n  - link: a\n  - sise: 2\n"); });
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_EQ(e.reason(), "unknown key 'sise' in 'boxes[1]' (did you mean 'size'?)");
+  e = errorOf([] { loadBoxes("boxes:\n  - size: -1\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_NE(e.reason().find("boxes[0].size"), std::string::npos) << e.reason();
+  e = errorOf([] { loadBoxes("boxes: {link: a}\n"); });
+  EXPECT_EQ(e.reason(), "boxes: expected a sequence of mappings, got a mapping");
+  e = errorOf([] { loadBoxes("boxes: [1, 2]\n"); });
+  EXPECT_NE(e.reason().find("boxes[0]: expected a mapping"), std::string::npos) << e.reason();
+}
+
+TEST(ConfigList, WriterAndSchema) {
+  WithBoxes w;
+  w.boxes = {{"a", 0.25, {}}, {"needs: quotes", 1.0 / 3.0, {}}};
+  w.boxes[1].inner.pair = {0.1, 0.2};
+  const std::string text = config::toYaml(w);
+  const WithBoxes r = loadBoxes(text);
+  ASSERT_EQ(r.boxes.size(), 2u) << text;
+  EXPECT_EQ(r.boxes[1].link, "needs: quotes");
+  EXPECT_EQ(r.boxes[1].size, 1.0 / 3.0);
+  EXPECT_EQ(r.boxes[1].inner.pair, w.boxes[1].inner.pair);
+  EXPECT_NE(text.find("boxes:  # extra boxes\n  - link: a  # link\n    size: 0.25  # [m] edge\n"), std::string::npos)
+      << text;
+  WithBoxes none;
+  none.boxes.clear();
+  EXPECT_NE(config::toYaml(none).find("boxes: []"), std::string::npos);
+  EXPECT_TRUE(loadBoxes(config::toYaml(none)).boxes.empty());
+
+  const auto rows = config::schemaOf(WithBoxes{});
+  ASSERT_EQ(rows.size(), 7u);  // scale, boxes, link, size, inner + its 2 fields
+  EXPECT_EQ(rows[1].type, "list of mappings");
+  EXPECT_EQ(rows[1].default_value, "1 entry");
+  EXPECT_EQ(rows[2].key, "boxes[].link");
+  EXPECT_EQ(rows[3].default_value, "1");  // the element type's default
+  EXPECT_EQ(rows[5].key, "boxes[].inner.gain");
+}
+
 }  // namespace
