@@ -13,6 +13,7 @@
 #include "config/describe.hpp"
 #include "planner/lip_planner.hpp"
 #include "planner_schema.hpp"
+#include "sim_schema.hpp"
 
 namespace pab::runner {
 
@@ -47,6 +48,7 @@ struct RobotConfig {
   std::vector<std::string> feet;  // foot frames, right then left
   planner::LipPlannerParams planner;
   RobotTiming timing;
+  RobotSim sim;
 
   template <class V>
   void describe(V& v) {
@@ -56,6 +58,7 @@ struct RobotConfig {
     v.field("feet", feet, {.unit = "-", .doc = "foot contact frames (right, left)", .required = true});
     v.field("planner", planner, {.doc = "LIP planner defaults"});
     v.field("timing", timing, {.doc = "walking state machine timings"});
+    v.field("sim", sim, {.doc = "the simulated robot and world (backend sim; defaults: Mercury, lib/sim/sim_params.hpp)"});
   }
 };
 

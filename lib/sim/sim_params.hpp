@@ -1,7 +1,8 @@
 #pragma once
-// Parameters of the simulated robot and world: the robot YAML's future `sim:`
-// section. Plain structs with defaults for Mercury; every number carries its
-// unit and its source ("facts" = shared/reference/original-implementation-facts.md).
+// Parameters of the simulated robot and world: a robot file's `sim:` section
+// (its field list is runner/sim_schema.hpp). Plain structs with defaults for
+// Mercury; every number carries its unit and its source ("facts" =
+// shared/reference/original-implementation-facts.md).
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -50,9 +50,9 @@ struct SimBackendParams {
 };
 
 // The parameters SimStepBackend's constructor (sim_backend_run.cpp) gives the
-// simulator for `robot`: the defaults of lib/sim with the robot's joint order,
-// its control rate as the time step, its release time and its feet. Used to
-// check an experiment before it runs (validateSimExperiment).
+// simulator for `robot`: the robot file's sim section, with the robot's joint
+// order, its control rate as the time step, its release time and its feet.
+// Used to check an experiment before it runs (validateSimExperiment).
 SimBackendParams simBackendParams(const RobotConfig& robot);
 
 // The estimator an experiment's `sim.estimator` selects.

@@ -1,6 +1,7 @@
 // validateSimExperiment (sim_backend_config.hpp): what backend `sim` needs of
 // an experiment and its robot, checked before a run directory exists.
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,15 +23,39 @@ SourceLocation at(const std::map<std::string, SourceLocation>& origins, const st
   return it != origins.end() ? it->second : otherwise;
 }
 
-// The simulator steps at the control rate: its parameters bound that rate
-// (contact stability, the SEA servo rate, the MoCap packet period).
-void checkControlRate(const LoadedRobot& robot, const SimBackendParams& params) {
+// lib/sim names the robot-file key a problem is about first ("sim.ankles.joints
+// names joint ..."): the location of the deepest part of that key path the
+// robot file sets ("sim.contact" for a key it leaves out), or nullopt when the
+// message names no sim key or the file sets none of its path (the value is
+// lib/sim's default: the caller's location, the URDF, says more).
+std::optional<SourceLocation> simKeyLocation(const LoadedRobot& robot, const std::string& message) {
+  if (!message.starts_with("sim.")) return std::nullopt;
+  std::string key = message.substr(0, message.find_first_of(" :("));
+  while (!key.empty() && !robot.origins.contains(key)) {
+    const auto dot = key.rfind('.');
+    key = dot == std::string::npos ? std::string() : key.substr(0, dot);
+  }
+  if (key.empty()) return std::nullopt;
+  return robot.where(key);
+}
+
+// The robot file's `sim:` section as lib/sim checks it (sim::SimParams::
+// validate: ranges across keys, e.g. switch_open_force < switch_close_force).
+// Each problem names its key ("sim.contact.switch_open_force ..."), which is
+// where the error points; the time step is 1 / timing.control_rate, so a
+// problem with it points there.
+void checkSimSection(const LoadedRobot& robot, const SimBackendParams& params) {
   const std::vector<std::string> problems = params.sim.validate();
   if (problems.empty()) return;
-  std::ostringstream why;
-  why << "backend sim steps the simulator at timing.control_rate = " << robot.config.timing.control_rate
-      << " Hz (time step " << params.sim.world.time_step << " s), which its parameters do not allow: " << problems.front();
-  throw InputError(robot.where("timing.control_rate"), why.str());
+  const std::string& problem = problems.front();
+  const std::string key = problem.substr(0, problem.find_first_of(" :("));
+  if (problem.find("sim.world.time_step") != std::string::npos) {
+    std::ostringstream why;
+    why << "backend sim steps the simulator at timing.control_rate = " << robot.config.timing.control_rate
+        << " Hz (time step " << params.sim.world.time_step << " s), which its parameters do not allow: " << problem;
+    throw InputError(robot.where("timing.control_rate"), why.str());
+  }
+  throw InputError(simKeyLocation(robot, problem).value_or(robot.where("sim")), "robot file: " + problem);
 }
 
 // Mercury's controller (control::mercuryBiped) drives its own joints and feet
@@ -96,10 +121,20 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
 
 SimBackendParams simBackendParams(const RobotConfig& robot) {
   SimBackendParams p;
+  p.sim = robot.sim.params;
   p.sim.joint_order = robot.actuated_joints;
   p.sim.world.time_step = 1.0 / robot.timing.control_rate;
   p.spring.release_time = robot.timing.release_time;
-  if (robot.feet.size() == 2) p.feet = {robot.feet[0], robot.feet[1]};
+  p.spring.stiffness = robot.sim.base_spring.stiffness;
+  p.spring.damping = robot.sim.base_spring.damping;
+  // The servo drives the same actuators the simulator models: one source.
+  const sim::ActuatorParams& a = robot.sim.params.actuators;
+  p.servo.actuator = {a.gear_ratio, a.torque_constant, a.efficiency, a.current_limit};
+  p.servo.gains = robot.sim.servo;
+  if (robot.feet.size() == 2) {
+    p.feet = {robot.feet[0], robot.feet[1]};
+    p.sim.foot_order = robot.feet;
+  }
   return p;
 }
 
@@ -109,7 +144,7 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
     throw InputError(robot.where("name"), "backend sim has controller parameters for robot 'mercury' only, not for '" +
                                               robot.config.name + "'");
   const SimBackendParams params = simBackendParams(robot.config);
-  checkControlRate(robot, params);
+  checkSimSection(robot, params);
   checkControllerNames(robot);
   checkSkipSteps(experiment, origins);
 
@@ -119,7 +154,7 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
     description = sim::parseRobotDescription(robot.urdf_text, robot.urdf_label, params.sim.ankles,
                                              params.sim.model_mismatch);
   } catch (const InputError& e) {
-    throw InputError(e.where(), kCannot + e.reason());
+    throw InputError(simKeyLocation(robot, e.reason()).value_or(e.where()), kCannot + e.reason());
   }
   checkFootBoxes(robot, description);
   // What is left (the IMU frame, the LED frames, occlusion LEDs, extra contact
@@ -135,7 +170,8 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
     ep.kinematics.foot_frames = {params.feet[0], params.feet[1]};
     (void)estimation::makeEstimator(estimatorMode(experiment.sim.estimator), model, ep, backend.groundTruth());
   } catch (const std::invalid_argument& e) {
-    throw InputError(SourceLocation{robot.urdf_label, 0, 0}, kCannot + std::string(e.what()));
+    throw InputError(simKeyLocation(robot, e.what()).value_or(SourceLocation{robot.urdf_label, 0, 0}),
+                     kCannot + std::string(e.what()));
   }
 }
 

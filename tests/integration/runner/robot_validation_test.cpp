@@ -213,6 +213,41 @@ TEST_F(RobotValidation, OccludedLedMissingFromTheUrdf) {
   expectRefused(r, "bot/mercury.urdf", {"sim.mocap.occlusions", "'r_led3'"});
 }
 
+// The robot file's sim section (runner/sim_schema.hpp): a bad value, a
+// rule across keys and a name the URDF lacks each point at the robot file's
+// line, not at the URDF.
+TEST_F(RobotValidation, SimSectionKeyWithATypo) {
+  const auto r = run(std::string(kRobot) + "sim:\n  contact:\n    friciton: 0.5\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:5", {"unknown key 'friciton' in 'sim.contact'", "did you mean 'friction'?"});
+}
+
+TEST_F(RobotValidation, SimSectionValueOutOfRange) {
+  const auto r = run(std::string(kRobot) + "sim:\n  actuators:\n    efficiency: 1.5\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:17", {"sim.actuators.efficiency", "(0, 1]"});
+}
+
+TEST_F(RobotValidation, SimSectionContactSwitchThatOpensAboveItsCloseForce) {
+  const auto r = run(std::string(kRobot) + "sim:\n  contact:\n    switch_close_force: 5\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:25", {"robot file: sim.contact.switch_close_force", "switch_open_force"});
+}
+
+TEST_F(RobotValidation, SimSectionAnkleJointTheUrdfLacks) {
+  const auto r = run(std::string(kRobot) + "sim:\n  ankles:\n    joints: [r_ankle, l_ankel]\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:13", {"sim.ankles.joints names joint 'l_ankel'", "URDF does not have"});
+}
+
+TEST_F(RobotValidation, SimSectionMismatchedLinkTheUrdfLacks) {
+  const auto r = run(std::string(kRobot) + "sim:\n  model_mismatch:\n    links:\n      - {link: torso, mass_scale: 1.1}\n",
+                     urdf_);
+  expectRefused(r, "bot/robot.yaml:7:5", {"sim.model_mismatch names link 'torso'"});
+}
+
+TEST_F(RobotValidation, SimSectionOcclusionOfAnLedTheUrdfLacks) {
+  const auto r = run(std::string(kRobot) + "sim:\n  mocap:\n    occlusions: [{led: r_led9, start: 5, duration: 1}]\n",
+                     urdf_);
+  expectRefused(r, "bot/robot.yaml:7:17", {"sim.mocap.occlusions", "'r_led9'"});
+}
+
 TEST_F(RobotValidation, MocapEstimatorWithoutABodyLed) {
   const auto r = run(kRobot, replaced(urdf_, "\"body_led", "\"bodymarker"), "sim", "sim: {estimator: mocap}\n");
   expectRefused(r, "bot/mercury.urdf", {"mocap", "LED on the base body"});

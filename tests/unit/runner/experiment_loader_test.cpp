@@ -5,6 +5,7 @@
 #include "config/schema.hpp"
 #include "config/yaml_writer.hpp"
 #include "experiment_loader.hpp"
+#include "robot_config.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -187,6 +188,17 @@ TEST(ExperimentSchema, ReadmeTableMatchesTheCode) {
   ASSERT_NE(re, std::string::npos);
   const std::size_t start = rb + std::string("<!-- schema:robot -->\n").size();
   EXPECT_EQ(readme.substr(start, re - start), robotSchemaMarkdown()) << "run `pab schema robot`";
+}
+
+// robots/mercury/robot.yaml writes out its whole sim section; every value is
+// lib/sim's documented default (sim/sim_params.hpp, with the reasoning), so
+// the file and the code cannot disagree about the simulated robot. Compared
+// as printed YAML: every field, shortest round-trip numbers.
+TEST(RobotFile, MercurySimSectionIsLibSimsDefaults) {
+  const LoadedRobot mercury = loadRobot("mercury", pab::SourceLocation{});
+  EXPECT_EQ(pab::config::toYaml(mercury.config.sim, false), pab::config::toYaml(RobotSim{}, false));
+  EXPECT_TRUE(mercury.origins.contains("sim.mocap.occlusions[5]"));  // written out, not defaulted
+  EXPECT_TRUE(mercury.origins.contains("sim.base_spring.damping"));
 }
 
 }  // namespace
