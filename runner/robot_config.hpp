@@ -13,6 +13,7 @@
 #include "config/describe.hpp"
 #include "planner/lip_planner.hpp"
 #include "planner_schema.hpp"
+#include "controller_schema.hpp"
 #include "sim_schema.hpp"
 
 namespace pab::runner {
@@ -48,6 +49,7 @@ struct RobotConfig {
   std::vector<std::string> feet;  // foot frames, right then left
   planner::LipPlannerParams planner;
   RobotTiming timing;
+  RobotController controller;
   RobotSim sim;
 
   template <class V>
@@ -58,6 +60,7 @@ struct RobotConfig {
     v.field("feet", feet, {.unit = "-", .doc = "foot contact frames (right, left)", .required = true});
     v.field("planner", planner, {.doc = "LIP planner defaults"});
     v.field("timing", timing, {.doc = "walking state machine timings"});
+    v.field("controller", controller, {.doc = "the walking controller (defaults: Mercury, control/walking_controller_params.cpp)"});
     v.field("sim", sim, {.doc = "the simulated robot and world (backend sim; defaults: Mercury, lib/sim/sim_params.hpp)"});
   }
 };

@@ -18,8 +18,8 @@
 // argument-dependent lookup.
 //
 // Field types: bool, integers, double, std::string, enums (with an
-// `enumEntries(E)` function, see below), std::array<double, N>, fixed-size
-// Eigen vectors, std::vector of scalars, std::optional of any of these,
+// `enumEntries(E)` function, see below), std::array<double, N>, Eigen
+// vectors (fixed size, or VectorXd of any length), std::vector of scalars, std::optional of any of these,
 // nested structs that are themselves describable, and std::vector of such
 // structs (a YAML sequence of mappings; a list given in a layer replaces the
 // whole list, each entry starting from the element type's defaults).

@@ -65,6 +65,7 @@ struct IsFixedSequence<std::array<T, N>> : std::true_type {
   static constexpr std::size_t size = N;
 };
 template <int N>
+  requires(N > 0)  // not Eigen::Dynamic: VectorXd has its own codec
 struct IsFixedSequence<Eigen::Matrix<double, N, 1>> : std::true_type {
   static constexpr std::size_t size = static_cast<std::size_t>(N);
 };
@@ -186,6 +187,28 @@ struct ValueCodec<std::vector<Element>> {
     return out + "]";
   }
   static std::string typeName() { return "list of " + ValueCodec<Element>::typeName(); }
+};
+
+// Eigen::VectorXd: a sequence of numbers of any length (a per-joint vector,
+// whose length the owner checks against its joint count).
+template <>
+struct ValueCodec<Eigen::VectorXd> {
+  static void read(const ReadContext& ctx, const YAML::Node& n, Eigen::VectorXd& v, const FieldMeta& m) {
+    if (!n.IsSequence()) throwAt(ctx, n, ctx.path + ": expected a sequence of numbers, got " + nodeKind(n));
+    Eigen::VectorXd parsed(static_cast<Eigen::Index>(n.size()));
+    for (std::size_t i = 0; i < n.size(); ++i)
+      ValueCodec<double>::read(ctx, n[i], parsed[static_cast<Eigen::Index>(i)], m);
+    v = std::move(parsed);
+  }
+  static std::string write(const Eigen::VectorXd& v) {
+    std::string out = "[";
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (i) out += ", ";
+      out += ValueCodec<double>::write(v[i]);
+    }
+    return out + "]";
+  }
+  static std::string typeName() { return "list of number"; }
 };
 
 // std::optional<T>: `~` (null) means "not set"; the schema shows it as "none".

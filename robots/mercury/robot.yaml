@@ -26,6 +26,80 @@ timing:
   double_support: 0.01        # [s] (facts)
   transition: 0.03            # [s] (facts)
   swing: 0.33                 # [s] (facts; paper: 2.7 steps/s)
+# The walking controller (paper Sec. III; the same code serves every robot).
+# Values from the paper and the facts file, or chosen where they are silent
+# (control/walking_controller_params.cpp and the headers it names say why).
+controller:
+  base_frame: body
+  right_leg:
+    joints: [r_abduction, r_hip, r_knee]  # hip to foot
+    foot: r_foot
+    contact: point            # passive ankle: a 3-D force, no moment
+    contact_point: [0.0, 0.0, 0.0]  # [m] at the foot (ankle) frame
+    abduction: r_abduction    # Eq. 31 roll correction
+    hip: r_hip                # Eq. 31 pitch correction
+  left_leg:
+    joints: [l_abduction, l_hip, l_knee]
+    foot: l_foot
+    contact: point
+    contact_point: [0.0, 0.0, 0.0]
+    abduction: l_abduction
+    hip: l_hip
+  joint_limits:               # actuated_joints order (facts)
+    position_min: [-0.27, -1.5, 0.0, -0.27, -1.5, 0.0]        # [rad]
+    position_max: [0.27, 1.5, 2.0, 0.27, 1.5, 2.0]            # [rad]
+    torque_min: [-150.0, -100.0, -200.0, -150.0, -100.0, -200.0]  # [N m]
+    torque_max: [150.0, 100.0, 100.0, 150.0, 100.0, 100.0]        # [N m]
+  posture_tasks:              # stance IK rows (paper Sec. III-A: height, roll, pitch)
+    - {frame: body, axis: height}
+    - {frame: body, axis: roll}
+    - {frame: body, axis: pitch}
+  ik_threshold_double_support: 1.0e-5  # [-] facts
+  ik_threshold_single_support: 1.0e-7  # [-] facts
+  leg_ik:
+    tolerance: 1.0e-6         # [m] facts
+    max_iterations: 50        # [-] chosen
+    max_step: 0.3             # [rad] chosen: no jump to the other knee branch
+    threshold: 1.0e-7         # [-] as single support
+  swing_targets:
+    landing_offset_x: -0.07   # [m] facts
+    landing_offset_y: 0.13    # [m] facts
+    swing_height: 0.1         # [m] facts
+  swing_adjustment:           # Eq. 31, per radian of tilt (facts: -2.0 / -3.0 on quaternion parts)
+    k_roll: -1.0              # [-] the release's gain per radian
+    k_pitch: -1.0             # [-] pure kinematic compensation (walking_controller_params.cpp)
+  gains:                      # WBDC joint tasks
+    stance: {kp: 300.0, kd: 10.0}      # [1/s^2, 1/s] facts: stance Kp 300
+    swing: {kp: 300.0, kd: 12.0}       # facts: Kp 250-400, Kd 10-15
+    transition: {kp: 250.0, kd: 8.0}   # facts: Kp 200-300, Kd 5-10
+  wbdc:
+    relaxation_weight: 100.0       # [-] facts
+    tangential_force_weight: 1.0   # [1/N^2] facts
+    normal_force_weight: 0.001     # [1/N^2] facts
+    moment_weight: 1.0             # [1/(N m)^2] facts (surface contacts only)
+    friction_coefficient: 0.3      # [-] facts
+    sole_half_length: 0.08         # [m] facts (surface contacts only)
+    sole_half_width: 0.05          # [m] facts (surface contacts only)
+  force_bounds:
+    lift_up_start: 10.0       # [N] facts
+    lift_up_end: 200.0        # [N] facts
+    transition_high: 90.0     # [N] facts
+    transition_low: 10.0      # [N] facts
+    support: 400.0            # [N] chosen: twice the weight
+  min_swing_fraction_for_contact: 0.5  # [-] chosen: the target is planned at half swing
+  first_swing: right          # chosen; either works
+  start_posture:
+    leg_height: 0.787         # [m] chosen: 0.08 m below the walking height
+    foot_x: 0.0               # [m] chosen: under the model's CoM
+    foot_y: 0.13              # [m] facts: the default landing offset
+  body_height: 0.89           # [m] facts
+  foot_frame_height: 0.023    # [m] the URDF's contact box below the foot frame
+  landing_ik_at_predicted_base: true  # chosen (walking_controller_params.hpp)
+  estimator_restart_lead: 0.2  # [s] chosen
+  swing_duration_adaptation: 0.0  # [-] chosen: 0, as the release
+  safety:
+    damping: 5.0              # [N m s/rad] chosen
+    max_consecutive_qp_failures: 15  # [-] chosen: 10 ms at 1500 Hz
 # The simulated Mercury (backend sim). Every value is lib/sim's default
 # (lib/sim/sim_params.hpp has the reasoning); written out so the robot is all
 # here. The time step is 1 / timing.control_rate, the joint and foot orders

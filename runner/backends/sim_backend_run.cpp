@@ -36,12 +36,7 @@ SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_
   Setup& s = *setup_;
   s.experiment = experiment;
   s.robot = loadRobot(experiment.robot, SourceLocation{});
-  // Controller data per robot: only Mercury's exists in code so far (robot.yaml
-  // does not carry gains, start posture and limits yet).
-  if (s.robot.config.name != "mercury")
-    throw InputError(SourceLocation{}, "backend sim: no controller parameters for robot '" + s.robot.config.name +
-                                           "' (only mercury so far)");
-  s.controller = control::mercuryWalkingControllerParams();
+  s.controller = s.robot.config.controller.params;  // the robot file's controller section
   s.controller.planner = experiment.planner;
   s.controller.swing_adjustment.enabled = experiment.sim.swing_adjustment;
   const RobotTiming& timing = s.robot.config.timing;

@@ -58,32 +58,51 @@ void checkSimSection(const LoadedRobot& robot, const SimBackendParams& params) {
   throw InputError(simKeyLocation(robot, problem).value_or(robot.where("sim")), "robot file: " + problem);
 }
 
-// Mercury's controller (control::mercuryBiped) drives its own joints and feet
-// by name; the robot file has to name the same ones.
-void checkControllerNames(const LoadedRobot& robot) {
-  const control::BipedDefinition biped = control::mercuryBiped();
+// The robot file's controller section drives joints and feet by name: they
+// have to be the robot's actuated joints and feet, and every per-joint vector
+// one entry per actuated joint. Errors point at the controller key when the
+// file sets it, else at the key it disagrees with.
+void checkControllerSection(const LoadedRobot& robot) {
+  const control::WalkingControllerParams& c = robot.config.controller.params;
   const std::vector<std::string>& joints = robot.config.actuated_joints;
+  const char* side[] = {"right", "left"};
   std::size_t driven = 0;
-  for (const control::LegDefinition& leg : biped.legs) {
+  for (std::size_t s = 0; s < 2; ++s) {
+    const control::LegDefinition& leg = c.biped.legs[s];
+    const std::string key = std::string("controller.") + side[s] + "_leg";
+    const SourceLocation leg_at = robot.origins.contains(key + ".joints") ? robot.where(key + ".joints")
+                                                                          : robot.where("actuated_joints");
     driven += leg.joints.size();
     for (const std::string& joint : leg.joints)
       if (std::find(joints.begin(), joints.end(), joint) == joints.end())
-        throw InputError(robot.where("actuated_joints"),
-                         "backend sim: Mercury's controller (control::mercuryBiped) drives joint '" + joint +
-                             "', which actuated_joints does not list");
-  }
-  if (joints.size() != driven)
-    throw InputError(robot.where("actuated_joints"),
-                     "backend sim: Mercury's controller drives " + std::to_string(driven) + " joints, actuated_joints lists " +
-                         std::to_string(joints.size()));
-  const char* side[] = {"right", "left"};
-  for (std::size_t s = 0; s < 2; ++s) {
-    const std::string& expected = biped.legs[s].foot.frame;
-    if (robot.config.feet[s] != expected)
-      throw InputError(robot.where("feet[" + std::to_string(s) + "]"),
-                       std::string("backend sim: Mercury's controller has its ") + side[s] + " foot at '" + expected +
+        throw InputError(leg_at, "backend sim: the controller's " + std::string(side[s]) + " leg drives joint '" + joint +
+                                     "', which actuated_joints does not list");
+    for (const std::string* named : {&leg.abduction_joint, &leg.hip_joint})
+      if (std::find(leg.joints.begin(), leg.joints.end(), *named) == leg.joints.end())
+        throw InputError(robot.where(key + (named == &leg.abduction_joint ? ".abduction" : ".hip")),
+                         "backend sim: Eq. 31 joint '" + *named + "' is not one of the " + side[s] + " leg's joints");
+    if (robot.config.feet[s] != leg.foot.frame)
+      throw InputError(robot.origins.contains(key + ".foot") ? robot.where(key + ".foot")
+                                                             : robot.where("feet[" + std::to_string(s) + "]"),
+                       std::string("backend sim: the controller has its ") + side[s] + " foot at '" + leg.foot.frame +
                            "', not '" + robot.config.feet[s] + "' (feet are right, left)");
   }
+  if (joints.size() != driven)
+    throw InputError(robot.where("actuated_joints"), "backend sim: the controller's legs drive " + std::to_string(driven) +
+                                                         " joints, actuated_joints lists " + std::to_string(joints.size()));
+  const std::pair<const char*, const Eigen::VectorXd*> limits[] = {
+      {"position_min", &c.limits.position_min}, {"position_max", &c.limits.position_max},
+      {"torque_min", &c.limits.torque_min}, {"torque_max", &c.limits.torque_max}};
+  for (const auto& [name, vector] : limits)
+    if (static_cast<std::size_t>(vector->size()) != joints.size())
+      throw InputError(robot.where(std::string("controller.joint_limits.") + name),
+                       "controller.joint_limits." + std::string(name) + " has " + std::to_string(vector->size()) +
+                           " entries, one per actuated joint (" + std::to_string(joints.size()) + ") expected");
+  for (Eigen::Index i = 0; i < c.limits.position_min.size(); ++i)
+    if (!(c.limits.position_min[i] < c.limits.position_max[i]) || !(c.limits.torque_min[i] < c.limits.torque_max[i]))
+      throw InputError(robot.where("controller.joint_limits"),
+                       "controller.joint_limits: joint '" + joints[static_cast<std::size_t>(i)] +
+                           "' needs min < max for position and torque");
 }
 
 // Each foot carries the simulator's ground contact: a <collision> box.
@@ -140,12 +159,9 @@ SimBackendParams simBackendParams(const RobotConfig& robot) {
 
 void validateSimExperiment(const LoadedRobot& robot, const Experiment& experiment,
                            const std::map<std::string, SourceLocation>& origins) {
-  if (robot.config.name != "mercury")
-    throw InputError(robot.where("name"), "backend sim has controller parameters for robot 'mercury' only, not for '" +
-                                              robot.config.name + "'");
   const SimBackendParams params = simBackendParams(robot.config);
   checkSimSection(robot, params);
-  checkControllerNames(robot);
+  checkControllerSection(robot);
   checkSkipSteps(experiment, origins);
 
   constexpr const char* kCannot = "backend sim cannot use this robot: ";

@@ -248,6 +248,35 @@ TEST_F(RobotValidation, SimSectionOcclusionOfAnLedTheUrdfLacks) {
   expectRefused(r, "bot/robot.yaml:7:17", {"sim.mocap.occlusions", "'r_led9'"});
 }
 
+// The controller section: its legs must drive the actuated joints and stand
+// on the feet, per-joint vectors need one entry per joint.
+TEST_F(RobotValidation, ControllerLegJointNotActuated) {
+  const auto r = run(std::string(kRobot) + "controller:\n  right_leg:\n    joints: [r_abduction, r_hip, r_kne]\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:13", {"right leg drives joint 'r_kne'", "actuated_joints does not list"});
+}
+
+TEST_F(RobotValidation, ControllerEq31JointOutsideItsLeg) {
+  const auto r = run(std::string(kRobot) + "controller:\n  left_leg:\n    hip: r_hip\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:10", {"Eq. 31 joint 'r_hip'", "left leg"});
+}
+
+TEST_F(RobotValidation, ControllerJointLimitsOfTheWrongLength) {
+  const auto r = run(std::string(kRobot) + "controller:\n  joint_limits:\n    torque_max: [1, 2, 3]\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:17", {"controller.joint_limits.torque_max has 3 entries", "(6)"});
+}
+
+TEST_F(RobotValidation, ControllerFootOtherThanTheRobotsFeet) {
+  const auto r = run(std::string(kRobot) + "controller:\n  left_leg:\n    foot: l_shank\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:7:11", {"left foot at 'l_shank'", "not 'l_foot'"});
+}
+
+// Not a name check: a robot is its files. Mercury's files under another name
+// run in backend sim (two steps after the start-up).
+TEST_F(RobotValidation, AnyRobotNameRunsInBackendSim) {
+  const auto r = run(replaced(kRobot, "name: mercury", "name: my_biped"), urdf_);
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST_F(RobotValidation, MocapEstimatorWithoutABodyLed) {
   const auto r = run(kRobot, replaced(urdf_, "\"body_led", "\"bodymarker"), "sim", "sim: {estimator: mocap}\n");
   expectRefused(r, "bot/mercury.urdf", {"mocap", "LED on the base body"});

@@ -201,4 +201,13 @@ TEST(RobotFile, MercurySimSectionIsLibSimsDefaults) {
   EXPECT_TRUE(mercury.origins.contains("sim.base_spring.damping"));
 }
 
+// The same for the controller section: the file and
+// control::mercuryWalkingControllerParams() agree on every value.
+TEST(RobotFile, MercuryControllerSectionIsTheCodesMercury) {
+  const LoadedRobot mercury = loadRobot("mercury", pab::SourceLocation{});
+  EXPECT_EQ(pab::config::toYaml(mercury.config.controller, false), pab::config::toYaml(RobotController{}, false));
+  EXPECT_TRUE(mercury.origins.contains("controller.posture_tasks[2]"));
+  EXPECT_TRUE(mercury.origins.contains("controller.safety.max_consecutive_qp_failures"));
+}
+
 }  // namespace
