@@ -14,6 +14,7 @@
 #include "planner/lip_planner.hpp"
 #include "planner_schema.hpp"
 #include "controller_schema.hpp"
+#include "estimator_schema.hpp"
 #include "sim_schema.hpp"
 
 namespace pab::runner {
@@ -50,6 +51,7 @@ struct RobotConfig {
   planner::LipPlannerParams planner;
   RobotTiming timing;
   RobotController controller;
+  RobotEstimator estimator;
   RobotSim sim;
 
   template <class V>
@@ -61,6 +63,7 @@ struct RobotConfig {
     v.field("planner", planner, {.doc = "LIP planner defaults"});
     v.field("timing", timing, {.doc = "walking state machine timings"});
     v.field("controller", controller, {.doc = "the walking controller (defaults: Mercury, control/walking_controller_params.cpp)"});
+    v.field("estimator", estimator, {.doc = "state estimators (defaults: lib/estimation/estimator_params.hpp)"});
     v.field("sim", sim, {.doc = "the simulated robot and world (backend sim; defaults: Mercury, lib/sim/sim_params.hpp)"});
   }
 };

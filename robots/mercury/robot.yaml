@@ -100,6 +100,20 @@ controller:
   safety:
     damping: 5.0              # [N m s/rad] chosen
     max_consecutive_qp_failures: 15  # [-] chosen: 10 ms at 1500 Hz
+# State estimation (paper Sec. V-B; lib/estimation/estimator_params.hpp says
+# why each value). Its frames come from the rest of this file: joints from
+# actuated_joints, feet from feet, the IMU and LEDs from sim.imu and sim.mocap.
+estimator:
+  alignment_samples: 150      # [-] 0.1 s of still accelerometer for the initial tilt, chosen
+  initial_yaw: 0.0            # [rad] the start heading is world x
+  mocap:
+    led_sigma: 0.002          # [m] paper: MoCap accuracy 2 mm
+    orientation_sigma: 0.002  # [rad] chosen: above the gyro drift over a run
+    kinematic_velocity_sigma: 2.0  # [m/s] chosen: coloured 0.3 m/s over 0.03 s, per tick
+    acceleration_psd: 0.003   # [m^2/s^3] chosen; balances for 0.001-0.01 (measured)
+    initial_position_sigma: 1.0   # [m] chosen
+    initial_velocity_sigma: 0.1   # [m/s] chosen: starts still
+    history_ticks: 96         # [-] 64 ms at 1500 Hz, 16x the MoCap latency
 # The simulated Mercury (backend sim). Every value is lib/sim's default
 # (lib/sim/sim_params.hpp has the reasoning); written out so the robot is all
 # here. The time step is 1 / timing.control_rate, the joint and foot orders

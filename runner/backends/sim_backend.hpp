@@ -55,6 +55,11 @@ struct SimBackendParams {
 // Used to check an experiment before it runs (validateSimExperiment).
 SimBackendParams simBackendParams(const RobotConfig& robot);
 
+// The estimators' parameters for `robot`: its estimator section, with the
+// joint order, feet, IMU frame, LED pattern and order, and the ground height
+// the rest of the robot file gives.
+estimation::EstimatorParams estimatorParams(const RobotConfig& robot);
+
 // The estimator an experiment's `sim.estimator` selects.
 constexpr estimation::EstimatorMode estimatorMode(SimEstimator e) {
   switch (e) {

@@ -124,11 +124,8 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     SimBackend backend(sim::parseRobotDescription(s.robot.urdf_text, s.robot.urdf_path, sp.sim.ankles,
                                                   sp.sim.model_mismatch),
                        sp);
-    estimation::EstimatorParams ep;
-    ep.kinematics.actuated_joints = s.robot.config.actuated_joints;
-    ep.kinematics.foot_frames = {sp.feet[0], sp.feet[1]};
-    ep.kinematics.ground_height = s.controller.foot_frame_height;
-    auto estimator = estimation::makeEstimator(estimatorMode(e.sim.estimator), model, ep, backend.groundTruth());
+    auto estimator = estimation::makeEstimator(estimatorMode(e.sim.estimator), model,
+                                               estimatorParams(s.robot.config), backend.groundTruth());
     control::WalkingController controller(model, s.controller, *estimator);
     backend.place(model, controller.startConfiguration());
     SensorData sensors = backend.makeSensorData();

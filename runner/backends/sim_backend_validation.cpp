@@ -157,6 +157,17 @@ SimBackendParams simBackendParams(const RobotConfig& robot) {
   return p;
 }
 
+estimation::EstimatorParams estimatorParams(const RobotConfig& robot) {
+  estimation::EstimatorParams ep = robot.estimator.params;
+  ep.kinematics.actuated_joints = robot.actuated_joints;
+  if (robot.feet.size() == 2) ep.kinematics.foot_frames = {robot.feet[0], robot.feet[1]};
+  ep.kinematics.imu_frame = robot.sim.params.imu.frame;
+  ep.kinematics.ground_height = robot.controller.params.foot_frame_height;
+  ep.mocap.led_name_pattern = robot.sim.params.mocap.led_name_pattern;
+  ep.mocap.led_frames = robot.sim.params.mocap.leds;
+  return ep;
+}
+
 void validateSimExperiment(const LoadedRobot& robot, const Experiment& experiment,
                            const std::map<std::string, SourceLocation>& origins) {
   const SimBackendParams params = simBackendParams(robot.config);
@@ -181,10 +192,8 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
     model::ModelOptions options;
     options.jointOrder = robot.config.actuated_joints;
     const model::Model model = model::buildModel(robot.urdf_text, robot.urdf_label, options);
-    estimation::EstimatorParams ep;
-    ep.kinematics.actuated_joints = robot.config.actuated_joints;
-    ep.kinematics.foot_frames = {params.feet[0], params.feet[1]};
-    (void)estimation::makeEstimator(estimatorMode(experiment.sim.estimator), model, ep, backend.groundTruth());
+    (void)estimation::makeEstimator(estimatorMode(experiment.sim.estimator), model, estimatorParams(robot.config),
+                                    backend.groundTruth());
   } catch (const std::invalid_argument& e) {
     throw InputError(simKeyLocation(robot, e.what()).value_or(SourceLocation{robot.urdf_label, 0, 0}),
                      kCannot + std::string(e.what()));

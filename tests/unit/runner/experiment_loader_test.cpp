@@ -210,4 +210,10 @@ TEST(RobotFile, MercuryControllerSectionIsTheCodesMercury) {
   EXPECT_TRUE(mercury.origins.contains("controller.safety.max_consecutive_qp_failures"));
 }
 
+TEST(RobotFile, MercuryEstimatorSectionIsLibEstimationsDefaults) {
+  const LoadedRobot mercury = loadRobot("mercury", pab::SourceLocation{});
+  EXPECT_EQ(pab::config::toYaml(mercury.config.estimator, false), pab::config::toYaml(RobotEstimator{}, false));
+  EXPECT_TRUE(mercury.origins.contains("estimator.mocap.history_ticks"));
+}
+
 }  // namespace
