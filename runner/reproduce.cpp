@@ -85,6 +85,9 @@ struct Deviation {
   const char* claim;
   const char* paper;
   double low, high;  // the paper's band
+  // When set, the band's upper end is this metric of the same run instead
+  // of `high` (a radius against the run's own feasible radius).
+  const char* high_metric = nullptr;
 };
 constexpr Deviation kDeviations[] = {
     {"case2", "max_abs_ydot", "case 2 max lateral velocity at the switches after step 10 [m/s]", "within 0.1", 0.0, 0.1},
@@ -92,6 +95,9 @@ constexpr Deviation kDeviations[] = {
      "case 1 over 20 seeds: worst seed's median landing error before the fall [m]", "0.01 to 0.05", 0.01, 0.05},
     {"case1", "median_landing_error", "case 1 median landing error over every step after the release, the fall included [m]",
      "0.01 to 0.05", 0.01, 0.05},
+    {"case2", "analysis_max_ball_radius",
+     "analysis fed with case 2's largest errors: ball radius, inside if <= the feasible radius (0.70)", "inside (yes)", 0.0,
+     0.0, "analysis_feasible_radius"},
 };
 
 std::string format(double v) {
@@ -259,8 +265,10 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
     }
   }
   for (const Deviation& d : kDeviations) {
-    const double value = summaries[d.run]["metrics"].value(d.metric, std::nan(""));
-    const bool within = value >= d.low && value <= d.high;
+    const Json& metrics = summaries[d.run]["metrics"];
+    const double value = metrics.value(d.metric, std::nan(""));
+    const double high = d.high_metric ? metrics.value(d.high_metric, std::nan("")) : d.high;
+    const bool within = value >= d.low && value <= high;
     table << "| " << d.claim << " | " << d.paper << " | " << format(value) << " | "
           << (within ? "matches (not asserted)" : "deviation (not asserted)") << " |\n";
     claims.push_back({{"run", d.run}, {"key", d.metric}, {"claim", d.claim}, {"paper", d.paper},

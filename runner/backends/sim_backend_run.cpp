@@ -253,6 +253,9 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(uncertaintyParams(e));
   setBallMetrics(m, analysis, {nominal_observation, nominal_landing});
   m.set("analysis_p90_ball_radius", planner::ballBounds(analysis, {high_observation, high_landing}).radius);
+  // And with the largest errors of the run (max over the walking ticks and
+  // the steps after sim.skip_steps): the worst case Eq. 30 is a bound for.
+  m.set("analysis_max_ball_radius", planner::ballBounds(analysis, {max_observation, max_landing}).radius);
   return m;
 }
 
