@@ -55,6 +55,7 @@ struct Metrics {
 struct RunControl {
   std::atomic<bool>* stop = nullptr;
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  int jobs = 1;  // worker processes a backend may run seeds in (pab run --jobs)
   bool stopRequested() const { return stop && stop->load(std::memory_order_relaxed); }
 };
 

@@ -27,15 +27,17 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-// Longest first, so two jobs finish together. `args` follow the binary.
+// Longest first, so two jobs finish together. `args` follow the binary. A
+// run with seeds splits them over `workers` processes as well (pab run
+// --jobs), so the 20-seed runs do not hold one core while the other idles.
 struct Job {
   std::string name;
   std::vector<std::string> args;
 };
 
-std::vector<Job> jobs(const fs::path& runs) {
+std::vector<Job> jobs(const fs::path& runs, int workers) {
   auto run = [&](const char* name) {
-    return Job{name, {"run", name, "--out", (runs / name).string(), "--quiet"}};
+    return Job{name, {"run", name, "--out", (runs / name).string(), "--quiet", "--jobs", std::to_string(workers)}};
   };
   return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
           run("kinematics-adjust"), run("mocap-no-adjust"), run("case1"), run("lip-case2"), run("lip-case1"),
@@ -237,7 +239,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   const fs::path runs = dir.path() / "runs";
   fs::create_directories(runs);
 
-  const std::vector<Job> list = jobs(runs);
+  const std::vector<Job> list = jobs(runs, o.jobs);
   runJobs(list, o, runs, start);
 
   std::map<std::string, Json> summaries;

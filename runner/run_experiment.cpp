@@ -134,6 +134,7 @@ RunResult runExperiment(const RunOptions& options) {
     RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
                          progress.update(done, total);
                        }};
+    control.jobs = options.jobs;
     result.metrics = backend->run(log, control);
     progress.finish();
     log.close();

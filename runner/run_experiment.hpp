@@ -32,6 +32,7 @@ struct RunOptions {
   std::filesystem::path root = "results/runs";
   bool quiet = false;
   bool figures = true;
+  int jobs = 1;  // worker processes for the seeds (backend sim)
   std::string command_line;
 };
 

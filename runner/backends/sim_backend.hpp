@@ -13,6 +13,8 @@
 // read/write/advance allocate nothing.
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +26,7 @@
 #include "common/signals.hpp"
 #include "control/low_level_controller.hpp"
 #include "estimation/estimator.hpp"
+#include "model/model.hpp"
 #include "model/data.hpp"
 #include "model/model.hpp"
 #include "sim/simulator.hpp"
@@ -126,13 +129,25 @@ class SimStepBackend final : public StepBackend {
   ~SimStepBackend() override;
   std::vector<LogColumn> columns() const override;
   std::vector<LogColumn> traceColumns() const override;  // when log.trace_every > 0
-  void setTrace(LogSink* trace) override { trace_ = trace; }
+  void setTrace(LogSink* trace) override {
+    trace_ = trace;
+    has_trace_ = trace != nullptr;
+  }
+  // Seeds run in control.jobs worker processes when > 1; logs and metrics
+  // are the same as one process's.
   Metrics run(LogSink& log, const RunControl& control) override;
 
  private:
   struct Setup;
+  struct SeedOutcome;
+  SeedOutcome runSeed(const model::Model& model, int k, const RunControl& control,
+                      const std::function<void()>& step_done) const;
+  void runSeedsInWorkers(const model::Model& model, int workers, const RunControl& control,
+                         std::vector<SeedOutcome>& outcomes, std::vector<bool>& have, std::uint64_t& done,
+                         std::uint64_t total) const;
   std::unique_ptr<Setup> setup_;
   LogSink* trace_ = nullptr;
+  bool has_trace_ = false;
 };
 
 }  // namespace pab::runner

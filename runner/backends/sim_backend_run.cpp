@@ -1,8 +1,17 @@
 // Backend `sim` of `pab run` (SimStepBackend, declared in sim_backend.hpp):
 // the closed-loop tick loop per seed, one log row per completed step.
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
 #include <limits>
+#include <stdexcept>
 
 #include "backends/sim_backend.hpp"
 #include "backends/sim_seed_stats.hpp"
@@ -92,6 +101,137 @@ std::vector<LogColumn> SimStepBackend::traceColumns() const {
           {"kin_vy", "m/s", "kinematics-only base y velocity"}};
 }
 
+// What one seed's run leaves for the experiment's metrics: numbers (all
+// doubles, so a worker process can send them as raw bytes) and the rows of
+// log.csv and trace.csv it produced.
+struct SimStepBackend::SeedOutcome {
+  struct Numbers {
+    double steps = 0, survived = 0, fallen = 0, fall_time = -1, fall_step = -1;
+    double peak_ydot = 0, max_estimation = 0;
+    double observation_nominal = 0, observation_high = 0, observation_max = 0;
+    double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
+    double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_failures = 0, max_y = 0, max_step = 0;
+  } n;
+  std::vector<std::vector<double>> log_rows, trace_rows;
+};
+
+SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, int k, const RunControl& control,
+                                                    const std::function<void()>& step_done) const {
+  const Setup& s = *setup_;
+  const Experiment& e = s.experiment;
+  SeedOutcome out;
+  const double release = s.controller.state_machine.startup.release_time;
+  SimBackendParams sp = s.sim;
+  sp.sim.seed = e.seed + static_cast<std::uint64_t>(k);
+  SimBackend backend(sim::parseRobotDescription(s.robot.urdf_text, s.robot.urdf_path, sp.sim.ankles,
+                                                sp.sim.model_mismatch),
+                     sp);
+  auto estimator = estimation::makeEstimator(estimatorMode(e.sim.estimator), model,
+                                             estimatorParams(s.robot.config), backend.groundTruth());
+  control::WalkingController controller(model, s.controller, *estimator);
+  backend.place(model, controller.startConfiguration());
+  SensorData sensors = backend.makeSensorData();
+  control::FallDetector fall;
+  control::StepMetrics metrics;
+  const double until = release + kStepTimeBound * e.steps;
+  SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);
+  const bool traced = has_trace_ && k < e.log.seeds;
+  long tick = 0;
+  while (backend.simulator().time() < until && !control.stopRequested()) {
+    backend.read(sensors);
+    backend.write(controller.update(sensors));
+    const estimation::RobotState& est = controller.state();
+    const sim::GroundTruth& before = backend.simTruth();  // the state the estimate is for
+    if (sensors.time >= release) stats.tick(before.q[1], before.v[1], est.q[1], est.v[1]);
+    if (traced && tick++ % e.log.trace_every == 0) {
+      out.trace_rows.push_back({static_cast<double>(e.seed) + k, sensors.time,
+                                static_cast<double>(controller.phase().phase), before.q[0], before.q[1], before.v[0],
+                                before.v[1], est.q[0], est.q[1], est.v[0], est.v[1], est.kinematic_base_position.x(),
+                                est.kinematic_base_position.y(), est.kinematic_base_velocity.x(),
+                                est.kinematic_base_velocity.y()});
+    }
+    backend.advance();
+    const sim::GroundTruth& truth = backend.simTruth();
+    if (controller.stepCompleted()) {
+      stats.stepCompleted();
+      const control::StepRecord& r = controller.lastStep();
+      metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
+                  truth.v.head<2>());
+      const control::StepSample& m = metrics.samples().back();
+      if (k < e.log.seeds) {
+        out.log_rows.push_back({static_cast<double>(e.seed) + k, static_cast<double>(r.step), r.time,
+                                static_cast<double>(control::index(r.swing)), r.planned_landing.x(),
+                                r.planned_landing.y(), m.actual_foot.x(), m.actual_foot.y(), m.landing_error,
+                                m.actual_com_position.x(), m.actual_com_position.y(), m.actual_com_velocity.x(),
+                                m.actual_com_velocity.y(), r.com_velocity.y(), r.predicted_com_velocity.y(),
+                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0});
+      }
+      if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {
+        out.n.max_y = std::max(out.n.max_y, std::abs(m.actual_com_position.y() - controller.plannerParams().target.y()));
+        out.n.max_step = std::max({out.n.max_step, std::abs(m.actual_foot.x() - m.actual_com_position.x()),
+                                   std::abs(m.actual_foot.y() - m.actual_com_position.y())});
+      }
+      if (step_done) step_done();
+    }
+    if (fall.check(truth.q, backend.simulator().time(), controller.phase().steps)) break;
+    if (controller.phase().steps >= e.steps) break;
+  }
+  const control::StepSummary summary = metrics.summarize(e.sim.skip_steps);
+  SeedOutcome::Numbers& n = out.n;
+  n.steps = static_cast<double>(controller.phase().steps);
+  n.survived = !fall.status().fallen && n.steps >= e.steps ? 1.0 : 0.0;
+  n.fallen = fall.status().fallen ? 1.0 : 0.0;
+  if (fall.status().fallen) {
+    n.fall_time = fall.status().time;
+    n.fall_step = static_cast<double>(fall.status().step);
+  }
+  n.peak_ydot = stats.peakLateralVelocity();
+  n.max_estimation = stats.maxLateralEstimationError();
+  n.observation_nominal = stats.observationErrorQuantile(kNominalQuantile);
+  n.observation_high = stats.observationErrorQuantile(kHighQuantile);
+  n.observation_max = stats.maxObservationError();
+  n.median_landing = summary.median_landing_error;
+  n.median_landing_estimated = summary.median_landing_error_estimated;
+  n.median_landing_within_reach = summary.median_landing_error_within_reach;
+  std::vector<double> landing;
+  for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i)
+    landing.push_back(metrics.samples()[i].landing_error);
+  n.high_landing = quantile(landing, kHighQuantile);
+  n.max_ydot = summary.max_lateral_velocity;
+  n.max_landing = summary.max_landing_error;
+  n.cadence = summary.cadence;
+  n.qp_solved = static_cast<double>(controller.qpCounts().solved);
+  n.qp_failures = static_cast<double>(controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
+                                      controller.qpCounts().singular_contact);
+  return out;
+}
+
+namespace {
+
+// A worker's message for one seed: [seed, numbers, #log rows, rows..., #trace
+// rows, rows...], each row [width, values...], all as doubles.
+void appendRows(std::vector<double>& msg, const std::vector<std::vector<double>>& rows) {
+  msg.push_back(static_cast<double>(rows.size()));
+  for (const auto& r : rows) {
+    msg.push_back(static_cast<double>(r.size()));
+    msg.insert(msg.end(), r.begin(), r.end());
+  }
+}
+
+bool writeAll(int fd, const void* data, std::size_t bytes) {
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0) {
+    const ssize_t n = ::write(fd, p, bytes);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    bytes -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
 Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   const Setup& s = *setup_;
   const Experiment& e = s.experiment;
@@ -104,6 +244,22 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
 
   const std::uint64_t total = static_cast<std::uint64_t>(e.steps) * static_cast<std::uint64_t>(e.seeds);
   std::uint64_t done = 0;
+  std::vector<SeedOutcome> outcomes(static_cast<std::size_t>(e.seeds));
+  std::vector<bool> have(static_cast<std::size_t>(e.seeds), false);
+  const int workers = std::clamp(control.jobs, 1, e.seeds);
+  if (workers == 1) {
+    const auto step_done = [&] {
+      if (control.progress) control.progress(++done, total);
+    };
+    for (int k = 0; k < e.seeds && !control.stopRequested(); ++k) {
+      outcomes[static_cast<std::size_t>(k)] = runSeed(model, k, control, step_done);
+      have[static_cast<std::size_t>(k)] = true;
+    }
+  } else {
+    runSeedsInWorkers(model, workers, control, outcomes, have, done, total);
+  }
+
+  // Seeds in order, as one process would have run them: identical logs and metrics.
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
   double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
   double worst_median_estimated = 0.0;
@@ -114,104 +270,45 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double min_estimation = std::numeric_limits<double>::infinity(), min_median = std::numeric_limits<double>::infinity();
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
   double nominal_landing = 0.0, high_landing = 0.0;
-  long qp_failures = 0, qp_solved = 0;
-  std::vector<double> row(columns().size());
-  std::vector<double> trace_row(traceColumns().size());
-  const double release = s.controller.state_machine.startup.release_time;
-  for (int k = 0; k < e.seeds && !control.stopRequested(); ++k) {
-    SimBackendParams sp = s.sim;
-    sp.sim.seed = e.seed + static_cast<std::uint64_t>(k);
-    SimBackend backend(sim::parseRobotDescription(s.robot.urdf_text, s.robot.urdf_path, sp.sim.ankles,
-                                                  sp.sim.model_mismatch),
-                       sp);
-    auto estimator = estimation::makeEstimator(estimatorMode(e.sim.estimator), model,
-                                               estimatorParams(s.robot.config), backend.groundTruth());
-    control::WalkingController controller(model, s.controller, *estimator);
-    backend.place(model, controller.startConfiguration());
-    SensorData sensors = backend.makeSensorData();
-    control::FallDetector fall;
-    control::StepMetrics metrics;
-    const double until = release + kStepTimeBound * e.steps;
-    SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);
-    const bool traced = trace_ != nullptr && k < e.log.seeds;
-    long tick = 0;
-    while (backend.simulator().time() < until && !control.stopRequested()) {
-      backend.read(sensors);
-      backend.write(controller.update(sensors));
-      const estimation::RobotState& est = controller.state();
-      const sim::GroundTruth& before = backend.simTruth();  // the state the estimate is for
-      if (sensors.time >= release) stats.tick(before.q[1], before.v[1], est.q[1], est.v[1]);
-      if (traced && tick++ % e.log.trace_every == 0) {
-        trace_row = {static_cast<double>(e.seed) + k, sensors.time, static_cast<double>(controller.phase().phase),
-                     before.q[0], before.q[1], before.v[0], before.v[1], est.q[0], est.q[1], est.v[0], est.v[1],
-                     est.kinematic_base_position.x(), est.kinematic_base_position.y(),
-                     est.kinematic_base_velocity.x(), est.kinematic_base_velocity.y()};
-        trace_->row(trace_row);
-      }
-      backend.advance();
-      const sim::GroundTruth& truth = backend.simTruth();
-      if (controller.stepCompleted()) {
-        stats.stepCompleted();
-        const control::StepRecord& r = controller.lastStep();
-        metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
-                    truth.v.head<2>());
-        const control::StepSample& m = metrics.samples().back();
-        if (k < e.log.seeds) {
-          row = {static_cast<double>(e.seed) + k, static_cast<double>(r.step), r.time,
-                 static_cast<double>(control::index(r.swing)), r.planned_landing.x(), r.planned_landing.y(),
-                 m.actual_foot.x(), m.actual_foot.y(), m.landing_error, m.actual_com_position.x(),
-                 m.actual_com_position.y(), m.actual_com_velocity.x(), m.actual_com_velocity.y(), r.com_velocity.y(),
-                 r.predicted_com_velocity.y(), r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0};
-          log.row(row);
-        }
-        if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {
-          max_y = std::max(max_y, std::abs(m.actual_com_position.y() - controller.plannerParams().target.y()));
-          max_step = std::max({max_step, std::abs(m.actual_foot.x() - m.actual_com_position.x()),
-                               std::abs(m.actual_foot.y() - m.actual_com_position.y())});
-        }
-        if (control.progress) control.progress(++done, total);
-      }
-      if (fall.check(truth.q, backend.simulator().time(), controller.phase().steps)) break;
-      if (controller.phase().steps >= e.steps) break;
-    }
+  double qp_failures = 0, qp_solved = 0;
+  for (int k = 0; k < e.seeds; ++k) {
+    if (!have[static_cast<std::size_t>(k)]) break;  // interrupted: the seeds before it
+    const SeedOutcome& o = outcomes[static_cast<std::size_t>(k)];
+    for (const auto& r : o.trace_rows)
+      if (trace_) trace_->row(r);
+    for (const auto& r : o.log_rows) log.row(r);
+    const SeedOutcome::Numbers& n = o.n;
     ++seeds_run;
-    const control::StepSummary summary = metrics.summarize(e.sim.skip_steps);
-    const int steps = static_cast<int>(controller.phase().steps);
-    min_steps = std::min(min_steps, steps);
-    if (!fall.status().fallen && steps >= e.steps) ++survived;
-    if (fall.status().fallen && first_fall_time < 0.0) {
-      first_fall_time = fall.status().time;
-      first_fall_step = static_cast<double>(fall.status().step);
+    min_steps = std::min(min_steps, static_cast<int>(n.steps));
+    if (n.survived > 0.0) ++survived;
+    if (n.fallen > 0.0 && first_fall_time < 0.0) {
+      first_fall_time = n.fall_time;
+      first_fall_step = n.fall_step;
     }
-    if (fall.status().fallen) {
-      const double at = static_cast<double>(fall.status().step);
-      min_fall_step = min_fall_step < 0.0 ? at : std::min(min_fall_step, at);
-      max_fall_step = std::max(max_fall_step, at);
+    if (n.fallen > 0.0) {
+      min_fall_step = min_fall_step < 0.0 ? n.fall_step : std::min(min_fall_step, n.fall_step);
+      max_fall_step = std::max(max_fall_step, n.fall_step);
     }
-    min_peak_ydot = std::min(min_peak_ydot, stats.peakLateralVelocity());
-    max_estimation = std::max(max_estimation, stats.maxLateralEstimationError());
-    min_estimation = std::min(min_estimation, stats.maxLateralEstimationError());
-    min_median = std::min(min_median, summary.median_landing_error);
-    worst_median_within_reach = std::max(worst_median_within_reach, summary.median_landing_error_within_reach);
-    min_median_within_reach = std::min(min_median_within_reach, summary.median_landing_error_within_reach);
-    nominal_observation = std::max(nominal_observation, stats.observationErrorQuantile(kNominalQuantile));
-    high_observation = std::max(high_observation, stats.observationErrorQuantile(kHighQuantile));
-    max_observation = std::max(max_observation, stats.maxObservationError());
-    nominal_landing = std::max(nominal_landing, summary.median_landing_error);
-    {
-      std::vector<double> landing;
-      for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i)
-        landing.push_back(metrics.samples()[i].landing_error);
-      high_landing = std::max(high_landing, quantile(landing, kHighQuantile));
-    }
-    max_ydot = std::max(max_ydot, summary.max_lateral_velocity);
-    worst_median = std::max(worst_median, summary.median_landing_error);
-    worst_median_estimated = std::max(worst_median_estimated, summary.median_landing_error_estimated);
-    max_landing = std::max(max_landing, summary.max_landing_error);
-    cadence += summary.cadence;
-    qp_solved += controller.qpCounts().solved;
-    qp_failures += controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
-                   controller.qpCounts().singular_contact;
+    min_peak_ydot = std::min(min_peak_ydot, n.peak_ydot);
+    max_estimation = std::max(max_estimation, n.max_estimation);
+    min_estimation = std::min(min_estimation, n.max_estimation);
+    min_median = std::min(min_median, n.median_landing);
+    worst_median_within_reach = std::max(worst_median_within_reach, n.median_landing_within_reach);
+    min_median_within_reach = std::min(min_median_within_reach, n.median_landing_within_reach);
+    nominal_observation = std::max(nominal_observation, n.observation_nominal);
+    high_observation = std::max(high_observation, n.observation_high);
+    max_observation = std::max(max_observation, n.observation_max);
+    nominal_landing = std::max(nominal_landing, n.median_landing);
+    high_landing = std::max(high_landing, n.high_landing);
+    max_ydot = std::max(max_ydot, n.max_ydot);
+    max_y = std::max(max_y, n.max_y);
+    max_step = std::max(max_step, n.max_step);
+    worst_median = std::max(worst_median, n.median_landing);
+    worst_median_estimated = std::max(worst_median_estimated, n.median_landing_estimated);
+    max_landing = std::max(max_landing, n.max_landing);
+    cadence += n.cadence;
+    qp_solved += n.qp_solved;
+    qp_failures += n.qp_failures;
   }
   Metrics m;
   m.set("seeds_run", seeds_run);
@@ -257,6 +354,108 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // the steps after sim.skip_steps): the worst case Eq. 30 is a bound for.
   m.set("analysis_max_ball_radius", planner::ballBounds(analysis, {max_observation, max_landing}).radius);
   return m;
+}
+
+
+// Seeds k = j, j + J, ... in worker process j (fork: the simulator is
+// single-threaded, so processes rather than threads). Each sends one message
+// per seed over its pipe; the parent reports progress per finished seed.
+void SimStepBackend::runSeedsInWorkers(const model::Model& model, int workers, const RunControl& control,
+                                       std::vector<SeedOutcome>& outcomes, std::vector<bool>& have,
+                                       std::uint64_t& done, std::uint64_t total) const {
+  const Experiment& e = setup_->experiment;
+  std::fflush(nullptr);  // nothing buffered may be written twice
+  std::vector<pid_t> pids;
+  std::vector<int> fds;
+  for (int j = 0; j < workers; ++j) {
+    int fd[2];
+    if (::pipe(fd) != 0) throw std::runtime_error("sim backend: pipe failed");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("sim backend: fork failed");
+    if (pid == 0) {
+      ::close(fd[0]);
+      for (int k = j; k < e.seeds && !control.stopRequested(); k += workers) {
+        const SeedOutcome o = runSeed(model, k, control, {});
+        std::vector<double> msg{static_cast<double>(k)};
+        const double* numbers = reinterpret_cast<const double*>(&o.n);
+        msg.insert(msg.end(), numbers, numbers + sizeof(o.n) / sizeof(double));
+        appendRows(msg, o.log_rows);
+        appendRows(msg, o.trace_rows);
+        const std::uint64_t count = msg.size();
+        if (!writeAll(fd[1], &count, sizeof count) || !writeAll(fd[1], msg.data(), count * sizeof(double))) ::_exit(3);
+      }
+      ::close(fd[1]);
+      ::_exit(0);  // no destructors, no atexit: the parent owns the run directory
+    }
+    ::close(fd[1]);
+    pids.push_back(pid);
+    fds.push_back(fd[0]);
+  }
+  // Read whole messages as they come; a worker's EOF closes its slot.
+  std::vector<std::vector<char>> buffers(fds.size());
+  std::size_t open = fds.size();
+  while (open > 0) {
+    std::vector<pollfd> polled;
+    std::vector<std::size_t> index;
+    for (std::size_t i = 0; i < fds.size(); ++i)
+      if (fds[i] >= 0) {
+        polled.push_back({fds[i], POLLIN, 0});
+        index.push_back(i);
+      }
+    if (::poll(polled.data(), polled.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("sim backend: poll failed");
+    }
+    for (std::size_t p = 0; p < polled.size(); ++p) {
+      if (!(polled[p].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const std::size_t i = index[p];
+      char chunk[65536];
+      const ssize_t n = ::read(fds[i], chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        ::close(fds[i]);
+        fds[i] = -1;
+        --open;
+        continue;
+      }
+      std::vector<char>& b = buffers[i];
+      b.insert(b.end(), chunk, chunk + n);
+      while (b.size() >= sizeof(std::uint64_t)) {
+        std::uint64_t count = 0;
+        std::memcpy(&count, b.data(), sizeof count);
+        const std::size_t bytes = sizeof count + count * sizeof(double);
+        if (b.size() < bytes) break;
+        std::vector<double> msg(count);
+        std::memcpy(msg.data(), b.data() + sizeof count, count * sizeof(double));
+        b.erase(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(bytes));
+        std::size_t at = 0;
+        const auto k = static_cast<std::size_t>(msg[at++]);
+        SeedOutcome& o = outcomes[k];
+        double* numbers = reinterpret_cast<double*>(&o.n);
+        std::copy_n(msg.begin() + static_cast<std::ptrdiff_t>(at), sizeof(o.n) / sizeof(double), numbers);
+        at += sizeof(o.n) / sizeof(double);
+        for (auto* rows : {&o.log_rows, &o.trace_rows}) {
+          const auto count_rows = static_cast<std::size_t>(msg[at++]);
+          for (std::size_t r = 0; r < count_rows; ++r) {
+            const auto width = static_cast<std::ptrdiff_t>(msg[at++]);
+            rows->emplace_back(msg.begin() + static_cast<std::ptrdiff_t>(at), msg.begin() + static_cast<std::ptrdiff_t>(at) + width);
+            at += static_cast<std::size_t>(width);
+          }
+        }
+        have[k] = true;
+        done = std::min(total, done + static_cast<std::uint64_t>(o.n.steps));
+        if (control.progress) control.progress(done, total);
+      }
+    }
+  }
+  bool failed = false;
+  for (const pid_t pid : pids) {
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+  }
+  if (failed && !control.stopRequested()) throw std::runtime_error("sim backend: a seed worker failed");
 }
 
 }  // namespace pab::runner

@@ -1,4 +1,4 @@
-// `pab run NAME|FILE [--set key=value]... [--seed N] [--out DIR] [--quiet]`
+// `pab run NAME|FILE [--set key=value]... [--seed N] [--out DIR] [--jobs N] [--quiet]`
 #include <cstdio>
 
 #include "command_registry.hpp"
@@ -13,6 +13,7 @@ struct RunArgs {
   std::string out;
   bool quiet = false;
   bool no_figures = false;
+  int jobs = 1;
 };
 
 void addRunCommand(CLI::App& app) {
@@ -23,6 +24,9 @@ void addRunCommand(CLI::App& app) {
       ->type_name("KEY=VALUE")->allow_extra_args(false);
   auto* seed = cmd->add_option("--seed", args->seed, "first random seed (overrides `seed`)");
   auto* out = cmd->add_option("--out", args->out, "run directory to create (default results/runs/<name>-<UTC>-s<seed>)");
+  cmd->add_option("--jobs,-j", args->jobs,
+                  "backend sim: run the seeds in this many processes (same results as 1; default 1)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress and no summary on the terminal");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
   cmd->footer("Exit status: 0 all expectations hold, 1 an expectation failed, 2 bad input, 130 interrupted.");
@@ -34,6 +38,7 @@ void addRunCommand(CLI::App& app) {
     if (*out) options.out = args->out;
     options.quiet = args->quiet;
     options.figures = !args->no_figures;
+    options.jobs = args->jobs;
     options.command_line = "pab run " + args->experiment;
     for (const auto& o : args->overrides) options.command_line += " --set " + o;
     if (*seed) options.command_line += " --seed " + std::to_string(args->seed);

@@ -153,6 +153,25 @@ TEST_F(PabCommand, SameSeedGivesIdenticalBytesAndNoOverwrite) {
   EXPECT_EQ(readFile(dir_ / "a" / "summary.json"), before);
 }
 
+// Seeds in worker processes (--jobs) give the bytes of one process: the log,
+// the trace and the summary, seeds in order. Three seeds of case 1 (it falls
+// within a few steps) over two and three workers, traces on for two seeds.
+TEST_F(PabCommand, JobsGiveTheSameRunAsOneProcess) {
+  const std::string run = "run case1-seeds --set seeds=3 --set log.seeds=2 --set log.trace_every=30 --quiet --no-figures";
+  ASSERT_EQ(pab(run + " --out one").code, 0);
+  ASSERT_EQ(pab(run + " --out two --jobs 2").code, 0);
+  ASSERT_EQ(pab(run + " --out three --jobs 3").code, 0);
+  for (const char* file : {"log.csv", "trace.csv", "summary.json"}) {
+    const std::string one = readFile(dir_ / "one" / file);
+    EXPECT_FALSE(one.empty()) << file;
+    EXPECT_EQ(readFile(dir_ / "two" / file), one) << file;
+    EXPECT_EQ(readFile(dir_ / "three" / file), one) << file;
+  }
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "one" / "summary.json"));
+  EXPECT_EQ(summary["metrics"]["seeds_run"], 3);
+  EXPECT_EQ(pab("run case1-seeds --jobs 0 --out zero").code, 2);  // CLI range check
+}
+
 TEST_F(PabCommand, FailedExpectationExitsOne) {
   const auto r = pab("run lip-case2 --set expect.max_step=0.01 --out out --no-figures");
   EXPECT_EQ(r.code, 1);
