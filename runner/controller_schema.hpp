@@ -113,14 +113,14 @@ namespace pab::runner {
 // Contact-force bounds of the walking state machine (facts: transitions ramp
 // the moving foot's normal-force bound 90 <-> 10 N, the lift-up 10 -> 200 N).
 struct ContactForceBounds {
-  control::StateMachineParams* sm;
+  control::StateMachineParams& sm;
   template <class V>
   void describe(V& v) {
-    v.field("lift_up_start", sm->startup.lift_up_force_bound_start, {.unit = "N", .doc = "both feet at the start of the lift-up (facts: 10)", .min = 0.0, .max = 1e6});
-    v.field("lift_up_end", sm->startup.lift_up_force_bound_end, {.unit = "N", .doc = "and at its end (facts: 200)", .min = 0.0, .max = 1e6});
-    v.field("transition_high", sm->walk.transition_force_high, {.unit = "N", .doc = "moving foot, loaded end of a transition (facts: 90)", .min = 0.0, .max = 1e6});
-    v.field("transition_low", sm->walk.transition_force_low, {.unit = "N", .doc = "moving foot, unloaded end (facts: 10)", .min = 0.0, .max = 1e6});
-    v.field("support", sm->walk.support_force_bound, {.unit = "N", .doc = "a foot in full contact while walking (chosen: twice the weight)", .min = 0.0, .max = 1e6, .min_exclusive = true});
+    v.field("lift_up_start", sm.startup.lift_up_force_bound_start, {.unit = "N", .doc = "both feet at the start of the lift-up (facts: 10)", .min = 0.0, .max = 1e6});
+    v.field("lift_up_end", sm.startup.lift_up_force_bound_end, {.unit = "N", .doc = "and at its end (facts: 200)", .min = 0.0, .max = 1e6});
+    v.field("transition_high", sm.walk.transition_force_high, {.unit = "N", .doc = "moving foot, loaded end of a transition (facts: 90)", .min = 0.0, .max = 1e6});
+    v.field("transition_low", sm.walk.transition_force_low, {.unit = "N", .doc = "moving foot, unloaded end (facts: 10)", .min = 0.0, .max = 1e6});
+    v.field("support", sm.walk.support_force_bound, {.unit = "N", .doc = "a foot in full contact while walking (chosen: twice the weight)", .min = 0.0, .max = 1e6, .min_exclusive = true});
   }
 };
 
@@ -143,7 +143,7 @@ struct RobotController {
     v.field("swing_adjustment", p.swing_adjustment, {.doc = "Eq. 31 gains"});
     v.field("gains", p.gains, {.doc = "WBDC joint task gains per phase"});
     v.field("wbdc", p.wbdc, {.doc = "whole-body dynamic controller QP (Eq. 9-10)"});
-    ContactForceBounds forces{&p.state_machine};
+    ContactForceBounds forces{p.state_machine};
     v.field("force_bounds", forces, {.doc = "normal-force bounds of the contact transitions"});
     v.field("min_swing_fraction_for_contact", p.state_machine.walk.min_swing_fraction_for_contact, {.unit = "", .doc = "a contact switch ends the swing only after this fraction (chosen)", .min = 0.0, .max = 1.0});
     v.field("first_swing", p.state_machine.walk.first_swing, {.unit = "-", .doc = "leg of the first step"});

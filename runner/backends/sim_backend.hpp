@@ -26,7 +26,6 @@
 #include "common/signals.hpp"
 #include "control/low_level_controller.hpp"
 #include "estimation/estimator.hpp"
-#include "model/model.hpp"
 #include "model/data.hpp"
 #include "model/model.hpp"
 #include "sim/simulator.hpp"
@@ -124,15 +123,13 @@ class SimBackend final : public TickBackend {
 // 0.5 rad, control::FallDetector on ground truth).
 class SimStepBackend final : public StepBackend {
  public:
-  // Throws InputError for a robot without controller parameters.
+  // The controller, estimator and simulator come from the robot file
+  // (validateSimExperiment has checked it).
   explicit SimStepBackend(const Experiment& experiment);
   ~SimStepBackend() override;
   std::vector<LogColumn> columns() const override;
   std::vector<LogColumn> traceColumns() const override;  // when log.trace_every > 0
-  void setTrace(LogSink* trace) override {
-    trace_ = trace;
-    has_trace_ = trace != nullptr;
-  }
+  void setTrace(LogSink* trace) override { trace_ = trace; }
   // Seeds run in control.jobs worker processes when > 1; logs and metrics
   // are the same as one process's.
   Metrics run(LogSink& log, const RunControl& control) override;
@@ -147,7 +144,6 @@ class SimStepBackend final : public StepBackend {
                          std::uint64_t total) const;
   std::unique_ptr<Setup> setup_;
   LogSink* trace_ = nullptr;
-  bool has_trace_ = false;
 };
 
 }  // namespace pab::runner

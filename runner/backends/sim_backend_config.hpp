@@ -36,10 +36,10 @@ struct Experiment;
 struct LoadedRobot;
 
 // Everything backend `sim` needs of an experiment and its robot, checked when
-// the experiment is resolved, before a run directory exists: the robot is
-// Mercury (the only controller parameters so far); timing.control_rate, the
-// simulator's rate, suits the simulator's parameters (sim::SimParams::validate);
-// the feet are the controller's and have <collision> boxes; every URDF name the
+// the experiment is resolved, before a run directory exists: the robot file's
+// controller legs drive its actuated joints and stand on its feet, per-joint
+// vectors fit; its sim section and timing.control_rate (the simulator's rate)
+// pass sim::SimParams::validate; the feet have <collision> boxes; every URDF name the
 // simulator and the estimator use (IMU, LEDs, ankles, model mismatch) exists;
 // sim.skip_steps leaves steps for the statistics an expectation checks.
 // Throws InputError at the robot or experiment key at fault (`origins`: the

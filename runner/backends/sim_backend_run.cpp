@@ -12,6 +12,7 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "backends/sim_backend.hpp"
 #include "backends/sim_seed_stats.hpp"
@@ -112,6 +113,8 @@ struct SimStepBackend::SeedOutcome {
     double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
     double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_failures = 0, max_y = 0, max_step = 0;
   } n;
+  static_assert(std::is_standard_layout_v<Numbers> && sizeof(Numbers) % sizeof(double) == 0,
+                "Numbers travels between processes as raw doubles");
   std::vector<std::vector<double>> log_rows, trace_rows;
 };
 
@@ -135,7 +138,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   control::StepMetrics metrics;
   const double until = release + kStepTimeBound * e.steps;
   SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);
-  const bool traced = has_trace_ && k < e.log.seeds;
+  const bool traced = trace_ != nullptr && k < e.log.seeds;
   long tick = 0;
   while (backend.simulator().time() < until && !control.stopRequested()) {
     backend.read(sensors);
@@ -269,7 +272,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double min_peak_ydot = std::numeric_limits<double>::infinity(), max_estimation = 0.0;
   double min_estimation = std::numeric_limits<double>::infinity(), min_median = std::numeric_limits<double>::infinity();
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
-  double nominal_landing = 0.0, high_landing = 0.0;
+  double high_landing = 0.0;
   double qp_failures = 0, qp_solved = 0;
   for (int k = 0; k < e.seeds; ++k) {
     if (!have[static_cast<std::size_t>(k)]) break;  // interrupted: the seeds before it
@@ -298,7 +301,6 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     nominal_observation = std::max(nominal_observation, n.observation_nominal);
     high_observation = std::max(high_observation, n.observation_high);
     max_observation = std::max(max_observation, n.observation_max);
-    nominal_landing = std::max(nominal_landing, n.median_landing);
     high_landing = std::max(high_landing, n.high_landing);
     max_ydot = std::max(max_ydot, n.max_ydot);
     max_y = std::max(max_y, n.max_y);
@@ -345,10 +347,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("nominal_observation_error", nominal_observation);
   m.set("p90_observation_error", high_observation);
   m.set("max_observation_error", max_observation);
-  m.set("nominal_landing_error", nominal_landing);
+  m.set("nominal_landing_error", worst_median);  // the worst seed's median
   m.set("p90_landing_error", high_landing);
   const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(uncertaintyParams(e));
-  setBallMetrics(m, analysis, {nominal_observation, nominal_landing});
+  setBallMetrics(m, analysis, {nominal_observation, worst_median});
   m.set("analysis_p90_ball_radius", planner::ballBounds(analysis, {high_observation, high_landing}).radius);
   // And with the largest errors of the run (max over the walking ticks and
   // the steps after sim.skip_steps): the worst case Eq. 30 is a bound for.
@@ -373,19 +375,29 @@ void SimStepBackend::runSeedsInWorkers(const model::Model& model, int workers, c
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("sim backend: fork failed");
     if (pid == 0) {
+      // The worker never returns into the parent's code (which owns the run
+      // directory): every way out is _exit, an exception included.
       ::close(fd[0]);
-      for (int k = j; k < e.seeds && !control.stopRequested(); k += workers) {
-        const SeedOutcome o = runSeed(model, k, control, {});
-        std::vector<double> msg{static_cast<double>(k)};
-        const double* numbers = reinterpret_cast<const double*>(&o.n);
-        msg.insert(msg.end(), numbers, numbers + sizeof(o.n) / sizeof(double));
-        appendRows(msg, o.log_rows);
-        appendRows(msg, o.trace_rows);
-        const std::uint64_t count = msg.size();
-        if (!writeAll(fd[1], &count, sizeof count) || !writeAll(fd[1], msg.data(), count * sizeof(double))) ::_exit(3);
+      try {
+        for (int k = j; k < e.seeds && !control.stopRequested(); k += workers) {
+          const SeedOutcome o = runSeed(model, k, control, {});
+          std::vector<double> msg{static_cast<double>(k)};
+          const double* numbers = reinterpret_cast<const double*>(&o.n);
+          msg.insert(msg.end(), numbers, numbers + sizeof(o.n) / sizeof(double));
+          appendRows(msg, o.log_rows);
+          appendRows(msg, o.trace_rows);
+          const std::uint64_t count = msg.size();
+          if (!writeAll(fd[1], &count, sizeof count) || !writeAll(fd[1], msg.data(), count * sizeof(double)))
+            ::_exit(3);
+        }
+      } catch (const std::exception& ex) {
+        std::fprintf(stderr, "pab: sim backend worker %d: %s\n", j, ex.what());
+        ::_exit(3);
+      } catch (...) {
+        ::_exit(3);
       }
       ::close(fd[1]);
-      ::_exit(0);  // no destructors, no atexit: the parent owns the run directory
+      ::_exit(0);
     }
     ::close(fd[1]);
     pids.push_back(pid);

@@ -48,7 +48,6 @@ void checkSimSection(const LoadedRobot& robot, const SimBackendParams& params) {
   const std::vector<std::string> problems = params.sim.validate();
   if (problems.empty()) return;
   const std::string& problem = problems.front();
-  const std::string key = problem.substr(0, problem.find_first_of(" :("));
   if (problem.find("sim.world.time_step") != std::string::npos) {
     std::ostringstream why;
     why << "backend sim steps the simulator at timing.control_rate = " << robot.config.timing.control_rate
