@@ -30,7 +30,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # Each component is one library in lib/<name>/ (see README, "Architecture").
 # A component folder without a CMakeLists.txt yet is skipped, so the tree
 # builds at every stage of bring-up.
-set(PAB_COMPONENTS common config model qp planner control estimation sim)
+set(PAB_COMPONENTS common config model qp planner control estimation terrain sim)
 foreach(component IN LISTS PAB_COMPONENTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${component}/CMakeLists.txt)
     add_subdirectory(lib/${component})

@@ -1,0 +1,109 @@
+#include "terrain/octomap_terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+
+namespace pab::terrain {
+namespace {
+
+// n when value = n * unit within a part in 1e6, else -1.
+long wholeMultiple(double value, double unit) {
+  const double n = std::round(value / unit);
+  return std::abs(value - n * unit) <= 1e-6 * unit ? static_cast<long>(n) : -1;
+}
+
+}  // namespace
+
+void validate(const BumpTerrainParams& p, const SourceLocation& where) {
+  auto require = [&](bool ok, const std::string& what) {
+    if (!ok) throw InputError(where, what);
+  };
+  require(p.resolution > 0.0, "terrain resolution must be > 0 m");
+  require(wholeMultiple(p.tile, p.resolution) >= 1, "terrain tile must be a whole number (>= 1) of voxels");
+  require(p.max_height >= 0.0 && wholeMultiple(p.max_height, p.resolution) >= 0,
+          "terrain max_height must be a whole number (>= 0) of voxels");
+  require(p.extent > 0.0, "terrain extent must be > 0 m");
+  require(p.clear_half_width >= 0.0, "terrain clear_half_width must be >= 0 m");
+}
+
+std::unique_ptr<octomap::OcTree> makeBumpTerrain(const BumpTerrainParams& p) {
+  auto tree = std::make_unique<octomap::OcTree>(p.resolution);
+  const double r = p.resolution;
+  const long voxels_per_tile = wholeMultiple(p.tile, r);
+  const long levels = wholeMultiple(p.max_height, r);
+  const long tiles = static_cast<long>(std::ceil(p.extent / p.tile));
+  const double start = -0.5 * static_cast<double>(tiles) * p.tile;
+  // The raw 64-bit draws, reduced by modulo: the same map on every standard
+  // library (std::uniform_int_distribution is implementation-defined).
+  std::mt19937_64 rng(p.seed);
+  for (long ty = 0; ty < tiles; ++ty) {
+    for (long tx = 0; tx < tiles; ++tx) {
+      const long level = static_cast<long>(rng() % static_cast<std::uint64_t>(levels + 1));
+      const double cx = start + (static_cast<double>(tx) + 0.5) * p.tile;
+      const double cy = start + (static_cast<double>(ty) + 0.5) * p.tile;
+      const double reach = 0.5 * p.tile + p.clear_half_width;
+      if (level == 0 || (std::abs(cx) < reach && std::abs(cy) < reach)) continue;
+      for (long vy = 0; vy < voxels_per_tile; ++vy)
+        for (long vx = 0; vx < voxels_per_tile; ++vx)
+          for (long vz = 0; vz < level; ++vz) {
+            const octomap::point3d centre(
+                static_cast<float>(start + static_cast<double>(tx * voxels_per_tile + vx) * r + 0.5 * r),
+                static_cast<float>(start + static_cast<double>(ty * voxels_per_tile + vy) * r + 0.5 * r),
+                static_cast<float>((static_cast<double>(vz) + 0.5) * r));
+            tree->updateNode(tree->coordToKey(centre), true);
+          }
+    }
+  }
+  tree->updateInnerOccupancy();
+  return tree;
+}
+
+std::unique_ptr<octomap::OcTree> readTerrainFile(const std::string& path, const SourceLocation& where) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(where, "terrain file '" + path + "' does not exist");
+  auto tree = std::make_unique<octomap::OcTree>(0.1);
+  if (!tree->readBinary(path))
+    throw InputError(where, "terrain file '" + path + "' is not an OctoMap binary (.bt) file");
+  return tree;
+}
+
+void writeTerrainFile(const octomap::OcTree& tree, const std::string& path) {
+  // writeBinary prunes, hence the copy of a const tree.
+  octomap::OcTree copy(tree);
+  if (!copy.writeBinary(path)) throw std::runtime_error("cannot write terrain file '" + path + "'");
+}
+
+HeightGrid heightGridFromOcTree(const octomap::OcTree& tree) {
+  HeightGrid grid;
+  grid.resolution = tree.getResolution();
+  if (tree.size() == 0) return grid;
+  double min_x = 0, min_y = 0, min_z = 0, max_x = 0, max_y = 0, max_z = 0;
+  tree.getMetricMin(min_x, min_y, min_z);
+  tree.getMetricMax(max_x, max_y, max_z);
+  const double r = grid.resolution;
+  grid.x0 = std::floor(min_x / r + 1e-6) * r;
+  grid.y0 = std::floor(min_y / r + 1e-6) * r;
+  grid.nx = std::max(0, static_cast<int>(std::lround((max_x - grid.x0) / r)));
+  grid.ny = std::max(0, static_cast<int>(std::lround((max_y - grid.y0) / r)));
+  grid.top.assign(static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny), 0.0);
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double half = 0.5 * it.getSize();
+    const double top = it.getZ() + half;
+    // The cells whose centres the leaf covers.
+    const int i0 = std::max(0, static_cast<int>(std::lround((it.getX() - half - grid.x0) / r)));
+    const int i1 = std::min(grid.nx, static_cast<int>(std::lround((it.getX() + half - grid.x0) / r)));
+    const int j0 = std::max(0, static_cast<int>(std::lround((it.getY() - half - grid.y0) / r)));
+    const int j1 = std::min(grid.ny, static_cast<int>(std::lround((it.getY() + half - grid.y0) / r)));
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i) {
+        double& cell = grid.top[static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.nx) + static_cast<std::size_t>(i)];
+        cell = std::max(cell, top);
+      }
+  }
+  return grid;
+}
+
+}  // namespace pab::terrain

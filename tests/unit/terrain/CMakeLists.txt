@@ -1,0 +1,1 @@
+pab_add_test(terrain_test SOURCES terrain_test.cpp DEPENDS pab::terrain)

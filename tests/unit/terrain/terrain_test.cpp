@@ -1,0 +1,144 @@
+// Height grids from OctoMap voxel maps, checked against OctoMap's own point
+// lookup (OcTree::search): the grid is built by iterating the leaves, the
+// reference scans each column voxel by voxel.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "terrain/octomap_terrain.hpp"
+
+namespace pab::terrain {
+namespace {
+
+// Top of the highest occupied voxel above (x, y) by OctoMap's point lookup, 0
+// if none (the floor).
+double referenceTop(const octomap::OcTree& tree, double x, double y, double max_z) {
+  const double r = tree.getResolution();
+  double top = 0.0;
+  for (double z = 0.5 * r; z < max_z; z += r) {
+    const octomap::OcTreeNode* node =
+        tree.search(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+    if (node != nullptr && tree.isNodeOccupied(node)) top = z + 0.5 * r;
+  }
+  return top;
+}
+
+void expectGridMatchesTree(const HeightGrid& grid, const octomap::OcTree& tree, double half_extent) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coordinate(-half_extent, half_extent);
+  for (int k = 0; k < 2000; ++k) {
+    const double x = coordinate(rng), y = coordinate(rng);
+    ASSERT_NEAR(grid.heightAt(x, y), referenceTop(tree, x, y, 0.2), 1e-6) << "at " << x << ", " << y;
+  }
+}
+
+TEST(BumpTerrain, GridAgreesWithOctoMapLookup) {
+  BumpTerrainParams p;
+  p.max_height = 0.03;
+  const auto tree = makeBumpTerrain(p);
+  const HeightGrid grid = heightGridFromOcTree(*tree);
+  EXPECT_DOUBLE_EQ(grid.resolution, 0.01);
+  EXPECT_NEAR(grid.maxHeight(), 0.03, 1e-6);
+  expectGridMatchesTree(grid, *tree, 1.2);
+}
+
+TEST(BumpTerrain, TilesHaveWholeVoxelHeightsAndTheStartIsClear) {
+  BumpTerrainParams p;
+  p.max_height = 0.02;
+  const HeightGrid grid = heightGridFromOcTree(*makeBumpTerrain(p));
+  int raised = 0;
+  for (double y = -0.95; y < 1.0; y += 0.1) {
+    for (double x = -0.95; x < 1.0; x += 0.1) {
+      const double h = grid.heightAt(x, y);
+      const double levels = h / p.resolution;
+      EXPECT_NEAR(levels, std::round(levels), 1e-6);
+      // Every point of a tile reads the tile's height.
+      EXPECT_DOUBLE_EQ(grid.heightAt(x - 0.049, y + 0.049), h);
+      if (std::abs(x) < 0.3 && std::abs(y) < 0.3) {
+        EXPECT_EQ(h, 0.0);  // tiles overlapping the 0.3 m clear square
+      }
+      raised += h > 0.0;
+    }
+  }
+  // Two of three levels are raised: about 2/3 of the ~300 tiles outside.
+  EXPECT_GT(raised, 150);
+  EXPECT_LT(raised, 300);
+  EXPECT_EQ(grid.heightAt(5.0, 0.0), 0.0);  // off the map: the floor
+}
+
+TEST(BumpTerrain, SeedChangesTheMapAndRepeatsIt) {
+  BumpTerrainParams p;
+  p.max_height = 0.02;
+  const HeightGrid a = heightGridFromOcTree(*makeBumpTerrain(p));
+  const HeightGrid b = heightGridFromOcTree(*makeBumpTerrain(p));
+  p.seed = 2;
+  const HeightGrid c = heightGridFromOcTree(*makeBumpTerrain(p));
+  EXPECT_EQ(a.top, b.top);
+  EXPECT_NE(a.top, c.top);
+}
+
+TEST(TerrainFile, WrittenAndReadBackGivesTheSameGrid) {
+  BumpTerrainParams p;
+  p.max_height = 0.02;
+  const auto tree = makeBumpTerrain(p);
+  const std::string path = (std::filesystem::temp_directory_path() / "pab_terrain_test.bt").string();
+  writeTerrainFile(*tree, path);
+  const auto back = readTerrainFile(path, {"test.yaml", 3, 1});
+  const HeightGrid a = heightGridFromOcTree(*tree), b = heightGridFromOcTree(*back);
+  EXPECT_EQ(a.nx, b.nx);
+  EXPECT_EQ(a.top, b.top);
+  std::filesystem::remove(path);
+}
+
+TEST(TerrainFile, MissingOrForeignFileIsAnInputErrorAtTheKey) {
+  try {
+    readTerrainFile("/nonexistent/terrain.bt", {"exp.yaml", 12, 5});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 12);
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos);
+  }
+  const std::string path = (std::filesystem::temp_directory_path() / "pab_not_a_map.bt").string();
+  std::ofstream(path) << "hello\n";
+  EXPECT_THROW(readTerrainFile(path, {"exp.yaml", 12, 5}), InputError);
+  std::filesystem::remove(path);
+}
+
+TEST(HeightGridFromOcTree, PrunedLeavesCoverAllTheirCells) {
+  // A 0.32 m block two voxels high on an aligned corner: OctoMap prunes the
+  // full octants into large leaves, which must still fill every cell.
+  octomap::OcTree tree(0.01);
+  for (int i = 0; i < 32; ++i)
+    for (int j = 0; j < 32; ++j)
+      for (int k = 0; k < 2; ++k)
+        tree.updateNode(tree.coordToKey(octomap::point3d(0.005f + 0.01f * static_cast<float>(i),
+                                                         0.005f + 0.01f * static_cast<float>(j),
+                                                         0.005f + 0.01f * static_cast<float>(k))),
+                        true);
+  tree.updateInnerOccupancy();
+  tree.prune();
+  EXPECT_LT(tree.getNumLeafNodes(), 32u * 32u * 2u);  // it did prune
+  const HeightGrid grid = heightGridFromOcTree(tree);
+  EXPECT_NEAR(grid.heightAt(0.001, 0.001), 0.02, 1e-6);
+  EXPECT_NEAR(grid.heightAt(0.319, 0.319), 0.02, 1e-6);
+  EXPECT_EQ(grid.heightAt(0.321, 0.1), 0.0);
+  EXPECT_EQ(grid.heightAt(-0.001, 0.1), 0.0);
+  expectGridMatchesTree(grid, tree, 0.4);
+}
+
+TEST(BumpTerrainParams, RejectsTilesThatAreNotWholeVoxels) {
+  BumpTerrainParams p;
+  p.tile = 0.105;
+  EXPECT_THROW(validate(p, {"exp.yaml", 4, 3}), InputError);
+  p.tile = 0.1;
+  p.max_height = 0.015;
+  EXPECT_THROW(validate(p, {"exp.yaml", 4, 3}), InputError);
+  p.max_height = 0.02;
+  EXPECT_NO_THROW(validate(p, {"exp.yaml", 4, 3}));
+}
+
+}  // namespace
+}  // namespace pab::terrain
