@@ -6,8 +6,9 @@ pab_add_component(sim
     robot_description.cpp
     ode_robot.cpp
     ground_contact.cpp
+    terrain_contact.cpp
     sea_actuator.cpp
     imu_model.cpp
     mocap_model.cpp
     simulator.cpp
-  DEPENDS pab::common Eigen3::Eigen PkgConfig::ODE urdfdom::urdfdom_model)
+  DEPENDS pab::common pab::terrain Eigen3::Eigen PkgConfig::ODE urdfdom::urdfdom_model)

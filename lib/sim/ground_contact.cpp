@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "sim/terrain_contact.hpp"
+
 namespace pab::sim {
 
 double GroundContact::contactErp(const ContactParams& params, double time_step) {
@@ -15,8 +17,8 @@ double GroundContact::contactCfm(const ContactParams& params, double time_step) 
 }
 
 GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params, double time_step,
-                             const std::vector<std::string>& foot_order)
-    : world_(robot.world()), params_(params) {
+                             const std::vector<std::string>& foot_order, const terrain::HeightGrid* terrain)
+    : world_(robot.world()), params_(params), terrain_(terrain) {
   const RobotDescription& description = robot.description();
   for (const std::string& foot : foot_order) {
     const bool has_box = std::any_of(description.boxes.begin(), description.boxes.end(),
@@ -80,7 +82,8 @@ void GroundContact::collide() {
   const int per_box = params_.max_points_per_geom;
   for (std::size_t b = 0; b < boxes_.size(); ++b) {
     dContact* first = &contacts_[static_cast<std::size_t>(active_)];
-    const int found = dCollide(boxes_[b], plane_, per_box, &first->geom, sizeof(dContact));
+    const int found = terrain_ ? collideBoxWithTerrain(boxes_[b], *terrain_, per_box, &first->geom, sizeof(dContact))
+                               : dCollide(boxes_[b], plane_, per_box, &first->geom, sizeof(dContact));
     for (int i = 0; i < found; ++i) {
       dContact& contact = first[i];
       contact.surface = surface_;
@@ -107,7 +110,7 @@ void GroundContact::collect() {
   }
   dJointGroupEmpty(group_);
   for (int foot = 0; foot < footCount(); ++foot) {
-    const double normal = foot_force_(2, foot);  // flat ground: the normal is +z
+    const double normal = foot_force_(2, foot);  // floor and terrain tops alike: the normal is +z
     if (switch_closed_[foot] == 0 && normal > params_.switch_close_force) switch_closed_[foot] = 1;
     if (switch_closed_[foot] != 0 && normal < params_.switch_open_force) switch_closed_[foot] = 0;
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Foot-ground contact (internal to lib/sim): the URDF's collision boxes against
-// the plane z = 0, soft contacts with Coulomb friction, the force each foot
-// receives (from ODE joint feedback) and its contact switch.
+// the plane z = 0, or against a terrain (sim/terrain_contact.hpp) when
+// SimParams::terrain is set; soft contacts with Coulomb friction, the force
+// each foot receives (from ODE joint feedback) and its contact switch.
 //
 // The boxes are collided with the plane directly (dCollide), without a space:
 // there is nothing else to collide, and it skips the broad phase. Contact
@@ -13,14 +14,16 @@
 #include <vector>
 
 #include "sim/ode_robot.hpp"
+#include "terrain/height_grid.hpp"
 
 namespace pab::sim {
 
 class GroundContact {
  public:
   // `foot_order` puts those feet first (each must own a foot box).
+  // `terrain` (may be null: the flat floor) must outlive this object.
   GroundContact(const OdeRobot& robot, const ContactParams& params, double time_step,
-                const std::vector<std::string>& foot_order);
+                const std::vector<std::string>& foot_order, const terrain::HeightGrid* terrain = nullptr);
   ~GroundContact();
   GroundContact(const GroundContact&) = delete;
   GroundContact& operator=(const GroundContact&) = delete;
@@ -46,6 +49,7 @@ class GroundContact {
   dWorldID world_;
   ContactParams params_;
   dGeomID plane_ = nullptr;
+  const terrain::HeightGrid* terrain_ = nullptr;
   std::vector<dGeomID> boxes_;
   std::vector<int> box_foot_;           // box -> foot index, -1 for a non-foot box
   std::vector<std::string> foot_links_;

@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "terrain/height_grid.hpp"
 
 namespace pab::sim {
 
@@ -194,6 +197,9 @@ struct SimParams {
   // has (right, left). Feet not listed follow in tree order.
   std::vector<std::string> foot_order{"r_foot", "l_foot"};
   std::uint64_t seed = 1;  // all sensor noise derives from it
+  // Ground above the floor z = 0 (lib/terrain, e.g. from an OctoMap); null:
+  // the flat floor. Shared, read-only: seeds of one run use the same map.
+  std::shared_ptr<const terrain::HeightGrid> terrain;
 
   // Every inconsistency found, one sentence each ("sim.contact.stiffness must be
   // > 0 (N/m), got -1"); empty when valid. Checks names against the URDF elsewhere.

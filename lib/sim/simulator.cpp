@@ -68,7 +68,7 @@ struct Simulator::Impl {
         description(std::move(description_in)),
         actuated(actuatedJoints(description, params.joint_order)),
         robot(description, params.world, actuated),
-        contact(robot, params.contact, params.world.time_step, params.foot_order),
+        contact(robot, params.contact, params.world.time_step, params.foot_order, params.terrain.get()),
         sea(params.actuators, params.world.time_step),
         motor_encoder(params.encoders.motor_counts_per_rev),
         joint_encoder(params.encoders.joint_counts_per_rev),
