@@ -56,6 +56,9 @@ std::vector<Verdict> evaluate(const Expectations& e, const Metrics& m) {
   if (e.min_median_landing_error_within_reach)
     check(out, m, "min_median_landing_error_within_reach", "min_median_landing_error_within_reach", Relation::at_least,
           *e.min_median_landing_error_within_reach);
+  if (e.min_touchdown_height_range)
+    check(out, m, "min_touchdown_height_range", "touchdown_height_range", Relation::at_least,
+          *e.min_touchdown_height_range);
   if (e.max_median_landing_error_within_reach)
     check(out, m, "max_median_landing_error_within_reach", "median_landing_error_within_reach", Relation::at_most,
           *e.max_median_landing_error_within_reach);

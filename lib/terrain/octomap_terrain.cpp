@@ -1,13 +1,45 @@
 #include "terrain/octomap_terrain.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
 
 namespace pab::terrain {
 namespace {
+
+// OctoMap reports on stderr (fprintf and std::cerr) while it reads a file;
+// its findings reach the user as our InputError instead. Single-threaded use
+// only: it points file descriptor 2 at /dev/null for its lifetime.
+class StderrSilenced {
+ public:
+  StderrSilenced() {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+    if (null >= 0) ::close(null);
+  }
+  ~StderrSilenced() {
+    std::cerr.flush();
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  StderrSilenced(const StderrSilenced&) = delete;
+  StderrSilenced& operator=(const StderrSilenced&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 // n when value = n * unit within a part in 1e6, else -1.
 long wholeMultiple(double value, double unit) {
@@ -64,7 +96,12 @@ std::unique_ptr<octomap::OcTree> makeBumpTerrain(const BumpTerrainParams& p) {
 std::unique_ptr<octomap::OcTree> readTerrainFile(const std::string& path, const SourceLocation& where) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(where, "terrain file '" + path + "' does not exist");
   auto tree = std::make_unique<octomap::OcTree>(0.1);
-  if (!tree->readBinary(path))
+  bool read = false;
+  {
+    const StderrSilenced quiet;
+    read = tree->readBinary(path);
+  }
+  if (!read)
     throw InputError(where, "terrain file '" + path + "' is not an OctoMap binary (.bt) file");
   return tree;
 }

@@ -4,6 +4,7 @@
 // includes it.
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <span>
 #include <string>
@@ -19,16 +20,51 @@ constexpr std::array<config::EnumEntry<SimEstimator>, 3> kSimEstimators{{
     {SimEstimator::kinematics, "kinematics"}, {SimEstimator::mocap, "mocap"}, {SimEstimator::oracle, "oracle"}}};
 constexpr std::span<const config::EnumEntry<SimEstimator>> enumEntries(SimEstimator) { return kSimEstimators; }
 
+// The ground under the robot (lib/terrain): the flat floor, tiles of random
+// height generated as an OctoMap, or an OctoMap file.
+enum class TerrainKind { flat, bumps, file };
+constexpr std::array<config::EnumEntry<TerrainKind>, 3> kTerrainKinds{{
+    {TerrainKind::flat, "flat"}, {TerrainKind::bumps, "bumps"}, {TerrainKind::file, "file"}}};
+constexpr std::span<const config::EnumEntry<TerrainKind>> enumEntries(TerrainKind) { return kTerrainKinds; }
+
+struct SimTerrainConfig {
+  TerrainKind kind = TerrainKind::flat;
+  std::string file;  // kind file: an OctoMap binary (.bt), relative to the working directory
+  // kind bumps (terrain/octomap_terrain.hpp; every default chosen): 1 cm
+  // voxels, 0.1 m tiles (half a Mercury sole) of 0 or 1 cm, over 2 m x 2 m
+  // with the 0.6 m square the robot stands up in kept flat.
+  double resolution = 0.01;
+  double tile = 0.1;
+  double max_height = 0.01;
+  double extent = 2.0;
+  double clear_half_width = 0.3;
+  std::uint64_t seed = 1;  // the map's own seed: the same map for every run seed
+
+  template <class V>
+  void describe(V& v) {
+    v.field("kind", kind, {.unit = "-", .doc = "flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)"});
+    v.field("file", file, {.unit = "-", .doc = "kind file: OctoMap binary map (.bt), relative to the working directory"});
+    v.field("resolution", resolution, {.unit = "m", .doc = "kind bumps: voxel edge", .min = 0.001, .max = 1.0});
+    v.field("tile", tile, {.unit = "m", .doc = "kind bumps: tile edge, whole voxels", .min = 0.001, .max = 10.0});
+    v.field("max_height", max_height, {.unit = "m", .doc = "kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)", .min = 0.0, .max = 1.0});
+    v.field("extent", extent, {.unit = "m", .doc = "kind bumps: tiles cover [-extent/2, extent/2]^2", .min = 0.01, .max = 100.0});
+    v.field("clear_half_width", clear_half_width, {.unit = "m", .doc = "kind bumps: tiles within this of the origin stay flat (start-up)", .min = 0.0, .max = 100.0});
+    v.field("seed", seed, {.unit = "", .doc = "kind bumps: tile heights", .min = 0.0});
+  }
+};
+
 struct SimRunConfig {
   SimEstimator estimator = SimEstimator::mocap;  // the paper's case 2
   bool swing_adjustment = true;                  // paper Eq. 31 (case 2 on, case 1 off)
   int skip_steps = 10;  // steps left out of the velocity and landing statistics (start transient)
+  SimTerrainConfig terrain;
 
   template <class V>
   void describe(V& v) {
     v.field("estimator", estimator, {.unit = "-", .doc = "state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)"});
     v.field("swing_adjustment", swing_adjustment, {.unit = "-", .doc = "swing-leg trajectory adjustment of paper Eq. 31"});
     v.field("skip_steps", skip_steps, {.unit = "", .doc = "first steps left out of the landing and velocity statistics", .min = 0.0, .max = 1e6});
+    v.field("terrain", terrain, {.doc = "the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file"});
   }
 };
 

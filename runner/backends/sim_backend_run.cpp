@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "backends/sim_backend.hpp"
+#include "backends/sim_terrain.hpp"
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 #include "control/fall_detector.hpp"
@@ -60,6 +61,7 @@ SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_
   walk.touchdown_transition_duration = timing.transition;
   walk.swing_duration = timing.swing;
   s.sim = simBackendParams(s.robot.config);  // the same parameters validateSimExperiment checked
+  s.sim.sim.terrain = makeTerrainGrid(experiment.sim.terrain);  // built once, shared by the seeds
 }
 
 SimStepBackend::~SimStepBackend() = default;
@@ -112,6 +114,7 @@ struct SimStepBackend::SeedOutcome {
     double observation_nominal = 0, observation_high = 0, observation_max = 0;
     double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
     double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_failures = 0, max_y = 0, max_step = 0;
+    double touchdown_height_range = 0;
   } n;
   static_assert(std::is_standard_layout_v<Numbers> && sizeof(Numbers) % sizeof(double) == 0,
                 "Numbers travels between processes as raw doubles");
@@ -197,8 +200,13 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.median_landing_estimated = summary.median_landing_error_estimated;
   n.median_landing_within_reach = summary.median_landing_error_within_reach;
   std::vector<double> landing;
-  for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i)
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+  for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i) {
     landing.push_back(metrics.samples()[i].landing_error);
+    lowest = std::min(lowest, metrics.samples()[i].actual_foot.z());
+    highest = std::max(highest, metrics.samples()[i].actual_foot.z());
+  }
+  n.touchdown_height_range = landing.empty() ? 0.0 : highest - lowest;
   n.high_landing = quantile(landing, kHighQuantile);
   n.max_ydot = summary.max_lateral_velocity;
   n.max_landing = summary.max_landing_error;
@@ -264,7 +272,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
 
   // Seeds in order, as one process would have run them: identical logs and metrics.
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
-  double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0;
+  double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0, touchdown_height_range = 0.0;
   double worst_median_estimated = 0.0;
   double worst_median_within_reach = 0.0, min_median_within_reach = std::numeric_limits<double>::infinity();
   double first_fall_time = -1.0, first_fall_step = -1.0;
@@ -308,6 +316,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst_median = std::max(worst_median, n.median_landing);
     worst_median_estimated = std::max(worst_median_estimated, n.median_landing_estimated);
     max_landing = std::max(max_landing, n.max_landing);
+    touchdown_height_range = std::max(touchdown_height_range, n.touchdown_height_range);
     cadence += n.cadence;
     qp_solved += n.qp_solved;
     qp_failures += n.qp_failures;
@@ -323,6 +332,9 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("median_landing_error_estimated", worst_median_estimated);
   m.set("max_landing_error", max_landing);
   m.set("cadence", seeds_run > 0 ? cadence / seeds_run : 0.0);
+  // The terrain under the feet: spread of the true foot-frame heights at the
+  // touch-downs after sim.skip_steps (0.1 mm on the floor, the bumps on terrain).
+  m.set("touchdown_height_range", touchdown_height_range);
   m.set("wbdc_solved", static_cast<double>(qp_solved));
   m.set("wbdc_failures", static_cast<double>(qp_failures));
   m.set("first_fall_step", first_fall_step);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "backends/sim_backend.hpp"
+#include "backends/sim_terrain.hpp"
 #include "config/did_you_mean.hpp"
 #include "control/biped.hpp"
 #include "estimation/estimator.hpp"
@@ -127,6 +128,7 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                         : e.expect.max_median_landing_error ? "expect.max_median_landing_error"
                         : e.expect.min_median_landing_error_within_reach ? "expect.min_median_landing_error_within_reach"
                         : e.expect.max_median_landing_error_within_reach ? "expect.max_median_landing_error_within_reach"
+                        : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
                                                             : nullptr;
   if (!checked) return;
   throw InputError(at(origins, "sim.skip_steps", at(origins, "steps", at(origins, checked, {}))),
@@ -173,6 +175,7 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
   checkSimSection(robot, params);
   checkControllerSection(robot);
   checkSkipSteps(experiment, origins);
+  validateTerrain(experiment.sim.terrain, origins);
 
   constexpr const char* kCannot = "backend sim cannot use this robot: ";
   sim::RobotDescription description;

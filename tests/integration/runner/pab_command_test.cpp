@@ -245,3 +245,49 @@ TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
 }
 
 }  // namespace
+
+namespace {
+
+double metric(const fs::path& run, const char* name) {
+  return nlohmann::json::parse(readFile(run / "summary.json"))["metrics"][name].get<double>();
+}
+
+}  // namespace
+
+// Extended test: the blind case-2 controller balances on 1 cm OctoMap bumps,
+// and the bumps are really under its feet (the touch-down heights spread by a
+// voxel there, by the contact's sink only on the floor).
+TEST_F(PabCommand, RoughTerrainExperimentBalancesOnTheBumpsUnderItsFeet) {
+  const auto rough = pab("run mercury-rough --jobs 2 --quiet --no-figures --out rough");
+  EXPECT_EQ(rough.code, 0) << rough.err;
+  EXPECT_EQ(metric(dir_ / "rough", "survival_rate"), 1.0);
+  EXPECT_GE(metric(dir_ / "rough", "touchdown_height_range"), 0.009);
+  pab("run mercury-rough --set sim.terrain.kind=flat --set seeds=1 --set steps=60 --quiet --no-figures --out flat");
+  EXPECT_LT(metric(dir_ / "flat", "touchdown_height_range"), 0.002);
+}
+
+TEST_F(PabCommand, TerrainCommandWritesTheMapThatARunReadsBack) {
+  ASSERT_EQ(pab("terrain mercury-rough --out map.bt").code, 0);
+  EXPECT_EQ(pab("terrain mercury-rough --out map.bt").code, 2);  // never overwritten
+  EXPECT_EQ(pab("terrain case2 --out flat.bt").code, 2);         // flat: no map
+  EXPECT_FALSE(fs::exists(dir_ / "flat.bt"));
+  const std::string run = "run mercury-rough --set seeds=1 --set steps=20 --quiet --no-figures";
+  pab(run + " --out generated");
+  pab(run + " --set sim.terrain.kind=file --set sim.terrain.file=map.bt --out from-file");
+  const std::string log = readFile(dir_ / "generated" / "log.csv");
+  EXPECT_FALSE(log.empty());
+  EXPECT_EQ(readFile(dir_ / "from-file" / "log.csv"), log);
+}
+
+TEST_F(PabCommand, BadTerrainIsRefusedAtItsLineBeforeAnyRun) {
+  write("no-file.yaml", "extends: mercury-rough\nsim:\n  terrain:\n    kind: file\n");
+  write("tile.yaml", "extends: mercury-rough\nsim:\n  terrain:\n    tile: 0.105\n");
+  write("foreign.yaml", "extends: mercury-rough\nsim:\n  terrain:\n    kind: file\n    file: tile.yaml\n");
+  for (const char* file : {"no-file.yaml", "tile.yaml", "foreign.yaml"}) {
+    const auto r = pab(std::string("run ") + file + " --out out");
+    EXPECT_EQ(r.code, 2) << file;
+    EXPECT_NE(r.err.find(std::string(file) + ":"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("ERROR"), std::string::npos) << "OctoMap's own chatter: " << r.err;
+    EXPECT_TRUE(nothingWritten()) << file;
+  }
+}

@@ -1,0 +1,29 @@
+# Extended test (not in the paper): the paper's case-2 controller, blind,
+# walks 0.3 m forward from the flat square it stands up in onto unseen
+# terrain, an OctoMap of 0.1 m tiles each 0 or 1 cm high (lib/terrain), and
+# balances there. Nothing in the controller knows the map: each landing is
+# planned at the stance foot's height and the contact switch ends the swing.
+# Measured over the 4 seeds (noise; the map is the same): all balance for 150
+# steps on 1 cm; with max_height 0.02 one seed in 4 falls (step 37), with 0.03
+# three do (README, "Terrain").
+description: "Mercury sim, case 2 controller, blind on 1 cm OctoMap bumps: balances"
+robot: mercury
+backend: sim
+seeds: 4
+steps: 150
+planner:
+  target: [0.3, 0]        # [m] off the flat start square, onto the bumps
+sim:
+  estimator: mocap
+  swing_adjustment: true
+  terrain:
+    kind: bumps
+    max_height: 0.01      # [m] one voxel
+    clear_half_width: 0.15  # [m] flat where the feet stand up (tiles within +-0.2 m)
+log:
+  seeds: 1
+expect:
+  min_steps: 150
+  min_survival_rate: 1.0
+  min_touchdown_height_range: 0.009   # [m] the feet landed on both levels
+  max_median_landing_error: 0.02      # [m] measured 0.014 (flat: 0.011)
