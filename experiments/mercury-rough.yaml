@@ -3,9 +3,9 @@
 # terrain, an OctoMap of 0.1 m tiles each 0 or 1 cm high (lib/terrain), and
 # balances there. Nothing in the controller knows the map: each landing is
 # planned at the stance foot's height and the contact switch ends the swing.
-# Measured over the 4 seeds (noise; the map is the same): all balance for 150
-# steps on 1 cm; with max_height 0.02 one seed in 4 falls (step 37), with 0.03
-# three do (README, "Terrain").
+# Measured (2026-12-16, 8 seeds: sensor noise differs, the map is the same):
+# 8 of 8 balance for 150 steps on 1 cm, 6 of 8 on 2 cm (falls at steps
+# 25-37), 1 of 8 on 3 cm (falls at 7-11): README, "Terrain".
 description: "Mercury sim, case 2 controller, blind on 1 cm OctoMap bumps: balances"
 robot: mercury
 backend: sim
