@@ -39,14 +39,16 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace pab::sim {
 namespace {
 
-TEST(Allocation, StepAllocatesNothingAfterConstruction) {
+// Drops Mercury from 6 cm with a sideways push and counts the allocations of
+// 3000 steps after the first; the run lands, so contacts come and go.
+void expectNoAllocationWhileLanding(const SimParams& params) {
   dSetAllocHandler(odeAlloc);
   dSetReallocHandler(odeRealloc);
   dSetFreeHandler(odeFree);
-  Simulator sim(test::kMercuryUrdf, SimParams{});
+  Simulator sim(test::kMercuryUrdf, params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
   q(3) = 1.0;
-  q(2) = 1.05;  // soles 6 cm above the ground
+  q(2) = 1.05;  // soles 6 cm above the floor
   Eigen::VectorXd v = Eigen::VectorXd::Zero(sim.nv());
   v(0) = 0.3;
   sim.setState(q, v);
@@ -57,6 +59,8 @@ TEST(Allocation, StepAllocatesNothingAfterConstruction) {
   data.resize(sim.jointCount(), sim.ledNames().size());
   sim.step(command);  // first step sizes ODE's working memory
 
+  g_new_calls = 0;
+  g_ode_calls = 0;
   g_counting = true;
   int contacts_changed = 0;
   bool was_closed = false;
@@ -74,6 +78,19 @@ TEST(Allocation, StepAllocatesNothingAfterConstruction) {
   EXPECT_EQ(g_ode_calls.load(), 0);
   std::printf("operator new: %ld, ODE allocations: %ld, switch changes %d\n", g_new_calls.load(),
               g_ode_calls.load(), contacts_changed);
+}
+
+TEST(Allocation, StepAllocatesNothingAfterConstruction) { expectNoAllocationWhileLanding(SimParams{}); }
+
+TEST(Allocation, StepOnTerrainAllocatesNothingAfterConstruction) {
+  SimParams params;
+  auto grid = std::make_shared<terrain::HeightGrid>();  // a 2 cm step at x >= 0
+  grid->resolution = 0.01;
+  grid->x0 = 0.0, grid->y0 = -1.0;
+  grid->nx = grid->ny = 200;
+  grid->top.assign(40000, 0.02);
+  params.terrain = grid;
+  expectNoAllocationWhileLanding(params);
 }
 
 }  // namespace
