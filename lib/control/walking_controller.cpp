@@ -121,6 +121,12 @@ Eigen::Vector3d WalkingController::footWorld(Side side) {
 
 double WalkingController::groundHeight(Side stance) { return footWorld(stance).z(); }
 
+double WalkingController::landingHeight(Side stance, const Eigen::Vector2d& xy) {
+  const Eigen::Vector3d foot = footWorld(stance);
+  if (!ground_map_) return foot.z();
+  return foot.z() + ground_map_->heightAt(xy.x(), xy.y()) - ground_map_->heightAt(foot.x(), foot.y());
+}
+
 void WalkingController::startSwing(const estimation::RobotState& state, const StateMachineOutput& out) {
   const Side sw = out.swing, st = out.stance;
   const ResolvedLeg& leg = biped_.leg(sw);
@@ -130,7 +136,8 @@ void WalkingController::startSwing(const estimation::RobotState& state, const St
   const Eigen::Vector3d base(state.q[0], state.q[1], height_target_);
   const Eigen::Vector3d foot_start = footWorld(sw);
   const Eigen::Vector3d retract = retractLocation(params_.swing_targets, sw, foot_start, base, yaw, ground);
-  const Eigen::Vector3d landing = defaultLandingLocation(params_.swing_targets, sw, base, yaw, ground);
+  Eigen::Vector3d landing = defaultLandingLocation(params_.swing_targets, sw, base, yaw, ground);
+  landing.z() = landingHeight(st, landing.head<2>());
   const auto joints = state.q.tail(model_.nj);
 
   for (Eigen::Index k = 0; k < n; ++k) leg_scratch_[k] = state.q[7 + leg.joints[static_cast<std::size_t>(k)]];
@@ -156,7 +163,7 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   const double yaw = yawOf(baseRotation(state.q));
   Eigen::Vector3d base(state.q[0], state.q[1], height_target_);
   if (params_.landing_ik_at_predicted_base) base.head<2>() = plan.predicted_switch_pos;
-  const Eigen::Vector3d landing(plan.position.x(), plan.position.y(), groundHeight(st));
+  const Eigen::Vector3d landing(plan.position.x(), plan.position.y(), landingHeight(st, plan.position));
   leg_ik_.solve(sw, base, yaw, landing, state.q.tail(model_.nj), leg_scratch_.head(n));
   swing_traj_[at(sw)].replan(out.swing_time, leg_scratch_.head(n));
 

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "common/signals.hpp"
+#include "control/ground_map.hpp"
 #include "control/kinematics_controller.hpp"
 #include "control/leg_ik.hpp"
 #include "control/safety.hpp"
@@ -74,6 +75,10 @@ class WalkingController {
   // foot_frame_height above z = 0): where a simulator places the robot.
   const Eigen::VectorXd& startConfiguration() const { return q_start_posture_; }
 
+  // The ground the landings are planned on (must outlive the controller);
+  // null (the default): blind, see control/ground_map.hpp.
+  void setGroundMap(const GroundMap* map) { ground_map_ = map; }
+
   // One control tick. The first call resets the estimator.
   const JointCommand& update(const SensorData& sensors);
 
@@ -98,6 +103,9 @@ class WalkingController {
   void planLanding(const estimation::RobotState& state, const StateMachineOutput& out);
   void fillGains(const StateMachineOutput& out);
   double groundHeight(Side stance);
+  // Foot-frame height of a landing at `xy` (world): the stance foot's, plus the
+  // ground map's step from under the stance foot to `xy` when there is a map.
+  double landingHeight(Side stance, const Eigen::Vector2d& xy);
   Eigen::Vector3d footWorld(Side side);
 
   const model::Model& model_;
@@ -115,6 +123,7 @@ class WalkingController {
   std::array<int, 2> abduction_in_leg_{};  // index of the abduction joint in the leg's joint list
   std::array<int, 2> hip_in_leg_{};
 
+  const GroundMap* ground_map_ = nullptr;
   bool kinematics_fresh_ = false;  // data_ holds this tick's forward kinematics
   bool started_ = false;
   bool target_set_ = false;

@@ -58,6 +58,7 @@ struct SimRunConfig {
   bool swing_adjustment = true;                  // paper Eq. 31 (case 2 on, case 1 off)
   int skip_steps = 10;  // steps left out of the velocity and landing statistics (start transient)
   SimTerrainConfig terrain;
+  bool terrain_aware = false;  // the controller gets the terrain map (perception); false: blind, as the paper
 
   template <class V>
   void describe(V& v) {
@@ -65,6 +66,7 @@ struct SimRunConfig {
     v.field("swing_adjustment", swing_adjustment, {.unit = "-", .doc = "swing-leg trajectory adjustment of paper Eq. 31"});
     v.field("skip_steps", skip_steps, {.unit = "", .doc = "first steps left out of the landing and velocity statistics", .min = 0.0, .max = 1e6});
     v.field("terrain", terrain, {.doc = "the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file"});
+    v.field("terrain_aware", terrain_aware, {.unit = "-", .doc = "the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot"});
   }
 };
 

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -135,6 +136,8 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   auto estimator = estimation::makeEstimator(estimatorMode(e.sim.estimator), model,
                                              estimatorParams(s.robot.config), backend.groundTruth());
   control::WalkingController controller(model, s.controller, *estimator);
+  std::optional<HeightGridGroundMap> ground_map;
+  if (e.sim.terrain_aware && sp.sim.terrain) controller.setGroundMap(&ground_map.emplace(*sp.sim.terrain));
   backend.place(model, controller.startConfiguration());
   SensorData sensors = backend.makeSensorData();
   control::FallDetector fall;

@@ -9,9 +9,20 @@
 #include <octomap/OcTree.h>
 
 #include "backends/sim_backend_config.hpp"
+#include "control/ground_map.hpp"
 #include "terrain/height_grid.hpp"
 
 namespace pab::runner {
+
+// The simulator's height grid as the controller's ground map (sim.terrain_aware).
+class HeightGridGroundMap final : public control::GroundMap {
+ public:
+  explicit HeightGridGroundMap(const terrain::HeightGrid& grid) : grid_(grid) {}
+  double heightAt(double x, double y) const override { return grid_.heightAt(x, y); }
+
+ private:
+  const terrain::HeightGrid& grid_;
+};
 
 // Throws InputError at the sim.terrain key at fault: bumps whose tile or
 // height is not whole voxels, kind file without a file, a file that is not an

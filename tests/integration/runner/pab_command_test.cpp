@@ -291,3 +291,18 @@ TEST_F(PabCommand, BadTerrainIsRefusedAtItsLineBeforeAnyRun) {
     EXPECT_TRUE(nothingWritten()) << file;
   }
 }
+
+// sim.terrain_aware hands the map to the controller: on bumps the landings
+// (planned heights, hence the whole run) change; on the flat floor there is
+// no map and the run is the blind one to the byte.
+TEST_F(PabCommand, TerrainAwareControllerPlansOnTheMapAndIsBlindWithoutOne) {
+  const std::string run = "run mercury-rough --set seeds=1 --set steps=30 --set sim.terrain.max_height=0.03 --quiet --no-figures";
+  pab(run + " --out blind");
+  pab(run + " --set sim.terrain_aware=true --out aware");
+  EXPECT_FALSE(readFile(dir_ / "blind" / "log.csv").empty());
+  EXPECT_NE(readFile(dir_ / "aware" / "log.csv"), readFile(dir_ / "blind" / "log.csv"));
+  const std::string flat = run + " --set sim.terrain.kind=flat";
+  pab(flat + " --out flat-blind");
+  pab(flat + " --set sim.terrain_aware=true --out flat-aware");
+  EXPECT_EQ(readFile(dir_ / "flat-aware" / "log.csv"), readFile(dir_ / "flat-blind" / "log.csv"));
+}
