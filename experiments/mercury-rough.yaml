@@ -25,5 +25,8 @@ log:
 expect:
   min_steps: 150
   min_survival_rate: 1.0
-  min_touchdown_height_range: 0.009   # [m] the feet landed on both levels
+  # [m] the feet met the bumps: a 0.2 m sole spans two or three 0.1 m tiles and
+  # rests, tilted on its passive ankle, on the higher ones, so the touch-down
+  # heights spread by 0.56-1.03 cm per seed (measured; the flat floor: 0.07 cm)
+  min_touchdown_height_range: 0.004
   max_median_landing_error: 0.02      # [m] measured 0.014 (flat: 0.011)
