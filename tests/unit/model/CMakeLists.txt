@@ -1,17 +1,9 @@
-set(support ${PROJECT_SOURCE_DIR}/tests/support)
-
-pab_add_test(model_mujoco_test
-  SOURCES mujoco_comparison_test.cpp ${support}/mujoco_reference.cpp ${support}/random_urdf.cpp
-  DEPENDS pab::model mujoco::mujoco urdfdom::urdfdom_model)
-pab_add_test(model_humanoid_urdf_test
-  SOURCES humanoid_urdf_test.cpp ${support}/mujoco_reference.cpp
-  DEPENDS pab::model mujoco::mujoco urdfdom::urdfdom_model)
-pab_add_test(model_cross_check_test
-  SOURCES cross_check_test.cpp ${support}/random_urdf.cpp
-  DEPENDS pab::model)
-pab_add_test(model_allocation_test
-  SOURCES allocation_test.cpp ${support}/random_urdf.cpp
-  DEPENDS pab::model)
+# Support code (tests/support) comes from the libraries in tests/CMakeLists.txt.
+pab_add_test(model_mujoco_test SOURCES mujoco_comparison_test.cpp
+  DEPENDS pab_test_mujoco_reference pab_test_random_urdf)
+pab_add_test(model_humanoid_urdf_test SOURCES humanoid_urdf_test.cpp DEPENDS pab_test_mujoco_reference)
+pab_add_test(model_cross_check_test SOURCES cross_check_test.cpp DEPENDS pab_test_random_urdf)
+pab_add_test(model_allocation_test SOURCES allocation_test.cpp DEPENDS pab_test_random_urdf)
 pab_add_test(model_urdf_test
   SOURCES urdf_loader_test.cpp
   DEPENDS pab::model)

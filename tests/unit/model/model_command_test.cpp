@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "bad_urdfs.hpp"
 
@@ -19,7 +20,8 @@ struct CommandRun {
 
 CommandRun runPab(const std::string& arguments) {
   const auto dir = std::filesystem::temp_directory_path();
-  const std::string errPath = (dir / "pab_model_command_stderr.txt").string();
+  // One file per process: ctest -j runs these cases as concurrent processes.
+  const std::string errPath = (dir / ("pab_model_command_stderr." + std::to_string(::getpid()) + ".txt")).string();
   const std::string command = std::string(PAB_BINARY) + " " + arguments + " 2>" + errPath;
   CommandRun run;
   FILE* pipe = popen(command.c_str(), "r");
