@@ -2,6 +2,7 @@
 # generated) reduced to the height grid the simulator's contacts query.
 pab_add_component(terrain
   SOURCES
+    bump_terrain.cpp
     height_grid.cpp
     octomap_terrain.cpp
   DEPENDS pab::common octomap octomath)

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <filesystem>
+#include <iostream>
 #include <random>
 #include <stdexcept>
 
@@ -41,31 +41,13 @@ class StderrSilenced {
   int saved_ = -1;
 };
 
-// n when value = n * unit within a part in 1e6, else -1.
-long wholeMultiple(double value, double unit) {
-  const double n = std::round(value / unit);
-  return std::abs(value - n * unit) <= 1e-6 * unit ? static_cast<long>(n) : -1;
-}
-
 }  // namespace
-
-void validate(const BumpTerrainParams& p, const SourceLocation& where) {
-  auto require = [&](bool ok, const std::string& what) {
-    if (!ok) throw InputError(where, what);
-  };
-  require(p.resolution > 0.0, "terrain resolution must be > 0 m");
-  require(wholeMultiple(p.tile, p.resolution) >= 1, "terrain tile must be a whole number (>= 1) of voxels");
-  require(p.max_height >= 0.0 && wholeMultiple(p.max_height, p.resolution) >= 0,
-          "terrain max_height must be a whole number (>= 0) of voxels");
-  require(p.extent > 0.0, "terrain extent must be > 0 m");
-  require(p.clear_half_width >= 0.0, "terrain clear_half_width must be >= 0 m");
-}
 
 std::unique_ptr<octomap::OcTree> makeBumpTerrain(const BumpTerrainParams& p) {
   auto tree = std::make_unique<octomap::OcTree>(p.resolution);
   const double r = p.resolution;
-  const long voxels_per_tile = wholeMultiple(p.tile, r);
-  const long levels = wholeMultiple(p.max_height, r);
+  const long voxels_per_tile = wholeVoxels(p.tile, r);
+  const long levels = wholeVoxels(p.max_height, r);
   const long tiles = static_cast<long>(std::ceil(p.extent / p.tile));
   const double start = -0.5 * static_cast<double>(tiles) * p.tile;
   // The raw 64-bit draws, reduced by modulo: the same map on every standard

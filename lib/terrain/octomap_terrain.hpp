@@ -6,33 +6,18 @@
 // voxel boundary would fall on either side of it (shared/reference/
 // dependencies.md, "OctoMap").
 
-#include <cstdint>
 #include <memory>
 #include <string>
 
 #include <octomap/OcTree.h>
 
 #include "common/input_error.hpp"
+#include "terrain/bump_terrain.hpp"
 #include "terrain/height_grid.hpp"
 
 namespace pab::terrain {
 
-// Square tiles of random height on the floor, a flat square kept clear around
-// the origin where the robot stands up. Heights are whole voxels: 0, r, 2r, ...
-// up to max_height, each level equally likely.
-struct BumpTerrainParams {
-  double resolution = 0.01;   // [m] voxel edge r (OctoMap's, cubic voxels)
-  double tile = 0.1;          // [m] tile edge, a whole number of voxels
-  double max_height = 0.01;   // [m] highest tile, a whole number of voxels
-  double extent = 2.0;        // [m] the tiles cover [-extent/2, extent/2]^2
-  double clear_half_width = 0.3;  // [m] tiles within this of the origin (x and y) stay at 0
-  std::uint64_t seed = 1;     // tile heights
-};
-
-// Throws InputError at `where` unless resolution > 0, tile and max_height are
-// whole numbers of voxels (tile >= r, max_height >= 0) and extent > 0.
-void validate(const BumpTerrainParams& params, const SourceLocation& where);
-
+// The map of `params` (valid: problems(params) empty).
 std::unique_ptr<octomap::OcTree> makeBumpTerrain(const BumpTerrainParams& params);
 
 // Reads an OctoMap binary file (.bt). Throws InputError at `where` when the

@@ -11,6 +11,7 @@
 
 #include "common/input_error.hpp"
 #include "config/describe.hpp"
+#include "terrain/bump_terrain.hpp"
 
 namespace pab::runner {
 
@@ -29,27 +30,19 @@ constexpr std::span<const config::EnumEntry<TerrainKind>> enumEntries(TerrainKin
 
 struct SimTerrainConfig {
   TerrainKind kind = TerrainKind::flat;
-  std::string file;  // kind file: an OctoMap binary (.bt), relative to the working directory
-  // kind bumps (terrain/octomap_terrain.hpp; every default chosen): 1 cm
-  // voxels, 0.1 m tiles (half a Mercury sole) of 0 or 1 cm, over 2 m x 2 m
-  // with the 0.6 m square the robot stands up in kept flat.
-  double resolution = 0.01;
-  double tile = 0.1;
-  double max_height = 0.01;
-  double extent = 2.0;
-  double clear_half_width = 0.3;
-  std::uint64_t seed = 1;  // the map's own seed: the same map for every run seed
+  std::string file;                 // kind file: an OctoMap binary (.bt), relative to the working directory
+  terrain::BumpTerrainParams bumps;  // kind bumps, written flat in the section (defaults: terrain/bump_terrain.hpp)
 
   template <class V>
   void describe(V& v) {
     v.field("kind", kind, {.unit = "-", .doc = "flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)"});
     v.field("file", file, {.unit = "-", .doc = "kind file: OctoMap binary map (.bt), relative to the working directory"});
-    v.field("resolution", resolution, {.unit = "m", .doc = "kind bumps: voxel edge", .min = 0.001, .max = 1.0});
-    v.field("tile", tile, {.unit = "m", .doc = "kind bumps: tile edge, whole voxels", .min = 0.001, .max = 10.0});
-    v.field("max_height", max_height, {.unit = "m", .doc = "kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)", .min = 0.0, .max = 1.0});
-    v.field("extent", extent, {.unit = "m", .doc = "kind bumps: tiles cover [-extent/2, extent/2]^2", .min = 0.01, .max = 100.0});
-    v.field("clear_half_width", clear_half_width, {.unit = "m", .doc = "kind bumps: tiles within this of the origin stay flat (start-up)", .min = 0.0, .max = 100.0});
-    v.field("seed", seed, {.unit = "", .doc = "kind bumps: tile heights", .min = 0.0});
+    v.field("resolution", bumps.resolution, {.unit = "m", .doc = "kind bumps: voxel edge", .min = 0.001, .max = 1.0});
+    v.field("tile", bumps.tile, {.unit = "m", .doc = "kind bumps: tile edge, whole voxels", .min = 0.001, .max = 10.0});
+    v.field("max_height", bumps.max_height, {.unit = "m", .doc = "kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)", .min = 0.0, .max = 1.0});
+    v.field("extent", bumps.extent, {.unit = "m", .doc = "kind bumps: tiles cover [-extent/2, extent/2]^2", .min = 0.01, .max = 100.0});
+    v.field("clear_half_width", bumps.clear_half_width, {.unit = "m", .doc = "kind bumps: tiles within this of the origin stay flat (start-up)", .min = 0.0, .max = 100.0});
+    v.field("seed", bumps.seed, {.unit = "", .doc = "kind bumps: tile heights", .min = 0.0});
   }
 };
 

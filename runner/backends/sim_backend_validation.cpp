@@ -6,13 +6,13 @@
 #include <stdexcept>
 
 #include "backends/sim_backend.hpp"
-#include "backends/sim_terrain.hpp"
 #include "config/did_you_mean.hpp"
 #include "control/biped.hpp"
 #include "estimation/estimator.hpp"
 #include "experiment.hpp"
 #include "model/urdf_loader.hpp"
 #include "robot_config.hpp"
+#include "terrain/octomap_terrain.hpp"
 
 namespace pab::runner {
 
@@ -137,6 +137,30 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                        " checks: sim.skip_steps must be < steps");
 }
 
+// sim.terrain: bumps whose tile or height is not whole voxels, kind file
+// without a file, a file that is not an OctoMap; each at the key at fault (or
+// the deepest part of its path the experiment sets).
+void checkTerrain(const SimTerrainConfig& terrain, const std::map<std::string, SourceLocation>& origins) {
+  const auto where = [&](const std::string& field) {
+    return at(origins, "sim.terrain." + field, at(origins, "sim.terrain", at(origins, "sim", {})));
+  };
+  switch (terrain.kind) {
+    case TerrainKind::flat:
+      return;
+    case TerrainKind::bumps:
+      for (const std::string& problem : terrain::problems(terrain.bumps)) {
+        const std::string field = problem.substr(0, problem.find(' '));
+        throw InputError(where(field), "sim.terrain." + problem);
+      }
+      return;
+    case TerrainKind::file:
+      if (terrain.file.empty())
+        throw InputError(where("kind"), "sim.terrain.kind file needs sim.terrain.file (a .bt map)");
+      (void)terrain::readTerrainFile(terrain.file, where("file"));
+      return;
+  }
+}
+
 }  // namespace
 
 SimBackendParams simBackendParams(const RobotConfig& robot) {
@@ -175,7 +199,7 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
   checkSimSection(robot, params);
   checkControllerSection(robot);
   checkSkipSteps(experiment, origins);
-  validateTerrain(experiment.sim.terrain, origins);
+  checkTerrain(experiment.sim.terrain, origins);
 
   constexpr const char* kCannot = "backend sim cannot use this robot: ";
   sim::RobotDescription description;

@@ -2,7 +2,6 @@
 // The experiment's `sim.terrain` (sim_backend_config.hpp) as the OctoMap it
 // describes and the height grid the simulator's contacts query.
 
-#include <map>
 #include <memory>
 #include <string>
 
@@ -24,13 +23,9 @@ class HeightGridGroundMap final : public control::GroundMap {
   const terrain::HeightGrid& grid_;
 };
 
-// Throws InputError at the sim.terrain key at fault: bumps whose tile or
-// height is not whole voxels, kind file without a file, a file that is not an
-// OctoMap. `origins`: the experiment's key locations.
-void validateTerrain(const SimTerrainConfig& config, const std::map<std::string, SourceLocation>& origins);
-
 // The map (null for kind flat) and its height grid (null for kind flat: the
 // simulator's own floor, bit-identical to runs before terrain existed).
+// `config` is valid (validateSimExperiment checked it, at its keys).
 std::unique_ptr<octomap::OcTree> makeTerrainTree(const SimTerrainConfig& config);
 std::shared_ptr<const terrain::HeightGrid> makeTerrainGrid(const SimTerrainConfig& config);
 

@@ -129,15 +129,20 @@ TEST(HeightGridFromOcTree, PrunedLeavesCoverAllTheirCells) {
   expectGridMatchesTree(grid, tree, 0.4);
 }
 
-TEST(BumpTerrainParams, RejectsTilesThatAreNotWholeVoxels) {
+TEST(BumpTerrainParams, ProblemsNameTheFieldThatIsNotWholeVoxels) {
   BumpTerrainParams p;
+  EXPECT_TRUE(problems(p).empty());
   p.tile = 0.105;
-  EXPECT_THROW(validate(p, {"exp.yaml", 4, 3}), InputError);
+  ASSERT_EQ(problems(p).size(), 1u);
+  EXPECT_EQ(problems(p)[0], "tile must be a whole number (>= 1) of voxels");
   p.tile = 0.1;
   p.max_height = 0.015;
-  EXPECT_THROW(validate(p, {"exp.yaml", 4, 3}), InputError);
+  ASSERT_EQ(problems(p).size(), 1u);
+  EXPECT_EQ(problems(p)[0].rfind("max_height ", 0), 0u);
   p.max_height = 0.02;
-  EXPECT_NO_THROW(validate(p, {"exp.yaml", 4, 3}));
+  EXPECT_TRUE(problems(p).empty());
+  EXPECT_EQ(wholeVoxels(0.3, 0.01), 30);
+  EXPECT_EQ(wholeVoxels(0.305, 0.01), -1);
 }
 
 }  // namespace
