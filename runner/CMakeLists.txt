@@ -36,7 +36,7 @@ add_library(pab_runner STATIC ${runner_sources} ${embedded_cpp})
 target_include_directories(pab_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pab_runner PUBLIC pab::common pab::config nlohmann_json::nlohmann_json
                       CLI11::CLI11)
-foreach(component IN ITEMS model qp planner control estimation terrain sim)
+foreach(component IN ITEMS model qp planner control estimation terrain sim hardware)
   if(TARGET pab_${component})
     target_link_libraries(pab_runner PUBLIC pab::${component})
   endif()

@@ -1,5 +1,6 @@
 #include "backend.hpp"
 
+#include "backends/hardware_backend.hpp"
 #include "backends/lip_backend.hpp"
 #include "backends/sim_backend.hpp"
 
@@ -28,6 +29,8 @@ std::span<const BackendInfo> backends() {
        [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<LipBackend>(e); }},
       {"sim", "closed loop on the ODE simulator: estimator, planner, kinematics controller, WBDC, SEAs (Sec. III, VI)",
        [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<SimStepBackend>(e); }},
+      {"hardware", "closed loop on a robot over UDP (hardware/ protocol; `pab bridge` emulates the robot)",
+       [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<HardwareStepBackend>(e); }},
   };
   return list;
 }

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "backends/hardware_config.hpp"
 #include "backends/sim_backend_config.hpp"
 #include "config/describe.hpp"
 #include "planner/lip_planner.hpp"
@@ -129,6 +130,7 @@ struct Experiment {
   NoiseConfig noise;
   LogConfig log;
   SimRunConfig sim;
+  HardwareRunConfig hardware;
   Expectations expect;
 
   template <class V>
@@ -144,6 +146,7 @@ struct Experiment {
     v.field("noise", noise, {.doc = "bounded observation and landing errors (Eq. 19-20)"});
     v.field("log", log, {.doc = "what log.csv holds"});
     v.field("sim", sim, {.doc = "closed loop on the ODE simulator (backend sim)"});
+    v.field("hardware", hardware, {.doc = "closed loop on a robot over UDP (backend hardware; `pab bridge` emulates one)"});
     v.field("expect", expect, {.doc = "what the run must show; `pab run` exits 1 if any fails"});
   }
 };

@@ -209,6 +209,7 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
   planner::validate(out.config.planner, where("planner"));
   // The robot as backend `sim` will simulate it, before anything runs.
   if (out.config.backend == "sim") validateSimExperiment(out.robot, out.config, out.origins);
+  if (out.config.backend == "hardware") validateHardwareExperiment(out.robot, out.config, out.origins);
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "backends/closed_loop_setup.hpp"
 #include "backends/sim_backend.hpp"
 #include "backends/sim_terrain.hpp"
 #include "backends/sim_seed_stats.hpp"
@@ -47,21 +48,10 @@ struct SimStepBackend::Setup {
 SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_unique<Setup>()) {
   Setup& s = *setup_;
   s.experiment = experiment;
-  s.robot = loadRobot(experiment.robot, SourceLocation{});
-  s.controller = s.robot.config.controller.params;  // the robot file's controller section
-  s.controller.planner = experiment.planner;
-  s.controller.swing_adjustment.enabled = experiment.sim.swing_adjustment;
-  const RobotTiming& timing = s.robot.config.timing;
-  control::StartupParams& startup = s.controller.state_machine.startup;
-  startup.joint_init_duration = timing.init_duration;
-  startup.lift_up_duration = timing.lift_duration;
-  startup.release_time = timing.release_time;
-  control::WalkParams& walk = s.controller.state_machine.walk;
-  walk.double_support_duration = timing.double_support;
-  walk.liftoff_transition_duration = timing.transition;
-  walk.touchdown_transition_duration = timing.transition;
-  walk.swing_duration = timing.swing;
-  s.sim = simBackendParams(s.robot.config);  // the same parameters validateSimExperiment checked
+  ClosedLoopSetup loop = makeClosedLoopSetup(experiment, experiment.sim.swing_adjustment);
+  s.robot = std::move(loop.robot);
+  s.controller = std::move(loop.controller);
+  s.sim = std::move(loop.sim);
   s.sim.sim.terrain = makeTerrainGrid(experiment.sim.terrain);  // built once, shared by the seeds
 }
 
@@ -249,12 +239,7 @@ bool writeAll(int fd, const void* data, std::size_t bytes) {
 Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   const Setup& s = *setup_;
   const Experiment& e = s.experiment;
-  model::ModelOptions options;
-  options.jointOrder = s.robot.config.actuated_joints;
-  const sim::ActuatorParams& act = s.sim.sim.actuators;
-  for (const std::string& j : options.jointOrder)
-    options.rotorInertia[j] = act.rotor_inertia * act.gear_ratio * act.gear_ratio;  // reflected (Eq. 9: A + rotor)
-  const model::Model model = model::buildModel(s.robot.urdf_text, s.robot.urdf_path, options);
+  const model::Model model = buildControllerModel(s.robot, s.sim.sim.actuators);
 
   const std::uint64_t total = static_cast<std::uint64_t>(e.steps) * static_cast<std::uint64_t>(e.seeds);
   std::uint64_t done = 0;

@@ -163,6 +163,8 @@ void checkTerrain(const SimTerrainConfig& terrain, const std::map<std::string, S
 
 }  // namespace
 
+void checkRobotController(const LoadedRobot& robot) { checkControllerSection(robot); }
+
 SimBackendParams simBackendParams(const RobotConfig& robot) {
   SimBackendParams p;
   p.sim = robot.sim.params;

@@ -9,3 +9,12 @@ add_dependencies(pab_command_test pab)
 pab_add_test(robot_validation_test SOURCES robot_validation_test.cpp LABELS integration)
 target_compile_definitions(robot_validation_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
 add_dependencies(robot_validation_test pab)
+
+# Backend hardware end to end: `pab bridge` (the simulated robot behind the UDP
+# protocol) and `pab run` in two processes.
+if(TARGET pab::hardware)
+  pab_add_test(hardware_command_test SOURCES hardware_command_test.cpp
+               DEPENDS pab::hardware nlohmann_json::nlohmann_json LABELS integration)
+  target_compile_definitions(hardware_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
+  add_dependencies(hardware_command_test pab)
+endif()

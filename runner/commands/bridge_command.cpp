@@ -1,0 +1,75 @@
+// `pab bridge [NAME|FILE] [--port N] [--idle-timeout S] [--set key=value]...`:
+// the simulated robot of an experiment behind backend hardware's UDP protocol,
+// standing in for a real robot's bridge (runner/backends/bridge_emulator.hpp).
+#include <csignal>
+#include <cstdio>
+
+#include "backends/bridge_emulator.hpp"
+#include "command_registry.hpp"
+#include "experiment_loader.hpp"
+#include "hardware/udp_link.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+struct BridgeArgs {
+  std::string experiment = "mercury-hardware";
+  std::vector<std::string> overrides;
+  int port = 7700;
+  double idle_timeout = 5.0;
+  std::uint64_t seed = 0;
+};
+
+const char* endName(pab::runner::BridgeOutcome::End end) {
+  switch (end) {
+    case pab::runner::BridgeOutcome::End::goodbye: return "the controller said goodbye";
+    case pab::runner::BridgeOutcome::End::idle: return "the controller went silent (watchdog)";
+    case pab::runner::BridgeOutcome::End::stopped: return "interrupted";
+  }
+  return "";
+}
+
+void addBridgeCommand(CLI::App& app) {
+  auto args = std::make_shared<BridgeArgs>();
+  auto* cmd = app.add_subcommand(
+      "bridge", "Emulate a robot for backend hardware: the experiment's simulated robot behind the UDP protocol");
+  cmd->add_option("experiment", args->experiment,
+                  "experiment whose robot, seed and sim section to simulate (default mercury-hardware)");
+  cmd->add_option("--port", args->port, "UDP port to listen on; 0: any free one (default 7700)")
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--idle-timeout", args->idle_timeout,
+                  "seconds without a command that end the session (default 5)")
+      ->check(CLI::PositiveNumber);
+  auto* seed = cmd->add_option("--seed", args->seed, "simulator seed (overrides the experiment's `seed`)");
+  cmd->add_option("--set", args->overrides, "override a key of the experiment, e.g. --set sim.terrain.kind=bumps")
+      ->type_name("KEY=VALUE")->allow_extra_args(false);
+  cmd->footer(
+      "Serves one controller (`pab run` of a backend-hardware experiment) in lockstep: one simulated tick per "
+      "command, so the run equals the same one on backend sim. Prints the port on the first line of stdout.\n"
+      "Exit status: 0 the controller said goodbye, 1 it went silent or the port could not be bound, "
+      "2 bad input, 130 interrupted.");
+  cmd->callback([args, seed] {
+    std::vector<std::string> overrides = args->overrides;
+    if (*seed) overrides.push_back("seed=" + std::to_string(args->seed));
+    const auto resolved = pab::runner::resolveExperiment(args->experiment, overrides);
+    pab::runner::BridgeEmulator bridge(resolved.config, static_cast<std::uint16_t>(args->port));
+    std::printf("pab bridge: %s (%s, seed %llu) on UDP port %u\n", resolved.name.c_str(),
+                resolved.config.robot.c_str(), static_cast<unsigned long long>(resolved.config.seed),
+                static_cast<unsigned>(bridge.port()));
+    std::fflush(stdout);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const pab::runner::BridgeOutcome outcome = bridge.serve(g_stop, args->idle_timeout);
+    std::fprintf(stderr, "pab bridge: %s after %llu ticks (t = %.4f s simulated); %llu packets refused, %llu stale\n",
+                 endName(outcome.end), static_cast<unsigned long long>(outcome.ticks), outcome.time,
+                 static_cast<unsigned long long>(outcome.undecodable), static_cast<unsigned long long>(outcome.stale));
+    pab::cli::exitCode() = outcome.end == pab::runner::BridgeOutcome::End::goodbye ? 0
+                           : outcome.end == pab::runner::BridgeOutcome::End::stopped ? 130 : 1;
+  });
+}
+
+pab::cli::CommandRegistration registration{"bridge", 45, &addBridgeCommand};
+
+}  // namespace

@@ -1,0 +1,240 @@
+// Backend hardware as a user runs it: `pab bridge` (the simulated robot behind
+// the UDP protocol) in one process, `pab run` of a backend-hardware
+// experiment in another, from an empty directory outside the repository.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hardware/udp_link.hpp"
+#include "hardware/wire_format.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readFile(p));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i].rfind(name, 0) == 0) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+// `pab bridge` in the background: its pid, and the port from its first line.
+struct Bridge {
+  pid_t pid = -1;
+  int port = 0;
+  fs::path err;
+  int wait() {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    pid = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  ~Bridge() {
+    if (pid > 0) {
+      kill(pid, SIGCONT);
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
+class HardwareCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("pab-hw-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  struct Result {
+    int code;
+    std::string out, err;
+  };
+  Result pab(const std::string& args, const std::string& tag = "run") {
+    const std::string out = tag + ".stdout", err = tag + ".stderr";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / out), readFile(dir_ / err)};
+  }
+
+  // Starts `pab bridge args --port 0` and reads the port it bound.
+  void startBridge(Bridge& bridge, const std::string& args) {
+    int pipe_fds[2];
+    ASSERT_EQ(pipe(pipe_fds), 0);
+    bridge.err = dir_ / "bridge.stderr";
+    const std::string cmd = "cd '" + dir_.string() + "' && exec '" PAB_BINARY "' bridge " + args +
+                            " --port 0 2>'" + bridge.err.string() + "'";
+    bridge.pid = fork();
+    ASSERT_GE(bridge.pid, 0);
+    if (bridge.pid == 0) {
+      dup2(pipe_fds[1], STDOUT_FILENO);
+      close(pipe_fds[0]);
+      close(pipe_fds[1]);
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(pipe_fds[1]);
+    FILE* out = fdopen(pipe_fds[0], "r");
+    char line[512] = "";
+    ASSERT_NE(std::fgets(line, sizeof(line), out), nullptr) << readFile(bridge.err);
+    std::fclose(out);
+    const std::string text(line);
+    const auto at = text.find("UDP port ");
+    ASSERT_NE(at, std::string::npos) << text;
+    bridge.port = std::stoi(text.substr(at + 9));
+    ASSERT_GT(bridge.port, 0);
+  }
+  fs::path dir_;
+};
+
+// The claim of backend hardware: the controller over the link is the
+// controller on the simulator. Lockstep through the bridge, the planner makes
+// exactly the steps backend sim makes for the same robot and seed (the
+// doubles cross the wire bit for bit).
+TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
+                      "--set hardware.port=" + std::to_string(bridge.port));
+  ASSERT_EQ(hw.code, 0) << hw.err;
+  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  EXPECT_NE(readFile(bridge.err).find("said goodbye"), std::string::npos) << readFile(bridge.err);
+
+  // case2: the same estimator, Eq. 31 and planner, on backend sim. Its own
+  // expectations are for 100 steps; only its log matters here.
+  (void)pab("run case2 --no-figures -q --out sim --set steps=30", "sim");
+  const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
+  ASSERT_EQ(a.size(), 31u);
+  ASSERT_EQ(b.size(), 31u);
+  for (const char* name : {"t [s]", "swing", "planned_x", "planned_y", "com_vy", "beyond_reach"}) {
+    const std::string sim_name = std::string(name) == "com_vy" ? "est_com_vy" : name;  // sim logs truth as com_vy
+    const std::size_t ia = column(a[0], name), ib = column(b[0], sim_name);
+    for (std::size_t r = 1; r < a.size(); ++r) EXPECT_EQ(a[r][ia], b[r][ib]) << name << " step " << r;
+  }
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"));
+  const auto& m = summary["metrics"];
+  EXPECT_EQ(m["link_lost"], 0.0);
+  EXPECT_EQ(m["link_packets_undecodable"], 0.0);
+  EXPECT_EQ(m["link_packets_received"], m["link_packets_sent"]);  // one answer per command
+  EXPECT_GT(m["tick_median_us"].get<double>(), 0.0);
+}
+
+// A robot that freezes mid-run (SIGSTOP: no packets, no error) trips the
+// controller's watchdog: the run ends as link lost, and says so.
+TEST_F(HardwareCommand, FrozenRobotEndsTheRunAsLinkLost) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  std::thread freezer([&] {
+    // Wait until the run is under way (the bridge has applied commands).
+    for (int i = 0; i < 600; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (fs::exists(dir_ / "hw" / "log.csv") && !readCsv(dir_ / "hw" / "log.csv").empty()) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(bridge.pid, SIGSTOP);
+  });
+  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set hardware.port=" + std::to_string(bridge.port));
+  freezer.join();
+  EXPECT_EQ(hw.code, 1) << hw.err;  // expect.min_steps fails
+  EXPECT_NE(hw.err.find("sent no sensor packet for"), std::string::npos) << hw.err;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"));
+  EXPECT_EQ(summary["metrics"]["link_lost"], 1.0);
+  EXPECT_GT(summary["metrics"]["link_lost_time"].get<double>(), 0.0);
+  EXPECT_LT(summary["metrics"]["min_steps_completed"].get<double>(), 100.0);
+}
+
+// Nobody answers (a silent socket): the run gives up after connect_timeout,
+// says where it looked and what would answer, and writes nothing.
+TEST_F(HardwareCommand, SilentRobotFailsBeforeAnythingIsWritten) {
+  pab::hardware::UdpLink silent(0, std::nullopt);
+  const auto r = pab("run mercury-hardware --out hw --set hardware.connect_timeout=0.3 --set hardware.port=" +
+                     std::to_string(silent.localPort()));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no sensor packet from the robot at 127.0.0.1:" + std::to_string(silent.localPort())),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("pab bridge"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "hw"));
+  EXPECT_FALSE(fs::exists(dir_ / "results"));
+  std::uint8_t buffer[64];
+  EXPECT_GT(silent.drain() + static_cast<int>(silent.receive(buffer, 0.0) > 0), 0);  // it did say hello
+}
+
+// The bridge's watchdog: a controller that says hello and then goes silent
+// ends the session (exit 1), after the bridge answered with a well-formed
+// sensor packet of the robot's shape.
+TEST_F(HardwareCommand, BridgeEndsASessionWhoseControllerGoesSilent) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware --idle-timeout 0.3");
+  pab::hardware::UdpLink controller(0, pab::hardware::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(bridge.port)});
+  pab::JointCommand hello;
+  hello.resize(6);
+  std::vector<std::uint8_t> out(pab::hardware::commandPacketBytes(6));
+  ASSERT_GT(pab::hardware::encodeCommand(hello, {0, pab::hardware::kCommandHello}, out), 0u);
+  ASSERT_TRUE(controller.send(out));
+  const pab::hardware::PacketShape shape{6, 13};  // Mercury: 6 actuated joints, 13 LEDs (facts)
+  std::vector<std::uint8_t> in(pab::hardware::sensorPacketBytes(shape));
+  ASSERT_EQ(controller.receive(in, 5.0), in.size());
+  pab::SensorData sensors;
+  sensors.resize(6, 13);
+  pab::hardware::SensorPacketInfo info;
+  ASSERT_EQ(pab::hardware::decodeSensors(in, shape, sensors, info), pab::hardware::DecodeStatus::Ok);
+  EXPECT_EQ(sensors.time, 0.0);
+  EXPECT_NEAR(sensors.imu.linear_acceleration.norm(), 9.81, 0.1);  // hanging still: the IMU feels gravity
+  EXPECT_EQ(bridge.wait(), 1);
+  EXPECT_NE(readFile(bridge.err).find("went silent (watchdog) after 0 ticks"), std::string::npos)
+      << readFile(bridge.err);
+}
+
+// What backend hardware cannot do is refused at the key, before connecting.
+TEST_F(HardwareCommand, BadHardwareExperimentsExitTwoAtTheKey) {
+  struct Case {
+    const char* set;
+    const char* says;
+  };
+  for (const Case& c : {Case{"hardware.estimator=oracle", "no ground truth"},
+                        Case{"seeds=3", "seeds must be 1"},
+                        Case{"expect.max_lateral_velocity=0.1", "cannot check expect.max_lateral_velocity"},
+                        Case{"hardware.port=70000", "hardware.port"}}) {
+    const auto r = pab(std::string("run mercury-hardware --out hw --set ") + c.set);
+    EXPECT_EQ(r.code, 2) << c.set;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.set << ": " << r.err;
+    EXPECT_NE(r.err.find("--set"), std::string::npos) << c.set << ": " << r.err;  // points at the override
+    EXPECT_FALSE(fs::exists(dir_ / "hw")) << c.set;
+  }
+  const auto help = pab("bridge --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("lockstep"), std::string::npos) << help.out;
+}
+
+}  // namespace
