@@ -10,6 +10,8 @@ N m, rad/s.
 Choices the tables leave open (each said in the URDF header too):
 - Meshes are not available: a "mesh" collision is left out, and no <visual>
   is written. Only the feet's boxes are kept (Valkyrie; the contact geometry).
+  Atlas's feet are meshes in the release, so each gets a sole box chosen here
+  (ATLAS_SOLE_BOX below).
   Valkyrie's head box/hokuyo cylinder collisions are left out as well: PAB's
   simulator takes boxes as contact geometry, and only the feet touch the ground.
 - Placeholder links the tables give only a mass for (Valkyrie's sensor frames
@@ -256,8 +258,23 @@ ATLAS_PLACEHOLDERS = {
     "r_situational_awareness_camera_optical_frame": None,
     "rear_situational_awareness_camera_optical_frame": None,
 }
+# Atlas's sole box (its release feet are meshes; PAB's simulator takes boxes).
+# Chosen, m:
+# - 0.16 x 0.10 footprint: the facts file's foot half-sizes 0.08 (x) and 0.05 (y)
+#   of the controller's wrench cone, so the simulated sole is the rectangle the
+#   controller assumes it may push on.
+# - Centred under the ankle (x = y = 0 in the foot frame, the akx joint), as the
+#   release's simulator centred its Atlas foot box (robot-models.md 3.3,
+#   Atlas.cpp); the wrench cone's rectangle then lies under the ankle. (The SDF
+#   soft-feet box, 0.275 long, sits 0.05 forward: it spans x -0.0875..0.1875,
+#   which holds this one.)
+# - Sole 0.0975 below the ankle, the bottom of that SDF soft-feet box (the only
+#   Atlas sole of the release: pelvis 0.9435 above it at q = 0, robot-models.md
+#   3.3), with that box's 0.075 thickness: centre 0.06 below the ankle.
+ATLAS_SOLE_BOX = "box size=0.16 0.1 0.075 @xyz(0 0 -0.06) rpy(0 0 0)"
+ATLAS_SOLE_BOXES = {"l_foot": ATLAS_SOLE_BOX, "r_foot": ATLAS_SOLE_BOX}
 # Collision boxes written (all other collisions are meshes, or not simulated).
-COLLISION_LINKS = {"leftFoot", "rightFoot"}
+COLLISION_LINKS = {"leftFoot", "rightFoot", *ATLAS_SOLE_BOXES}
 PLACEHOLDER_CUBE_EDGE = 0.01  # m, see the module docstring
 
 ABSENT = "—"
@@ -347,9 +364,12 @@ def joint_xml(joint, safety_controller):
     return "\n".join(out) + "\n"
 
 
-def urdf(robot, header, joint_table, link_table, placeholders, safety_controller):
+def urdf(robot, header, joint_table, link_table, placeholders, safety_controller, sole_boxes):
     joints = parse_joints(joint_table)
     links = parse_links(link_table) + [placeholder_link(n, m) for n, m in placeholders.items()]
+    for link in links:
+        if link["name"] in sole_boxes:
+            link["collision"] = sole_boxes[link["name"]]
     by_name = {link["name"]: link for link in links}
     assert len(by_name) == len(links), "duplicate link"
     children = {j["child"] for j in joints}
@@ -384,22 +404,26 @@ ATLAS_HEADER = """<!-- Boston Dynamics Atlas (DRC v3, no head), the model of the
      PAB by scripts/make_humanoid_urdfs.py from the tables of
      shared/reference/robot-models.md section 3 (joint origins, axes, limits,
      effort, velocity, damping, safety controllers; link masses, CoMs,
-     inertias). Meshes are not available: no <visual>, and no <collision> (the
-     release's feet are meshes too; a sole box for contact is the robot file's
-     choice: see robot-models.md 3.3). The optical frames have no inertial, as
-     in the release. Units: m, rad, kg, kg m^2, N m, rad/s. -->
+     inertias). Meshes are not available: no <visual>, and no mesh
+     <collision>. The release's feet are meshes too, so each foot gets a sole
+     box chosen for PAB: 0.16 x 0.10 m (the controller's foot half-sizes 0.08
+     and 0.05), centred under the ankle as the release simulator's foot box,
+     its bottom 0.0975 below the ankle and 0.075 thick as the SDF soft-feet
+     box (robot-models.md 3.3; pelvis 0.9435 above the sole at q = 0). The
+     optical frames have no inertial, as in the release. Units: m, rad, kg,
+     kg m^2, N m, rad/s. -->
 """
 
 
 def main():
     root = Path(__file__).resolve().parent.parent
-    for robot, header, joints, links, placeholders, safety, path, expected in [
-        ("valkyrie", VALKYRIE_HEADER, VALKYRIE_JOINTS, VALKYRIE_LINKS, VALKYRIE_PLACEHOLDERS, False,
+    for robot, header, joints, links, placeholders, safety, soles, path, expected in [
+        ("valkyrie", VALKYRIE_HEADER, VALKYRIE_JOINTS, VALKYRIE_LINKS, VALKYRIE_PLACEHOLDERS, False, {},
          "robots/valkyrie/valkyrie.urdf", (76, 75, 28)),
-        ("atlas", ATLAS_HEADER, ATLAS_JOINTS, ATLAS_LINKS, ATLAS_PLACEHOLDERS, True,
+        ("atlas", ATLAS_HEADER, ATLAS_JOINTS, ATLAS_LINKS, ATLAS_PLACEHOLDERS, True, ATLAS_SOLE_BOXES,
          "robots/atlas/atlas.urdf", (34, 33, 27)),
     ]:
-        text, counts = urdf(robot, header, joints, links, placeholders, safety)
+        text, counts = urdf(robot, header, joints, links, placeholders, safety, soles)
         # Links, joints, revolute joints as robot-models.md 2 / 3 state them.
         assert counts == expected, (robot, counts)
         out = root / path

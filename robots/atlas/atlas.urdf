@@ -4,10 +4,14 @@
      PAB by scripts/make_humanoid_urdfs.py from the tables of
      shared/reference/robot-models.md section 3 (joint origins, axes, limits,
      effort, velocity, damping, safety controllers; link masses, CoMs,
-     inertias). Meshes are not available: no <visual>, and no <collision> (the
-     release's feet are meshes too; a sole box for contact is the robot file's
-     choice: see robot-models.md 3.3). The optical frames have no inertial, as
-     in the release. Units: m, rad, kg, kg m^2, N m, rad/s. -->
+     inertias). Meshes are not available: no <visual>, and no mesh
+     <collision>. The release's feet are meshes too, so each foot gets a sole
+     box chosen for PAB: 0.16 x 0.10 m (the controller's foot half-sizes 0.08
+     and 0.05), centred under the ankle as the release simulator's foot box,
+     its bottom 0.0975 below the ankle and 0.075 thick as the SDF soft-feet
+     box (robot-models.md 3.3; pelvis 0.9435 above the sole at q = 0). The
+     optical frames have no inertial, as in the release. Units: m, rad, kg,
+     kg m^2, N m, rad/s. -->
 <robot name="atlas">
   <link name="pelvis">
     <inertial><origin xyz="0.0111 0 0.0271"/><mass value="17.882"/>
@@ -269,6 +273,7 @@
   <link name="l_foot">
     <inertial><origin xyz="0.027 0 -0.067"/><mass value="2.05"/>
       <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.007" iyz="0" izz="0.008"/></inertial>
+    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><box size="0.16 0.1 0.075"/></geometry></collision>
   </link>
   <joint name="l_leg_akx" type="revolute">
     <parent link="l_talus"/><child link="l_foot"/><origin xyz="0 0 0" rpy="0 -0 0"/>
@@ -335,6 +340,7 @@
   <link name="r_foot">
     <inertial><origin xyz="0.027 0 -0.067"/><mass value="2.05"/>
       <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.007" iyz="0" izz="0.008"/></inertial>
+    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><box size="0.16 0.1 0.075"/></geometry></collision>
   </link>
   <joint name="r_leg_akx" type="revolute">
     <parent link="r_talus"/><child link="r_foot"/><origin xyz="0 0 0" rpy="0 -0 0"/>

@@ -75,8 +75,9 @@ Expected valkyrie() {
 }
 
 Expected atlas() {
-  // robot-models.md 3 (header), 3.3, 3.4. The release's feet are meshes, so
-  // there is no sole in the URDF: the height is checked to the ankle.
+  // robot-models.md 3 (header), 3.3, 3.4. The release's feet are meshes; PAB's
+  // sole box (scripts/make_humanoid_urdfs.py) puts the sole where 3.3's SDF
+  // soft-feet box has it: pelvis 0.9435 above it at q = 0.
   const Eigen::Vector3d shyLeft(0, 0.5, 0.866025), shyRight(0, 0.5, -0.866025);
   return {"atlas", PAB_SOURCE_DIR "/robots/atlas/atlas.urdf", 34, 6,
           146.554, 1e-9,
@@ -91,7 +92,7 @@ Expected atlas() {
            {"r_leg_aky", Y}, {"r_leg_akx", X}},
           "l_uglut", "r_uglut", 18.377, 1e-9,
           {-0.01581, -0.00004, 0.20917}, {5e-6, 5e-6, 5e-6},
-          "l_foot", "r_foot", 0.178, 0.178, 0.846, std::numeric_limits<double>::quiet_NaN(),
+          "l_foot", "r_foot", 0.178, 0.178, 0.846, 0.9435,
           {"l_situational_awareness_camera_optical_frame", "r_situational_awareness_camera_optical_frame",
            "rear_situational_awareness_camera_optical_frame"}};
 }
