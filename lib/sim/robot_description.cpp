@@ -74,6 +74,16 @@ class Builder {
           fail("sim.ankles.joints: joint '" + name + "' must be fixed in the URDF to become a passive ankle");
       }
     }
+    if (ankles_.mode == AnkleParams::Mode::Damped) {  // they stay hinges; the simulator drops their drive
+      for (const std::string& name : ankles_.joints) {
+        const urdf::JointConstSharedPtr joint = model_.getJoint(name);
+        if (!joint) fail("sim.ankles.joints names joint '" + name + "', which the URDF does not have");
+        if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS)
+          fail("sim.ankles.joints: joint '" + name +
+               "' must be revolute in the URDF to be a damped ankle (sim.ankles.mode damped; "
+               "passive ankles are fixed joints)");
+      }
+    }
     out_.robot_name = model_.getName();
     const urdf::LinkConstSharedPtr root = model_.getRoot();
     BodySpec base;

@@ -67,9 +67,11 @@ struct RobotDescription {
 };
 
 // Reads the URDF at `urdf_path`. `ankles` says which fixed joints become
-// passive ankles (Passive mode) or stay welded; `mismatch` shifts CoMs and
-// scales masses per link before merging. Throws pab::InputError for a missing
-// or malformed file, unsupported joint or geometry types, or unknown link names.
+// passive ankles (Passive mode) or stay welded; in Damped mode its joints must
+// be revolute, and stay Revolute here (the Simulator drops their drive).
+// `mismatch` shifts CoMs and scales masses per link before merging. Throws
+// pab::InputError for a missing or malformed file, unsupported joint or
+// geometry types, or unknown link names.
 RobotDescription loadRobotDescription(const std::string& urdf_path, const AnkleParams& ankles,
                                       const ModelMismatch& mismatch);
 

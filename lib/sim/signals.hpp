@@ -17,7 +17,7 @@ namespace pab::sim {
 // field is read depends on sim.actuators.mode.
 struct ActuatorCommand {
   Eigen::VectorXd motor_current;  // A, SeriesElastic: amplifier current command
-  Eigen::VectorXd joint_torque;   // N m, IdealTorque: torque applied to the joint
+  Eigen::VectorXd joint_torque;   // N m, IdealTorque / JointTorque (clamped at the URDF effort): joint torque
 };
 
 // What the robot's own sensors report.
@@ -41,7 +41,7 @@ struct GroundTruth {
   double time = 0.0;
   Eigen::VectorXd q;                  // nq = 7 + joints
   Eigen::VectorXd v;                  // nv = 6 + joints
-  Eigen::VectorXd joint_torque;       // N m applied to each actuated joint (spring or ideal)
+  Eigen::VectorXd joint_torque;       // N m applied to each actuated joint (spring or torque; 0 on a damped ankle)
   Eigen::VectorXd motor_position;     // rad, gear output angle (SeriesElastic)
   Eigen::VectorXd motor_velocity;     // rad/s
   Eigen::VectorXd ankle_angles;       // rad, [pitch, roll] per passive ankle

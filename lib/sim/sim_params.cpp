@@ -81,20 +81,29 @@ std::vector<std::string> SimParams::validate() const {
                 "sim.ankles.pitch_rest must lie within +-sim.ankles.pitch_limit");
   check.require(std::abs(ankles.roll_rest) <= ankles.roll_limit,
                 "sim.ankles.roll_rest must lie within +-sim.ankles.roll_limit");
-  check.require(ankles.mode == AnkleParams::Mode::Welded || !ankles.joints.empty(),
+  check.require(ankles.mode != AnkleParams::Mode::Passive || !ankles.joints.empty(),
                 "sim.ankles.joints must name the URDF's fixed ankle joints when the ankles are passive");
+  check.require(ankles.mode != AnkleParams::Mode::Damped || !ankles.joints.empty(),
+                "sim.ankles.joints must name the URDF's revolute ankle joints when sim.ankles.mode is damped");
+  for (std::size_t i = 0; i < ankles.joints.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      check.require(ankles.joints[i] != ankles.joints[k],
+                    "sim.ankles.joints names '" + ankles.joints[i] + "' twice");
 
   check.positive("actuators.gear_ratio", actuators.gear_ratio, "1");
   check.positive("actuators.torque_constant", actuators.torque_constant, "N m/A");
   check.inRange("actuators.efficiency", actuators.efficiency, 0.01, 1.0, "1");
   check.positive("actuators.current_limit", actuators.current_limit, "A");
   check.positive("actuators.servo_rate", actuators.servo_rate, "Hz");
-  check.positive("actuators.rotor_inertia", actuators.rotor_inertia, "kg m^2");
+  if (actuators.mode == ActuatorParams::Mode::SeriesElastic)
+    check.positive("actuators.rotor_inertia", actuators.rotor_inertia, "kg m^2");
+  else  // no rotor in the torque modes
+    check.nonNegative("actuators.rotor_inertia", actuators.rotor_inertia, "kg m^2");
   check.nonNegative("actuators.rotor_damping", actuators.rotor_damping, "N m s/rad");
   check.positive("actuators.spring_stiffness", actuators.spring_stiffness, "N m/rad");
   check.nonNegative("actuators.spring_damping", actuators.spring_damping, "N m s/rad");
   check.require(actuators.servo_rate * world.time_step <= 1.0 + 1e-9 ||
-                    actuators.mode == ActuatorParams::Mode::IdealTorque,
+                    actuators.mode != ActuatorParams::Mode::SeriesElastic,
                 "sim.actuators.servo_rate must not exceed the simulation rate 1/sim.world.time_step");
 
   check.require(encoders.motor_counts_per_rev >= 1, "sim.encoders.motor_counts_per_rev must be >= 1");

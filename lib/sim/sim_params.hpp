@@ -71,15 +71,30 @@ struct ContactParams {
   std::vector<ExtraBox> extra_boxes{{"body", Eigen::Vector3d(0.1, 0.3, 0.4), Eigen::Vector3d(0.0, 0.0, 0.2)}};
 };
 
-// Passive, spring-loaded ankles: the URDF's fixed ankle joints become a
-// pitch-roll universal joint (yaw locked) in the sim (facts: "ankles free to
-// rotate, spring-loaded: stiffness 0.02 N m/rad, damping 0.005 N m s/rad, rest
-// angle -0.5 rad"; the release's ankle was pitch only, so the roll axis gets
-// the same spring with rest angle 0).
+// The ankles the sim makes unactuated. Three modes, and `joints` means a
+// different kind of URDF joint in each:
+//  - Passive (Mercury): `joints` are FIXED URDF joints, welded in the
+//    controller's model; the sim frees each into a pitch-roll universal joint
+//    (yaw locked) with a spring-damper (facts: "ankles free to rotate,
+//    spring-loaded: stiffness 0.02 N m/rad, damping 0.005 N m s/rad, rest angle
+//    -0.5 rad"; the release's ankle was pitch only, so the roll axis gets the
+//    same spring with rest angle 0). They are not actuated joints.
+//  - Damped (Valkyrie, Atlas; paper Sec. III-D: "underactuation of the ankles
+//    are simulated by adding only damping to the joint"): `joints` are REVOLUTE
+//    URDF joints, hinges in both the controller's model and the sim, listed in
+//    the actuated joints (they keep a command slot and encoders), but with no
+//    actuator: the command for them is dropped and the only torque is
+//    -d qdot with each joint's URDF <dynamics damping> d (facts: Valkyrie ankle
+//    pitch 0.1, roll 0.3 N m s/rad, Atlas 0.1). Their motor encoder reads the
+//    joint, with zero spring deflection and zero current. The spring, rest and
+//    limit values below are not used (the URDF's joint limits are the stops).
+//  - Welded: no ankle joint at all, the controller's model (foot fixed).
 struct AnkleParams {
-  enum class Mode { Passive, Welded };  // Welded: the controller model (foot fixed)
+  enum class Mode { Passive, Welded, Damped };
   Mode mode = Mode::Passive;
-  std::vector<std::string> joints{"r_ankle", "l_ankle"};  // fixed joints in the URDF
+  // Passive: fixed URDF joints; Damped: revolute URDF joints among the actuated ones.
+  std::vector<std::string> joints{"r_ankle", "l_ankle"};
+  // Passive only:
   double stiffness = 0.02;         // N m/rad, facts
   double damping = 0.005;          // N m s/rad, facts
   double pitch_rest = -0.5;        // rad, facts
@@ -89,10 +104,19 @@ struct AnkleParams {
   double roll_limit = 0.6;   // rad, |roll| <= limit
 };
 
-// Series-elastic actuator (Meka SEA), one per actuated joint, same values for
-// all six Mercury joints.
+// The actuators of the actuated joints (sim.ankles' damped joints excepted).
+//  - SeriesElastic (Mercury): a Meka SEA per joint, same values for all six
+//    Mercury joints: the command is a motor current (ActuatorCommand::motor_current).
+//  - JointTorque (Valkyrie, Atlas: torque-controlled joints, no SEAs in the
+//    paper's simulation): the command ActuatorCommand::joint_torque is applied
+//    to the joint as it is, clamped at the joint's URDF <limit effort>; no
+//    motor, gear, current or servo rate. gear_ratio only scales the motor
+//    encoder (motor_position reads gear_ratio x joint angle, quantised at
+//    motor_counts_per_rev); the other figures below are unused.
+//  - IdealTorque (tests, the controller's model exactly): like JointTorque
+//    without the effort clamp.
 struct ActuatorParams {
-  enum class Mode { SeriesElastic, IdealTorque };  // IdealTorque: for tests
+  enum class Mode { SeriesElastic, IdealTorque, JointTorque };
   Mode mode = Mode::SeriesElastic;
   double gear_ratio = 102.92;      // motor rad per joint rad, facts
   double torque_constant = 0.217;  // N m/A, facts
@@ -102,6 +126,8 @@ struct ActuatorParams {
   // Rotor inertia, not in the release: 5e-6 kg m^2 is a 100-200 W brushless
   // motor of the Maxon EC-4pole 30 class (3.3e-6) plus the ball-screw/pulley,
   // i.e. 0.053 kg m^2 reflected through 102.92^2, about a shank about its knee.
+  // > 0 for SeriesElastic; the torque modes have no rotor (0 allowed, so a
+  // robot file can say so and the controller's model adds none).
   double rotor_inertia = 5.0e-6;   // kg m^2, motor side
   double rotor_damping = 0.0;      // N m s/rad, motor side viscous friction, chosen
   // Spring, not in the release: Meka's SEA springs are a few hundred to a few

@@ -55,6 +55,39 @@ std::vector<std::string> ledFrames(const RobotDescription& description, const st
   return out;
 }
 
+// Per command slot: 1 for a damped ankle (sim.ankles.mode damped), which gets
+// no actuator. Each named joint must be one of the actuated revolute joints.
+std::vector<char> dampedSlots(const RobotDescription& description, const std::vector<int>& actuated,
+                              const AnkleParams& ankles) {
+  std::vector<char> out(actuated.size(), 0);
+  if (ankles.mode != AnkleParams::Mode::Damped) return out;
+  for (const std::string& name : ankles.joints) {
+    const int j = description.findJoint(name);
+    const auto slot = std::find(actuated.begin(), actuated.end(), j);
+    if (j < 0 || slot == actuated.end())
+      throw std::invalid_argument("sim.ankles.joints names '" + name +
+                                  "', which is not one of the actuated revolute joints (sim.ankles.mode damped)");
+    out[static_cast<std::size_t>(slot - actuated.begin())] = 1;
+  }
+  return out;
+}
+
+// Per command slot: the URDF <limit effort> (N m) the JointTorque mode clamps
+// at; every actuated joint but a damped one needs one.
+Eigen::VectorXd effortLimits(const RobotDescription& description, const std::vector<int>& actuated,
+                             const std::vector<char>& damped, const ActuatorParams& actuators) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(actuated.size()));
+  for (std::size_t k = 0; k < actuated.size(); ++k) {
+    const JointSpec& joint = description.joints[static_cast<std::size_t>(actuated[k])];
+    out(static_cast<Eigen::Index>(k)) = joint.effort;
+    if (actuators.mode == ActuatorParams::Mode::JointTorque && !damped[k] && !(joint.effort > 0.0))
+      throw std::invalid_argument(
+          "sim.actuators.mode joint_torque clamps each joint at its URDF effort limit, but joint '" + joint.name +
+          "' has none (<limit effort> > 0 N m)");
+  }
+  return out;
+}
+
 RobotDescription withExtraBoxes(RobotDescription description, const SimParams& params) {
   description.addExtraBoxes(params.contact.extra_boxes);
   return description;
@@ -67,6 +100,8 @@ struct Simulator::Impl {
       : params(validated(params_in)),
         description(std::move(description_in)),
         actuated(actuatedJoints(description, params.joint_order)),
+        damped(dampedSlots(description, actuated, params.ankles)),
+        effort_limit(effortLimits(description, actuated, damped, params.actuators)),
         robot(description, params.world, actuated),
         contact(robot, params.contact, params.world.time_step, params.foot_order, params.terrain.get()),
         sea(params.actuators, params.world.time_step),
@@ -80,6 +115,8 @@ struct Simulator::Impl {
         mocap(params.mocap, led_names, params.world.time_step, params.seed) {
     const int nj = robot.jointCount();
     for (int j : actuated) joint_names.push_back(description.joints[j].name);
+    for (std::size_t k = 0; k < actuated.size(); ++k)
+      if (damped[k]) damped_names.push_back(joint_names[k]);
     for (const JointSpec& joint : description.joints)
       if (joint.kind == JointKind::PassiveAnkle) ankle_names.push_back(joint.name);
     for (int a = 0; a < robot.ankleCount(); ++a)
@@ -106,6 +143,8 @@ struct Simulator::Impl {
   }
 
   bool seriesElastic() const { return params.actuators.mode == ActuatorParams::Mode::SeriesElastic; }
+  // The joint's own SEA: series-elastic mode, and not a damped ankle.
+  bool hasSea(int joint) const { return seriesElastic() && !damped[static_cast<std::size_t>(joint)]; }
   double h() const { return params.world.time_step; }
 
   void setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& ankle_angles,
@@ -123,8 +162,20 @@ struct Simulator::Impl {
   }
 
   double rotorAngle(int joint) const {
-    const double output = seriesElastic() ? motors[joint].position : robot.jointAngle(joint);
+    const double output = hasSea(joint) ? motors[joint].position : robot.jointAngle(joint);
     return output * params.actuators.gear_ratio;
+  }
+
+  // The actuator's torque on joint j this step (N m), URDF damping aside.
+  double actuatorTorque(int j, const ActuatorCommand& command, double q, double qdot) {
+    if (damped[static_cast<std::size_t>(j)]) return 0.0;  // no actuator: its command is dropped
+    switch (params.actuators.mode) {
+      case ActuatorParams::Mode::SeriesElastic: return sea.step(motors[j], latched_current(j), q, qdot);
+      case ActuatorParams::Mode::JointTorque:
+        return std::clamp(command.joint_torque(j), -effort_limit(j), effort_limit(j));
+      case ActuatorParams::Mode::IdealTorque: break;
+    }
+    return command.joint_torque(j);
   }
 
   void applyActuators(const ActuatorCommand& command) {
@@ -133,7 +184,8 @@ struct Simulator::Impl {
       if (command.motor_current.size() != nj)
         throw std::invalid_argument("Simulator::step: motor_current needs one entry per joint");
       if (time >= next_servo_time - 1e-9 * h()) {  // the servo samples the command on its tick
-        for (int j = 0; j < nj; ++j) latched_current(j) = sea.limitCurrent(command.motor_current(j));
+        for (int j = 0; j < nj; ++j)
+          latched_current(j) = hasSea(j) ? sea.limitCurrent(command.motor_current(j)) : 0.0;
         ++servo_ticks;
         next_servo_time = static_cast<double>(servo_ticks) / params.actuators.servo_rate;
       }
@@ -142,8 +194,7 @@ struct Simulator::Impl {
     }
     for (int j = 0; j < nj; ++j) {
       const double q = robot.jointAngle(j), qdot = robot.jointRate(j);
-      const double drive = seriesElastic() ? sea.step(motors[j], latched_current(j), q, qdot)
-                                           : command.joint_torque(j);
+      const double drive = actuatorTorque(j, command, q, qdot);
       applied_torque(j) = drive;
       robot.addJointTorque(j, drive - robot.jointDamping(j) * qdot);
     }
@@ -177,8 +228,8 @@ struct Simulator::Impl {
       readings.motor_position(j) = previous_rotor(j) = rotor;
       const double q = robot.jointAngle(j);
       readings.joint_position(j) = joint_encoder(q);
-      readings.spring_deflection(j) = seriesElastic() ? deflection_encoder(motors[j].position - q) : 0.0;
-      readings.motor_current(j) = seriesElastic() ? latched_current(j) : 0.0;
+      readings.spring_deflection(j) = hasSea(j) ? deflection_encoder(motors[j].position - q) : 0.0;
+      readings.motor_current(j) = hasSea(j) ? latched_current(j) : 0.0;
     }
 
     // IMU: acceleration of its point over the step, specific force a - g, in its frame.
@@ -217,8 +268,8 @@ struct Simulator::Impl {
     robot.readState(out.q, out.v);
     out.joint_torque = applied_torque;
     for (int j = 0; j < robot.jointCount(); ++j) {
-      out.motor_position(j) = seriesElastic() ? motors[j].position : robot.jointAngle(j);
-      out.motor_velocity(j) = seriesElastic() ? motors[j].velocity : robot.jointRate(j);
+      out.motor_position(j) = hasSea(j) ? motors[j].position : robot.jointAngle(j);
+      out.motor_velocity(j) = hasSea(j) ? motors[j].velocity : robot.jointRate(j);
     }
     robot.readAnkles(out.ankle_angles, out.ankle_rates);
     for (std::size_t foot = 0; foot < foot_frames.size(); ++foot)
@@ -232,6 +283,8 @@ struct Simulator::Impl {
   SimParams params;
   RobotDescription description;
   std::vector<int> actuated;
+  std::vector<char> damped;      // per command slot: a damped ankle, no actuator
+  Eigen::VectorXd effort_limit;  // N m per command slot, URDF <limit effort>
   OdeRobot robot;
   GroundContact contact;
   SeaActuator sea;
@@ -240,7 +293,7 @@ struct Simulator::Impl {
   int imu_frame;
   std::vector<std::string> led_names;
   MocapModel mocap;
-  std::vector<std::string> joint_names, ankle_names, foot_names;
+  std::vector<std::string> joint_names, ankle_names, damped_names, foot_names;
   std::vector<int> foot_frames, led_frames;
 
   std::vector<SeaState> motors;
@@ -269,6 +322,7 @@ const std::vector<std::string>& Simulator::jointNames() const { return impl_->jo
 const std::vector<std::string>& Simulator::footNames() const { return impl_->foot_names; }
 const std::vector<std::string>& Simulator::ledNames() const { return impl_->led_names; }
 const std::vector<std::string>& Simulator::ankleNames() const { return impl_->ankle_names; }
+const std::vector<std::string>& Simulator::dampedJointNames() const { return impl_->damped_names; }
 const RobotDescription& Simulator::description() const { return impl_->description; }
 const SimParams& Simulator::params() const { return impl_->params; }
 double Simulator::time() const { return impl_->time; }

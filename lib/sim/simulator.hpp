@@ -1,12 +1,15 @@
 #pragma once
 // The simulated robot: ODE rigid bodies from the controller's URDF (plus
-// sim.model_mismatch), passive spring-loaded ankles, series-elastic actuators,
-// foot contacts with contact switches, and the robot's sensors.
+// sim.model_mismatch), passive spring-loaded or damped ankles, series-elastic
+// or torque actuators, foot contacts with contact switches, and the robot's
+// sensors.
 //
 // One step (Simulator::step), in order:
 //   1. latch the actuator command on servo ticks (sim.actuators.servo_rate)
 //   2. actuators: motor dynamics advanced, spring torque applied to each hinge
-//      (or the ideal torque), plus URDF joint damping; ankle springs
+//      (or the commanded joint torque, clamped at the URDF effort in
+//      joint_torque mode; none on a damped ankle), plus URDF joint damping;
+//      ankle springs
 //   3. collide the foot boxes with the ground, one contact joint per point
 //   4. ODE world step (QuickStep or the direct solver)
 //   5. contact forces from joint feedback, contact switches, sensors
@@ -42,7 +45,10 @@ class Simulator {
   const std::vector<std::string>& jointNames() const;  // command and reading order
   const std::vector<std::string>& footNames() const;   // links with contact boxes
   const std::vector<std::string>& ledNames() const;    // MoCap LED frames, column order
-  const std::vector<std::string>& ankleNames() const;  // passive ankle joints
+  const std::vector<std::string>& ankleNames() const;  // passive ankle joints (universal joints)
+  // Damped ankles (sim.ankles.mode damped): actuated joints without actuator,
+  // in jointNames() order.
+  const std::vector<std::string>& dampedJointNames() const;
   const RobotDescription& description() const;
   const SimParams& params() const;
   double time() const;
