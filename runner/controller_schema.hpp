@@ -9,6 +9,8 @@
 
 #include <array>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "config/describe.hpp"
 #include "control/walking_controller_params.hpp"
@@ -78,6 +80,7 @@ void describe(V& v, LegIkParams& p) {
   v.field("max_iterations", p.max_iterations, {.unit = "", .doc = "Newton iterations (chosen)", .min = 1.0, .max = 10000.0});
   v.field("max_step", p.max_step, {.unit = "rad", .doc = "largest joint change per iteration (chosen)", .min = 0.0, .max = 10.0, .min_exclusive = true});
   v.field("threshold", p.threshold, {.unit = "", .doc = "singular value cut-off of the leg Jacobian", .min = 0.0, .max = 1.0});
+  v.field("orientation_tolerance", p.orientation_tolerance, {.unit = "rad", .doc = "surface feet: sole orientation error (chosen: 1e-6)", .min = 0.0, .max = 1.0, .min_exclusive = true});
 }
 
 template <class V>
@@ -94,10 +97,17 @@ void describe(V& v, SwingAdjustmentParams& p) {
 }
 
 template <class V>
+void describe(V& v, JointPosition& p) {
+  v.field("joint", p.joint, {.unit = "-", .doc = "actuated joint outside the legs"});
+  v.field("position", p.position, {.unit = "rad", .doc = "its start angle", .min = -10.0, .max = 10.0});
+}
+
+template <class V>
 void describe(V& v, StartPosture& p) {
   v.field("leg_height", p.leg_height, {.unit = "m", .doc = "base origin above the foot frames before the lift-up (chosen)", .min = 0.0, .max = 5.0, .min_exclusive = true});
   v.field("foot_x", p.foot_x, {.unit = "m", .doc = "foot forward offset from the base (chosen)", .min = -2.0, .max = 2.0});
   v.field("foot_y", p.foot_y, {.unit = "m", .doc = "foot lateral offset from the base (facts: 0.13)", .min = 0.0, .max = 2.0});
+  v.field("joints", p.joints, {.doc = "start angles of joints outside the legs (default: the middle of each range)"});
 }
 
 template <class V>
@@ -127,6 +137,10 @@ struct ContactForceBounds {
 // A robot file's `controller:` section.
 struct RobotController {
   control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  // Actuated joints outside the legs that the stance IK moves through the
+  // posture tasks (a humanoid's waist under its torso roll/pitch rows). Only
+  // checked: with the legs and held_joints, every actuated joint has a role.
+  std::vector<std::string> torso_joints;
 
   template <class V>
   void describe(V& v) {
@@ -148,6 +162,8 @@ struct RobotController {
     v.field("min_swing_fraction_for_contact", p.state_machine.walk.min_swing_fraction_for_contact, {.unit = "", .doc = "a contact switch ends the swing only after this fraction (chosen)", .min = 0.0, .max = 1.0});
     v.field("first_swing", p.state_machine.walk.first_swing, {.unit = "-", .doc = "leg of the first step"});
     v.field("start_posture", p.start, {.doc = "posture of the joint initialisation"});
+    v.field("torso_joints", torso_joints, {.unit = "-", .doc = "joints outside the legs the stance IK moves by the posture tasks (a waist)"});
+    v.field("held_joints", p.held_joints, {.unit = "-", .doc = "joints held at their start angle throughout (facts: humanoids' arms and neck)"});
     v.field("body_height", p.body_height, {.unit = "m", .doc = "base height target after the lift-up (facts: 0.89)", .min = 0.0, .max = 5.0, .min_exclusive = true});
     v.field("foot_frame_height", p.foot_frame_height, {.unit = "m", .doc = "foot frame above the ground, sole flat", .min = 0.0, .max = 1.0});
     v.field("landing_ik_at_predicted_base", p.landing_ik_at_predicted_base, {.unit = "-", .doc = "landing IK at the planner's predicted base (true) or the current one"});

@@ -96,6 +96,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
   q_start_posture_.setZero(model.nq);
   q_start_posture_[3] = 1.0;
   q_start_posture_[2] = params.start.leg_height + params.foot_frame_height;
+  for (const JointPosition& j : params.start.joints) guess[model.jointIndex(j.joint)] = j.position;
   q_start_posture_.tail(nj) = guess;
   for (Side s : kSides) {
     const double sign = s == Side::Right ? -1.0 : 1.0;
@@ -107,6 +108,21 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
       q_start_posture_[7 + biped_.leg(s).joints[static_cast<std::size_t>(k)]] = leg_scratch_[k];
   }
   leg_scratch_.setZero();  // scratch again: the start posture is stored in q_start_posture_
+  for (const std::string& name : params.held_joints) held_.push_back(model.jointIndex(name));
+  q_cmd_.setZero(nj);
+  qdot_cmd_.setZero(nj);
+  qddot_cmd_.setZero(nj);
+}
+
+void WalkingController::holdJoints() {
+  q_cmd_ = kinematics_.qDesired();
+  qdot_cmd_ = kinematics_.qdotDesired();
+  qddot_cmd_ = kinematics_.qddotDesired();
+  for (int j : held_) {
+    q_cmd_[j] = q_start_posture_[7 + j];
+    qdot_cmd_[j] = 0.0;
+    qddot_cmd_[j] = 0.0;
+  }
 }
 
 Eigen::Vector3d WalkingController::footWorld(Side side) {
@@ -279,19 +295,20 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     step_completed_ = true;
   }
 
+  holdJoints();
   // WBDC: joint tasks on every joint, the base rows only make the QP solvable.
   q_des_full_.head<7>() = state.q.head<7>();
-  q_des_full_.tail(nj) = kinematics_.qDesired();
+  q_des_full_.tail(nj) = q_cmd_;
   v_des_full_.head<6>().setZero();
-  v_des_full_.tail(nj) = kinematics_.qdotDesired();
+  v_des_full_.tail(nj) = qdot_cmd_;
   a_des_full_.head<6>().setZero();
-  a_des_full_.tail(nj) = kinematics_.qddotDesired();
+  a_des_full_.tail(nj) = qddot_cmd_;
   fillGains(out);
   int contact_count = 0;
   for (Side s : kSides) {
     const FootContact& foot = out.feet[at(s)];
     if (!foot.active) continue;
-    contacts_[static_cast<std::size_t>(contact_count++)] = {biped_.leg(s).foot_frame, ContactType::kPoint,
+    contacts_[static_cast<std::size_t>(contact_count++)] = {biped_.leg(s).foot_frame, biped_.leg(s).type,
                                                             foot.normal_force_max};
   }
   const WbdcResult result =
@@ -305,10 +322,8 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   }
   wbdc_solution_ = result.solution;
   const CheckedJointCommand& c =
-      result.ok() ? safety_.filter(kinematics_.qDesired(), kinematics_.qdotDesired(), result.solution->tau(), true,
-                                   q_joints, v_joints)
-                  : safety_.filter(kinematics_.qDesired(), kinematics_.qdotDesired(), zero_nj_, false, q_joints,
-                                   v_joints);
+      result.ok() ? safety_.filter(q_cmd_, qdot_cmd_, result.solution->tau(), true, q_joints, v_joints)
+                  : safety_.filter(q_cmd_, qdot_cmd_, zero_nj_, false, q_joints, v_joints);
   command_.q_desired = c.q();
   command_.qdot_desired = c.qdot();
   command_.tau_feedforward = c.tau();

@@ -6,6 +6,8 @@
 // its robot YAML.
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "control/biped.hpp"
 #include "control/kinematics_controller.hpp"
@@ -32,9 +34,16 @@ struct WalkingGains {
   TaskGains transition{250.0, 8.0};  // facts: transition Kp 200-300, Kd 5-10 (middle of the range)
 };
 
+// One joint's angle, by URDF name.
+struct JointPosition {
+  std::string joint;
+  double position = 0.0;  // rad
+};
+
 // The posture the joint-position initialisation drives to and the lift-up
 // starts from: each foot at (foot_x, +-foot_y) from the base in its heading
-// frame, leg_height below the base, solved by the swing-leg IK.
+// frame, leg_height below the base, solved by the swing-leg IK; every other
+// joint at the middle of its range unless `joints` gives its angle.
 struct StartPosture {
   // m, base origin above the foot frames. Chosen: 0.08 m below the walking
   // height minus the foot frame height (0.89 - 0.023 - 0.08), knees clearly
@@ -45,6 +54,9 @@ struct StartPosture {
   double foot_x = 0.0;
   // m, lateral foot offset: the default landing offset (facts, 0.13 m).
   double foot_y = 0.13;
+  // Angles of joints outside the legs (a humanoid's waist, arms, neck); none
+  // on Mercury, whose six joints are all leg joints.
+  std::vector<JointPosition> joints;
 };
 
 struct WalkingControllerParams {
@@ -60,6 +72,12 @@ struct WalkingControllerParams {
   JointLimits limits;
   SafetyParams safety;
   StartPosture start;
+  // Actuated joints that hold their start posture throughout (q_d from
+  // `start`, zero velocity and acceleration): facts, Valkyrie and Atlas,
+  // "arms and neck hold their initial joint positions". The stance IK does
+  // not move them (no posture task depends on them), and without a hold
+  // their q_d would follow the measured angle. None on Mercury.
+  std::vector<std::string> held_joints;
   double body_height = 0.89;  // m, base height target after lift-up [facts]
   // m, how far the foot frame sits above the ground with the sole flat (the
   // ground height the controller's targets use is the stance foot's frame

@@ -66,13 +66,11 @@ void checkControllerSection(const LoadedRobot& robot) {
   const control::WalkingControllerParams& c = robot.config.controller.params;
   const std::vector<std::string>& joints = robot.config.actuated_joints;
   const char* side[] = {"right", "left"};
-  std::size_t driven = 0;
   for (std::size_t s = 0; s < 2; ++s) {
     const control::LegDefinition& leg = c.biped.legs[s];
     const std::string key = std::string("controller.") + side[s] + "_leg";
     const SourceLocation leg_at = robot.origins.contains(key + ".joints") ? robot.where(key + ".joints")
                                                                           : robot.where("actuated_joints");
-    driven += leg.joints.size();
     for (const std::string& joint : leg.joints)
       if (std::find(joints.begin(), joints.end(), joint) == joints.end())
         throw InputError(leg_at, "backend sim: the controller's " + std::string(side[s]) + " leg drives joint '" + joint +
@@ -87,9 +85,37 @@ void checkControllerSection(const LoadedRobot& robot) {
                        std::string("backend sim: the controller has its ") + side[s] + " foot at '" + leg.foot.frame +
                            "', not '" + robot.config.feet[s] + "' (feet are right, left)");
   }
-  if (joints.size() != driven)
-    throw InputError(robot.where("actuated_joints"), "backend sim: the controller's legs drive " + std::to_string(driven) +
-                                                         " joints, actuated_joints lists " + std::to_string(joints.size()));
+  // Every actuated joint has one role: a leg's, held at its start angle, or
+  // moved by the stance IK's posture tasks (a humanoid's waist).
+  std::vector<std::string> roles(joints.size());
+  const auto claim = [&](const std::string& joint, const std::string& role, const SourceLocation& where) {
+    const auto it = std::find(joints.begin(), joints.end(), joint);
+    if (it == joints.end())
+      throw InputError(where, role + " names joint '" + joint + "', which actuated_joints does not list");
+    std::string& taken = roles[static_cast<std::size_t>(it - joints.begin())];
+    if (!taken.empty() && taken != role)
+      throw InputError(where, "joint '" + joint + "' is in " + taken + " and in " + role + ": one role per joint");
+    taken = role;
+  };
+  for (std::size_t s = 0; s < 2; ++s)
+    for (const std::string& joint : c.biped.legs[s].joints)
+      claim(joint, std::string("controller.") + side[s] + "_leg", robot.where(std::string("controller.") + side[s] + "_leg"));
+  for (const std::string& joint : c.held_joints)
+    claim(joint, "controller.held_joints", robot.where("controller.held_joints"));
+  for (const std::string& joint : robot.config.controller.torso_joints)
+    claim(joint, "controller.torso_joints", robot.where("controller.torso_joints"));
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    if (roles[i].empty())
+      throw InputError(robot.where("actuated_joints"),
+                       "actuated joint '" + joints[i] + "' has no role in the controller: list it in a leg, in "
+                       "controller.held_joints or in controller.torso_joints");
+  for (const control::JointPosition& start : c.start.joints) {
+    const auto it = std::find(joints.begin(), joints.end(), start.joint);
+    if (it == joints.end() || roles[static_cast<std::size_t>(it - joints.begin())].ends_with("_leg"))
+      throw InputError(robot.where("controller.start_posture.joints"),
+                       "controller.start_posture.joints names '" + start.joint +
+                           "': it must be an actuated joint outside the legs (the leg IK places the legs)");
+  }
   const std::pair<const char*, const Eigen::VectorXd*> limits[] = {
       {"position_min", &c.limits.position_min}, {"position_max", &c.limits.position_max},
       {"torque_min", &c.limits.torque_min}, {"torque_max", &c.limits.torque_max}};
