@@ -21,13 +21,15 @@ constexpr std::array<config::EnumEntry<WorldParams::Solver>, 2> kSolverNames{
 constexpr std::span<const config::EnumEntry<WorldParams::Solver>> enumEntries(WorldParams::Solver) {
   return kSolverNames;
 }
-constexpr std::array<config::EnumEntry<AnkleParams::Mode>, 2> kAnkleModeNames{
-    {{AnkleParams::Mode::Passive, "passive"}, {AnkleParams::Mode::Welded, "welded"}}};
+constexpr std::array<config::EnumEntry<AnkleParams::Mode>, 3> kAnkleModeNames{
+    {{AnkleParams::Mode::Passive, "passive"}, {AnkleParams::Mode::Welded, "welded"},
+     {AnkleParams::Mode::Damped, "damped"}}};
 constexpr std::span<const config::EnumEntry<AnkleParams::Mode>> enumEntries(AnkleParams::Mode) {
   return kAnkleModeNames;
 }
-constexpr std::array<config::EnumEntry<ActuatorParams::Mode>, 2> kActuatorModeNames{
-    {{ActuatorParams::Mode::SeriesElastic, "series_elastic"}, {ActuatorParams::Mode::IdealTorque, "ideal_torque"}}};
+constexpr std::array<config::EnumEntry<ActuatorParams::Mode>, 3> kActuatorModeNames{
+    {{ActuatorParams::Mode::SeriesElastic, "series_elastic"}, {ActuatorParams::Mode::IdealTorque, "ideal_torque"},
+     {ActuatorParams::Mode::JointTorque, "joint_torque"}}};
 constexpr std::span<const config::EnumEntry<ActuatorParams::Mode>> enumEntries(ActuatorParams::Mode) {
   return kActuatorModeNames;
 }
@@ -63,9 +65,9 @@ void describe(V& v, ContactParams& c) {
 
 template <class V>
 void describe(V& v, AnkleParams& a) {
-  v.field("mode", a.mode, {.unit = "-", .doc = "passive: spring-loaded pitch-roll joint; welded: the controller model"});
-  v.field("joints", a.joints, {.unit = "-", .doc = "the URDF's fixed ankle joints the sim frees"});
-  v.field("stiffness", a.stiffness, {.unit = "N m/rad", .doc = "ankle spring (facts: 0.02)", .min = 0.0, .max = 1e6});
+  v.field("mode", a.mode, {.unit = "-", .doc = "passive: spring-loaded pitch-roll joint; welded: the controller model; damped: revolute ankles without actuator, URDF damping only (paper Sec. III-D)"});
+  v.field("joints", a.joints, {.unit = "-", .doc = "passive: the URDF's fixed ankle joints the sim frees; damped: revolute joints of actuated_joints whose command the sim drops"});
+  v.field("stiffness", a.stiffness, {.unit = "N m/rad", .doc = "ankle spring (facts: 0.02); this and the next five: passive only", .min = 0.0, .max = 1e6});
   v.field("damping", a.damping, {.unit = "N m s/rad", .doc = "ankle damper (facts: 0.005)", .min = 0.0, .max = 1e6});
   v.field("pitch_rest", a.pitch_rest, {.unit = "rad", .doc = "spring rest angle, pitch (facts: -0.5)", .min = -3.2, .max = 3.2});
   v.field("roll_rest", a.roll_rest, {.unit = "rad", .doc = "spring rest angle, roll (chosen: symmetric foot)", .min = -3.2, .max = 3.2});
@@ -75,13 +77,13 @@ void describe(V& v, AnkleParams& a) {
 
 template <class V>
 void describe(V& v, ActuatorParams& a) {
-  v.field("mode", a.mode, {.unit = "-", .doc = "series_elastic: motor, gear and spring; ideal_torque: tests only"});
-  v.field("gear_ratio", a.gear_ratio, {.unit = "", .doc = "motor rad per joint rad (facts: 102.92)", .min = 0.0, .max = 1e5, .min_exclusive = true});
+  v.field("mode", a.mode, {.unit = "-", .doc = "series_elastic: motor, gear and spring; joint_torque: the command torque on the joint, clamped at the URDF effort; ideal_torque: unclamped, tests only"});
+  v.field("gear_ratio", a.gear_ratio, {.unit = "", .doc = "motor rad per joint rad (facts: 102.92); torque modes: scales the motor encoder only", .min = 0.0, .max = 1e5, .min_exclusive = true});
   v.field("torque_constant", a.torque_constant, {.unit = "N m/A", .doc = "motor torque constant (facts: 0.217)", .min = 0.0, .max = 100.0, .min_exclusive = true});
   v.field("efficiency", a.efficiency, {.unit = "", .doc = "drivetrain efficiency (facts: 0.85)", .min = 0.0, .max = 1.0, .min_exclusive = true});
   v.field("current_limit", a.current_limit, {.unit = "A", .doc = "symmetric current clip (facts: 3)", .min = 0.0, .max = 1e4, .min_exclusive = true});
   v.field("servo_rate", a.servo_rate, {.unit = "Hz", .doc = "current commands held for 1 / rate (facts: 1 kHz)", .min = 0.0, .max = 1e6, .min_exclusive = true});
-  v.field("rotor_inertia", a.rotor_inertia, {.unit = "kg m^2", .doc = "motor side (chosen, lib/sim/sim_params.hpp)", .min = 0.0, .max = 1.0});
+  v.field("rotor_inertia", a.rotor_inertia, {.unit = "kg m^2", .doc = "motor side (chosen, lib/sim/sim_params.hpp); > 0 for series_elastic, may be 0 otherwise", .min = 0.0, .max = 1.0});
   v.field("rotor_damping", a.rotor_damping, {.unit = "N m s/rad", .doc = "motor-side viscous friction (chosen)", .min = 0.0, .max = 1e3});
   v.field("spring_stiffness", a.spring_stiffness, {.unit = "N m/rad", .doc = "SEA spring, joint side (chosen, lib/sim/sim_params.hpp)", .min = 0.0, .max = 1e9, .min_exclusive = true});
   v.field("spring_damping", a.spring_damping, {.unit = "N m s/rad", .doc = "SEA spring damping, joint side (chosen)", .min = 0.0, .max = 1e6});
@@ -171,8 +173,8 @@ struct RobotSim {
   void describe(V& v) {
     v.field("world", params.world, {.doc = "ODE world and solver (the time step is 1 / timing.control_rate)"});
     v.field("contact", params.contact, {.doc = "foot-ground contact and the contact switches"});
-    v.field("ankles", params.ankles, {.doc = "passive spring-loaded ankles"});
-    v.field("actuators", params.actuators, {.doc = "series-elastic actuators, every actuated joint alike"});
+    v.field("ankles", params.ankles, {.doc = "unactuated ankles: passive spring-loaded, or damped"});
+    v.field("actuators", params.actuators, {.doc = "the actuators, every actuated joint alike: series-elastic, or joint torque"});
     v.field("servo", servo, {.doc = "the low-level PD the paper runs on the motor encoder"});
     v.field("encoders", params.encoders, {.doc = "motor, joint and deflection encoders"});
     v.field("imu", params.imu, {.doc = "IMU noise and bias"});
