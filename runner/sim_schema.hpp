@@ -144,6 +144,8 @@ template <class V>
 void describe(V& v, ServoGains& g) {
   v.field("kp", g.kp, {.unit = "N m/rad", .doc = "joint-side PD on the motor encoder (chosen, control/low_level_controller.hpp)", .min = 0.0, .max = 1e6});
   v.field("kd", g.kd, {.unit = "N m s/rad", .doc = "joint-side PD damping (chosen)", .min = 0.0, .max = 1e6});
+  v.field("kp_joint", g.kp_joint, {.unit = "N m/rad", .doc = "joint_torque actuators: kp per actuated joint (empty: kp on all)", .min = 0.0, .max = 1e6});
+  v.field("kd_joint", g.kd_joint, {.unit = "N m s/rad", .doc = "joint_torque actuators: kd per actuated joint (empty: kd on all)", .min = 0.0, .max = 1e6});
 }
 
 }  // namespace pab::control

@@ -30,6 +30,13 @@ struct ActuatorParams {
 struct ServoGains {
   double kp = 300.0;  // N m / rad (joint angle)
   double kd = 10.0;   // N m s / rad (joint velocity)
+  // Per actuated joint, overriding kp / kd (empty: kp / kd on every joint).
+  // Torque-controlled humanoids only (the simulator's joint_torque mode): a
+  // 0.006 kg m^2 forearm and a 0.5 kg m^2 thigh cannot share one explicit PD
+  // at 1 kHz (kd h / I must stay well below 1).
+  std::vector<double> kp_joint, kd_joint;
+  double kpOf(int joint) const { return kp_joint.empty() ? kp : kp_joint[static_cast<std::size_t>(joint)]; }
+  double kdOf(int joint) const { return kd_joint.empty() ? kd : kd_joint[static_cast<std::size_t>(joint)]; }
 };
 
 struct JointServoParams {

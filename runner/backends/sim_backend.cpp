@@ -94,11 +94,13 @@ void SimBackend::advance() {
     servo_.update(command_.q_desired, command_.qdot_desired, command_.tau_feedforward, r.motor_position,
                   r.motor_velocity, actuator_.motor_current);
   } else {
-    // Ideal torque actuators (tests): the same PD on the joint encoder.
+    // Torque actuators (a humanoid's joint_torque, or ideal_torque in tests):
+    // the same PD, on the joint encoder, plus the feed-forward, as joint torque.
+    const control::ServoGains& g = params_.servo.gains;
     for (int j = 0; j < sim_.jointCount(); ++j) {
-      const control::ServoGains& g = params_.servo.gains;
-      actuator_.joint_torque[j] = command_.tau_feedforward[j] + g.kp * (command_.q_desired[j] - r.joint_position[j]) +
-                                  g.kd * (command_.qdot_desired[j] - r.motor_velocity[j] / params_.servo.actuator.gear_ratio);
+      actuator_.joint_torque[j] =
+          command_.tau_feedforward[j] + g.kpOf(j) * (command_.q_desired[j] - r.joint_position[j]) +
+          g.kdOf(j) * (command_.qdot_desired[j] - r.motor_velocity[j] / params_.servo.actuator.gear_ratio);
     }
   }
   spring_force_.setZero();

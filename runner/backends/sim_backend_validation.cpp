@@ -46,6 +46,17 @@ std::optional<SourceLocation> simKeyLocation(const LoadedRobot& robot, const std
 // where the error points; the time step is 1 / timing.control_rate, so a
 // problem with it points there.
 void checkSimSection(const LoadedRobot& robot, const SimBackendParams& params) {
+  const control::ServoGains& gains = params.servo.gains;
+  for (const auto& [key, values] : {std::pair{"kp_joint", &gains.kp_joint}, std::pair{"kd_joint", &gains.kd_joint}}) {
+    if (values->empty()) continue;
+    const std::string at = std::string("sim.servo.") + key;
+    if (params.sim.actuators.mode == sim::ActuatorParams::Mode::SeriesElastic)
+      throw InputError(robot.where(at), at + " is for torque actuators (sim.actuators.mode joint_torque); the SEA "
+                                             "servo runs one kp / kd on every joint");
+    if (values->size() != robot.config.actuated_joints.size())
+      throw InputError(robot.where(at), at + " has " + std::to_string(values->size()) + " entries, one per actuated joint (" +
+                                             std::to_string(robot.config.actuated_joints.size()) + ") expected");
+  }
   const std::vector<std::string> problems = params.sim.validate();
   if (problems.empty()) return;
   const std::string& problem = problems.front();

@@ -13,7 +13,8 @@ constexpr double kN = 102.92, kKt = 0.217, kEta = 0.85, kLimit = 3.0;
 
 JointServoParams zeroGains() {
   JointServoParams p;
-  p.gains = {0.0, 0.0};
+  p.gains.kp = 0.0;
+  p.gains.kd = 0.0;
   return p;
 }
 
@@ -52,7 +53,8 @@ TEST(LowLevelController, FeedForwardCurrentUntilClipped) {
 
 TEST(LowLevelController, PdSignAndUnitsByHand) {
   JointServoParams p;
-  p.gains = {300.0, 10.0};
+  p.gains.kp = 300.0;
+  p.gains.kd = 10.0;
   // Joint at motor/N = 0.3 rad moving at 0.5 rad/s; desired 0.31 rad at 0 rad/s.
   const double motor_pos = 0.3 * kN, motor_vel = 0.5 * kN;
   const ServoOutput out = servoTick(p, {0.31, 0.0, 2.0, motor_pos, motor_vel});
@@ -69,7 +71,8 @@ TEST(LowLevelController, PdSignAndUnitsByHand) {
 
 TEST(LowLevelController, VectorUpdateMatchesPerJointAndDoesNotAllocate) {
   std::vector<JointServoParams> joints(6);
-  joints[2].gains = {150.0, 4.0};
+  joints[2].gains.kp = 150.0;
+  joints[2].gains.kd = 4.0;
   joints[4].actuator.current_limit = 1.0;
   LowLevelController llc(joints);
   Eigen::VectorXd q_des(6), qdot_des(6), tau(6), mpos(6), mvel(6), current(6);

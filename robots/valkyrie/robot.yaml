@@ -1,0 +1,190 @@
+# Valkyrie (NASA JSC) with passive ankles, as the paper simulates it
+# (Kim et al. 2018, Sec. III-D, Fig. 4: "underactuation of the ankles are
+# simulated by adding only damping to the joint"). Data only; the schema is in
+# experiments/README.md ("Robot files"). Every value: unit, source. "facts" =
+# shared/reference/original-implementation-facts.md; "URDF" = valkyrie.urdf
+# (scripts/make_humanoid_urdfs.py from robot-models.md); "chosen" says why.
+name: valkyrie
+urdf: valkyrie.urdf
+# Every movable joint of the URDF, parents first (facts: 28 actuated, nv 34).
+actuated_joints: [leftHipYaw, leftHipRoll, leftHipPitch, leftKneePitch, leftAnklePitch, leftAnkleRoll,
+                  rightHipYaw, rightHipRoll, rightHipPitch, rightKneePitch, rightAnklePitch, rightAnkleRoll,
+                  torsoYaw, torsoPitch, torsoRoll,
+                  leftShoulderPitch, leftShoulderRoll, leftShoulderYaw, leftElbowPitch, leftForearmYaw,
+                  lowerNeckPitch, neckYaw, upperNeckPitch,
+                  rightShoulderPitch, rightShoulderRoll, rightShoulderYaw, rightElbowPitch, rightForearmYaw]
+feet: [rightFoot, leftFoot]   # the ankle-roll links carrying the sole boxes (URDF), right then left
+planner:
+  gravity: 9.81               # [m/s^2] standard gravity
+  height: 1.05                # [m] LIP height = the walking pelvis height (facts: body height 1.05 m)
+  t_prime: [0.18, 0.18]       # [s] paper Table I (Mercury's; the release gives none for Valkyrie)
+  kappa: [0.22, 0.22]         # [-] facts: -0.22 in the release's sign convention
+  target: [0, 0]              # [m] balance around the release point
+  limits:
+    x_min: -0.22              # [m] facts: x step limit +-0.22
+    x_max: 0.22               # [m] facts
+    y_min: 0.24               # [m] facts: y in [0.24, 0.5]
+    y_max: 0.5                # [m] facts
+    max_com_velocity: 1.3     # [m/s] Mercury's (facts); none given for Valkyrie
+timing:
+  control_rate: 1000          # [Hz] facts: Valkyrie and Atlas at 1000 Hz
+  init_duration: 1.3          # [s] Mercury's start-up (facts); none given for Valkyrie
+  lift_duration: 2.0          # [s] (facts, Mercury)
+  release_time: 4.5           # [s] (facts, Mercury)
+  double_support: 0.01        # [s] (facts, Mercury)
+  transition: 0.03            # [s] (facts, Mercury)
+  swing: 0.33                 # [s] (facts, Mercury)
+controller:
+  base_frame: pelvis
+  right_leg:
+    joints: [rightHipYaw, rightHipRoll, rightHipPitch, rightKneePitch, rightAnklePitch, rightAnkleRoll]
+    foot: rightFoot
+    contact: surface          # facts: 6-D surface contacts, 17-row wrench cone
+    contact_point: [0.0, 0.0, 0.0]  # [m] surfaces: the wrench is at the foot frame (the ankle)
+    abduction: rightHipRoll   # Eq. 31 roll correction
+    hip: rightHipPitch        # Eq. 31 pitch correction
+  left_leg:
+    joints: [leftHipYaw, leftHipRoll, leftHipPitch, leftKneePitch, leftAnklePitch, leftAnkleRoll]
+    foot: leftFoot
+    contact: surface
+    contact_point: [0.0, 0.0, 0.0]
+    abduction: leftHipRoll
+    hip: leftHipPitch
+  # facts: "Stance IK also controls pelvis and torso roll/pitch"; torso yaw has
+  # no task, so it is held with the arms and neck ("hold their initial joint positions").
+  torso_joints: [torsoPitch, torsoRoll]
+  held_joints: [torsoYaw, leftShoulderPitch, leftShoulderRoll, leftShoulderYaw, leftElbowPitch, leftForearmYaw,
+                lowerNeckPitch, neckYaw, upperNeckPitch,
+                rightShoulderPitch, rightShoulderRoll, rightShoulderYaw, rightElbowPitch, rightForearmYaw]
+  joint_limits:               # actuated_joints order, the URDF's <limit> lower/upper and effort
+    position_min: [-0.4141, -0.467, -2.42, -0.083, -0.8644, -0.349, -1.1, -0.5515, -2.42, -0.083, -0.8644, -0.349,
+                   -1.329, -0.13, -0.23, -2.85, -1.519, -3.1, -2.174, -2.019, 0.0, -1.04719755, -0.872,
+                   -2.85, -1.266, -3.1, -0.12, -2.019]
+    position_max: [1.1, 0.5515, 1.619, 2.057, 0.875, 0.348, 0.4141, 0.467, 1.619, 2.057, 0.875, 0.348,
+                   1.181, 0.666, 0.255, 2.0, 1.266, 2.18, 0.12, 3.14, 1.162, 1.04719755, 0.0,
+                   2.0, 1.519, 2.18, 2.174, 3.14]
+    torque_min: [-190, -350, -350, -350, -205, -205, -190, -350, -350, -350, -205, -205,
+                 -190, -150, -150, -190, -190, -65, -65, -26, -26, -26, -26, -190, -190, -65, -65, -26]
+    torque_max: [190, 350, 350, 350, 205, 205, 190, 350, 350, 350, 205, 205,
+                 190, 150, 150, 190, 190, 65, 65, 26, 26, 26, 26, 190, 190, 65, 65, 26]
+  posture_tasks:              # facts: pelvis height, roll, pitch and torso roll, pitch
+    - {frame: pelvis, axis: height}
+    - {frame: pelvis, axis: roll}
+    - {frame: pelvis, axis: pitch}
+    - {frame: torso, axis: roll}
+    - {frame: torso, axis: pitch}
+  ik_threshold_double_support: 1.0e-5  # [-] facts (Mercury's)
+  ik_threshold_single_support: 1.0e-7  # [-] facts
+  leg_ik:
+    tolerance: 1.0e-6         # [m] facts
+    max_iterations: 50        # [-] chosen, as Mercury
+    max_step: 0.3             # [rad] chosen, as Mercury
+    threshold: 1.0e-7         # [-] as single support
+    orientation_tolerance: 1.0e-6  # [rad] chosen: 2e-7 m at a toe 0.2 m from the ankle
+  swing_targets:
+    landing_offset_x: 0.0     # [m] chosen: under the pelvis (Mercury's -0.07 is its CoM offset)
+    landing_offset_y: 0.14    # [m] chosen: the hip-yaw joints' 0.1016 plus the knee's 0.036 (URDF)
+    swing_height: 0.1         # [m] facts (Mercury's)
+  swing_adjustment:           # Eq. 31 per radian (facts: -3.0 / -4.0 on quaternion parts)
+    k_roll: -1.0              # [-] pure kinematic compensation, as Mercury (walking_controller_params.cpp)
+    k_pitch: -1.0             # [-]
+  gains:                      # WBDC joint tasks, facts: Valkyrie Kp 700, Kd 40
+    stance: {kp: 700.0, kd: 40.0}
+    swing: {kp: 700.0, kd: 40.0}
+    transition: {kp: 700.0, kd: 40.0}
+  wbdc:                       # facts: weights 1000 task, 1 wrench, 0.001 Fz; mu 0.3; half-sizes
+    relaxation_weight: 1000.0
+    tangential_force_weight: 1.0
+    normal_force_weight: 0.001
+    moment_weight: 1.0
+    friction_coefficient: 0.3
+    sole_half_length: 0.08
+    sole_half_width: 0.05
+  force_bounds:               # Mercury's (facts) scaled by the weight, 1333 N / 199 N = 6.7; chosen
+    lift_up_start: 67.0       # [N]
+    lift_up_end: 1340.0       # [N] the weight on both feet
+    transition_high: 600.0    # [N]
+    transition_low: 67.0      # [N]
+    support: 2700.0           # [N] twice the weight
+  min_swing_fraction_for_contact: 0.5  # [-] as Mercury
+  first_swing: right
+  start_posture:
+    leg_height: 0.882         # [m] chosen: 0.08 m below the walking height (1.05 - 0.088 - 0.08)
+    foot_x: 0.0               # [m] chosen: under the pelvis
+    foot_y: 0.14              # [m] the default landing offset
+    joints:                   # chosen: arms hanging beside the body, elbows bent
+      - {joint: leftShoulderRoll, position: -1.2}
+      - {joint: rightShoulderRoll, position: 1.2}
+      - {joint: leftElbowPitch, position: -0.8}
+      - {joint: rightElbowPitch, position: 0.8}
+      - {joint: torsoYaw, position: 0.0}
+      - {joint: torsoPitch, position: 0.0}
+      - {joint: torsoRoll, position: 0.0}
+      - {joint: leftShoulderPitch, position: 0.0}
+      - {joint: rightShoulderPitch, position: 0.0}
+      - {joint: leftShoulderYaw, position: 0.0}
+      - {joint: rightShoulderYaw, position: 0.0}
+      - {joint: leftForearmYaw, position: 0.0}
+      - {joint: rightForearmYaw, position: 0.0}
+      - {joint: neckYaw, position: 0.0}
+  body_height: 1.05           # [m] facts
+  foot_frame_height: 0.088    # [m] the ankle above the sole: box at -0.056, 0.064 thick (URDF)
+  landing_ik_at_predicted_base: true
+  estimator_restart_lead: 0.2  # [s] as Mercury
+  swing_duration_adaptation: 0.0
+  safety:
+    damping: 50.0             # [N m s/rad] chosen: Mercury's 5 scaled by the weight
+    max_consecutive_qp_failures: 10  # [-] chosen: 10 ms at 1000 Hz
+estimator:
+  alignment_samples: 100      # [-] 0.1 s at 1000 Hz, as Mercury
+  initial_yaw: 0.0
+sim:
+  world:
+    gravity: 9.81
+    solver: direct
+    quick_iterations: 20
+    quick_sor: 1.3
+    joint_erp: 0.2
+    joint_cfm: 1.0e-9
+  contact:
+    friction: 1.0             # [-] chosen: rubber sole on a floor
+    restitution: 0.0
+    # [N/m], [N s/m] per point, chosen: the 136 kg robot on 8 points sinks 1.3 mm;
+    # about critical damping (2 sqrt(8 k m) / 8 = 8.2e3)
+    stiffness: 1.0e6
+    damping: 1.0e4
+    max_points_per_geom: 4
+    switch_close_force: 100.0  # [N] chosen: 7.5 % of the weight, as Mercury's 10 %
+    switch_open_force: 50.0    # [N] chosen
+    extra_boxes:               # chosen: the torso's extent, so a fall lands on it
+      - link: torso
+        size: [0.3, 0.45, 0.5]
+        center: [0.0, 0.0, 0.25]
+  ankles:
+    mode: damped              # paper Sec. III-D: damping only, URDF values (facts: 0.1 pitch, 0.3 roll)
+    joints: [leftAnklePitch, leftAnkleRoll, rightAnklePitch, rightAnkleRoll]
+  actuators:
+    mode: joint_torque        # no SEAs in the paper's humanoid simulation; URDF effort limits
+    gear_ratio: 1.0           # [-] no transmission to model: the motor encoder reads the joint
+    rotor_inertia: 0.0        # [kg m^2] not modelled
+  servo:                      # low-level PD on the joint with the WBDC feed-forward; chosen
+    kp: 2000.0                # [N m/rad] legs and waist: holds the 136 kg robot during the
+    kd: 40.0                  # [N m s/rad] joint initialisation (PD only) within 0.09 rad
+    # Per joint (actuated_joints order): the explicit PD at 1 kHz needs kd h / I
+    # well below 1 and sqrt(kp / I) h below 0.5 on the light distal links
+    # (forearm yaw about 0.006 kg m^2, lib/sim's Valkyrie benchmark); legs and waist as above,
+    # shoulders pitch/roll 1000/20, shoulder yaw and elbow 300/5, forearm yaw and neck 100/1.
+    kp_joint: [2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000,
+               2000, 2000, 2000, 1000, 1000, 300, 300, 100, 100, 100, 100, 1000, 1000, 300, 300, 100]
+    kd_joint: [40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40,
+               40, 40, 40, 20, 20, 5, 5, 1, 1, 1, 1, 20, 20, 5, 5, 1]
+  imu:
+    frame: pelvisMiddleImu_Frame  # URDF
+  mocap:
+    led_name_pattern: _led_frame  # the URDF's head LEDs; no body LEDs, so no mocap estimator
+    occlusions: []
+  model_mismatch:
+    links: []                 # the controller's model exactly
+  base_spring:                # Mercury's (facts) scaled by the mass ratio 6.7; chosen
+    stiffness: 13400.0        # [N/m]
+    damping: 2000.0           # [N s/m]
