@@ -13,12 +13,6 @@ namespace pab::runner {
 
 namespace {
 
-SourceLocation at(const std::map<std::string, SourceLocation>& origins, const std::string& key,
-                  const SourceLocation& otherwise) {
-  const auto it = origins.find(key);
-  return it != origins.end() ? it->second : otherwise;
-}
-
 // The expect: keys an experiment sets.
 struct SetExpectations {
   std::vector<std::string> keys;
@@ -35,13 +29,13 @@ constexpr const char* kHardwareExpectations[] = {"min_steps", "min_survival_rate
 
 void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& experiment,
                                 const std::map<std::string, SourceLocation>& origins) {
-  const SourceLocation top = at(origins, "backend", {});
+  const SourceLocation top = originOf(origins, "backend", {});
   checkRobotController(robot);
   if (experiment.hardware.estimator == SimEstimator::oracle)
-    throw InputError(at(origins, "hardware.estimator", top),
+    throw InputError(originOf(origins, "hardware.estimator", top),
                      "backend hardware has no ground truth: hardware.estimator must be kinematics or mocap, not oracle");
   if (experiment.seeds != 1)
-    throw InputError(at(origins, "seeds", top), "backend hardware runs one robot once: seeds must be 1, got " +
+    throw InputError(originOf(origins, "seeds", top), "backend hardware runs one robot once: seeds must be 1, got " +
                                                     std::to_string(experiment.seeds));
   SetExpectations set;
   Expectations expect = experiment.expect;
@@ -50,7 +44,7 @@ void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& expe
     bool allowed = false;
     for (const char* ok : kHardwareExpectations) allowed = allowed || key == ok;
     if (!allowed)
-      throw InputError(at(origins, "expect." + key, at(origins, "expect", top)),
+      throw InputError(originOf(origins, "expect." + key, originOf(origins, "expect", top)),
                        "backend hardware cannot check expect." + key +
                            ": it needs the simulator's ground truth (backend hardware checks expect.min_steps, "
                            "expect.min_survival_rate and expect.max_survival_rate)");

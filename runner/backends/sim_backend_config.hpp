@@ -66,6 +66,14 @@ struct SimRunConfig {
 struct Experiment;
 struct LoadedRobot;
 
+// Where an experiment sets `key` (its origins as the loader records them), or
+// `otherwise` when it does not: the location an error about the key points at.
+inline SourceLocation originOf(const std::map<std::string, SourceLocation>& origins, const std::string& key,
+                               const SourceLocation& otherwise) {
+  const auto it = origins.find(key);
+  return it != origins.end() ? it->second : otherwise;
+}
+
 // Everything backend `sim` needs of an experiment and its robot, checked when
 // the experiment is resolved, before a run directory exists: the robot file's
 // controller legs drive its actuated joints and stand on its feet, per-joint

@@ -18,12 +18,6 @@ namespace pab::runner {
 
 namespace {
 
-SourceLocation at(const std::map<std::string, SourceLocation>& origins, const std::string& key,
-                  const SourceLocation& otherwise) {
-  const auto it = origins.find(key);
-  return it != origins.end() ? it->second : otherwise;
-}
-
 // lib/sim names the robot-file key a problem is about first ("sim.ankles.joints
 // names joint ..."): the location of the deepest part of that key path the
 // robot file sets ("sim.contact" for a key it leaves out), or nullopt when the
@@ -168,7 +162,7 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                         : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
                                                             : nullptr;
   if (!checked) return;
-  throw InputError(at(origins, "sim.skip_steps", at(origins, "steps", at(origins, checked, {}))),
+  throw InputError(originOf(origins, "sim.skip_steps", originOf(origins, "steps", originOf(origins, checked, {}))),
                    "sim.skip_steps = " + std::to_string(e.sim.skip_steps) + " leaves none of the " +
                        std::to_string(e.steps) + " steps for the statistics " + checked +
                        " checks: sim.skip_steps must be < steps");
@@ -179,7 +173,7 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
 // the deepest part of its path the experiment sets).
 void checkTerrain(const SimTerrainConfig& terrain, const std::map<std::string, SourceLocation>& origins) {
   const auto where = [&](const std::string& field) {
-    return at(origins, "sim.terrain." + field, at(origins, "sim.terrain", at(origins, "sim", {})));
+    return originOf(origins, "sim.terrain." + field, originOf(origins, "sim.terrain", originOf(origins, "sim", {})));
   };
   switch (terrain.kind) {
     case TerrainKind::flat:
