@@ -73,6 +73,7 @@ void describe(V& v, AnkleParams& a) {
   v.field("roll_rest", a.roll_rest, {.unit = "rad", .doc = "spring rest angle, roll (chosen: symmetric foot)", .min = -3.2, .max = 3.2});
   v.field("pitch_limit", a.pitch_limit, {.unit = "rad", .doc = "mechanical range |pitch| <= limit (chosen)", .min = 0.0, .max = 3.2, .min_exclusive = true});
   v.field("roll_limit", a.roll_limit, {.unit = "rad", .doc = "mechanical range |roll| <= limit (chosen)", .min = 0.0, .max = 3.2, .min_exclusive = true});
+  v.field("damped_stiffness", a.damped_stiffness, {.unit = "N m/rad", .doc = "damped only: centring spring toward the foot square to the shank (0: damping only, the paper)", .min = 0.0, .max = 1e6});
 }
 
 template <class V>

@@ -74,6 +74,7 @@ std::vector<std::string> SimParams::validate() const {
                   "sim.contact.extra_boxes: box on '" + box.link + "' needs positive edge lengths (m)");
   }
   check.nonNegative("ankles.stiffness", ankles.stiffness, "N m/rad");
+  check.nonNegative("ankles.damped_stiffness", ankles.damped_stiffness, "N m/rad");
   check.nonNegative("ankles.damping", ankles.damping, "N m s/rad");
   check.inRange("ankles.pitch_limit", ankles.pitch_limit, 0.0, 1.5, "rad");
   check.inRange("ankles.roll_limit", ankles.roll_limit, 0.0, 1.5, "rad");

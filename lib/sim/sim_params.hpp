@@ -102,6 +102,11 @@ struct AnkleParams {
   // Mechanical range, chosen: a passive foot swings freely but stays a foot.
   double pitch_limit = 1.2;  // rad, |pitch| <= limit
   double roll_limit = 0.6;   // rad, |roll| <= limit
+  // Damped only: a centring spring toward the foot square to the shank
+  // (joint angle 0), beside the URDF damping. 0 is the paper's humanoid
+  // ankle, damping only; a spring-loaded passive ankle, as Mercury's, keeps a
+  // swing foot from hanging by its own weight.
+  double damped_stiffness = 0.0;  // N m/rad
 };
 
 // The actuators of the actuated joints (sim.ankles' damped joints excepted).

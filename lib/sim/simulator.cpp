@@ -196,7 +196,9 @@ struct Simulator::Impl {
       const double q = robot.jointAngle(j), qdot = robot.jointRate(j);
       const double drive = actuatorTorque(j, command, q, qdot);
       applied_torque(j) = drive;
-      robot.addJointTorque(j, drive - robot.jointDamping(j) * qdot);
+      // A damped ankle's optional centring spring (AnkleParams::damped_stiffness).
+      const double spring = damped[static_cast<std::size_t>(j)] ? params.ankles.damped_stiffness * q : 0.0;
+      robot.addJointTorque(j, drive - robot.jointDamping(j) * qdot - spring);
     }
     const AnkleParams& ankle = params.ankles;
     for (int a = 0; a < robot.ankleCount(); ++a) {

@@ -240,6 +240,35 @@ TEST_P(HumanoidSim, DampedAnkleFeelsExactlyItsUrdfDamping) {
   EXPECT_LT(error, 1e-5);
 }
 
+TEST_P(HumanoidSim, DampedAnkleCentringSpringIsMinusStiffnessTimesAngle) {
+  // The same step with and without sim.ankles.damped_stiffness: the velocity
+  // difference is h A(q)^-1 S' (-k q) over the ankle columns (ODE is linear in
+  // the applied torques at one state); the default 0 adds nothing.
+  SimParams params = humanoidParams(robot);
+  Simulator plain(robot.urdf, params);
+  params.ankles.damped_stiffness = 10.0;  // N m/rad
+  Simulator sprung(robot.urdf, params);
+  const model::Model model = controllerModel(robot, sprung);
+  model::Data data(model);
+  std::mt19937_64 rng(31);
+  const Eigen::VectorXd q = randomQ(sprung, rng);
+  const Eigen::VectorXd v = test::randomVelocity(sprung.nv(), rng, 1.0);
+  Eigen::VectorXd spring_force = Eigen::VectorXd::Zero(sprung.nv());
+  for (const std::string& ankle : robot.ankles) {
+    const int k = slotOf(sprung, ankle);
+    spring_force(6 + k) = -10.0 * q(7 + k);
+  }
+  const ActuatorCommand command = randomCommand(sprung, rng);
+  plain.setState(q, v);
+  sprung.setState(q, v);
+  plain.step(command);
+  sprung.step(command);
+  const Eigen::VectorXd difference = sprung.groundTruth().v - plain.groundTruth().v;
+  const Eigen::VectorXd expected = sprung.timeStep() * model::crba(model, data, q).ldlt().solve(spring_force);
+  EXPECT_GT(expected.norm(), 1e-4);
+  EXPECT_LT(relativeError(difference, expected), 1e-5);
+}
+
 TEST_P(HumanoidSim, FreeFallAcceleratesTheCentreOfMassAtMinusG) {
   // Random posture, velocities and torques: internal forces cancel, so the
   // centre of mass falls at -g (second difference of semi-implicit Euler).
