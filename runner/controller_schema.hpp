@@ -163,6 +163,7 @@ struct RobotController {
     v.field("first_swing", p.state_machine.walk.first_swing, {.unit = "-", .doc = "leg of the first step"});
     v.field("start_posture", p.start, {.doc = "posture of the joint initialisation"});
     v.field("torso_joints", torso_joints, {.unit = "-", .doc = "joints outside the legs the stance IK moves by the posture tasks (a waist)"});
+    v.field("passive_joints", p.passive_joints, {.unit = "-", .doc = "joints without an actuator (passive ankles): the WBDC gives them zero torque"});
     v.field("held_joints", p.held_joints, {.unit = "-", .doc = "joints held at their start angle throughout (facts: humanoids' arms and neck)"});
     v.field("body_height", p.body_height, {.unit = "m", .doc = "base height target after the lift-up (facts: 0.89)", .min = 0.0, .max = 5.0, .min_exclusive = true});
     v.field("foot_frame_height", p.foot_frame_height, {.unit = "m", .doc = "foot frame above the ground, sole flat", .min = 0.0, .max = 1.0});

@@ -32,9 +32,12 @@ int positionIn(const std::vector<int>& joints, int joint) {
   return static_cast<int>(it - joints.begin());
 }
 
-WbdcParams withGains(WbdcParams wbdc, const model::Model& model, const TaskGains& gains) {
-  wbdc.kp = Eigen::VectorXd::Constant(model.nj, gains.kp);
-  wbdc.kd = Eigen::VectorXd::Constant(model.nj, gains.kd);
+// The WBDC's parameters: the stance gains to start with, and the passive joints by index.
+WbdcParams wbdcParams(const WalkingControllerParams& params, const model::Model& model) {
+  WbdcParams wbdc = params.wbdc;
+  wbdc.kp = Eigen::VectorXd::Constant(model.nj, params.gains.stance.kp);
+  wbdc.kd = Eigen::VectorXd::Constant(model.nj, params.gains.stance.kd);
+  for (const std::string& name : params.passive_joints) wbdc.passive_joints.push_back(model.jointIndex(name));
   return wbdc;
 }
 
@@ -53,7 +56,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
       sm_(params.state_machine),
       kinematics_(model, params.biped, params.kinematics),
       leg_ik_(model, params.biped, params.leg_ik),
-      wbdc_(model, withGains(params.wbdc, model, params.gains.stance), 2),
+      wbdc_(model, wbdcParams(params, model), 2),
       safety_(params.limits, params.safety),
       biped_(resolve(model, params.biped)),
       planner_(params.planner),

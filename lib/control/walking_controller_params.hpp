@@ -78,6 +78,11 @@ struct WalkingControllerParams {
   // not move them (no posture task depends on them), and without a hold
   // their q_d would follow the measured angle. None on Mercury.
   std::vector<std::string> held_joints;
+  // Actuated joints of the model that have no actuator on the robot (a
+  // humanoid's passive ankles, paper Sec. III-D): the WBDC gives them zero
+  // torque (WbdcParams::passive_joints). None on Mercury, whose ankles are
+  // not in its model.
+  std::vector<std::string> passive_joints;
   double body_height = 0.89;  // m, base height target after lift-up [facts]
   // m, how far the foot frame sits above the ground with the sole flat (the
   // ground height the controller's targets use is the stance foot's frame

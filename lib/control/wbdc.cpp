@@ -23,8 +23,9 @@ const char* to_string(WbdcStatus status) {
 }
 
 namespace {
-constexpr int kBaseDofs = 6;  // S_f selects these rows of the dynamics
+constexpr int kBaseDofs = 6;  // S_f selects these rows of the dynamics, and the passive joints'
 const Eigen::Matrix3d kWorldAxes = Eigen::Matrix3d::Identity();
+int equalityRows(const WbdcParams& params) { return kBaseDofs + static_cast<int>(params.passive_joints.size()); }
 }
 
 Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
@@ -34,7 +35,8 @@ Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
       max_contacts_(max_contacts),
       nv_(model.nv),
       nj_(model.nj),
-      solver_({6 * max_contacts + model.nv, kBaseDofs, kSurfaceContactRows * max_contacts}) {
+      me_(equalityRows(params_)),
+      solver_({6 * max_contacts + model.nv, equalityRows(params_), kSurfaceContactRows * max_contacts}) {
   if (params_.kp.size() != nj_ || params_.kd.size() != nj_) {
     throw std::invalid_argument("WbdcParams: kp and kd need " + std::to_string(nj_) +
                                 " entries (one per actuated joint)");
@@ -51,15 +53,17 @@ Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
   Lambda_inv_.setZero(max_rows, max_rows);
   Jc_bar_.setZero(nv_, max_rows);
   Nc_.setZero(nv_, nv_);
-  ANc_.setZero(kBaseDofs, nv_);
+  for (int j : params_.passive_joints)
+    if (j < 0 || j >= nj_) throw std::invalid_argument("WbdcParams: passive joint index out of range");
+  ANc_.setZero(me_, nv_);
   qdd_cmd_.setZero(nv_);
   qdd0_.setZero(nv_);
   tmp_nv_.setZero(nv_);
   tmp_c_.setZero(max_rows);
   G_.setZero(n, n);
   g_.setZero(n);
-  CE_.setZero(kBaseDofs, n);
-  ce_.setZero(kBaseDofs);
+  CE_.setZero(me_, n);
+  ce_.setZero(me_);
   CI_.setZero(mi, n);
   ci_.setZero(mi);
   U_.setZero(kSurfaceContactRows, 6);
@@ -203,11 +207,18 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
   g_.head(n).setZero();
   // S_f (A (qdd0 + N_c rho) + b + g - Jc' F) = 0:
   //   [-S_f Jc' | S_f A N_c] x = -S_f (A qdd0 + b + g).
-  ANc_.noalias() = A_.topRows(kBaseDofs) * Nc_;
-  CE_.leftCols(nf) = -Jc.leftCols(kBaseDofs).transpose();
-  CE_.middleCols(nf, nv) = ANc_;
-  ce_ = -h_.head(kBaseDofs);
-  ce_.noalias() -= A_.topRows(kBaseDofs) * qdd0_;
+  // A passive joint's row of Eq. 10 equals zero the same way (its torque is 0).
+  ANc_.topRows(kBaseDofs).noalias() = A_.topRows(kBaseDofs) * Nc_;
+  CE_.topLeftCorner(kBaseDofs, nf) = -Jc.leftCols(kBaseDofs).transpose();
+  ce_.head(kBaseDofs) = -h_.head(kBaseDofs);
+  ce_.head(kBaseDofs).noalias() -= A_.topRows(kBaseDofs) * qdd0_;
+  for (int i = kBaseDofs; i < me_; ++i) {
+    const int row = kBaseDofs + params_.passive_joints[static_cast<std::size_t>(i - kBaseDofs)];
+    ANc_.row(i).noalias() = A_.row(row) * Nc_;
+    CE_.row(i).head(nf) = -Jc.col(row).transpose();
+    ce_(i) = -h_(row) - A_.row(row).dot(qdd0_);
+  }
+  CE_.block(0, nf, me_, nv) = ANc_;
 
   const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
                                       CI_.topLeftCorner(ni_, n), ci_.head(ni_));
@@ -228,14 +239,14 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
   tmp_nv_ = h_;
   tmp_nv_.noalias() += A_ * s.qdd_;
   tmp_nv_.noalias() -= Jc.transpose() * s.forces_.head(nf);
-  s.tau_ = tmp_nv_.tail(nj_);
+  s.tau_ = tmp_nv_.tail(nj_);  // 0 on the passive joints, by the equality
   result.solution = &solution_;
   return result;
 }
 
 WbdcQpView Wbdc::last_qp() const {
   const int n = nf_ + nv_;
-  return {G_.topLeftCorner(n, n), g_.head(n), CE_.topLeftCorner(kBaseDofs, n), ce_.head(kBaseDofs),
+  return {G_.topLeftCorner(n, n), g_.head(n), CE_.topLeftCorner(me_, n), ce_.head(me_),
           CI_.topLeftCorner(ni_, n), ci_.head(ni_)};
 }
 

@@ -118,7 +118,8 @@ class Wbdc {
   Eigen::MatrixXd Lambda_inv_; // Jc A^-1 Jc'
   Eigen::MatrixXd Jc_bar_;     // nv x max rows
   Eigen::MatrixXd Nc_;         // nv x nv
-  Eigen::MatrixXd ANc_;        // 6 x nv: S_f A N_c
+  int me_ = 6;                 // equality rows: the floating base, then the passive joints
+  Eigen::MatrixXd ANc_;        // me x nv: S_f A N_c
   Eigen::VectorXd qdd_cmd_, qdd0_, tmp_nv_, tmp_c_;
   Eigen::MatrixXd G_, CE_, CI_, U_;
   Eigen::VectorXd g_, ce_, ci_, u_;

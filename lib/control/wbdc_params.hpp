@@ -4,6 +4,7 @@
 // (shared/reference/original-implementation-facts.md, "WBDC").
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace pab::control {
 
@@ -47,6 +48,12 @@ struct WbdcParams {
   // Kd 10-15; transition Kp 200-300, Kd 5-10.
   Eigen::VectorXd kp;
   Eigen::VectorXd kd;
+  // Actuated-joint indices without an actuator (a humanoid's passive ankles,
+  // paper Sec. III-D): their rows join S_f's floating-base rows in the
+  // equality of Eq. 9-10, so the QP finds contact forces for which these
+  // joints need no torque, and Eq. 10 gives them none. Empty on Mercury,
+  // whose passive ankles are not in the controller's model.
+  std::vector<int> passive_joints;
 };
 
 }  // namespace pab::control

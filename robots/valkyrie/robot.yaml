@@ -53,6 +53,9 @@ controller:
   # facts: "Stance IK also controls pelvis and torso roll/pitch"; torso yaw has
   # no task, so it is held with the arms and neck ("hold their initial joint positions").
   torso_joints: [torsoPitch, torsoRoll]
+  # Paper Sec. III-D: the ankles have no actuator (the simulator's damped
+  # ankles below), so the WBDC plans contact forces that need no ankle torque.
+  passive_joints: [leftAnklePitch, leftAnkleRoll, rightAnklePitch, rightAnkleRoll]
   held_joints: [torsoYaw, leftShoulderPitch, leftShoulderRoll, leftShoulderYaw, leftElbowPitch, leftForearmYaw,
                 lowerNeckPitch, neckYaw, upperNeckPitch,
                 rightShoulderPitch, rightShoulderRoll, rightShoulderYaw, rightElbowPitch, rightForearmYaw]
@@ -82,7 +85,7 @@ controller:
     threshold: 1.0e-7         # [-] as single support
     orientation_tolerance: 1.0e-6  # [rad] chosen: 2e-7 m at a toe 0.2 m from the ankle
   swing_targets:
-    landing_offset_x: 0.0     # [m] chosen: under the pelvis (Mercury's -0.07 is its CoM offset)
+    landing_offset_x: 0.033   # [m] chosen: under the CoM, as the start posture
     landing_offset_y: 0.14    # [m] chosen: the hip-yaw joints' 0.1016 plus the knee's 0.036 (URDF)
     swing_height: 0.1         # [m] facts (Mercury's)
   swing_adjustment:           # Eq. 31 per radian (facts: -3.0 / -4.0 on quaternion parts)
@@ -110,7 +113,7 @@ controller:
   first_swing: right
   start_posture:
     leg_height: 0.882         # [m] chosen: 0.08 m below the walking height (1.05 - 0.088 - 0.08)
-    foot_x: 0.0               # [m] chosen: under the pelvis
+    foot_x: 0.033             # [m] chosen: under the model's CoM, 0.033 m ahead of the pelvis when standing (as Mercury's)
     foot_y: 0.14              # [m] the default landing offset
     joints:                   # chosen: arms hanging beside the body, elbows bent
       - {joint: leftShoulderRoll, position: -1.2}
@@ -163,6 +166,9 @@ sim:
   ankles:
     mode: damped              # paper Sec. III-D: damping only, URDF values (facts: 0.1 pitch, 0.3 roll)
     joints: [leftAnklePitch, leftAnkleRoll, rightAnklePitch, rightAnkleRoll]
+    # [N m/rad] 0: the paper's damping only. (10, a spring-loaded passive ankle
+    # as Mercury's, keeps the swing foot level: README "Valkyrie and Atlas".)
+    damped_stiffness: 0.0
   actuators:
     mode: joint_torque        # no SEAs in the paper's humanoid simulation; URDF effort limits
     gear_ratio: 1.0           # [-] no transmission to model: the motor encoder reads the joint

@@ -1,0 +1,106 @@
+// WBDC with passive joints (WbdcParams::passive_joints; paper Sec. III-D:
+// Valkyrie's ankles without actuators) on Valkyrie's URDF with 6-D surface
+// contacts: the passive joints' torque from Eq. 10 is zero because their rows
+// are in the equality, checked against the equations of motion evaluated by
+// RNEA (not the CRBA the WBDC uses); the contacts hold; and without the
+// option the same problem does ask torque of those joints.
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "control/wbdc.hpp"
+#include "model/configuration.hpp"
+#include "model/jacobians.hpp"
+#include "model/kinematics.hpp"
+#include "model/rnea.hpp"
+#include "model/urdf_loader.hpp"
+
+namespace pab::control {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+const char* kAnkles[] = {"leftAnklePitch", "leftAnkleRoll", "rightAnklePitch", "rightAnkleRoll"};
+
+struct Problem {
+  model::Model model = model::loadUrdf(PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf", {});
+  VectorXd q, v, q_d, v_d, a_d;
+  std::vector<WbdcContact> contacts;
+  WbdcParams params;
+
+  explicit Problem(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    q = model::neutralConfiguration(model);
+    q[2] = 1.0;
+    // Knees bent, ankles and hips to match: a crouched stance.
+    for (const char* side : {"left", "right"}) {
+      q[model.configurationIndex(std::string(side) + "HipPitch")] = -0.4;
+      q[model.configurationIndex(std::string(side) + "KneePitch")] = 0.8;
+      q[model.configurationIndex(std::string(side) + "AnklePitch")] = -0.4;
+    }
+    v = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * u(rng); });
+    q_d = q;
+    for (int j = 0; j < model.nj; ++j) q_d[7 + j] += 0.05 * u(rng);
+    v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * u(rng); });
+    a_d = VectorXd::NullaryExpr(model.nv, [&] { return 1.0 * u(rng); });
+    contacts = {{model.frameIndex("rightFoot"), ContactType::kSurface, 3000.0},
+                {model.frameIndex("leftFoot"), ContactType::kSurface, 3000.0}};
+    params.kp = VectorXd::Constant(model.nj, 700.0);  // facts: Valkyrie Kp 700, Kd 40
+    params.kd = VectorXd::Constant(model.nj, 40.0);
+    params.relaxation_weight = 1000.0;  // facts: Valkyrie's task weight
+  }
+  WbdcInput input() const { return WbdcInput{q, v, q_d, v_d, a_d, contacts}; }
+};
+
+// [0; tau] - (A qdd + b + g - Jc' F) by RNEA and the model's frame Jacobians.
+VectorXd residual(const Problem& p, const WbdcSolution& s) {
+  model::Data data(p.model);
+  model::forwardKinematics(p.model, data, p.q, p.v);
+  VectorXd generalized = model::rnea(p.model, data, p.q, p.v, s.qdd());
+  for (std::size_t c = 0; c < p.contacts.size(); ++c) {
+    MatrixXd J(6, p.model.nv);
+    model::frameJacobian(p.model, data, p.contacts[c].frame, J);
+    generalized -= J.transpose() * s.forces().segment<6>(6 * static_cast<Eigen::Index>(c));
+  }
+  VectorXd expected = VectorXd::Zero(p.model.nv);
+  expected.tail(p.model.nj) = s.tau();
+  return expected - generalized;
+}
+
+TEST(WbdcPassiveJoints, PassiveAnklesGetNoTorqueAndTheDynamicsHold) {
+  for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
+    Problem p(seed);
+    for (const char* ankle : kAnkles) p.params.passive_joints.push_back(p.model.jointIndex(ankle));
+    Wbdc wbdc(p.model, p.params, 2);
+    const WbdcResult r = wbdc.step(p.input());
+    ASSERT_TRUE(r.ok()) << "seed " << seed;
+    for (const char* ankle : kAnkles)
+      EXPECT_NEAR(r.solution->tau()[p.model.jointIndex(ankle)], 0.0, 1e-6) << ankle << ", seed " << seed;
+    // Eq. 10 by a second algorithm: the base rows vanish, the joint rows are tau.
+    EXPECT_LT(residual(p, *r.solution).lpNorm<Eigen::Infinity>(), 1e-6) << "seed " << seed;
+  }
+}
+
+TEST(WbdcPassiveJoints, WithoutTheOptionTheAnklesCarryTorque) {
+  Problem p(1);
+  Wbdc wbdc(p.model, p.params, 2);
+  const WbdcResult r = wbdc.step(p.input());
+  ASSERT_TRUE(r.ok());
+  double largest = 0.0;
+  for (const char* ankle : kAnkles) largest = std::max(largest, std::abs(r.solution->tau()[p.model.jointIndex(ankle)]));
+  EXPECT_GT(largest, 1.0);  // N m: the equality is what makes them zero
+  EXPECT_LT(residual(p, *r.solution).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+TEST(WbdcPassiveJoints, AnIndexOutsideTheJointsIsRefused) {
+  Problem p(1);
+  p.params.passive_joints = {p.model.nj};
+  EXPECT_THROW(Wbdc(p.model, p.params, 2), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pab::control
