@@ -112,19 +112,13 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
   }
   leg_scratch_.setZero();  // scratch again: the start posture is stored in q_start_posture_
   for (const std::string& name : params.held_joints) held_.push_back(model.jointIndex(name));
-  q_cmd_.setZero(nj);
-  qdot_cmd_.setZero(nj);
-  qddot_cmd_.setZero(nj);
 }
 
 void WalkingController::holdJoints() {
-  q_cmd_ = kinematics_.qDesired();
-  qdot_cmd_ = kinematics_.qdotDesired();
-  qddot_cmd_ = kinematics_.qddotDesired();
   for (int j : held_) {
-    q_cmd_[j] = q_start_posture_[7 + j];
-    qdot_cmd_[j] = 0.0;
-    qddot_cmd_[j] = 0.0;
+    q_des_full_[7 + j] = q_start_posture_[7 + j];
+    v_des_full_[6 + j] = 0.0;
+    a_des_full_[6 + j] = 0.0;
   }
 }
 
@@ -298,14 +292,14 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     step_completed_ = true;
   }
 
-  holdJoints();
   // WBDC: joint tasks on every joint, the base rows only make the QP solvable.
   q_des_full_.head<7>() = state.q.head<7>();
-  q_des_full_.tail(nj) = q_cmd_;
+  q_des_full_.tail(nj) = kinematics_.qDesired();
   v_des_full_.head<6>().setZero();
-  v_des_full_.tail(nj) = qdot_cmd_;
+  v_des_full_.tail(nj) = kinematics_.qdotDesired();
   a_des_full_.head<6>().setZero();
-  a_des_full_.tail(nj) = qddot_cmd_;
+  a_des_full_.tail(nj) = kinematics_.qddotDesired();
+  holdJoints();
   fillGains(out);
   int contact_count = 0;
   for (Side s : kSides) {
@@ -325,8 +319,9 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   }
   wbdc_solution_ = result.solution;
   const CheckedJointCommand& c =
-      result.ok() ? safety_.filter(q_cmd_, qdot_cmd_, result.solution->tau(), true, q_joints, v_joints)
-                  : safety_.filter(q_cmd_, qdot_cmd_, zero_nj_, false, q_joints, v_joints);
+      result.ok() ? safety_.filter(q_des_full_.tail(nj), v_des_full_.tail(nj), result.solution->tau(), true, q_joints,
+                                   v_joints)
+                  : safety_.filter(q_des_full_.tail(nj), v_des_full_.tail(nj), zero_nj_, false, q_joints, v_joints);
   command_.q_desired = c.q();
   command_.qdot_desired = c.qdot();
   command_.tau_feedforward = c.tau();

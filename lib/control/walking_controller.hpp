@@ -99,7 +99,7 @@ class WalkingController {
   double expectedSwingDuration() const { return expected_swing_duration_; }
 
  private:
-  // q_cmd_ etc. from the kinematics controller, the held joints overwritten.
+  // The held joints' desired state in q_des_full_ etc.: their start angle, at rest.
   void holdJoints();
   void startSwing(const estimation::RobotState& state, const StateMachineOutput& out);
   void planLanding(const estimation::RobotState& state, const StateMachineOutput& out);
@@ -141,9 +141,6 @@ class WalkingController {
   Eigen::VectorXd q_des_full_, v_des_full_, a_des_full_;  // nq, nv, nv
   Eigen::VectorXd kp_, kd_;          // nj
   std::vector<int> held_;            // actuated indices of params.held_joints
-  // The kinematics controller's q_d, qdot_d, qddot_d with the held joints at
-  // their start posture (holdJoints), what the WBDC and the servo track.
-  Eigen::VectorXd q_cmd_, qdot_cmd_, qddot_cmd_;
   Eigen::VectorXd zero_nj_;
   std::array<WbdcContact, 2> contacts_{};
   const WbdcSolution* wbdc_solution_ = nullptr;

@@ -18,6 +18,10 @@ namespace pab::runner {
 
 struct Experiment;
 
+// s, generous upper bound of one step (facts' script: 0.40 s): a run of N
+// steps ends by release_time + N * this at the latest.
+inline constexpr double kStepTimeBound = 0.5;
+
 struct ClosedLoopSetup {
   LoadedRobot robot;
   control::WalkingControllerParams controller;

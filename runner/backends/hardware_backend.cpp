@@ -8,6 +8,7 @@
 
 #include "backends/closed_loop_setup.hpp"
 #include "backends/hardware_link.hpp"
+#include "backends/sim_seed_stats.hpp"
 #include "control/fall_detector.hpp"
 #include "control/step_metrics.hpp"
 #include "control/walking_controller.hpp"
@@ -18,16 +19,6 @@
 namespace pab::runner {
 
 namespace {
-
-// s, generous upper bound of one step (facts' script: 0.40 s), as backend sim.
-constexpr double kStepTimeBound = 0.5;
-
-double quantileOf(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  const std::size_t i = std::min(values.size() - 1, static_cast<std::size_t>(q * static_cast<double>(values.size())));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(i), values.end());
-  return values[i];
-}
 
 // The robot's packet shape: its actuated joints, and the MoCap LEDs the
 // estimator reads (robot.yaml sim.mocap.leds, or the URDF frames matching the
@@ -164,8 +155,8 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
                                              controller.qpCounts().singular_contact));
   // The control tick (estimator + controller) on this machine: on a robot it
   // must stay inside the control period.
-  m.set("tick_median_us", quantileOf(tick_us, 0.5));
-  m.set("tick_p99_us", quantileOf(tick_us, 0.99));
+  m.set("tick_median_us", quantile(tick_us, 0.5));
+  m.set("tick_p99_us", quantile(tick_us, 0.99));
   const LinkStats& ls = link.stats();
   m.set("link_lost", link_lost ? 1.0 : 0.0);
   m.set("link_lost_time", link_lost_time);

@@ -101,15 +101,7 @@ void HardwareLink::connect() {
 void HardwareLink::read(SensorData& sensors) {
   if (has_pending_) {
     has_pending_ = false;
-    sensors.time = pending_.time;
-    sensors.motor_position = pending_.motor_position;
-    sensors.motor_velocity = pending_.motor_velocity;
-    sensors.joint_position = pending_.joint_position;
-    sensors.spring_deflection = pending_.spring_deflection;
-    sensors.imu = pending_.imu;
-    sensors.foot_contact = pending_.foot_contact;
-    for (std::size_t i = 0; i < sensors.leds.size(); ++i) sensors.leds[i] = pending_.leds[i];
-    sensors.mocap_time = pending_.mocap_time;
+    sensors = pending_;  // same sizes: no allocation
     return;
   }
   if (!receiveNext(sensors, params_.timeout))

@@ -31,13 +31,6 @@
 
 namespace pab::runner {
 
-namespace {
-
-// s, generous upper bound of one step (facts' script: 0.40 s) for the time limit.
-constexpr double kStepTimeBound = 0.5;
-
-}  // namespace
-
 struct SimStepBackend::Setup {
   Experiment experiment;
   LoadedRobot robot;

@@ -63,79 +63,6 @@ void checkSimSection(const LoadedRobot& robot, const SimBackendParams& params) {
   throw InputError(simKeyLocation(robot, problem).value_or(robot.where("sim")), "robot file: " + problem);
 }
 
-// The robot file's controller section drives joints and feet by name: they
-// have to be the robot's actuated joints and feet, and every per-joint vector
-// one entry per actuated joint. Errors point at the controller key when the
-// file sets it, else at the key it disagrees with.
-void checkControllerSection(const LoadedRobot& robot) {
-  const control::WalkingControllerParams& c = robot.config.controller.params;
-  const std::vector<std::string>& joints = robot.config.actuated_joints;
-  const char* side[] = {"right", "left"};
-  for (std::size_t s = 0; s < 2; ++s) {
-    const control::LegDefinition& leg = c.biped.legs[s];
-    const std::string key = std::string("controller.") + side[s] + "_leg";
-    const SourceLocation leg_at = robot.origins.contains(key + ".joints") ? robot.where(key + ".joints")
-                                                                          : robot.where("actuated_joints");
-    for (const std::string& joint : leg.joints)
-      if (std::find(joints.begin(), joints.end(), joint) == joints.end())
-        throw InputError(leg_at, "backend sim: the controller's " + std::string(side[s]) + " leg drives joint '" + joint +
-                                     "', which actuated_joints does not list");
-    for (const std::string* named : {&leg.abduction_joint, &leg.hip_joint})
-      if (std::find(leg.joints.begin(), leg.joints.end(), *named) == leg.joints.end())
-        throw InputError(robot.where(key + (named == &leg.abduction_joint ? ".abduction" : ".hip")),
-                         "backend sim: Eq. 31 joint '" + *named + "' is not one of the " + side[s] + " leg's joints");
-    if (robot.config.feet[s] != leg.foot.frame)
-      throw InputError(robot.origins.contains(key + ".foot") ? robot.where(key + ".foot")
-                                                             : robot.where("feet[" + std::to_string(s) + "]"),
-                       std::string("backend sim: the controller has its ") + side[s] + " foot at '" + leg.foot.frame +
-                           "', not '" + robot.config.feet[s] + "' (feet are right, left)");
-  }
-  // Every actuated joint has one role: a leg's, held at its start angle, or
-  // moved by the stance IK's posture tasks (a humanoid's waist).
-  std::vector<std::string> roles(joints.size());
-  const auto claim = [&](const std::string& joint, const std::string& role, const SourceLocation& where) {
-    const auto it = std::find(joints.begin(), joints.end(), joint);
-    if (it == joints.end())
-      throw InputError(where, role + " names joint '" + joint + "', which actuated_joints does not list");
-    std::string& taken = roles[static_cast<std::size_t>(it - joints.begin())];
-    if (!taken.empty() && taken != role)
-      throw InputError(where, "joint '" + joint + "' is in " + taken + " and in " + role + ": one role per joint");
-    taken = role;
-  };
-  for (std::size_t s = 0; s < 2; ++s)
-    for (const std::string& joint : c.biped.legs[s].joints)
-      claim(joint, std::string("controller.") + side[s] + "_leg", robot.where(std::string("controller.") + side[s] + "_leg"));
-  for (const std::string& joint : c.held_joints)
-    claim(joint, "controller.held_joints", robot.where("controller.held_joints"));
-  for (const std::string& joint : robot.config.controller.torso_joints)
-    claim(joint, "controller.torso_joints", robot.where("controller.torso_joints"));
-  for (std::size_t i = 0; i < joints.size(); ++i)
-    if (roles[i].empty())
-      throw InputError(robot.where("actuated_joints"),
-                       "actuated joint '" + joints[i] + "' has no role in the controller: list it in a leg, in "
-                       "controller.held_joints or in controller.torso_joints");
-  for (const control::JointPosition& start : c.start.joints) {
-    const auto it = std::find(joints.begin(), joints.end(), start.joint);
-    if (it == joints.end() || roles[static_cast<std::size_t>(it - joints.begin())].ends_with("_leg"))
-      throw InputError(robot.where("controller.start_posture.joints"),
-                       "controller.start_posture.joints names '" + start.joint +
-                           "': it must be an actuated joint outside the legs (the leg IK places the legs)");
-  }
-  const std::pair<const char*, const Eigen::VectorXd*> limits[] = {
-      {"position_min", &c.limits.position_min}, {"position_max", &c.limits.position_max},
-      {"torque_min", &c.limits.torque_min}, {"torque_max", &c.limits.torque_max}};
-  for (const auto& [name, vector] : limits)
-    if (static_cast<std::size_t>(vector->size()) != joints.size())
-      throw InputError(robot.where(std::string("controller.joint_limits.") + name),
-                       "controller.joint_limits." + std::string(name) + " has " + std::to_string(vector->size()) +
-                           " entries, one per actuated joint (" + std::to_string(joints.size()) + ") expected");
-  for (Eigen::Index i = 0; i < c.limits.position_min.size(); ++i)
-    if (!(c.limits.position_min[i] < c.limits.position_max[i]) || !(c.limits.torque_min[i] < c.limits.torque_max[i]))
-      throw InputError(robot.where("controller.joint_limits"),
-                       "controller.joint_limits: joint '" + joints[static_cast<std::size_t>(i)] +
-                           "' needs min < max for position and torque");
-}
-
 // Each foot carries the simulator's ground contact: a <collision> box.
 void checkFootBoxes(const LoadedRobot& robot, const sim::RobotDescription& description) {
   for (std::size_t i = 0; i < robot.config.feet.size(); ++i) {
@@ -194,7 +121,85 @@ void checkTerrain(const SimTerrainConfig& terrain, const std::map<std::string, S
 
 }  // namespace
 
-void checkRobotController(const LoadedRobot& robot) { checkControllerSection(robot); }
+// The robot file's controller section drives joints and feet by name: they
+// have to be the robot's actuated joints and feet, and every per-joint vector
+// one entry per actuated joint. Errors point at the controller key when the
+// file sets it, else at the key it disagrees with.
+void checkRobotController(const LoadedRobot& robot) {
+  const control::WalkingControllerParams& c = robot.config.controller.params;
+  const std::vector<std::string>& joints = robot.config.actuated_joints;
+  const char* side[] = {"right", "left"};
+  for (std::size_t s = 0; s < 2; ++s) {
+    const control::LegDefinition& leg = c.biped.legs[s];
+    const std::string key = std::string("controller.") + side[s] + "_leg";
+    const SourceLocation leg_at = robot.origins.contains(key + ".joints") ? robot.where(key + ".joints")
+                                                                          : robot.where("actuated_joints");
+    for (const std::string& joint : leg.joints)
+      if (std::find(joints.begin(), joints.end(), joint) == joints.end())
+        throw InputError(leg_at, "the controller's " + std::string(side[s]) + " leg drives joint '" + joint +
+                                     "', which actuated_joints does not list");
+    for (const std::string* named : {&leg.abduction_joint, &leg.hip_joint})
+      if (std::find(leg.joints.begin(), leg.joints.end(), *named) == leg.joints.end())
+        throw InputError(robot.where(key + (named == &leg.abduction_joint ? ".abduction" : ".hip")),
+                         "Eq. 31 joint '" + *named + "' is not one of the " + side[s] + " leg's joints");
+    if (robot.config.feet[s] != leg.foot.frame)
+      throw InputError(robot.origins.contains(key + ".foot") ? robot.where(key + ".foot")
+                                                             : robot.where("feet[" + std::to_string(s) + "]"),
+                       std::string("the controller has its ") + side[s] + " foot at '" + leg.foot.frame +
+                           "', not '" + robot.config.feet[s] + "' (feet are right, left)");
+  }
+  // Every actuated joint has one role: a leg's, held at its start angle, or
+  // moved by the stance IK's posture tasks (a humanoid's waist).
+  std::vector<std::string> roles(joints.size());
+  const auto claim = [&](const std::string& joint, const std::string& role, const SourceLocation& where) {
+    const auto it = std::find(joints.begin(), joints.end(), joint);
+    if (it == joints.end())
+      throw InputError(where, role + " names joint '" + joint + "', which actuated_joints does not list");
+    std::string& taken = roles[static_cast<std::size_t>(it - joints.begin())];
+    if (!taken.empty() && taken != role)
+      throw InputError(where, "joint '" + joint + "' is in " + taken + " and in " + role + ": one role per joint");
+    taken = role;
+  };
+  for (std::size_t s = 0; s < 2; ++s)
+    for (const std::string& joint : c.biped.legs[s].joints)
+      claim(joint, std::string("controller.") + side[s] + "_leg", robot.where(std::string("controller.") + side[s] + "_leg"));
+  for (const std::string& joint : c.held_joints)
+    claim(joint, "controller.held_joints", robot.where("controller.held_joints"));
+  for (const std::string& joint : robot.config.controller.torso_joints)
+    claim(joint, "controller.torso_joints", robot.where("controller.torso_joints"));
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    if (roles[i].empty())
+      throw InputError(robot.where("actuated_joints"),
+                       "actuated joint '" + joints[i] + "' has no role in the controller: list it in a leg, in "
+                       "controller.held_joints or in controller.torso_joints");
+  for (const std::string& joint : c.passive_joints) {
+    const auto it = std::find(joints.begin(), joints.end(), joint);
+    if (it == joints.end() || !roles[static_cast<std::size_t>(it - joints.begin())].ends_with("_leg"))
+      throw InputError(robot.where("controller.passive_joints"),
+                       "controller.passive_joints names '" + joint + "': it must be a leg joint (a passive ankle)");
+  }
+  for (const control::JointPosition& start : c.start.joints) {
+    const auto it = std::find(joints.begin(), joints.end(), start.joint);
+    if (it == joints.end() || roles[static_cast<std::size_t>(it - joints.begin())].ends_with("_leg"))
+      throw InputError(robot.where("controller.start_posture.joints"),
+                       "controller.start_posture.joints names '" + start.joint +
+                           "': it must be an actuated joint outside the legs (the leg IK places the legs)");
+  }
+  const std::pair<const char*, const Eigen::VectorXd*> limits[] = {
+      {"position_min", &c.limits.position_min}, {"position_max", &c.limits.position_max},
+      {"torque_min", &c.limits.torque_min}, {"torque_max", &c.limits.torque_max}};
+  for (const auto& [name, vector] : limits)
+    if (static_cast<std::size_t>(vector->size()) != joints.size())
+      throw InputError(robot.where(std::string("controller.joint_limits.") + name),
+                       "controller.joint_limits." + std::string(name) + " has " + std::to_string(vector->size()) +
+                           " entries, one per actuated joint (" + std::to_string(joints.size()) + ") expected");
+  for (Eigen::Index i = 0; i < c.limits.position_min.size(); ++i)
+    if (!(c.limits.position_min[i] < c.limits.position_max[i]) || !(c.limits.torque_min[i] < c.limits.torque_max[i]))
+      throw InputError(robot.where("controller.joint_limits"),
+                       "controller.joint_limits: joint '" + joints[static_cast<std::size_t>(i)] +
+                           "' needs min < max for position and torque");
+}
+
 
 SimBackendParams simBackendParams(const RobotConfig& robot) {
   SimBackendParams p;
@@ -230,7 +235,7 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
                            const std::map<std::string, SourceLocation>& origins) {
   const SimBackendParams params = simBackendParams(robot.config);
   checkSimSection(robot, params);
-  checkControllerSection(robot);
+  checkRobotController(robot);
   checkSkipSteps(experiment, origins);
   checkTerrain(experiment.sim.terrain, origins);
 

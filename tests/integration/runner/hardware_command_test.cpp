@@ -186,8 +186,7 @@ TEST_F(HardwareCommand, SilentRobotFailsBeforeAnythingIsWritten) {
   EXPECT_NE(r.err.find("pab bridge"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "hw"));
   EXPECT_FALSE(fs::exists(dir_ / "results"));
-  std::uint8_t buffer[64];
-  EXPECT_GT(silent.drain() + static_cast<int>(silent.receive(buffer, 0.0) > 0), 0);  // it did say hello
+  EXPECT_GT(silent.drain(), 0);  // it did say hello
 }
 
 // The bridge's watchdog: a controller that says hello and then goes silent

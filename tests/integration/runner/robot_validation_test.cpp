@@ -187,6 +187,18 @@ TEST_F(RobotValidation, FeetOtherThanTheControllersForBackendSim) {
   expectRefused(r, "bot/robot.yaml:4:8", {"right foot at 'r_foot'", "not 'l_foot'"});
 }
 
+// Every actuated joint has one role in the controller (a leg, held_joints or
+// torso_joints), and passive_joints are leg joints.
+TEST_F(RobotValidation, JointsWithoutOrWithTwoControllerRolesForBackendSim) {
+  const std::string legs = "controller:\n  right_leg:\n    joints: [r_abduction, r_hip]\n";
+  expectRefused(run(std::string(kRobot) + legs, urdf_), "bot/robot.yaml:3:18",
+                {"actuated joint 'r_knee' has no role", "controller.held_joints"});
+  expectRefused(run(std::string(kRobot) + "controller:\n  held_joints: [r_knee]\n", urdf_), "bot/robot.yaml:6:16",
+                {"joint 'r_knee' is in controller.right_leg and in controller.held_joints"});
+  expectRefused(run(std::string(kRobot) + "controller:\n  passive_joints: [r_kne]\n", urdf_), "bot/robot.yaml:6:19",
+                {"controller.passive_joints names 'r_kne'", "a leg joint"});
+}
+
 TEST_F(RobotValidation, FootWithoutACollisionBoxForBackendSim) {
   const std::string box = "<collision><origin xyz=\"0 0 -0.018\"/><geometry><box size=\"0.2 0.01 0.01\"/></geometry></collision>";
   const std::size_t foot = urdf_.find("<link name=\"r_foot\">");

@@ -1,13 +1,16 @@
 // Simulator::step allocates nothing after construction: neither C++ (global
-// operator new replaced here) nor ODE (its allocator hooks counted). The run
-// makes and breaks contacts: Mercury with passive ankles and SEAs drops onto
-// the ground and tips over.
+// operator new replaced here) nor ODE (its allocator hooks counted). The runs
+// make and break contacts: Mercury with passive ankles and SEAs drops onto
+// the ground and tips over; so does Valkyrie (28 hinges, damped ankles, joint
+// torques, 8 contact points on its soles), whose larger world must fit the
+// step memory ODE reserves once (sim/ode_robot.cpp).
 
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
 #include <atomic>
 #include <cstdlib>
+#include <functional>
 #include <new>
 
 #include "sim_test_support.hpp"
@@ -28,32 +31,37 @@ void* odeRealloc(void* ptr, dsizeint, dsizeint size) {
 void odeFree(void* ptr, dsizeint) { std::free(ptr); }
 }  // namespace
 
-void* operator new(std::size_t size) {
+// Not inlined: GCC would otherwise see free() on what its builtin operator
+// new returned (-Wmismatched-new-delete) where this file builds vectors.
+[[gnu::noinline]] void* operator new(std::size_t size) {
   if (g_counting) ++g_new_calls;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace pab::sim {
 namespace {
 
-// Drops Mercury from 6 cm with a sideways push and counts the allocations of
-// 3000 steps after the first; the run lands, so contacts come and go.
-void expectNoAllocationWhileLanding(const SimParams& params) {
+// Drops the robot from base height `base_height` (m, upright, soles above the
+// floor) with a sideways push and the command `fill` sets, and counts the
+// allocations of `steps` steps after the first; the run lands, so contacts
+// come and go.
+void expectNoAllocationWhileLanding(const std::string& urdf, const SimParams& params, double base_height,
+                                    const std::function<void(ActuatorCommand&)>& fill, int steps) {
   dSetAllocHandler(odeAlloc);
   dSetReallocHandler(odeRealloc);
   dSetFreeHandler(odeFree);
-  Simulator sim(test::kMercuryUrdf, params);
+  Simulator sim(urdf, params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
   q(3) = 1.0;
-  q(2) = 1.05;  // soles 6 cm above the floor
+  q(2) = base_height;
   Eigen::VectorXd v = Eigen::VectorXd::Zero(sim.nv());
-  v(0) = 0.3;
+  v(0) = 0.3;  // m/s, sideways push: it lands unevenly
   sim.setState(q, v);
   ActuatorCommand command = sim.makeCommand();
-  command.motor_current << 0.5, -0.5, 1.0, -0.5, 0.5, 1.0;
+  fill(command);
   GroundTruth truth = sim.makeGroundTruth();
   SensorData data;
   data.resize(sim.jointCount(), sim.ledNames().size());
@@ -64,7 +72,7 @@ void expectNoAllocationWhileLanding(const SimParams& params) {
   g_counting = true;
   int contacts_changed = 0;
   bool was_closed = false;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < steps; ++i) {
     sim.step(command);
     sim.groundTruth(truth);
     sim.read(data);
@@ -80,7 +88,14 @@ void expectNoAllocationWhileLanding(const SimParams& params) {
               g_ode_calls.load(), contacts_changed);
 }
 
-TEST(Allocation, StepAllocatesNothingAfterConstruction) { expectNoAllocationWhileLanding(SimParams{}); }
+// Mercury: soles 6 cm above the floor, some current on every motor.
+void expectMercuryNoAllocation(const SimParams& params) {
+  expectNoAllocationWhileLanding(
+      test::kMercuryUrdf, params, 1.05,
+      [](ActuatorCommand& c) { c.motor_current << 0.5, -0.5, 1.0, -0.5, 0.5, 1.0; }, 3000);
+}
+
+TEST(Allocation, StepAllocatesNothingAfterConstruction) { expectMercuryNoAllocation(SimParams{}); }
 
 TEST(Allocation, StepOnTerrainAllocatesNothingAfterConstruction) {
   SimParams params;
@@ -90,7 +105,29 @@ TEST(Allocation, StepOnTerrainAllocatesNothingAfterConstruction) {
   grid->nx = grid->ny = 200;
   grid->top.assign(40000, 0.02);
   params.terrain = grid;
-  expectNoAllocationWhileLanding(params);
+  expectMercuryNoAllocation(params);
+}
+
+// Default world and contacts, the humanoid modes, Valkyrie's frames.
+SimParams valkyrieParams() {
+  SimParams params;
+  params.ankles.mode = AnkleParams::Mode::Damped;
+  params.ankles.joints = {"leftAnklePitch", "leftAnkleRoll", "rightAnklePitch", "rightAnkleRoll"};
+  params.actuators.mode = ActuatorParams::Mode::JointTorque;
+  params.imu.frame = "pelvisMiddleImu_Frame";
+  params.foot_order = {"rightFoot", "leftFoot"};
+  params.model_mismatch.links.clear();
+  params.contact.extra_boxes.clear();
+  params.mocap.occlusions.clear();
+  return params;
+}
+
+TEST(Allocation, ValkyrieStepAllocatesNothingWhileLanding) {
+  // Soles 3 cm above the floor (robot-models.md 2.3: the pelvis 1.171429 m
+  // above them); 5 N m on every joint, dropped on the ankles.
+  expectNoAllocationWhileLanding(
+      PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf", valkyrieParams(), 1.171429 + 0.03,
+      [](ActuatorCommand& c) { c.joint_torque.setConstant(5.0); }, 1000);
 }
 
 }  // namespace
