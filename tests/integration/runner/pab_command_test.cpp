@@ -90,7 +90,7 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
       {"extends.yaml", "extends: nowhere\n", "extends.yaml:1:10: unknown experiment 'nowhere'"},
       {"cycle.yaml", "extends: cycle\n", "cyclic extends"},
       {"backend.yaml", "description: d\nbackend: ode\n", "backend.yaml:2:10: unknown backend 'ode'"},
-      {"robot.yaml", "description: d\nrobot: atlas\n", "robot.yaml:2:8: unknown robot 'atlas'"},
+      {"robot.yaml", "description: d\nrobot: talos\n", "robot.yaml:2:8: unknown robot 'talos'"},
   };
   for (const auto& c : cases) {
     write(c.name, c.text);
