@@ -6,14 +6,31 @@ include(GoogleTest)
 # one gtest binary, its cases discovered into ctest (TIMEOUT per case, default
 # 1500 s). A high COST makes ctest -j start the case first, so a long one does
 # not run alone at the end of a clean clone's first run (no timing data yet).
-function(pab_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT;COST" "SOURCES;DEPENDS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+function(pab_test_target_setup name)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     PAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   pab_target_defaults(${name})
+  target_compile_options(${name} PRIVATE -Winvalid-pch)  # say so if a target cannot use it
+endfunction()
+
+# Every test binary parses GoogleTest and Eigen, which is most of a test
+# file's compile time; they are parsed once, into a precompiled header owned
+# by this never-run binary (built with the same flags as every test, which a
+# shared header needs) and reused by each pab_add_test target.
+add_executable(pab_test_pch ${CMAKE_CURRENT_SOURCE_DIR}/support/pch_owner.cpp)
+pab_test_target_setup(pab_test_pch)
+target_link_libraries(pab_test_pch PRIVATE Eigen3::Eigen)
+target_precompile_headers(pab_test_pch PRIVATE
+  <gtest/gtest.h> <Eigen/Dense> <Eigen/Geometry> <algorithm> <memory> <random> <string> <vector>)
+
+function(pab_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT;COST" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  pab_test_target_setup(${name})
+  target_precompile_headers(${name} REUSE_FROM pab_test_pch)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()

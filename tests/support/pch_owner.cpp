@@ -1,0 +1,1 @@
+// Owner of the tests' precompiled header (tests/CMakeLists.txt); no tests.
