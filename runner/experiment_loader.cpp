@@ -10,6 +10,7 @@
 #include "config/schema.hpp"
 #include "config/yaml_writer.hpp"
 #include "embedded_files.hpp"
+#include "extends_key.hpp"
 
 namespace pab::runner {
 
@@ -91,26 +92,6 @@ Source findParent(const Source& child, const std::string& parent, const SourceLo
   unknownExperiment(parent, where);
 }
 
-// Splits off `extends`; returns the rest of the mapping.
-YAML::Node withoutExtends(const YAML::Node& doc, const std::string& label,
-                          std::optional<std::pair<std::string, SourceLocation>>* extends) {
-  if (!doc.IsMap()) {
-    const std::string path = "the document";
-    config::throwAt({label, path}, doc, "an experiment is a mapping of keys, got " + config::nodeKind(doc));
-  }
-  YAML::Node rest(YAML::NodeType::Map);
-  for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (it->first.IsScalar() && it->first.Scalar() == "extends") {
-      const std::string path = "extends";
-      const config::ReadContext ctx{label, path};
-      *extends = std::pair{config::readString(ctx, it->second), config::locate(label, it->second)};
-    } else {
-      rest.force_insert(it->first, it->second);
-    }
-  }
-  return rest;
-}
-
 // The `extends` chain from `leaf` up, returned root first.
 std::vector<Layer> layersOf(Source leaf) {
   std::vector<Layer> layers;
@@ -119,20 +100,20 @@ std::vector<Layer> layersOf(Source leaf) {
   while (true) {
     const std::string identity = current.path ? fs::weakly_canonical(*current.path).string() : current.label;
     const YAML::Node doc = config::parseYaml(current.text, current.label);
-    std::optional<std::pair<std::string, SourceLocation>> extends;
-    YAML::Node rest = withoutExtends(doc, current.label, &extends);
+    std::optional<ExtendsKey> extends;
+    YAML::Node rest = splitExtends(doc, current.label, "an experiment", extends);
     if (std::find(visited.begin(), visited.end(), identity) != visited.end()) {
       throw InputError({current.label, 0, 0}, "cyclic extends: " + config::joinNames(visited) + ", " + identity);
     }
     visited.push_back(identity);
     layers.push_back({current.label, rest});
     if (!extends) break;
-    const Source parent = findParent(current, extends->first, extends->second);
+    const Source parent = findParent(current, extends->parent, extends->where);
     const std::string parent_identity = parent.path ? fs::weakly_canonical(*parent.path).string() : parent.label;
     if (std::find(visited.begin(), visited.end(), parent_identity) != visited.end()) {
       std::string cycle;
       for (const auto& v : visited) cycle += v + " -> ";
-      throw InputError(extends->second, "cyclic extends: " + cycle + parent_identity);
+      throw InputError(extends->where, "cyclic extends: " + cycle + parent_identity);
     }
     current = parent;
   }

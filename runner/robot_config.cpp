@@ -10,6 +10,7 @@
 #include "config/did_you_mean.hpp"
 #include "config/yaml_reader.hpp"
 #include "embedded_files.hpp"
+#include "extends_key.hpp"
 #include "model/urdf_loader.hpp"
 
 namespace pab::runner {
@@ -27,35 +28,74 @@ std::optional<std::string> readDiskFile(const fs::path& path) {
   return text.str();
 }
 
-// The robot file's text and its names; throws at `where` when there is none.
-std::string findRobotFile(const std::string& name_or_path, const SourceLocation& where, LoadedRobot& robot) {
+// One robot file of an `extends` chain.
+struct RobotFile {
+  std::string source;  // "robots/<name>/robot.yaml" (embedded path) or the file's path
+  std::string label;   // the file in messages
+  bool on_disk = false;
+  std::string text;
+};
+
+// The robot file `name_or_path` names; throws at `where` when there is none.
+RobotFile findRobotFile(const std::string& name_or_path, const SourceLocation& where) {
   if (isRobotPath(name_or_path)) {
-    robot.source = robot.label = name_or_path;
-    if (auto text = readDiskFile(name_or_path)) return *text;
+    if (auto text = readDiskFile(name_or_path)) return {name_or_path, name_or_path, true, std::move(*text)};
     throw InputError(where, "no such robot file '" + name_or_path + "'");
   }
-  robot.source = "robots/" + name_or_path + "/robot.yaml";
-  robot.label = "<embedded:" + robot.source + ">";
-  if (const auto text = embeddedFile(robot.source)) return std::string(*text);
+  const std::string source = "robots/" + name_or_path + "/robot.yaml";
+  if (const auto text = embeddedFile(source)) return {source, "<embedded:" + source + ">", false, std::string(*text)};
   const auto names = robotNames();
   throw InputError(where, "unknown robot '" + name_or_path + "'" + config::suggestionSuffix(name_or_path, names) +
                               (config::closestMatch(name_or_path, names) ? "; robots: " + config::joinNames(names) : "") +
                               " (or give a path to a robot.yaml)");
 }
 
-// The URDF named by the robot file: beside a robot file on disk, embedded
-// beside an embedded one.
-void findUrdf(LoadedRobot& robot, bool on_disk) {
+// The parent a robot file's `extends` names: an embedded robot, or (from a
+// file on disk) a robot.yaml relative to that file.
+RobotFile findParentRobot(const RobotFile& child, const ExtendsKey& extends) {
+  if (!isRobotPath(extends.parent)) return findRobotFile(extends.parent, extends.where);
+  if (!child.on_disk)
+    throw InputError(extends.where, "an embedded robot extends an embedded robot by name, not a path");
+  const fs::path path = (fs::path(child.source).parent_path() / extends.parent).lexically_normal();
+  return findRobotFile(path.string(), extends.where);
+}
+
+// The `extends` chain from `leaf` up, returned root first, each document
+// without its `extends` key.
+std::vector<std::pair<RobotFile, YAML::Node>> robotChain(RobotFile leaf) {
+  std::vector<std::pair<RobotFile, YAML::Node>> chain;
+  std::vector<std::string> visited;
+  RobotFile current = std::move(leaf);
+  while (true) {
+    std::optional<ExtendsKey> extends;
+    YAML::Node rest = splitExtends(config::parseYaml(current.text, current.label), current.label, "a robot file", extends);
+    visited.push_back(current.on_disk ? fs::weakly_canonical(current.source).string() : current.source);
+    chain.emplace_back(current, rest);
+    if (!extends) break;
+    RobotFile parent = findParentRobot(current, *extends);
+    const std::string identity = parent.on_disk ? fs::weakly_canonical(parent.source).string() : parent.source;
+    if (std::find(visited.begin(), visited.end(), identity) != visited.end())
+      throw InputError(extends->where, "cyclic extends: " + config::joinNames(visited) + ", " + identity);
+    current = std::move(parent);
+  }
+  // Copy-construct rather than std::reverse: assigning one yaml-cpp Node to
+  // another rebinds the shared node (experiment_loader.cpp says more).
+  return {chain.rbegin(), chain.rend()};
+}
+
+// The URDF named by the robot file, relative to the file of the chain that
+// names it (`urdf_file`): beside a robot file on disk, embedded beside an
+// embedded one.
+void findUrdf(LoadedRobot& robot, const RobotFile& urdf_file) {
   const SourceLocation at = robot.where("urdf");
-  if (on_disk) {
-    robot.urdf_path = (fs::path(robot.source).parent_path() / robot.config.urdf).lexically_normal().string();
+  robot.urdf_path = (fs::path(urdf_file.source).parent_path() / robot.config.urdf).lexically_normal().string();
+  if (urdf_file.on_disk) {
     robot.urdf_label = robot.urdf_path;
     auto text = readDiskFile(robot.urdf_path);
     if (!text) throw InputError(at, "URDF '" + robot.config.urdf + "' not found (looked for " + robot.urdf_path + ")");
     robot.urdf_text = std::move(*text);
     return;
   }
-  robot.urdf_path = (fs::path(robot.source).parent_path() / robot.config.urdf).lexically_normal().string();
   robot.urdf_label = "<embedded:" + robot.urdf_path + ">";
   const auto text = embeddedFile(robot.urdf_path);
   if (!text) throw InputError(at, "URDF '" + robot.config.urdf + "' is not embedded (looked for " + robot.urdf_path + ")");
@@ -66,7 +106,8 @@ void findUrdf(LoadedRobot& robot, bool on_disk) {
 void locateEntries(const YAML::Node& doc, const std::string& key, const std::string& label,
                    std::map<std::string, SourceLocation>& origins) {
   const YAML::Node list = doc[key];
-  if (!list.IsSequence()) return;
+  if (!list || !list.IsSequence()) return;
+  std::erase_if(origins, [&](const auto& entry) { return entry.first.starts_with(key + "["); });  // a parent's list
   for (std::size_t i = 0; i < list.size(); ++i)
     origins[key + "[" + std::to_string(i) + "]"] = config::locate(label, list[i]);
 }
@@ -176,21 +217,26 @@ bool isRobotPath(const std::string& name_or_path) {
 
 LoadedRobot loadRobot(const std::string& name_or_path, const SourceLocation& where) {
   LoadedRobot robot;
-  const bool on_disk = isRobotPath(name_or_path);
-  const std::string text = findRobotFile(name_or_path, where, robot);
-  const YAML::Node doc = config::parseYaml(text, robot.label);
+  const auto chain = robotChain(findRobotFile(name_or_path, where));
+  const RobotFile& leaf = chain.back().first;
+  robot.source = leaf.source;
+  robot.label = leaf.label;
+  const RobotFile* urdf_file = &chain.front().first;
   config::KeyOrigins origins;
-  config::readYaml(doc, robot.label, robot.config, &origins);
+  for (const auto& [file, doc] : chain) {  // root first: each file's keys over its parent's
+    config::readYaml(doc, file.label, robot.config, &origins);
+    if (doc["urdf"]) urdf_file = &file;
+    locateEntries(doc, "actuated_joints", file.label, origins);
+    locateEntries(doc, "feet", file.label, origins);
+  }
   robot.origins.insert(origins.begin(), origins.end());
-  locateEntries(doc, "actuated_joints", robot.label, robot.origins);
-  locateEntries(doc, "feet", robot.label, robot.origins);
   config::requireKeys(robot.config, origins, {robot.label, 1, 1});
   planner::validate(robot.config.planner, robot.where("planner"));
-  if (!on_disk && robot.config.name != name_or_path)
+  if (!leaf.on_disk && robot.config.name != name_or_path)
     throw InputError(robot.where("name"), "robot file of '" + name_or_path + "' names itself '" + robot.config.name + "'");
   checkTiming(robot);
 
-  findUrdf(robot, on_disk);
+  findUrdf(robot, *urdf_file);
   // Throws InputError at the URDF's line for XML or URDF errors.
   const model::Model model = model::buildModel(robot.urdf_text, robot.urdf_label);
   checkActuatedJoints(robot, model);

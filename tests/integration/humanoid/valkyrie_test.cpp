@@ -4,9 +4,14 @@
 // the lift-up to the 1.05 m walking height and standing, the base held in x-y
 // by the virtual spring until release. Walking after the release does not
 // work yet (README, "Valkyrie and Atlas"); the tick allocating nothing is
-// checked through the first steps it does take.
+// checked through the first steps it does take. The ablation with
+// torque-controlled ankles (as the authors' release ran it) walks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
+#include "control/fall_detector.hpp"
 #include "humanoid_loop.hpp"
 
 namespace pab::runner {
@@ -14,7 +19,10 @@ namespace {
 
 using humanoid::HumanoidLoop;
 
-TEST(Valkyrie, StandsUpToTheWalkingHeightWithTheBaseHeld) {
+// One valkyrie-oracle run for both checks (ctest runs each test case in its
+// own process, and a start-up costs about 5 s): standing until the release,
+// then on into the first swings.
+TEST(Valkyrie, StandsUpWithTheBaseHeldAndItsTickDoesNotAllocate) {
   HumanoidLoop loop(resolveExperiment("valkyrie-oracle"));
   const humanoid::StandingRecord r = humanoid::standUntilRelease(loop);
   EXPECT_LT(r.worst_height, 0.01);  // the task's standing bound, as for Mercury
@@ -24,15 +32,12 @@ TEST(Valkyrie, StandsUpToTheWalkingHeightWithTheBaseHeld) {
   const control::QpCounts& qp = loop.controller.qpCounts();
   EXPECT_EQ(qp.qp_failed + qp.bad_input + qp.singular_contact, 0);
   EXPECT_GT(qp.solved, 2000);  // the WBDC ran from the lift-up on (1 kHz)
-}
 
-// Surface contacts (6-D wrench cone), the 6-D swing IK and the held joints
-// allocate nothing either, from the start-up through the swings after the
-// release (single and double support, mid-swing plans, touch-downs).
-TEST(Valkyrie, ControlTickDoesNotAllocate) {
-  HumanoidLoop loop(resolveExperiment("valkyrie-oracle"));
+  // Surface contacts (6-D wrench cone), the 6-D swing IK and the held joints
+  // allocate nothing either, from the start-up through the swings after the
+  // release (single and double support, mid-swing plans, touch-downs).
+  long allocations = r.allocations, ticks = r.ticks, plans = 0;
   const double release = loop.setup.controller.state_machine.startup.release_time;
-  long allocations = 0, ticks = 0, plans = 0;
   while (loop.time() < release + 0.6 && loop.controller.phase().steps < 2) {
     allocations += loop.tick();
     if (loop.controller.phase().plan_now) ++plans;
@@ -41,6 +46,32 @@ TEST(Valkyrie, ControlTickDoesNotAllocate) {
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(ticks, 4500);
   EXPECT_GE(plans, 1) << "a mid-swing plan was counted";
+}
+
+// The ablation robot (robots/valkyrie-actuated-ankles: the same file with the
+// ankles torque-controlled) on the same controller walks: 20 steps in place
+// without a fall, every WBDC solved, landings near their plans (the full
+// 100-step run falls at step 90; README "Valkyrie and Atlas").
+TEST(ValkyrieActuatedAnkles, WalksTwentyStepsOnTheSameController) {
+  HumanoidLoop loop(resolveExperiment("valkyrie-actuated-ankles"));
+  control::FallDetector fall;
+  std::vector<double> landing_errors;
+  while (loop.controller.phase().steps < 20) {
+    loop.tick();
+    const sim::GroundTruth& truth = loop.backend.simTruth();
+    ASSERT_FALSE(fall.check(truth.q, loop.time(), loop.controller.phase().steps))
+        << "fell at step " << loop.controller.phase().steps << ", t = " << loop.time() << " s";
+    if (!loop.controller.stepCompleted() || !loop.controller.lastStep().planned) continue;
+    const control::StepRecord& step = loop.controller.lastStep();
+    const Eigen::Vector2d landed =
+        truth.foot_position.col(loop.backend.footColumn(control::index(step.swing))).head<2>();
+    landing_errors.push_back((landed - step.planned_landing).norm());
+  }
+  ASSERT_GE(landing_errors.size(), 15u);
+  std::nth_element(landing_errors.begin(), landing_errors.begin() + landing_errors.size() / 2, landing_errors.end());
+  EXPECT_LT(landing_errors[landing_errors.size() / 2], 0.05);  // m, median (measured 0.035 over 90 steps)
+  const control::QpCounts& qp = loop.controller.qpCounts();
+  EXPECT_EQ(qp.qp_failed + qp.bad_input + qp.singular_contact, 0);
 }
 
 }  // namespace
