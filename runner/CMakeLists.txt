@@ -51,3 +51,11 @@ target_link_libraries(pab PRIVATE pab_runner)
 target_compile_definitions(pab PRIVATE PAB_VERSION="${PROJECT_VERSION}")
 pab_target_defaults(pab)
 install(TARGETS pab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Each command file includes CLI11, whose inline bodies every translation unit
+# compiles again (most of a command file's compile time); the commands compile
+# as two unity batches instead, one per core.
+set_target_properties(pab PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+# The library likewise (nlohmann/json, yaml-cpp and the schema templates in
+# most files), in batches of 8.
+set_target_properties(pab_runner PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -2,9 +2,11 @@
 // Subcommands of `pab` register themselves here from their own file in
 // runner/commands/, so adding a command never means editing main.cpp.
 //
-//   namespace { pab::cli::CommandRegistration reg{"model", 10, &addModelCommand}; }
+//   namespace { pab::cli::CommandRegistration model_registration{"model", 10, &addModelCommand}; }
 //
-// `order` sorts the commands in --help.
+// `order` sorts the commands in --help. The registration is named after its
+// command: the command files compile as unity batches (runner/CMakeLists.txt),
+// where two anonymous-namespace objects of one name would collide.
 
 #include <CLI/CLI.hpp>
 

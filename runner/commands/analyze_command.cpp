@@ -305,6 +305,6 @@ void addAnalyzeCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"analyze", 40, &addAnalyzeCommand};
+pab::cli::CommandRegistration analyze_registration{"analyze", 40, &addAnalyzeCommand};
 
 }  // namespace

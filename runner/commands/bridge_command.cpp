@@ -70,6 +70,6 @@ void addBridgeCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"bridge", 45, &addBridgeCommand};
+pab::cli::CommandRegistration bridge_registration{"bridge", 45, &addBridgeCommand};
 
 }  // namespace

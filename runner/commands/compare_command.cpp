@@ -32,6 +32,6 @@ void addCompareCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"compare", 50, &addCompareCommand};
+pab::cli::CommandRegistration compare_registration{"compare", 50, &addCompareCommand};
 
 }  // namespace

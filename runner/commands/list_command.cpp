@@ -25,6 +25,6 @@ void addListCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"list", 20, &addListCommand};
+pab::cli::CommandRegistration list_registration{"list", 20, &addListCommand};
 
 }  // namespace

@@ -84,6 +84,6 @@ void addModelCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"model", 10, &addModelCommand};
+pab::cli::CommandRegistration model_registration{"model", 10, &addModelCommand};
 
 }  // namespace

@@ -55,6 +55,6 @@ void addReproduceCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"reproduce", 35, &addReproduceCommand};
+pab::cli::CommandRegistration reproduce_registration{"reproduce", 35, &addReproduceCommand};
 
 }  // namespace

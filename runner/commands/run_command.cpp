@@ -56,6 +56,6 @@ void addRunCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"run", 40, &addRunCommand};
+pab::cli::CommandRegistration run_registration{"run", 40, &addRunCommand};
 
 }  // namespace

@@ -17,6 +17,6 @@ void addSchemaCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"schema", 60, &addSchemaCommand};
+pab::cli::CommandRegistration schema_registration{"schema", 60, &addSchemaCommand};
 
 }  // namespace

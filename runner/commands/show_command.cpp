@@ -24,6 +24,6 @@ void addShowCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"show", 30, &addShowCommand};
+pab::cli::CommandRegistration show_registration{"show", 30, &addShowCommand};
 
 }  // namespace

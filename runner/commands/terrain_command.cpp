@@ -44,6 +44,6 @@ void addTerrainCommand(CLI::App& app) {
   });
 }
 
-pab::cli::CommandRegistration registration{"terrain", 75, &addTerrainCommand};
+pab::cli::CommandRegistration terrain_registration{"terrain", 75, &addTerrainCommand};
 
 }  // namespace

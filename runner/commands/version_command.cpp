@@ -10,6 +10,6 @@ void addVersionCommand(CLI::App& app) {
   cmd->callback([] { std::cout << "pab " << PAB_VERSION << "\n"; });
 }
 
-pab::cli::CommandRegistration registration{"version", 1000, &addVersionCommand};
+pab::cli::CommandRegistration version_registration{"version", 1000, &addVersionCommand};
 
 }  // namespace
