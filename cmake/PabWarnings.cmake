@@ -14,7 +14,10 @@ function(pab_add_component name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(pab_${name} ${ARG_SOURCES})
   add_library(pab::${name} ALIAS pab_${name})
-  set_target_properties(pab_${name} PROPERTIES EXPORT_NAME ${name})
+  # Unity batches of 8: every file parses Eigen (and its own headers) once
+  # per batch instead of once per file; two batches for the larger
+  # components, one per core.
+  set_target_properties(pab_${name} PROPERTIES EXPORT_NAME ${name} UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_include_directories(pab_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pab>)
