@@ -40,7 +40,8 @@ std::vector<Job> jobs(const fs::path& runs, int workers) {
     return Job{name, {"run", name, "--out", (runs / name).string(), "--quiet", "--jobs", std::to_string(workers)}};
   };
   return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
-          run("kinematics-adjust"), run("mocap-no-adjust"), run("case1"), run("lip-case2"), run("lip-case1"),
+          run("kinematics-adjust"), run("atlas-oracle"), run("valkyrie-oracle"), run("mocap-no-adjust"), run("case1"),
+          run("lip-case2"), run("lip-case1"),
           Job{"uncertainty", {"analyze", "uncertainty", "--out", (runs / "uncertainty").string()}}};
 }
 
@@ -100,6 +101,12 @@ constexpr Deviation kDeviations[] = {
     {"case2", "analysis_max_ball_radius",
      "analysis fed with case 2's largest errors: ball radius, inside if <= the feasible radius (0.70)", "inside (yes)", 0.0,
      0.0, "analysis_feasible_radius"},
+    // Sec. III-D, Fig. 4: the humanoids on damped passive ankles, in
+    // simulation; "walks" is taken as the experiment's 20 steps.
+    {"valkyrie-oracle", "min_steps_completed", "Valkyrie on damped passive ankles (oracle): steps before a fall, of 20",
+     "walks (Fig. 4)", 20.0, 1e9},
+    {"atlas-oracle", "min_steps_completed", "Atlas on damped passive ankles (oracle): steps before a fall, of 20",
+     "walks (Fig. 4)", 20.0, 1e9},
 };
 
 std::string format(double v) {

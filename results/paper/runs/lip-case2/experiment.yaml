@@ -35,6 +35,26 @@ sim:  # closed loop on the ODE simulator (backend sim)
   estimator: mocap  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
   swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
   skip_steps: 10  # first steps left out of the landing and velocity statistics
+  terrain:  # the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file
+    kind: flat  # flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)
+    file: ""  # kind file: OctoMap binary map (.bt), relative to the working directory
+    resolution: 0.01  # [m] kind bumps: voxel edge
+    tile: 0.1  # [m] kind bumps: tile edge, whole voxels
+    max_height: 0.01  # [m] kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)
+    extent: 2  # [m] kind bumps: tiles cover [-extent/2, extent/2]^2
+    clear_half_width: 0.3  # [m] kind bumps: tiles within this of the origin stay flat (start-up)
+    seed: 1  # kind bumps: tile heights
+  terrain_aware: false  # the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot
+hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emulates one)
+  estimator: mocap  # state estimator: kinematics (case 1) or mocap (case 2); oracle needs a simulator
+  swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
+  skip_steps: 10  # first steps left out of the landing and velocity statistics
+  host: "127.0.0.1"  # the robot's bridge: IPv4 address or host name
+  port: 7700  # the bridge's UDP port
+  local_port: 0  # our UDP port; 0: any free one
+  timeout: 0.1  # [s] watchdog: no sensor packet for this long ends the run (link lost)
+  connect_timeout: 5  # [s] how long to wait for the robot's first answer before giving up (nothing is written)
+  hello_period: 0.1  # [s] hello resent this often until the robot answers
 expect:  # what the run must show; `pab run` exits 1 if any fails
   min_steps: 1000  # every seed completes at least this many steps
   min_survival_rate: 1  # fraction of seeds that never exceed the step limit, at least
@@ -52,3 +72,4 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   max_median_landing_error: ~  # [m] sim: median landing error, at most (largest over seeds)
   min_median_landing_error_within_reach: ~  # [m] sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)
   max_median_landing_error_within_reach: ~  # [m] sim: the same median, at most (largest over seeds)
+  min_touchdown_height_range: ~  # [m] sim: spread of the true foot heights at the touch-downs, at least (largest over seeds): the feet met the terrain

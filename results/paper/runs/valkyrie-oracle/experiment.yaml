@@ -1,0 +1,75 @@
+# valkyrie-oracle, fully resolved from:
+#   <embedded:experiments/valkyrie-oracle.yaml>
+# robot defaults: robots/valkyrie/robot.yaml
+description: "Valkyrie sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"  # one line for `pab list`
+robot: valkyrie  # robot name (robots/<name>/robot.yaml)
+backend: sim  # what runs the experiment (`pab list` shows the backends)
+seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
+seeds: 1  # number of seeds M (independent error realisations)
+steps: 20  # footsteps per seed N
+planner:  # LIP velocity-reversal planner (default: the robot's)
+  gravity: 9.81  # [m/s^2] gravitational acceleration
+  height: 1.05  # [m] constant CoM height h of the LIP (facts file: Mercury body height)
+  t_prime: [0.18, 0.18]  # [s] velocity-reversal time t' (x, y), paper Table I
+  kappa: [0.22, 0.22]  # bias toward the target (x, y), paper Table I (Eq. 16 sign)
+  target: [0, 0]  # [m] world point the robot balances around (x, y)
+  limits:  # kinematic step limits relative to the stance foot
+    x_min: -0.22  # [m] most backward landing relative to the stance foot (facts file)
+    x_max: 0.22  # [m] most forward landing relative to the stance foot (facts file)
+    y_min: 0.24  # [m] least lateral distance toward the swing side (facts file)
+    y_max: 0.5  # [m] most lateral distance toward the swing side (facts file)
+    max_com_velocity: 1.3  # [m/s] predicted switching velocity clamp (facts file)
+lip:  # footstep-level LIP model (backend lip)
+  step_period: 0.33  # [s] time between foot switches T (default: the robot's timing.swing)
+  step_limit: 0.4  # [m] largest feasible step |p - x| per axis; beyond it the robot falls (paper Sec. IV-B: 0.4)
+  initial_position: [0, 0]  # [m] CoM position relative to the target at the first switch (x, y)
+  initial_velocity: [0, 0]  # [m/s] CoM velocity at the first switch (x, y)
+noise:  # bounded observation and landing errors (Eq. 19-20)
+  delta_max: 0  # [m, m/s] observation error bound |delta| (Eq. 20); the state is (position, velocity)
+  eta_max: 0  # [m] landing error bound |eta| (Eq. 20)
+  distribution: uniform  # how errors are drawn within the bounds, independently per step and axis
+log:  # what log.csv holds
+  seeds: 1  # how many seeds (from the first) log every step to log.csv; metrics cover all
+  trace_every: 0  # [ticks] backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none
+sim:  # closed loop on the ODE simulator (backend sim)
+  estimator: oracle  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
+  swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
+  skip_steps: 5  # first steps left out of the landing and velocity statistics
+  terrain:  # the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file
+    kind: flat  # flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)
+    file: ""  # kind file: OctoMap binary map (.bt), relative to the working directory
+    resolution: 0.01  # [m] kind bumps: voxel edge
+    tile: 0.1  # [m] kind bumps: tile edge, whole voxels
+    max_height: 0.01  # [m] kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)
+    extent: 2  # [m] kind bumps: tiles cover [-extent/2, extent/2]^2
+    clear_half_width: 0.3  # [m] kind bumps: tiles within this of the origin stay flat (start-up)
+    seed: 1  # kind bumps: tile heights
+  terrain_aware: false  # the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot
+hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emulates one)
+  estimator: mocap  # state estimator: kinematics (case 1) or mocap (case 2); oracle needs a simulator
+  swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
+  skip_steps: 10  # first steps left out of the landing and velocity statistics
+  host: "127.0.0.1"  # the robot's bridge: IPv4 address or host name
+  port: 7700  # the bridge's UDP port
+  local_port: 0  # our UDP port; 0: any free one
+  timeout: 0.1  # [s] watchdog: no sensor packet for this long ends the run (link lost)
+  connect_timeout: 5  # [s] how long to wait for the robot's first answer before giving up (nothing is written)
+  hello_period: 0.1  # [s] hello resent this often until the robot answers
+expect:  # what the run must show; `pab run` exits 1 if any fails
+  min_steps: ~  # every seed completes at least this many steps
+  min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
+  max_survival_rate: ~  # fraction of seeds that survive, at most (a case that must fail)
+  max_lateral_velocity: ~  # [m/s] max |y velocity| at the switches of surviving steps, at most
+  max_lateral_position: ~  # [m] max |y| at the switches of surviving steps, at most
+  max_step: ~  # [m] largest |p - x| over all steps and axes, at most
+  ball_inside_feasible: ~  # the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false
+  min_fall_step: ~  # sim: every seed that fell did so at this step or later (fails if none fell)
+  max_fall_step: ~  # sim: every seed that fell did so by this step (fails if none fell)
+  min_peak_lateral_velocity: ~  # [m/s] sim: peak |y velocity| through the completed steps, at least (worst seed: smallest)
+  min_lateral_estimation_error: ~  # [m] sim: max |estimated - true base y| through the completed steps, at least (smallest over seeds)
+  max_lateral_estimation_error: ~  # [m] sim: max |estimated - true base y| through the completed steps, at most (largest over seeds)
+  min_median_landing_error: ~  # [m] sim: median landing error, at least (smallest over seeds)
+  max_median_landing_error: ~  # [m] sim: median landing error, at most (largest over seeds)
+  min_median_landing_error_within_reach: ~  # [m] sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)
+  max_median_landing_error_within_reach: ~  # [m] sim: the same median, at most (largest over seeds)
+  min_touchdown_height_range: ~  # [m] sim: spread of the true foot heights at the touch-downs, at least (largest over seeds): the feet met the terrain
