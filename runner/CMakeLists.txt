@@ -41,8 +41,12 @@ foreach(component IN ITEMS model qp planner control estimation terrain sim hardw
     target_link_libraries(pab_runner PUBLIC pab::${component})
   endif()
 endforeach()
-target_compile_definitions(pab_runner PRIVATE PAB_VERSION="${PROJECT_VERSION}"
-  PAB_GIT_DESCRIBE="${pab_git_describe}" PAB_BUILD_TYPE="$<IF:$<CONFIG:>,none,$<CONFIG>>")
+# Only run_directory.cpp (run.json) reads the identity, and it changes with
+# every commit: on that one file, outside the unity batches, so a reconfigure
+# after a commit recompiles it alone.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/run_directory.cpp PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON
+  COMPILE_DEFINITIONS "PAB_VERSION=\"${PROJECT_VERSION}\";PAB_GIT_DESCRIBE=\"${pab_git_describe}\";PAB_BUILD_TYPE=\"$<IF:$<CONFIG:>,none,$<CONFIG>>\"")
 pab_target_defaults(pab_runner)
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
