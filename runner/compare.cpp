@@ -1,6 +1,7 @@
 #include "compare.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "experiment_loader.hpp"
@@ -25,7 +26,7 @@ std::string compareTable(const std::vector<RunSummary>& runs) {
     for (const auto& run : runs) {
       const double* v = run.metrics.find(name);
       char buffer[32] = "-";
-      if (v) std::snprintf(buffer, sizeof buffer, "%.6g", *v);
+      if (v) std::snprintf(buffer, sizeof buffer, std::isnan(*v) ? "n/a" : "%.6g", *v);
       row.emplace_back(buffer);
     }
     cells.push_back(row);

@@ -1,5 +1,7 @@
 #include "experiment.hpp"
 
+#include <cmath>
+
 #include "backend.hpp"
 
 namespace pab::runner {
@@ -22,7 +24,8 @@ void setBallMetrics(Metrics& m, const planner::UncertaintyAnalysis& analysis, co
   const double feasible = analysis.feasible.recursive_inscribed_radius;
   m.set("analysis_ball_radius", radius);
   m.set("analysis_feasible_radius", feasible);
-  m.set("analysis_ball_inside_feasible", radius <= feasible ? 1.0 : 0.0);
+  // No data (an error measured over nothing, NaN) decides nothing.
+  m.set("analysis_ball_inside_feasible", std::isnan(radius) ? radius : radius <= feasible ? 1.0 : 0.0);
 }
 
 }  // namespace pab::runner

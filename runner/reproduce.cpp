@@ -110,9 +110,18 @@ constexpr Deviation kDeviations[] = {
 };
 
 std::string format(double v) {
+  if (std::isnan(v)) return "n/a";  // a statistic over nothing (summary.json: null)
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
+}
+
+// A number of a summary object: `fallback` when the key is absent, NaN when
+// it is null (no data), else its value.
+double number(const Json& object, const char* key, double fallback) {
+  if (!object.contains(key)) return fallback;
+  const Json& v = object[key];
+  return v.is_null() ? std::nan("") : v.get<double>();
 }
 
 Json readJson(const fs::path& path) {
@@ -193,7 +202,7 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
   const fs::path fig = out / "figures";
   fs::create_directories(fig);
   const fs::path t1 = runs / "case1" / "trace.csv", t2 = runs / "case2" / "trace.csv";
-  const double fall = case1["metrics"].value("first_fall_time", -1.0);
+  const double fall = number(case1["metrics"], "first_fall_time", -1.0);
   const double a0 = release, a1 = fall > 0.0 ? fall : release + 2.0;
   const double b0 = stepTime(runs / "case2" / "log.csv", 20), b1 = stepTime(runs / "case2" / "log.csv", 24);
   std::ostringstream s;
@@ -265,8 +274,8 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
       const std::string paper = text != claimTexts().end() ? text->second.paper : "-";
       const bool ok = v["passed"].get<bool>();
       passed = passed && ok;
-      const std::string measured = format(v["value"].get<double>()) + " (" + v["relation"].get<std::string>() +
-                                   " " + format(v["limit"].get<double>()) + ")";
+      const std::string measured = format(number(v, "value", std::nan(""))) + " (" + v["relation"].get<std::string>() +
+                                   " " + format(number(v, "limit", std::nan(""))) + ")";
       table << "| " << claim << " | " << paper << " | " << measured << " | " << (ok ? "pass" : "FAIL") << " |\n";
       claims.push_back({{"run", run}, {"key", v["key"]}, {"claim", claim}, {"paper", paper},
                         {"value", v["value"]}, {"relation", v["relation"]}, {"limit", v["limit"]},
@@ -275,8 +284,8 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   }
   for (const Deviation& d : kDeviations) {
     const Json& metrics = summaries[d.run]["metrics"];
-    const double value = metrics.value(d.metric, std::nan(""));
-    const double high = d.high_metric ? metrics.value(d.high_metric, std::nan("")) : d.high;
+    const double value = number(metrics, d.metric, std::nan(""));
+    const double high = d.high_metric ? number(metrics, d.high_metric, std::nan("")) : d.high;
     const bool within = value >= d.low && value <= high;
     table << "| " << d.claim << " | " << d.paper << " | " << format(value) << " | "
           << (within ? "matches (not asserted)" : "deviation (not asserted)") << " |\n";
@@ -290,15 +299,15 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   Json rows = Json::object();
   for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
     const Json& m = summaries[run]["metrics"];
-    ablation << "| " << run << " | " << format(m.value("min_steps_completed", 0.0)) << " | "
-             << format(m.value("first_fall_step", -1.0)) << " | " << format(m.value("median_landing_error", 0.0))
-             << " | " << format(m.value("median_landing_error_within_reach", 0.0)) << " | "
-             << format(m.value("max_abs_ydot", 0.0)) << " | "
-             << format(m.value("max_lateral_estimation_error", 0.0)) << " |\n";
+    ablation << "| " << run << " | " << format(number(m, "min_steps_completed", 0.0)) << " | "
+             << format(number(m, "first_fall_step", -1.0)) << " | " << format(number(m, "median_landing_error", 0.0))
+             << " | " << format(number(m, "median_landing_error_within_reach", 0.0)) << " | "
+             << format(number(m, "max_abs_ydot", 0.0)) << " | "
+             << format(number(m, "max_lateral_estimation_error", 0.0)) << " |\n";
     rows[run] = m;
   }
 
-  const double release = summaries["case2"]["metrics"].value("release_time", 4.5);
+  const double release = number(summaries["case2"]["metrics"], "release_time", 4.5);
   if (o.figures) drawFigures(dir.path(), runs, summaries["case1"], release);
 
   ReproduceResult result;

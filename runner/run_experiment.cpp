@@ -1,5 +1,6 @@
 #include "run_experiment.hpp"
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -172,8 +173,10 @@ RunSummary readSummary(const fs::path& directory) {
   s.passed = j.value("passed", false);
   s.complete = j.value("complete", false);
   if (j.contains("metrics"))
-    for (const auto& [name, value] : j["metrics"].items())
+    for (const auto& [name, value] : j["metrics"].items()) {
       if (value.is_number()) s.metrics.set(name, value.get<double>());
+      if (value.is_null()) s.metrics.set(name, std::nan(""));  // no data (NaN is written as null)
+    }
   return s;
 }
 

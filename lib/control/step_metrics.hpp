@@ -5,6 +5,7 @@
 // vector), from the controller's StepRecord and the actual foot and base
 // state (ground truth in simulation, the estimate on hardware).
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,22 +26,25 @@ struct StepSample {
   double landing_error_estimated = 0.0;
 };
 
+// A statistic over no steps is NaN ("no data"), never 0: a run that fell
+// before its first counted step must not read as one that landed perfectly.
 struct StepSummary {
+  static constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
   long steps = 0;
   long planned_steps = 0;
-  double median_landing_error = 0.0;  // m, over planned steps after `skip`
+  double median_landing_error = kNoData;  // m, over planned steps after `skip`
   // m, the same median over the steps after `skip` that came before the
   // first one whose target was beyond the leg's reach (StepRecord::
   // beyond_reach): from there on the state has left what one step can
   // recover, the fall has begun and the foot chases a point it cannot reach.
-  // Equals median_landing_error when no target was; 0 when no step qualifies.
-  double median_landing_error_within_reach = 0.0;
+  // Equals median_landing_error when no target was; NaN when no step qualifies.
+  double median_landing_error_within_reach = kNoData;
   long steps_within_reach = 0;  // planned steps that median is over
-  double max_landing_error = 0.0;     // m
-  double median_landing_error_estimated = 0.0;  // m, planned vs estimated foot
-  double max_lateral_velocity = 0.0;  // m/s, max |ydot| at the switches after `skip`
-  double max_forward_velocity = 0.0;  // m/s, max |xdot| at the switches after `skip`
-  double cadence = 0.0;               // steps/s over the recorded steps
+  double max_landing_error = kNoData;     // m
+  double median_landing_error_estimated = kNoData;  // m, planned vs estimated foot
+  double max_lateral_velocity = kNoData;  // m/s, max |ydot| at the switches after `skip`
+  double max_forward_velocity = kNoData;  // m/s, max |xdot| at the switches after `skip`
+  double cadence = kNoData;               // steps/s over the recorded steps (2 or more)
 };
 
 class StepMetrics {

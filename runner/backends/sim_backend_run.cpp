@@ -31,6 +31,10 @@
 
 namespace pab::runner {
 
+namespace {
+constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();  // a statistic over nothing
+}  // namespace
+
 struct SimStepBackend::Setup {
   Experiment experiment;
   LoadedRobot robot;
@@ -170,6 +174,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   }
   const control::StepSummary summary = metrics.summarize(e.sim.skip_steps);
   SeedOutcome::Numbers& n = out.n;
+  if (static_cast<int>(metrics.samples().size()) <= e.sim.skip_steps) n.max_y = n.max_step = kNoData;
   n.steps = static_cast<double>(controller.phase().steps);
   n.survived = !fall.status().fallen && n.steps >= e.steps ? 1.0 : 0.0;
   n.fallen = fall.status().fallen ? 1.0 : 0.0;
@@ -192,7 +197,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
     lowest = std::min(lowest, metrics.samples()[i].actual_foot.z());
     highest = std::max(highest, metrics.samples()[i].actual_foot.z());
   }
-  n.touchdown_height_range = landing.empty() ? 0.0 : highest - lowest;
+  n.touchdown_height_range = landing.empty() ? kNoData : highest - lowest;
   n.high_landing = quantile(landing, kHighQuantile);
   n.max_ydot = summary.max_lateral_velocity;
   n.max_landing = summary.max_landing_error;
@@ -251,7 +256,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     runSeedsInWorkers(model, workers, control, outcomes, have, done, total);
   }
 
-  // Seeds in order, as one process would have run them: identical logs and metrics.
+  // Seeds in order, as one process would have run them: identical logs and
+  // metrics. Statistics over seeds take the worst (or best) seed; a seed
+  // without data for one (it fell before the step it needs) makes it no data.
+  const bool none = have.empty() || !have[0];
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
   double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0, touchdown_height_range = 0.0;
   double worst_median_estimated = 0.0;
@@ -263,6 +271,8 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
   double high_landing = 0.0;
   double qp_failures = 0, qp_solved = 0;
+  const auto worst = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::max(acc, v); };
+  const auto best = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::min(acc, v); };
   for (int k = 0; k < e.seeds; ++k) {
     if (!have[static_cast<std::size_t>(k)]) break;  // interrupted: the seeds before it
     const SeedOutcome& o = outcomes[static_cast<std::size_t>(k)];
@@ -281,26 +291,33 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
       min_fall_step = min_fall_step < 0.0 ? n.fall_step : std::min(min_fall_step, n.fall_step);
       max_fall_step = std::max(max_fall_step, n.fall_step);
     }
-    min_peak_ydot = std::min(min_peak_ydot, n.peak_ydot);
-    max_estimation = std::max(max_estimation, n.max_estimation);
-    min_estimation = std::min(min_estimation, n.max_estimation);
-    min_median = std::min(min_median, n.median_landing);
-    worst_median_within_reach = std::max(worst_median_within_reach, n.median_landing_within_reach);
-    min_median_within_reach = std::min(min_median_within_reach, n.median_landing_within_reach);
-    nominal_observation = std::max(nominal_observation, n.observation_nominal);
-    high_observation = std::max(high_observation, n.observation_high);
-    max_observation = std::max(max_observation, n.observation_max);
-    high_landing = std::max(high_landing, n.high_landing);
-    max_ydot = std::max(max_ydot, n.max_ydot);
-    max_y = std::max(max_y, n.max_y);
-    max_step = std::max(max_step, n.max_step);
-    worst_median = std::max(worst_median, n.median_landing);
-    worst_median_estimated = std::max(worst_median_estimated, n.median_landing_estimated);
-    max_landing = std::max(max_landing, n.max_landing);
-    touchdown_height_range = std::max(touchdown_height_range, n.touchdown_height_range);
+    best(min_peak_ydot, n.peak_ydot);
+    worst(max_estimation, n.max_estimation);
+    best(min_estimation, n.max_estimation);
+    best(min_median, n.median_landing);
+    worst(worst_median_within_reach, n.median_landing_within_reach);
+    best(min_median_within_reach, n.median_landing_within_reach);
+    worst(nominal_observation, n.observation_nominal);
+    worst(high_observation, n.observation_high);
+    worst(max_observation, n.observation_max);
+    worst(high_landing, n.high_landing);
+    worst(max_ydot, n.max_ydot);
+    worst(max_y, n.max_y);
+    worst(max_step, n.max_step);
+    worst(worst_median, n.median_landing);
+    worst(worst_median_estimated, n.median_landing_estimated);
+    worst(max_landing, n.max_landing);
+    worst(touchdown_height_range, n.touchdown_height_range);
     cadence += n.cadence;
     qp_solved += n.qp_solved;
     qp_failures += n.qp_failures;
+  }
+  if (none) {
+    for (double* v : {&max_ydot, &max_y, &max_step, &worst_median, &max_landing, &cadence, &touchdown_height_range,
+                      &worst_median_estimated, &worst_median_within_reach, &min_median_within_reach, &min_peak_ydot,
+                      &max_estimation, &min_estimation, &min_median, &nominal_observation, &high_observation,
+                      &max_observation, &high_landing})
+      *v = kNoData;
   }
   Metrics m;
   m.set("seeds_run", seeds_run);
@@ -312,7 +329,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("median_landing_error", worst_median);
   m.set("median_landing_error_estimated", worst_median_estimated);
   m.set("max_landing_error", max_landing);
-  m.set("cadence", seeds_run > 0 ? cadence / seeds_run : 0.0);
+  m.set("cadence", cadence / std::max(seeds_run, 1));
   // The terrain under the feet: spread of the true foot-frame heights at the
   // touch-downs after sim.skip_steps (0.1 mm on the floor, the bumps on terrain).
   m.set("touchdown_height_range", touchdown_height_range);
@@ -322,15 +339,15 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("first_fall_time", first_fall_time);
   m.set("min_fall_step", min_fall_step);
   m.set("max_fall_step", max_fall_step);
-  m.set("min_peak_abs_ydot", seeds_run > 0 ? min_peak_ydot : 0.0);
+  m.set("min_peak_abs_ydot", min_peak_ydot);
   m.set("max_lateral_estimation_error", max_estimation);
-  m.set("min_lateral_estimation_error", seeds_run > 0 ? min_estimation : 0.0);
-  m.set("min_median_landing_error", seeds_run > 0 ? min_median : 0.0);
+  m.set("min_lateral_estimation_error", min_estimation);
+  m.set("min_median_landing_error", min_median);
   // The landing error of the steps the planner could still ask of the leg
   // (StepSummary::median_landing_error_within_reach): the paper's case 1
   // figure describes the steps before the fall, not the fall itself.
   m.set("median_landing_error_within_reach", worst_median_within_reach);
-  m.set("min_median_landing_error_within_reach", seeds_run > 0 ? min_median_within_reach : 0.0);
+  m.set("min_median_landing_error_within_reach", min_median_within_reach);
   // The paper's analysis fed with what this run measured (Sec. VI: "with a
   // state observation error of 2 mm and nominal foot landing locations of
   // 0.015 m, our uncertainty analysis predicts a stable walking behavior"):

@@ -10,14 +10,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace pab::runner {
 
-// q-quantile (0..1) by nearest rank; NaN entries ignored; 0 when empty.
+// q-quantile (0..1) by nearest rank; NaN entries ignored; NaN (no data) when
+// nothing is left.
 inline double quantile(std::vector<double> values, double q) {
   std::erase_if(values, [](double v) { return std::isnan(v); });
-  if (values.empty()) return 0.0;
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - (q > 0.0 ? 1 : 0);
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
@@ -53,14 +55,16 @@ class SeedStats {
     pending_peak_velocity_ = pending_estimation_error_ = 0.0;
   }
 
-  double peakLateralVelocity() const { return peak_velocity_; }         // [m/s]
-  double maxLateralEstimationError() const { return estimation_error_; }  // [m]
+  // Over the ticks up to the last completed step; NaN (no data) before the first.
+  double peakLateralVelocity() const { return observation_.empty() ? kNoData : peak_velocity_; }  // [m/s]
+  double maxLateralEstimationError() const { return observation_.empty() ? kNoData : estimation_error_; }  // [m]
   double observationErrorQuantile(double q) const { return quantile(observation_, q); }
   double maxObservationError() const {
-    return observation_.empty() ? 0.0 : *std::max_element(observation_.begin(), observation_.end());
+    return observation_.empty() ? kNoData : *std::max_element(observation_.begin(), observation_.end());
   }
 
  private:
+  static constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
   double peak_velocity_ = 0.0, estimation_error_ = 0.0;
   double pending_peak_velocity_ = 0.0, pending_estimation_error_ = 0.0;
   std::vector<double> pending_observation_, observation_;

@@ -1,4 +1,5 @@
 // `pab run NAME|FILE [--set key=value]... [--seed N] [--out DIR] [--jobs N] [--quiet]`
+#include <cmath>
 #include <cstdio>
 
 #include "command_registry.hpp"
@@ -45,10 +46,16 @@ void addRunCommand(CLI::App& app) {
     if (*out) options.command_line += " --out " + args->out;
     const auto result = pab::runner::runExperiment(options);
     if (!args->quiet) {
-      for (const auto& [name, value] : result.metrics.values) std::printf("  %-30s %.6g\n", name.c_str(), value);
+      const auto shown = [](double x) {  // NaN: a statistic over nothing
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, std::isnan(x) ? "no data" : "%.6g", x);
+        return std::string(buffer);
+      };
+      for (const auto& [name, value] : result.metrics.values)
+        std::printf("  %-30s %s\n", name.c_str(), shown(value).c_str());
       for (const auto& v : result.verdicts)
-        std::printf("  %-4s %s: %s %s %.6g (is %.6g)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
-                    v.metric.c_str(), v.relation.c_str(), v.limit, v.value);
+        std::printf("  %-4s %s: %s %s %.6g (is %s)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
+                    v.metric.c_str(), v.relation.c_str(), v.limit, shown(v.value).c_str());
       std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),
                   result.directory.c_str());
     }

@@ -62,10 +62,10 @@ TEST(StepMetrics, WithinReachMedianStopsAtTheFirstTargetBeyondReachAfterTheSkip)
   const StepSummary all = m.summarize(5);
   EXPECT_EQ(all.steps_within_reach, 1);
   EXPECT_DOUBLE_EQ(all.median_landing_error_within_reach, all.median_landing_error);
-  // A beyond-reach target right after the skip leaves nothing: 0, no steps.
+  // A beyond-reach target right after the skip leaves nothing: no data, no steps.
   const StepSummary none = m.summarize(4);
   EXPECT_EQ(none.steps_within_reach, 0);
-  EXPECT_DOUBLE_EQ(none.median_landing_error_within_reach, 0.0);
+  EXPECT_TRUE(std::isnan(none.median_landing_error_within_reach));
 }
 
 TEST(StepMetrics, LandingErrorMedianVelocityBoundAndCadence) {

@@ -267,6 +267,26 @@ TEST_F(PabCommand, RoughTerrainExperimentBalancesOnTheBumpsUnderItsFeet) {
   EXPECT_LT(metric(dir_ / "flat", "touchdown_height_range"), 0.002);
 }
 
+// A robot without servo gains collapses during the joint initialisation, so
+// the run has no step to compute its statistics from: they are "no data"
+// (null in summary.json), every claim on them fails, and compare reads it.
+TEST_F(PabCommand, ARunThatFallsBeforeItsFirstStepHasNoDataAndPassesNoClaim) {
+  write("limp.yaml", "extends: mercury\nsim:\n  servo: {kp: 0.0, kd: 0.0}\n");
+  write("limp-run.yaml", "extends: case2\nrobot: limp.yaml\nsteps: 20\n");
+  const auto r = pab("run limp-run.yaml --no-figures --out limp");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("median_landing_error <= 0.015 (is no data)"), std::string::npos) << r.out;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "limp" / "summary.json"));
+  EXPECT_EQ(summary["metrics"]["min_steps_completed"], 0.0);
+  for (const char* name : {"median_landing_error", "max_abs_ydot", "max_observation_error", "analysis_ball_radius",
+                           "analysis_ball_inside_feasible"})
+    EXPECT_TRUE(summary["metrics"][name].is_null()) << name;
+  ASSERT_FALSE(summary["expectations"].empty());
+  for (const auto& v : summary["expectations"]) EXPECT_FALSE(v["passed"].get<bool>()) << v["key"];
+  const auto compared = pab("compare limp --quiet --no-figures");
+  EXPECT_EQ(compared.code, 0) << compared.err;
+}
+
 TEST_F(PabCommand, TerrainCommandWritesTheMapThatARunReadsBack) {
   ASSERT_EQ(pab("terrain mercury-rough --out map.bt").code, 0);
   EXPECT_EQ(pab("terrain mercury-rough --out map.bt").code, 2);  // never overwritten

@@ -72,6 +72,10 @@ TEST(PaperReproduction, ClaimsHoldAndMatchTheCommittedReference) {
     const Json& r = reference["claims"][i];
     ASSERT_EQ(f["claim"], r["claim"]);
     const std::string key = f["run"].get<std::string>() + ":" + f["key"].get<std::string>();
+    if (f["value"].is_null() || r["value"].is_null()) {  // no data (summary.json writes NaN as null)
+      EXPECT_EQ(f["value"], r["value"]) << key << " (" << f["claim"] << ")";
+      continue;
+    }
     const double fv = f["value"].get<double>(), rv = r["value"].get<double>();
     EXPECT_NEAR(fv, rv, tolerance(key, rv)) << key << " (" << f["claim"] << ")";
   }

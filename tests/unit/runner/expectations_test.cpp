@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "expectations.hpp"
 
 namespace {
@@ -42,6 +44,23 @@ TEST(Expectations, BoundsAreInclusiveAndEachVerdictIsReported) {
   ASSERT_EQ(w.size(), 3u);
   EXPECT_FALSE(w[0].passed);
   EXPECT_FALSE(w[2].passed);  // ball inside, but expected outside
+}
+
+// NaN is a statistic over nothing (a run that fell before the steps it needs):
+// no bound holds for it, whichever way it points.
+TEST(Expectations, NoDataFailsEveryKindOfBound) {
+  Metrics m = sample();
+  for (const char* name : {"min_steps_completed", "max_abs_ydot", "analysis_ball_inside_feasible"})
+    m.set(name, std::nan(""));
+  Expectations e;
+  e.min_steps = 0;
+  e.max_lateral_velocity = 100.0;
+  e.ball_inside_feasible = true;
+  const auto v = evaluate(e, m);
+  ASSERT_EQ(v.size(), 3u);
+  for (const Verdict& x : v) EXPECT_FALSE(x.passed) << x.key;
+  e.ball_inside_feasible = false;
+  EXPECT_FALSE(evaluate(e, m).back().passed);
 }
 
 TEST(Expectations, AMetricTheBackendLacksIsAProgrammingError) {

@@ -29,7 +29,8 @@ TEST(SimSeedStats, QuantileIsTheNearestRank) {
     for (double q : {0.0, 0.1, 0.5, 0.9, 1.0}) EXPECT_EQ(quantile(v, q), sortedQuantile(v, q)) << n << " " << q;
   }
   EXPECT_EQ(quantile({1.0, NAN, 3.0, 2.0}, 0.5), 2.0);  // NaN (unplanned step) ignored
-  EXPECT_EQ(quantile({}, 0.5), 0.0);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));      // nothing: no data
+  EXPECT_TRUE(std::isnan(quantile({NAN, NAN}, 0.5)));
 }
 
 TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
@@ -42,6 +43,14 @@ TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
   EXPECT_DOUBLE_EQ(s.maxLateralEstimationError(), 0.01);
   EXPECT_NEAR(s.maxObservationError(), 0.04, 1e-15);
   EXPECT_NEAR(s.observationErrorQuantile(0.5), 0.01, 1e-15);
+}
+
+TEST(SimSeedStats, BeforeTheFirstCompletedStepEverythingIsNoData) {
+  SeedStats s(16);
+  s.tick(0.0, 2.0, 0.5, 0.0);  // fell before the first touch-down
+  for (double v : {s.peakLateralVelocity(), s.maxLateralEstimationError(), s.maxObservationError(),
+                   s.observationErrorQuantile(0.5)})
+    EXPECT_TRUE(std::isnan(v));
 }
 
 }  // namespace
