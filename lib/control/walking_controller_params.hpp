@@ -104,11 +104,13 @@ struct WalkingControllerParams {
   // The planner predicts the switching state over the time left until the
   // expected touch-down: the nominal swing time, filtered toward each
   // measured swing by this factor (0: always nominal, as the release).
-  // Swings end early on the contact switch (simulated Mercury: about
-  // 0.045 s, the spring-loaded ankle holds the sole pitched so heel or toe
-  // touches first), but adapting made the run worse (0.3: fell after 25
-  // steps, max |ydot| 0.95 m/s; 0: 200 steps): the early contact is part of
-  // the closed loop the Table I gains were tuned with. Chosen: 0.
+  // Swings end early on the contact switch (simulated Mercury: a median
+  // 0.038 s; the commanded foot reaches the ground early: the joint-space
+  // line dips below it, the base sags under its height target on large
+  // steps, the kinematic ground height ignores the SEA deflection; README
+  // "Results"), but adapting made the run worse (0.3: fell after 25 steps,
+  // max |ydot| 0.95 m/s; 0: 200 steps): the early contact is part of the
+  // closed loop the Table I gains were tuned with. Chosen: 0.
   double swing_duration_adaptation = 0.0;
 };
 
