@@ -26,6 +26,6 @@ class NormalStream {
 };
 
 // Stream identifiers; fixed forever so a seed always means the same noise.
-enum SensorStream : std::uint64_t { kImuStream = 1, kMocapStream = 2 };
+enum SensorStream : std::uint64_t { kImuStream = 1, kMocapStream = 2, kReleasePushStream = 3 };
 
 }  // namespace pab::sim

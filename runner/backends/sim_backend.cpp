@@ -1,10 +1,13 @@
 #include "backends/sim_backend.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <random>
 #include <stdexcept>
 
 #include "config/did_you_mean.hpp"
 #include "model/kinematics.hpp"
+#include "sim/random_stream.hpp"
 
 namespace pab::runner {
 namespace {
@@ -32,6 +35,18 @@ SimBackend::SimBackend(sim::RobotDescription description, const SimBackendParams
   truth_.resize(sim_.jointCount());
   for (std::size_t s = 0; s < 2; ++s) foot_index_[s] = footIndex(sim_, params.feet[s]);
   refreshTruth();
+}
+
+BasePush releasePush(double impulse, double duration, double release_time, std::uint64_t seed) {
+  BasePush push;
+  if (!(impulse > 0.0)) return push;
+  std::mt19937_64 rng(sim::deriveSeed(seed, sim::kReleasePushStream));
+  const double direction = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
+  const double magnitude = std::uniform_real_distribution<double>(0.0, impulse)(rng);
+  push.force = magnitude / duration * Eigen::Vector2d(std::cos(direction), std::sin(direction));
+  push.start = release_time;
+  push.duration = duration;
+  return push;
 }
 
 bool SimBackend::baseHeld() const { return params_.spring.enabled && sim_.time() < params_.spring.release_time; }
@@ -108,6 +123,12 @@ void SimBackend::advance() {
     spring_force_.head<2>() = params_.spring.stiffness * (anchor_ - sim_truth_.q.head<2>()) -
                               params_.spring.damping * sim_truth_.v.head<2>();
   }
+  // The push covers the steps that start in [start, start + duration), by
+  // half a step either way so rounding in the clock cannot add or drop one.
+  const BasePush& push = params_.push;
+  const double half_step = 0.5 * sim_.timeStep();
+  if (sim_.time() >= push.start - half_step && sim_.time() < push.start + push.duration - half_step)
+    spring_force_.head<2>() += push.force;
   sim_.setBaseForce(spring_force_);
   sim_.step(actuator_);
   refreshTruth();

@@ -44,12 +44,24 @@ struct VirtualSpringParams {
   double release_time = 4.5;  // s, spring off from here on [facts]
 };
 
+// A horizontal force on the base over [start, start + duration): a push.
+struct BasePush {
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();  // N, world x-y
+  double start = 0.0;     // s
+  double duration = 0.0;  // s (0: none)
+};
+
 struct SimBackendParams {
   sim::SimParams sim;
   control::JointServoParams servo;  // every joint alike (Mercury's six Meka SEAs)
   std::array<std::string, 2> feet{"r_foot", "l_foot"};  // contact-switch links, right then left
   VirtualSpringParams spring;
+  BasePush push;
 };
+
+// The push seed `seed` gives an experiment's sim.release_push: direction
+// uniform, impulse uniform in [0, impulse], from the release for `duration`.
+BasePush releasePush(double impulse, double duration, double release_time, std::uint64_t seed);
 
 // The parameters SimStepBackend's constructor (sim_backend_run.cpp) gives the
 // simulator for `robot`: the robot file's sim section, with the robot's joint

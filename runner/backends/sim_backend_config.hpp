@@ -46,12 +46,29 @@ struct SimTerrainConfig {
   }
 };
 
+// The hand that lets the robot go (paper Sec. VI: "the experimenter lets go
+// as it takes its first step") does not let go perfectly: each seed pushes the
+// base once at the release with a horizontal impulse of random direction and
+// a magnitude drawn uniformly in [0, impulse], spread over `duration`. The
+// "initial perturbation seeds" of the closed-loop runs; off (0) by default.
+struct SimReleasePush {
+  double impulse = 0.0;   // N s, largest push (Mercury, 20.3 kg: 2 N s is 0.1 m/s)
+  double duration = 0.1;  // s, a hand's push
+
+  template <class V>
+  void describe(V& v) {
+    v.field("impulse", impulse, {.unit = "N s", .doc = "largest horizontal impulse on the base at the release; each seed draws its direction and a magnitude in [0, impulse] (0: no push)", .min = 0.0, .max = 1000.0});
+    v.field("duration", duration, {.unit = "s", .doc = "the push is a constant force over this time from the release", .min = 0.001, .max = 10.0});
+  }
+};
+
 struct SimRunConfig {
   SimEstimator estimator = SimEstimator::mocap;  // the paper's case 2
   bool swing_adjustment = true;                  // paper Eq. 31 (case 2 on, case 1 off)
   int skip_steps = 10;  // steps left out of the velocity and landing statistics (start transient)
   SimTerrainConfig terrain;
   bool terrain_aware = false;  // the controller gets the terrain map (perception); false: blind, as the paper
+  SimReleasePush release_push;
 
   template <class V>
   void describe(V& v) {
@@ -59,6 +76,7 @@ struct SimRunConfig {
     v.field("swing_adjustment", swing_adjustment, {.unit = "-", .doc = "swing-leg trajectory adjustment of paper Eq. 31"});
     v.field("skip_steps", skip_steps, {.unit = "", .doc = "first steps left out of the landing and velocity statistics", .min = 0.0, .max = 1e6});
     v.field("terrain", terrain, {.doc = "the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file"});
+    v.field("release_push", release_push, {.doc = "a seeded random push on the base at the release (the initial perturbation of each seed)"});
     v.field("terrain_aware", terrain_aware, {.unit = "-", .doc = "the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot"});
   }
 };

@@ -117,6 +117,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   const double release = s.controller.state_machine.startup.release_time;
   SimBackendParams sp = s.sim;
   sp.sim.seed = e.seed + static_cast<std::uint64_t>(k);
+  sp.push = releasePush(e.sim.release_push.impulse, e.sim.release_push.duration, release, sp.sim.seed);
   SimBackend backend(sim::parseRobotDescription(s.robot.urdf_text, s.robot.urdf_path, sp.sim.ankles,
                                                 sp.sim.model_mismatch),
                      sp);

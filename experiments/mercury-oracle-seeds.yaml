@@ -1,0 +1,21 @@
+# The oracle closed loop over 20 seeds, each pushed once at the release
+# (sim.release_push: a random horizontal impulse of up to 2 N s, 0.1 m/s on
+# the 20.3 kg robot, the lateral velocity case 2 itself keeps): the issue's
+# "19 of 20 seeds succeed". The oracle has no sensor noise, so without the
+# push every seed would be the same run. 50 steps each (CI time);
+# `--set steps=200` runs the full length.
+extends: mercury-oracle
+description: "Mercury sim, oracle, 20 seeds pushed at the release: at least 19 balance 50 steps"
+seeds: 20
+steps: 50
+sim:
+  release_push:
+    impulse: 2.0     # N s, chosen: see above
+    duration: 0.1    # s, a hand's push
+log:
+  seeds: 1
+  trace_every: 0
+expect:
+  min_steps: ~
+  max_median_landing_error: ~
+  min_survival_rate: 0.95   # 19 of 20
