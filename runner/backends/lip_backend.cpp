@@ -82,17 +82,20 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   }
   if (control.progress) control.progress(done, total);
 
+  // Statistics over no seed (Ctrl-C before the first one finished) are no data.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const auto over_seeds = [&](double v) { return seeds_run ? v : none; };
   Metrics m;
   m.set("seeds_run", seeds_run);
   m.set("steps_per_seed", sim_.steps);
-  m.set("survival_rate", seeds_run ? static_cast<double>(survived) / seeds_run : 0.0);
+  m.set("survival_rate", over_seeds(static_cast<double>(survived) / std::max(seeds_run, 1)));
   m.set("min_steps_completed", seeds_run ? min_completed : 0);
-  m.set("mean_steps_completed", seeds_run ? sum_completed / seeds_run : 0.0);
-  m.set("max_abs_x", worst.max_abs_position.x());
-  m.set("max_abs_y", worst.max_abs_position.y());
-  m.set("max_abs_xdot", worst.max_abs_velocity.x());
-  m.set("max_abs_ydot", worst.max_abs_velocity.y());
-  m.set("max_step", worst.max_step);
+  m.set("mean_steps_completed", over_seeds(sum_completed / std::max(seeds_run, 1)));
+  m.set("max_abs_x", over_seeds(worst.max_abs_position.x()));
+  m.set("max_abs_y", over_seeds(worst.max_abs_position.y()));
+  m.set("max_abs_xdot", over_seeds(worst.max_abs_velocity.x()));
+  m.set("max_abs_ydot", over_seeds(worst.max_abs_velocity.y()));
+  m.set("max_step", over_seeds(worst.max_step));
 
   // The paper's analysis for the same parameters (lateral axis), beside the
   // simulation: the Eq. 30 ball and the feasible set it must fit in.
