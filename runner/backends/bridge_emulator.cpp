@@ -20,6 +20,9 @@ SimBackendParams bridgeSimParams(const ClosedLoopSetup& setup, const Experiment&
   SimBackendParams sp = setup.sim;
   sp.sim.seed = experiment.seed;  // backend sim's seed 0
   sp.sim.terrain = makeTerrainGrid(experiment.sim.terrain);
+  // The hand at the release pushes the bridge's robot as it pushes seed 0 of backend sim.
+  sp.push = releasePush(experiment.sim.release_push.impulse, experiment.sim.release_push.duration,
+                        setup.controller.state_machine.startup.release_time, sp.sim.seed);
   return sp;
 }
 

@@ -123,7 +123,10 @@ class HardwareCommand : public ::testing::Test {
 // doubles cross the wire bit for bit).
 TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
   Bridge bridge;
-  startBridge(bridge, "mercury-hardware");
+  // Both robots are pushed at the release (sim.release_push): the bridge's
+  // simulated robot as seed 0 of backend sim.
+  const std::string push = " --set sim.release_push.impulse=1.5";
+  startBridge(bridge, "mercury-hardware" + push);
   const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
                       "--set hardware.port=" + std::to_string(bridge.port));
   ASSERT_EQ(hw.code, 0) << hw.err;
@@ -132,7 +135,7 @@ TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
 
   // case2: the same estimator, Eq. 31 and planner, on backend sim. Its own
   // expectations are for 100 steps; only its log matters here.
-  (void)pab("run case2 --no-figures -q --out sim --set steps=30", "sim");
+  (void)pab("run case2 --no-figures -q --out sim --set steps=30" + push, "sim");
   const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
   ASSERT_EQ(a.size(), 31u);
   ASSERT_EQ(b.size(), 31u);
