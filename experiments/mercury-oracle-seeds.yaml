@@ -5,7 +5,7 @@
 # push every seed would be the same run. 50 steps each (CI time);
 # `--set steps=200` runs the full length.
 extends: mercury-oracle
-description: "Mercury sim, oracle, 20 seeds pushed at the release: at least 19 balance 50 steps"
+description: "Mercury sim, oracle, 20 seeds pushed at the release: the goal is 19 balancing 50 steps; 13 do"
 seeds: 20
 steps: 50
 sim:
