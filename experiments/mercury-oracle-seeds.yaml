@@ -1,6 +1,6 @@
 # The oracle closed loop over 20 seeds, each pushed once at the release
 # (sim.release_push: a random horizontal impulse of up to 2 N s, 0.1 m/s on
-# the 20.3 kg robot, the lateral velocity case 2 itself keeps): the issue's
+# the 20.3 kg robot, the paper's case-2 velocity bound): the issue's
 # "19 of 20 seeds succeed". The oracle has no sensor noise, so without the
 # push every seed would be the same run. 50 steps each (CI time);
 # `--set steps=200` runs the full length.

@@ -26,7 +26,7 @@ std::string compareTable(const std::vector<RunSummary>& runs) {
     for (const auto& run : runs) {
       const double* v = run.metrics.find(name);
       char buffer[32] = "-";
-      if (v) std::snprintf(buffer, sizeof buffer, std::isnan(*v) ? "n/a" : "%.6g", *v);
+      if (v) std::snprintf(buffer, sizeof buffer, std::isnan(*v) ? "no data" : "%.6g", *v);
       row.emplace_back(buffer);
     }
     cells.push_back(row);

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -110,7 +111,7 @@ constexpr Deviation kDeviations[] = {
 };
 
 std::string format(double v) {
-  if (std::isnan(v)) return "n/a";  // a statistic over nothing (summary.json: null)
+  if (std::isnan(v)) return "no data";  // a statistic over nothing (summary.json: null), or absent
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
@@ -118,6 +119,8 @@ std::string format(double v) {
 
 // A number of a summary object: `fallback` when the key is absent, NaN when
 // it is null (no data), else its value.
+constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();  // a metric the run did not report
+
 double number(const Json& object, const char* key, double fallback) {
   if (!object.contains(key)) return fallback;
   const Json& v = object[key];
@@ -274,8 +277,8 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
       const std::string paper = text != claimTexts().end() ? text->second.paper : "-";
       const bool ok = v["passed"].get<bool>();
       passed = passed && ok;
-      const std::string measured = format(number(v, "value", std::nan(""))) + " (" + v["relation"].get<std::string>() +
-                                   " " + format(number(v, "limit", std::nan(""))) + ")";
+      const std::string measured = format(number(v, "value", kAbsent)) + " (" + v["relation"].get<std::string>() +
+                                   " " + format(number(v, "limit", kAbsent)) + ")";
       table << "| " << claim << " | " << paper << " | " << measured << " | " << (ok ? "pass" : "FAIL") << " |\n";
       claims.push_back({{"run", run}, {"key", v["key"]}, {"claim", claim}, {"paper", paper},
                         {"value", v["value"]}, {"relation", v["relation"]}, {"limit", v["limit"]},
@@ -284,8 +287,8 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   }
   for (const Deviation& d : kDeviations) {
     const Json& metrics = summaries[d.run]["metrics"];
-    const double value = number(metrics, d.metric, std::nan(""));
-    const double high = d.high_metric ? number(metrics, d.high_metric, std::nan("")) : d.high;
+    const double value = number(metrics, d.metric, kAbsent);
+    const double high = d.high_metric ? number(metrics, d.high_metric, kAbsent) : d.high;
     const bool within = value >= d.low && value <= high;
     table << "| " << d.claim << " | " << d.paper << " | " << format(value) << " | "
           << (within ? "matches (not asserted)" : "deviation (not asserted)") << " |\n";
@@ -299,11 +302,11 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   Json rows = Json::object();
   for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
     const Json& m = summaries[run]["metrics"];
-    ablation << "| " << run << " | " << format(number(m, "min_steps_completed", 0.0)) << " | "
-             << format(number(m, "first_fall_step", -1.0)) << " | " << format(number(m, "median_landing_error", 0.0))
-             << " | " << format(number(m, "median_landing_error_within_reach", 0.0)) << " | "
-             << format(number(m, "max_abs_ydot", 0.0)) << " | "
-             << format(number(m, "max_lateral_estimation_error", 0.0)) << " |\n";
+    ablation << "| " << run << " | " << format(number(m, "min_steps_completed", kAbsent)) << " | "
+             << format(number(m, "first_fall_step", kAbsent)) << " | " << format(number(m, "median_landing_error", kAbsent))
+             << " | " << format(number(m, "median_landing_error_within_reach", kAbsent)) << " | "
+             << format(number(m, "max_abs_ydot", kAbsent)) << " | "
+             << format(number(m, "max_lateral_estimation_error", kAbsent)) << " |\n";
     rows[run] = m;
   }
 
