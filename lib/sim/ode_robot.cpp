@@ -246,6 +246,24 @@ Eigen::Vector3d OdeRobot::centerOfMass() const {
   return weighted / mass;
 }
 
+void OdeRobot::centroidalMomentum(Eigen::Vector3d& com_velocity, Eigen::Vector3d& angular_momentum) const {
+  const Eigen::Vector3d com = centerOfMass();
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero(), about_com = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const BodySpec& spec = description_.bodies[b];
+    const Eigen::Matrix3d rotation = toEigen(dBodyGetRotation(bodies_[b]));
+    const Eigen::Vector3d position = toEigenVector(dBodyGetPosition(bodies_[b]));  // ODE bodies sit at their CoM
+    const Eigen::Vector3d p = spec.mass * toEigenVector(dBodyGetLinearVel(bodies_[b]));
+    momentum += p;
+    about_com += rotation * spec.inertia * rotation.transpose() * toEigenVector(dBodyGetAngularVel(bodies_[b])) +
+                    (position - com).cross(p);
+    mass += spec.mass;
+  }
+  com_velocity = momentum / mass;
+  angular_momentum = about_com;
+}
+
 void OdeRobot::step(double time_step) {
   // QuickStep shuffles its constraints with ODE's one global generator:
   // reseeding it per step makes a run independent of other worlds and runs.

@@ -51,6 +51,10 @@ struct GroundTruth {
   Eigen::Vector3d other_contact_force = Eigen::Vector3d::Zero();  // N, world, on non-foot boxes (a fall)
   int contact_points = 0;             // contact joints ODE had in the last step
   Eigen::Vector3d base_acceleration = Eigen::Vector3d::Zero();  // m/s^2, base origin, over the last step
+  // The whole robot (simulated masses, model mismatch included), world frame.
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();               // m
+  Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();      // m/s
+  Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();  // N m s, about the CoM (centroidal)
 };
 
 }  // namespace pab::sim

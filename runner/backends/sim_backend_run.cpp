@@ -75,7 +75,7 @@ std::vector<LogColumn> SimStepBackend::columns() const {
 
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
   if (setup_->experiment.log.trace_every <= 0) return {};
-  return {{"seed", "", "seed of this row"},
+  std::vector<LogColumn> columns = {{"seed", "", "seed of this row"},
           {"t", "s", "time since start"},
           {"phase", "", "walking phase (control::WalkPhase)"},
           {"x", "m", "true base x"},
@@ -90,7 +90,58 @@ std::vector<LogColumn> SimStepBackend::traceColumns() const {
           {"kin_y", "m", "kinematics-only base y"},
           {"kin_vx", "m/s", "kinematics-only base x velocity"},
           {"kin_vy", "m/s", "kinematics-only base y velocity"}};
+  if (!setup_->experiment.log.trace_dynamics) return columns;
+  const std::vector<LogColumn> dynamics = {
+      {"roll", "rad", "true base roll (Z-Y-X Euler angles)"},
+      {"pitch", "rad", "true base pitch"},
+      {"yaw", "rad", "true base yaw"},
+      {"com_x", "m", "true whole-body CoM x (the simulated masses)"},
+      {"com_y", "m", "true whole-body CoM y"},
+      {"com_z", "m", "true whole-body CoM z"},
+      {"com_vx", "m/s", "true whole-body CoM x velocity"},
+      {"com_vy", "m/s", "true whole-body CoM y velocity"},
+      {"com_vz", "m/s", "true whole-body CoM z velocity"},
+      {"ang_mom_x", "N m s", "true angular momentum about the CoM, x (world)"},
+      {"ang_mom_y", "N m s", "true angular momentum about the CoM, y"},
+      {"ang_mom_z", "N m s", "true angular momentum about the CoM, z"},
+      {"right_foot_x", "m", "true right foot frame x"},
+      {"right_foot_y", "m", "true right foot frame y"},
+      {"right_foot_z", "m", "true right foot frame z"},
+      {"left_foot_x", "m", "true left foot frame x"},
+      {"left_foot_y", "m", "true left foot frame y"},
+      {"left_foot_z", "m", "true left foot frame z"},
+      {"right_fx", "N", "ground force on the right foot, x (world)"},
+      {"right_fy", "N", "ground force on the right foot, y"},
+      {"right_fz", "N", "ground force on the right foot, z"},
+      {"left_fx", "N", "ground force on the left foot, x"},
+      {"left_fy", "N", "ground force on the left foot, y"},
+      {"left_fz", "N", "ground force on the left foot, z"}};
+  columns.insert(columns.end(), dynamics.begin(), dynamics.end());
+  return columns;
 }
+
+namespace {
+
+// Z-Y-X Euler angles (roll, pitch, yaw) of a unit quaternion w x y z.
+Eigen::Vector3d rollPitchYaw(double w, double x, double y, double z) {
+  return {std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y)),
+          std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0)),
+          std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))};
+}
+
+// The trace_dynamics columns of one row, in traceColumns() order.
+void appendDynamics(const sim::GroundTruth& truth, const SimBackend& backend, std::vector<double>& row) {
+  const Eigen::Vector3d rpy = rollPitchYaw(truth.q[3], truth.q[4], truth.q[5], truth.q[6]);
+  for (const Eigen::Vector3d* v : {&rpy, &truth.com, &truth.com_velocity, &truth.angular_momentum})
+    row.insert(row.end(), v->data(), v->data() + 3);
+  for (const auto* m : {&truth.foot_position, &truth.contact_force})
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector3d c = m->col(backend.footColumn(side));
+      row.insert(row.end(), c.data(), c.data() + 3);
+    }
+}
+
+}  // namespace
 
 // What one seed's run leaves for the experiment's metrics: numbers (all
 // doubles, so a worker process can send them as raw bytes) and the rows of
@@ -146,6 +197,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                                 before.v[1], est.q[0], est.q[1], est.v[0], est.v[1], est.kinematic_base_position.x(),
                                 est.kinematic_base_position.y(), est.kinematic_base_velocity.x(),
                                 est.kinematic_base_velocity.y()});
+      if (e.log.trace_dynamics) appendDynamics(before, backend, out.trace_rows.back());
     }
     backend.advance();
     const sim::GroundTruth& truth = backend.simTruth();

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -170,6 +171,62 @@ TEST_F(PabCommand, JobsGiveTheSameRunAsOneProcess) {
   const auto summary = nlohmann::json::parse(readFile(dir_ / "one" / "summary.json"));
   EXPECT_EQ(summary["metrics"]["seeds_run"], 3);
   EXPECT_EQ(pab("run case1-seeds --jobs 0 --out zero").code, 2);  // CLI range check
+}
+
+// log.trace_dynamics adds the whole-body state and the ground forces to
+// trace.csv, and they obey Newton: after the release (no virtual spring, no
+// push) the CoM momentum changes by (ground forces + weight) h every tick.
+TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
+  const std::string run =
+      "run mercury-oracle --set steps=2 --set sim.skip_steps=0 --set log.trace_every=1 --quiet --no-figures";
+  ASSERT_EQ(pab(run + " --out plain").code, 1);  // 2 of the 200 steps the experiment expects
+  ASSERT_EQ(pab(run + " --set log.trace_dynamics=true --out dynamics").code, 1);
+  const std::string plain = readFile(dir_ / "plain" / "trace.csv");
+  EXPECT_EQ(std::count(plain.begin(), plain.begin() + static_cast<long>(plain.find('\n')), ','), 14);
+
+  std::ifstream in(dir_ / "dynamics" / "trace.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::size_t start = 0, end; start <= line.size(); start = end + 1) {
+    end = std::min(line.find(',', start), line.size());
+    header.push_back(line.substr(start, end - start));
+  }
+  ASSERT_EQ(header.size(), 15u + 24u);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t t = column("t [s]"), fz[2] = {column("right_fz [N]"), column("left_fz [N]")};
+  const std::size_t v[3] = {column("com_vx [m/s]"), column("com_vy [m/s]"), column("com_vz [m/s]")};
+  const std::size_t f[3][2] = {{column("right_fx [N]"), column("left_fx [N]")},
+                               {column("right_fy [N]"), column("left_fy [N]")},
+                               {fz[0], fz[1]}};
+  column("ang_mom_x [N m s]");
+  column("roll [rad]");
+  const double mass = 20.2752, g = 9.81, h = 1.0 / 1500.0;  // kg: the URDF's links; Mercury's gravity and tick
+  std::vector<double> previous;
+  int checked = 0;
+  double worst = 0.0;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::size_t start = 0, end; start <= line.size(); start = end + 1) {
+      end = std::min(line.find(',', start), line.size());
+      row.push_back(std::stod(line.substr(start, end - start)));
+    }
+    ASSERT_EQ(row.size(), header.size());
+    if (!previous.empty() && previous[t] > 4.5 + h) {  // released
+      for (int axis = 0; axis < 3; ++axis) {
+        const double force = row[f[axis][0]] + row[f[axis][1]] - (axis == 2 ? mass * g : 0.0);
+        worst = std::max(worst, std::abs(mass * (row[v[axis]] - previous[v[axis]]) - force * h));
+      }
+      ++checked;
+    }
+    previous = std::move(row);
+  }
+  EXPECT_GT(checked, 300);  // two steps' worth of ticks
+  EXPECT_LT(worst, 1e-9);   // N s; the contact forces carry the weight
 }
 
 TEST_F(PabCommand, FailedExpectationExitsOne) {

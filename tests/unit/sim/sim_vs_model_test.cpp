@@ -131,5 +131,111 @@ TEST(SimVsModel, FirstStepMissesOnlyTheVelocityProductTerms) {
   EXPECT_LT(relativeError(ode_acceleration, expected), 1e-6);  // measured 2.2e-7
 }
 
+// The whole-body angular momentum about the CoM from lib/model's spatial
+// algebra (sum of I_i v_i about the world origin, shifted to the CoM): an
+// algorithm independent of the simulator's per-body sum over ODE's bodies.
+Eigen::Vector3d modelCentroidalMomentum(const model::Model& model, model::Data& data, const Eigen::VectorXd& q,
+                                        const Eigen::VectorXd& v) {
+  const Eigen::Vector3d com = model::centerOfMass(model, data, q, v);  // also runs forwardKinematics(q, v)
+  model::Vector6d total = model::Vector6d::Zero();
+  for (std::size_t b = 0; b < data.velocities.size(); ++b) total += data.worldInertias[b] * data.velocities[b];
+  return total.tail<3>() - com.cross(total.head<3>());
+}
+
+TEST(SimVsModel, CentroidalMomentumMatchesTheModel) {
+  Simulator sim(kMercuryUrdf, test::exactParams());
+  const model::Model model = controllerModel(sim, 0.0);
+  model::Data data(model);
+  std::mt19937_64 rng(21);
+  GroundTruth truth = sim.makeGroundTruth();
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = test::randomConfiguration(sim.description(), test::commandJoints(sim), rng,
+                                                        Eigen::Vector3d(0.1, -0.2, 3.0));
+    const Eigen::VectorXd v = test::randomVelocity(sim.nv(), rng, 1.0);
+    sim.setState(q, v);
+    sim.groundTruth(truth);
+    const Eigen::Vector3d expected = modelCentroidalMomentum(model, data, q, v);
+    EXPECT_LT((truth.angular_momentum - expected).norm(), 1e-12 * (1.0 + expected.norm())) << "trial " << trial;
+    EXPECT_LT((truth.com_velocity - data.comVelocity).norm(), 1e-12) << "trial " << trial;
+    EXPECT_LT((truth.com - data.com).norm(), 1e-12) << "trial " << trial;
+  }
+}
+
+// Relative change of the angular momentum about the CoM, and the largest
+// change of the CoM velocity [m/s], over 1 s of random joint torques in zero
+// gravity, stepped at `time_step`. Also the largest joint travel [rad].
+struct MomentumDrift {
+  double angular = 0.0, com_velocity = 0.0, joint_travel = 0.0;
+};
+
+MomentumDrift momentumDrift(double time_step) {
+  SimParams params = test::exactParams();
+  params.world.time_step = time_step;
+  Simulator sim(kMercuryUrdf, params);
+  std::mt19937_64 rng(22);
+  const Eigen::VectorXd q = test::randomConfiguration(sim.description(), test::commandJoints(sim), rng,
+                                                      Eigen::Vector3d(0, 0, 5.0));
+  sim.setState(q, test::randomVelocity(sim.nv(), rng, 0.5));
+  const GroundTruth start = sim.groundTruth();
+  ActuatorCommand command = sim.makeCommand();
+  GroundTruth now = sim.makeGroundTruth();
+  MomentumDrift drift;
+  const int steps = static_cast<int>(std::lround(1.0 / time_step));
+  for (int k = 0; k < steps; ++k) {
+    if (k % (steps / 10) == 0) command.joint_torque = test::randomVelocity(sim.jointCount(), rng, 5.0);
+    sim.step(command);
+    sim.groundTruth(now);
+    drift.joint_travel =
+        std::max(drift.joint_travel, (now.q.tail(sim.jointCount()) - q.tail(sim.jointCount())).cwiseAbs().maxCoeff());
+    drift.com_velocity = std::max(drift.com_velocity, (now.com_velocity - start.com_velocity).norm());
+  }
+  drift.angular = (now.angular_momentum - start.angular_momentum).norm() / start.angular_momentum.norm();
+  return drift;
+}
+
+TEST(SimVsModel, MomentumIsConservedUnderJointTorquesInZeroGravity) {
+  // No external force: the joint torques and constraint impulses are internal,
+  // so the CoM velocity stays put exactly and the angular momentum about the
+  // CoM up to ODE's first-order time stepping (the error halves with the step).
+  const MomentumDrift coarse = momentumDrift(1.0 / 1500.0), fine = momentumDrift(1.0 / 6000.0);
+  std::printf("angular momentum drift over 1 s: %.3g at 1500 Hz, %.3g at 6000 Hz\n", coarse.angular, fine.angular);
+  EXPECT_GT(coarse.joint_travel, 0.3);  // the limbs did move [rad]
+  EXPECT_LT(coarse.com_velocity, 1e-9);
+  EXPECT_LT(fine.com_velocity, 1e-9);
+  EXPECT_LT(coarse.angular, 0.05);                 // measured 0.015
+  EXPECT_LT(fine.angular, 0.4 * coarse.angular);   // first order: 0.25 expected
+}
+
+TEST(SimVsModel, ContactForcesAccountForTheCentreOfMassMotion) {
+  // Newton for the whole robot: the change of its momentum over a step is
+  // (ground forces + weight) h, the ground forces being the contact joints'
+  // feedback of that step. Mercury dropped 5 cm onto the floor, no torques.
+  SimParams params = idealParams();
+  Simulator sim(kMercuryUrdf, params);
+  const double h = sim.timeStep(), g = params.world.gravity;
+  double mass = 0.0;
+  for (const BodySpec& b : sim.description().bodies) mass += b.mass;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
+  q[3] = 1.0;
+  q[2] = 0.05 - sim.groundTruth().foot_position.row(2).minCoeff() + 0.023;  // feet 5 cm above the floor (boxes 23 mm below)
+  sim.setState(q, Eigen::VectorXd::Zero(sim.nv()));
+  GroundTruth before = sim.groundTruth(), after = sim.makeGroundTruth();
+  const ActuatorCommand command = sim.makeCommand();
+  double worst = 0.0, peak_force = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    sim.step(command);
+    sim.groundTruth(after);
+    const Eigen::Vector3d external = after.contact_force.rowwise().sum() + after.other_contact_force -
+                                     Eigen::Vector3d(0, 0, mass * g);
+    const Eigen::Vector3d momentum_change = mass * (after.com_velocity - before.com_velocity);
+    worst = std::max(worst, (momentum_change - external * h).norm());
+    peak_force = std::max(peak_force, after.contact_force.rowwise().sum().norm());
+    before = after;
+  }
+  std::printf("momentum balance: worst %.3g N s per step, peak ground force %.0f N\n", worst, peak_force);
+  EXPECT_GT(peak_force, mass * g);  // it did land
+  EXPECT_LT(worst, 1e-9 * mass * g * h);
+}
+
 }  // namespace
 }  // namespace pab::sim
