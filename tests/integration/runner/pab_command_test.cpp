@@ -229,6 +229,34 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
   EXPECT_LT(worst, 1e-9);   // N s; the contact forces carry the weight
 }
 
+// `pab analyze lip` reads a run's dynamics trace: Mercury's single support is
+// a LIP only on average (the stiffness in a mid-swing bin is far below g / h).
+TEST_F(PabCommand, AnalyzeLipReadsTheRunsDynamicsTrace) {
+  const std::string run =
+      "run mercury-oracle --set steps=8 --set sim.skip_steps=0 --set log.trace_every=1 --quiet --no-figures";
+  ASSERT_EQ(pab(run + " --set log.trace_dynamics=true --out dynamics").code, 1);  // 8 of 200 steps
+  const auto r = pab("analyze lip dynamics --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["lip_stiffness_1_s2"].get<double>(), 9.81 / 0.89, 1e-9);  // Mercury's planner (facts)
+  EXPECT_NEAR(j["mass_kg"].get<double>(), 20.2752, 1e-6);                 // the URDF's links
+  EXPECT_GT(j["swings"].get<int>(), 3);
+  double lowest = 1e9, highest = -1e9;
+  for (const auto& b : j["bins"]) {
+    lowest = std::min(lowest, b["stiffness_1_s2"].get<double>());
+    highest = std::max(highest, b["stiffness_1_s2"].get<double>());
+  }
+  EXPECT_LT(lowest, 0.5 * 9.81 / 0.89);
+  EXPECT_GT(highest, 9.81 / 0.89);
+  EXPECT_NE(pab("analyze lip dynamics").out.find("the LIP's g / h = 11.022"), std::string::npos);
+
+  ASSERT_EQ(pab(run + " --out plain").code, 1);
+  const auto refused = pab("analyze lip plain");
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("log.trace_dynamics"), std::string::npos) << refused.err;
+  EXPECT_EQ(pab("analyze lip nowhere").code, 2);
+}
+
 TEST_F(PabCommand, FailedExpectationExitsOne) {
   const auto r = pab("run lip-case2 --set expect.max_step=0.01 --out out --no-figures");
   EXPECT_EQ(r.code, 1);
