@@ -22,6 +22,9 @@ constexpr std::span<const config::EnumEntry<Side>> enumEntries(Side) { return kS
 constexpr std::array<config::EnumEntry<ContactType>, 2> kContactTypeNames{
     {{ContactType::kPoint, "point"}, {ContactType::kSurface, "surface"}}};
 constexpr std::span<const config::EnumEntry<ContactType>> enumEntries(ContactType) { return kContactTypeNames; }
+constexpr std::array<config::EnumEntry<PlannerState>, 2> kPlannerStateNames{
+    {{PlannerState::Base, "base"}, {PlannerState::Alip, "alip"}}};
+constexpr std::span<const config::EnumEntry<PlannerState>> enumEntries(PlannerState) { return kPlannerStateNames; }
 constexpr std::array<config::EnumEntry<PostureAxis>, 3> kPostureAxisNames{
     {{PostureAxis::Height, "height"}, {PostureAxis::Roll, "roll"}, {PostureAxis::Pitch, "pitch"}}};
 constexpr std::span<const config::EnumEntry<PostureAxis>> enumEntries(PostureAxis) { return kPostureAxisNames; }
@@ -168,6 +171,7 @@ struct RobotController {
     v.field("body_height", p.body_height, {.unit = "m", .doc = "base height target after the lift-up (facts: 0.89)", .min = 0.0, .max = 5.0, .min_exclusive = true});
     v.field("foot_frame_height", p.foot_frame_height, {.unit = "m", .doc = "foot frame above the ground, sole flat", .min = 0.0, .max = 1.0});
     v.field("landing_ik_at_predicted_base", p.landing_ik_at_predicted_base, {.unit = "-", .doc = "landing IK at the planner's predicted base (true) or the current one"});
+    v.field("planner_state", p.planner_state, {.unit = "-", .doc = "what the planner plans with: base (the paper, Sec. V-A) or alip (whole-body CoM, velocity from the angular momentum about the stance foot; an ablation)"});
     v.field("estimator_restart_lead", p.estimator_restart_lead, {.unit = "s", .doc = "estimator restart before the joint initialisation ends (chosen)", .min = 0.0, .max = 60.0});
     v.field("swing_duration_adaptation", p.swing_duration_adaptation, {.unit = "", .doc = "filter of the expected swing time toward measured ones (0: nominal)", .min = 0.0, .max = 1.0});
     v.field("safety", p.safety, {.doc = "safety layer"});

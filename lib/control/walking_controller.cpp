@@ -9,6 +9,7 @@
 
 #include "control/swing_adjustment.hpp"
 #include "control/swing_targets.hpp"
+#include "model/center_of_mass.hpp"
 #include "model/kinematics.hpp"
 
 namespace pab::control {
@@ -169,13 +170,16 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   const ResolvedLeg& leg = biped_.leg(sw);
   const auto n = static_cast<Eigen::Index>(leg.joints.size());
   const double time_left = std::max(0.0, expected_swing_duration_ - out.swing_time);
+  Eigen::Vector2d position, velocity;
+  planningState(state, position, velocity);
   const planner::LandingPlan plan = planner::planLanding(
-      planner_, state.com_position.head<2>(), state.com_velocity.head<2>(), footWorld(st).head<2>(), time_left,
+      planner_, position, velocity, footWorld(st).head<2>(), time_left,
       sw == Side::Right ? planner::SwingSide::Right : planner::SwingSide::Left);
 
   const double yaw = yawOf(baseRotation(state.q));
   Eigen::Vector3d base(state.q[0], state.q[1], height_target_);
-  if (params_.landing_ik_at_predicted_base) base.head<2>() = plan.predicted_switch_pos;
+  // The predicted base: the prediction, less what the planner's point is ahead of the base now.
+  if (params_.landing_ik_at_predicted_base) base.head<2>() = plan.predicted_switch_pos - (position - base.head<2>());
   const Eigen::Vector3d landing(plan.position.x(), plan.position.y(), landingHeight(st, plan.position));
   leg_ik_.solve(sw, base, yaw, landing, state.q.tail(model_.nj), leg_scratch_.head(n));
   swing_traj_[at(sw)].replan(out.swing_time, leg_scratch_.head(n));
@@ -186,6 +190,22 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   current_step_.beyond_reach = plan.beyond_reach;
   current_step_.predicted_com_position = plan.predicted_switch_pos;
   current_step_.predicted_com_velocity = plan.predicted_switch_vel;
+}
+
+void WalkingController::planningState(const estimation::RobotState& state, Eigen::Vector2d& position,
+                                      Eigen::Vector2d& velocity) {
+  if (params_.planner_state == PlannerState::Base) {
+    position = state.com_position.head<2>();
+    velocity = state.com_velocity.head<2>();
+    return;
+  }
+  // ALIP: L about the stance foot = L_G + (c - p) x m v_G; its horizontal part
+  // over m h is v_G + e_z x L_G / (m h) for a CoM h above the foot moving level.
+  const Eigen::Vector3d& L = model::centroidalAngularMomentum(model_, data_, state.q, state.v);
+  kinematics_fresh_ = true;  // the forward kinematics of state.q ran
+  const double mh = model_.mass * planner_.height;
+  position = data_.com.head<2>();
+  velocity = data_.comVelocity.head<2>() + Eigen::Vector2d(L.y(), -L.x()) / mh;
 }
 
 void WalkingController::fillGains(const StateMachineOutput& out) {
@@ -258,7 +278,8 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     target_rate_[r] = height ? height_rate : 0.0;
   }
   if (!out.base_held && !target_set_) {
-    planner_.target = state.com_position.head<2>();  // balance around where the base was released
+    Eigen::Vector2d velocity;
+    planningState(state, planner_.target, velocity);  // balance around where the robot was released
     target_set_ = true;
   }
 

@@ -103,6 +103,8 @@ class WalkingController {
   void holdJoints();
   void startSwing(const estimation::RobotState& state, const StateMachineOutput& out);
   void planLanding(const estimation::RobotState& state, const StateMachineOutput& out);
+  // The planner's CoM position and velocity (world x-y) per params.planner_state.
+  void planningState(const estimation::RobotState& state, Eigen::Vector2d& position, Eigen::Vector2d& velocity);
   void fillGains(const StateMachineOutput& out);
   double groundHeight(Side stance);
   // Foot-frame height of a landing at `xy` (world): the stance foot's, plus the

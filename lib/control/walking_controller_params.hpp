@@ -6,6 +6,7 @@
 // its robot YAML.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,19 @@ struct StartPosture {
   std::vector<JointPosition> joints;
 };
 
+// The state the footstep planner predicts and plans with.
+enum class PlannerState : std::uint8_t {
+  // The paper's (Sec. V-A): the base position and velocity stand for the CoM.
+  Base,
+  // An ablation, not the paper's: the whole-body CoM, with the velocity
+  // ALIP-style (Gong and Grizzle): the angular momentum about the stance foot
+  // over m h, i.e. v_G + e_z x L_G / (m h) with L_G the angular momentum
+  // about the CoM. Its rate is the gravity moment whatever the limbs do, which
+  // the base velocity's is not while a heavy swing leg moves (README "What
+  // bounds case 2's lateral velocity").
+  Alip,
+};
+
 struct WalkingControllerParams {
   BipedDefinition biped;
   KinematicsControllerParams kinematics;
@@ -94,6 +108,7 @@ struct WalkingControllerParams {
   // Chosen true: the base moves 1-3 cm during the second half swing, which is
   // the size of the landing error budget (paper: 0.015 m).
   bool landing_ik_at_predicted_base = true;
+  PlannerState planner_state = PlannerState::Base;  // the paper's
   // s before the end of the joint initialisation at which the estimator is
   // restarted. A robot just put down still sags and pitches (PD only, no
   // gravity compensation yet), which corrupts the kinematics estimator's

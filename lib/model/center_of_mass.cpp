@@ -43,6 +43,16 @@ const Eigen::Vector3d& centerOfMass(const Model& model, Data& data, ConstVectorR
   return data.com;
 }
 
+const Eigen::Vector3d& centroidalAngularMomentum(const Model& model, Data& data, ConstVectorRef q,
+                                                 ConstVectorRef v) {
+  centerOfMass(model, data, q, v);
+  // Spatial momentum about the world origin, then shifted to the CoM.
+  Vector6d total = Vector6d::Zero();
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) total += data.worldInertias[b] * data.velocities[b];
+  data.centroidalAngularMomentum = total.tail<3>() - data.com.cross(total.head<3>());
+  return data.centroidalAngularMomentum;
+}
+
 const Eigen::MatrixXd& comJacobian(const Model& model, Data& data, ConstVectorRef q) {
   forwardKinematics(model, data, q);
   // Subtree mass and first moment (the composite inertias' linear part).

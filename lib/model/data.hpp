@@ -48,6 +48,7 @@ struct Data {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();          // m
   Eigen::Vector3d comVelocity = Eigen::Vector3d::Zero();  // m/s
   Eigen::Vector3d comJdotV = Eigen::Vector3d::Zero();     // m/s^2, dJcom/dt v
+  Eigen::Vector3d centroidalAngularMomentum = Eigen::Vector3d::Zero();  // N m s, about the CoM
   Eigen::MatrixXd comJacobian;     // 3 x nv
 };
 

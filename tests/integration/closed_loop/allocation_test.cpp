@@ -11,8 +11,10 @@
 namespace pab::test {
 namespace {
 
-long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* steps, long* plans) {
-  const control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* steps, long* plans,
+                          control::PlannerState planner_state = control::PlannerState::Base) {
+  control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  params.planner_state = planner_state;
   ClosedLoop loop(params, mercurySimParams(), mode);
   long allocations = 0;
   const double until = params.state_machine.startup.release_time + 10 * 0.4;
@@ -39,6 +41,13 @@ TEST(ClosedLoopAllocation, ControlTickDoesNotAllocate) {
     EXPECT_GT(ticks, 6000) << "the loop must cover the start-up and walking";
     EXPECT_GE(plans, 2) << "at least two mid-swing plans were counted";
   }
+}
+
+// The ablation's planner state (whole-body CoM and angular momentum) too.
+TEST(ClosedLoopAllocation, ControlTickWithTheAlipPlannerStateDoesNotAllocate) {
+  long ticks = 0, steps = 0, plans = 0;
+  EXPECT_EQ(countTickAllocations(estimation::EstimatorMode::Mocap, &ticks, &steps, &plans, control::PlannerState::Alip), 0);
+  EXPECT_GE(plans, 2);
 }
 
 // The counter itself sees allocations (so a zero above means something).

@@ -257,6 +257,17 @@ TEST_F(PabCommand, AnalyzeLipReadsTheRunsDynamicsTrace) {
   EXPECT_EQ(pab("analyze lip nowhere").code, 2);
 }
 
+// The ALIP-state ablations (robots/mercury-alip) hold their expect blocks:
+// the oracle's lateral velocity bound well under mercury-oracle's measured 0.20.
+TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
+  for (const char* experiment : {"mercury-oracle-alip", "case2-alip"}) {
+    const auto r = pab(std::string("run ") + experiment + " --quiet --no-figures --out " + experiment);
+    EXPECT_EQ(r.code, 0) << experiment << "\n" << r.err;
+    const auto summary = nlohmann::json::parse(readFile(dir_ / experiment / "summary.json"));
+    EXPECT_EQ(summary["robot"], "mercury-alip") << experiment;
+  }
+}
+
 TEST_F(PabCommand, FailedExpectationExitsOne) {
   const auto r = pab("run lip-case2 --set expect.max_step=0.01 --out out --no-figures");
   EXPECT_EQ(r.code, 1);

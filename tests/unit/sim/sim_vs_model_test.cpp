@@ -131,17 +131,6 @@ TEST(SimVsModel, FirstStepMissesOnlyTheVelocityProductTerms) {
   EXPECT_LT(relativeError(ode_acceleration, expected), 1e-6);  // measured 2.2e-7
 }
 
-// The whole-body angular momentum about the CoM from lib/model's spatial
-// algebra (sum of I_i v_i about the world origin, shifted to the CoM): an
-// algorithm independent of the simulator's per-body sum over ODE's bodies.
-Eigen::Vector3d modelCentroidalMomentum(const model::Model& model, model::Data& data, const Eigen::VectorXd& q,
-                                        const Eigen::VectorXd& v) {
-  const Eigen::Vector3d com = model::centerOfMass(model, data, q, v);  // also runs forwardKinematics(q, v)
-  model::Vector6d total = model::Vector6d::Zero();
-  for (std::size_t b = 0; b < data.velocities.size(); ++b) total += data.worldInertias[b] * data.velocities[b];
-  return total.tail<3>() - com.cross(total.head<3>());
-}
-
 TEST(SimVsModel, CentroidalMomentumMatchesTheModel) {
   Simulator sim(kMercuryUrdf, test::exactParams());
   const model::Model model = controllerModel(sim, 0.0);
@@ -154,7 +143,8 @@ TEST(SimVsModel, CentroidalMomentumMatchesTheModel) {
     const Eigen::VectorXd v = test::randomVelocity(sim.nv(), rng, 1.0);
     sim.setState(q, v);
     sim.groundTruth(truth);
-    const Eigen::Vector3d expected = modelCentroidalMomentum(model, data, q, v);
+    // lib/model's spatial algebra against the simulator's sum over ODE's bodies.
+    const Eigen::Vector3d expected = model::centroidalAngularMomentum(model, data, q, v);
     EXPECT_LT((truth.angular_momentum - expected).norm(), 1e-12 * (1.0 + expected.norm())) << "trial " << trial;
     EXPECT_LT((truth.com_velocity - data.comVelocity).norm(), 1e-12) << "trial " << trial;
     EXPECT_LT((truth.com - data.com).norm(), 1e-12) << "trial " << trial;

@@ -1,0 +1,13 @@
+# Ablation of case2, not the paper's claim: paper case 2 (MoCap fusion, Eq. 31)
+# with the planner on the ALIP state (robots/mercury-alip). The estimator's
+# angular momentum comes from motor-side joint velocities, which miss the SEA
+# deflection rate.
+extends: case2
+description: "Mercury sim, case 2 with the planner on the ALIP state (an ablation, not the paper's)"
+robot: mercury-alip
+expect:
+  # [m] measured 0.020 on 2026-12-17 (case2: 0.011): the landings miss more;
+  # not the paper's bound, a regression bound.
+  max_median_landing_error: 0.025
+  # [m/s] measured 0.129 after step 10 (case2: 0.16); regression bound.
+  max_lateral_velocity: 0.18

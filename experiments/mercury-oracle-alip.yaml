@@ -1,0 +1,10 @@
+# Ablation of mercury-oracle, not the paper's claim: the same run with the
+# planner on the ALIP state (robots/mercury-alip). Set beside mercury-oracle,
+# it measures what the paper's base-as-CoM state costs with perfect state.
+extends: mercury-oracle
+description: "Mercury sim, oracle, planner on the ALIP state (an ablation, not the paper's): 200 steps"
+robot: mercury-alip
+expect:
+  # [m/s] measured 0.115 after step 10 on 2026-12-17 (mercury-oracle: 0.20);
+  # bound a little above it as a regression bound.
+  max_lateral_velocity: 0.15
