@@ -246,8 +246,9 @@ Eigen::Vector3d OdeRobot::centerOfMass() const {
   return weighted / mass;
 }
 
-void OdeRobot::centroidalMomentum(Eigen::Vector3d& com_velocity, Eigen::Vector3d& angular_momentum) const {
-  const Eigen::Vector3d com = centerOfMass();
+void OdeRobot::centroidalState(Eigen::Vector3d& com, Eigen::Vector3d& com_velocity,
+                               Eigen::Vector3d& angular_momentum) const {
+  com = centerOfMass();
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero(), about_com = Eigen::Vector3d::Zero();
   double mass = 0.0;
   for (std::size_t b = 0; b < bodies_.size(); ++b) {

@@ -68,9 +68,9 @@ class OdeRobot {
   Eigen::Vector3d frameVelocity(int frame) const;
   Eigen::Vector3d bodyAngularVelocity(int body) const;
   Eigen::Vector3d centerOfMass() const;  // m, world, whole robot
-  // The whole robot's CoM velocity [m/s] and angular momentum about its CoM
-  // [N m s], world frame, from ODE's bodies (the simulated masses).
-  void centroidalMomentum(Eigen::Vector3d& com_velocity, Eigen::Vector3d& angular_momentum) const;
+  // The whole robot's CoM [m], its velocity [m/s] and the angular momentum
+  // about it [N m s], world frame, from ODE's bodies (the simulated masses).
+  void centroidalState(Eigen::Vector3d& com, Eigen::Vector3d& com_velocity, Eigen::Vector3d& angular_momentum) const;
 
   void step(double time_step);
 

@@ -280,8 +280,7 @@ struct Simulator::Impl {
     out.contact_points = contact.activePoints();
     out.other_contact_force = contact.otherForce();
     out.base_acceleration = base_acceleration;
-    out.com = robot.centerOfMass();
-    robot.centroidalMomentum(out.com_velocity, out.angular_momentum);
+    robot.centroidalState(out.com, out.com_velocity, out.angular_momentum);
   }
 
   SimParams params;
