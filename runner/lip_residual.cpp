@@ -97,15 +97,18 @@ LipResidual lipResidual(const TraceTable& trace, const LipResidualOptions& o, co
   };
   std::vector<Sample> samples;
   double swing_start = 0.0, sxx = 0.0, sxy = 0.0, sx = 0.0, sy = 0.0;
-  bool in_swing = false;
+  // A swing counts from its first row; one already under way at `after` (or
+  // at the trace's start) has no known start and is skipped.
+  bool previous_swing = true, counted = false;
   for (const auto& r : trace.rows) {
-    const bool swing = r[t] >= o.after && std::lround(r[phase]) == o.swing_phase;
-    if (swing && !in_swing) {
+    const bool swing = std::lround(r[phase]) == o.swing_phase;
+    if (swing && !previous_swing) {
       swing_start = r[t];
-      ++out.swings;
+      counted = r[t] >= o.after;
+      if (counted) ++out.swings;
     }
-    in_swing = swing;
-    if (!swing) continue;
+    previous_swing = swing;
+    if (!swing || !counted) continue;
     const int stance = r[force_z[0]] >= r[force_z[1]] ? 0 : 1;  // the loaded foot
     const double d = r[com] - r[foot[stance]];
     const double f = r[force[0]] + r[force[1]], fz = r[force_z[0]] + r[force_z[1]];

@@ -33,6 +33,9 @@ TraceTable lipTrace(double cmp_offset) {
     const int stance = swing % 2;  // 0 right, 1 left
     const double foot = stance == 0 ? -0.1 : 0.1, side = stance == 0 ? 1.0 : -1.0;
     double d = 0.05 * side, v = 0.1 * side;  // CoM relative to the stance foot, toward the other foot
+    for (int k = 0; k < 30; ++k, t += kTick)  // double support before each swing
+      table.rows.push_back({t, 3, 0, foot_z + kHeight, 0, -0.1, 0.1, foot_z, foot_z, 0, 0, kMass * kGravity / 2,
+                            kMass * kGravity / 2});
     for (int k = 0; k * kTick < kSwing; ++k, t += kTick) {
       const double pull = d - (d > 0 ? cmp_offset : -cmp_offset);
       const double fy = kMass * w2 * pull, fz = kMass * kGravity;
@@ -43,9 +46,6 @@ TraceTable lipTrace(double cmp_offset) {
       v += w2 * pull * kTick;
       d += v * kTick;
     }
-    for (int k = 0; k < 30; ++k, t += kTick)  // double support between swings
-      table.rows.push_back({t, 3, 0, foot_z + kHeight, 0, -0.1, 0.1, foot_z, foot_z, 0, 0, kMass * kGravity / 2,
-                            kMass * kGravity / 2});
   }
   return table;
 }
@@ -82,6 +82,14 @@ TEST(LipResidual, AForceBesideTheCoMShowsAsTheCmpOffset) {
     EXPECT_LT(b.stiffness, kGravity / kHeight * (1.0 - offset / (b.offset + 0.02))) << b.start;
     EXPECT_GT(b.stiffness, 0.0) << b.start;
   }
+}
+
+TEST(LipResidual, ASwingUnderWayWhenTheTraceStartsIsSkipped) {
+  TraceTable table = lipTrace(0.0);
+  table.rows.erase(table.rows.begin(), table.rows.begin() + 100);  // from inside the first swing
+  const LipResidual r = lipResidual(table, options(), "synthetic");
+  EXPECT_EQ(r.swings, 3);
+  EXPECT_EQ(r.samples, 3 * static_cast<int>(std::ceil(kSwing / kTick - 1e-9)));
 }
 
 TEST(LipResidual, ATraceWithoutTheDynamicsColumnsIsRefusedByName) {
