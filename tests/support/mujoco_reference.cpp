@@ -230,6 +230,11 @@ Eigen::Vector3d MujocoReference::com() const {
   return Eigen::Map<const Eigen::Vector3d>(d_->subtree_com + 3);  // body 1: the root link's subtree
 }
 
+Eigen::Vector3d MujocoReference::centroidalAngularMomentum() {
+  mj_subtreeVel(m_, d_);
+  return Eigen::Map<const Eigen::Vector3d>(d_->subtree_angmom + 3);  // body 1, about its subtree's CoM
+}
+
 Eigen::MatrixXd MujocoReference::comJacobian() {
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp(3, nv_);
   mj_jacSubtreeCom(m_, d_, jacp.data(), 1);

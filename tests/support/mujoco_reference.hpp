@@ -65,6 +65,7 @@ class MujocoReference {
   Eigen::Vector3d framePosition(const std::string& link) const;
   Eigen::Vector3d com() const;
   Eigen::MatrixXd comJacobian();                 // 3 x nv
+  Eigen::Vector3d centroidalAngularMomentum();   // mj_subtreeVel: about the CoM, world frame
 
  private:
   int site(const std::string& link) const;

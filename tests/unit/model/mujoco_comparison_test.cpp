@@ -1,6 +1,6 @@
 // PAB's dynamics against MuJoCo on 1000 random states, for Mercury and for a
 // random 30-joint tree: mass matrix, b + g, g, frame and point Jacobians,
-// Jdot v, centre of mass and its Jacobian.
+// Jdot v, centre of mass, its Jacobian and the angular momentum about it.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -52,7 +52,7 @@ TEST_P(MujocoComparison, AgreesOnRandomStates) {
   std::mt19937 rng(42);
 
   double massError = 0, biasError = 0, gravityError = 0, jacobianError = 0, jdotError = 0,
-         comError = 0, comJacobianError = 0, positionError = 0;
+         comError = 0, comJacobianError = 0, positionError = 0, momentumError = 0;
   Eigen::MatrixXd J6(6, model.nv), J3(3, model.nv);
   const Eigen::Vector3d offset(0.03, -0.02, 0.05);
   for (int k = 0; k < kStates; ++k) {
@@ -80,12 +80,14 @@ TEST_P(MujocoComparison, AgreesOnRandomStates) {
     comError = std::max(comError, (centerOfMass(model, data, s.q) - reference.com()).cwiseAbs().maxCoeff());
     comJacobianError = std::max(comJacobianError,
                                 (comJacobian(model, data, s.q) - reference.comJacobian()).cwiseAbs().maxCoeff());
+    momentumError = std::max(momentumError, (centroidalAngularMomentum(model, data, s.q, s.v) -
+                                             reference.centroidalAngularMomentum()).cwiseAbs().maxCoeff());
   }
   RecordProperty("mass_matrix_relative", std::to_string(massError));
   std::printf("%s over %d states: mass %.2e (relative), b+g %.2e, g %.2e, position %.2e, "
-              "Jacobians %.2e, JdotV %.2e, CoM %.2e, CoM Jacobian %.2e\n",
+              "Jacobians %.2e, JdotV %.2e, CoM %.2e, CoM Jacobian %.2e, centroidal momentum %.2e\n",
               c.name.c_str(), kStates, massError, biasError, gravityError, positionError,
-              jacobianError, jdotError, comError, comJacobianError);
+              jacobianError, jdotError, comError, comJacobianError, momentumError);
   EXPECT_LE(massError, kTolerance);
   EXPECT_LE(biasError, kTolerance);
   EXPECT_LE(gravityError, kTolerance);
@@ -94,6 +96,7 @@ TEST_P(MujocoComparison, AgreesOnRandomStates) {
   EXPECT_LE(jdotError, kTolerance);
   EXPECT_LE(comError, kTolerance);
   EXPECT_LE(comJacobianError, kTolerance);
+  EXPECT_LE(momentumError, kTolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, MujocoComparison, ::testing::Values(&mercury, &randomTree),
