@@ -10,6 +10,7 @@
 #include "control/swing_adjustment.hpp"
 #include "control/swing_targets.hpp"
 #include "model/center_of_mass.hpp"
+#include "planner/alip_state.hpp"
 #include "model/kinematics.hpp"
 
 namespace pab::control {
@@ -199,13 +200,10 @@ void WalkingController::planningState(const estimation::RobotState& state, Eigen
     velocity = state.com_velocity.head<2>();
     return;
   }
-  // ALIP: L about the stance foot = L_G + (c - p) x m v_G; its horizontal part
-  // over m h is v_G + e_z x L_G / (m h) for a CoM h above the foot moving level.
   const Eigen::Vector3d& L = model::centroidalAngularMomentum(model_, data_, state.q, state.v);
   kinematics_fresh_ = true;  // the forward kinematics of state.q ran
-  const double mh = model_.mass * planner_.height;
   position = data_.com.head<2>();
-  velocity = data_.comVelocity.head<2>() + Eigen::Vector2d(L.y(), -L.x()) / mh;
+  velocity = planner::alipVelocity(data_.comVelocity, L, model_.mass, planner_.height);
 }
 
 void WalkingController::fillGains(const StateMachineOutput& out) {

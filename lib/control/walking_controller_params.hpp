@@ -65,11 +65,10 @@ enum class PlannerState : std::uint8_t {
   // The paper's (Sec. V-A): the base position and velocity stand for the CoM.
   Base,
   // An ablation, not the paper's: the whole-body CoM, with the velocity
-  // ALIP-style (Gong and Grizzle): the angular momentum about the stance foot
-  // over m h, i.e. v_G + e_z x L_G / (m h) with L_G the angular momentum
-  // about the CoM. Its rate is the gravity moment whatever the limbs do, which
-  // the base velocity's is not while a heavy swing leg moves (README "What
-  // bounds case 2's lateral velocity").
+  // ALIP-style (planner/alip_state.hpp): the angular momentum about the
+  // stance foot over m h. Its rate is the gravity moment whatever the limbs
+  // do, which the base velocity's is not while a heavy swing leg moves
+  // (README "What bounds case 2's lateral velocity").
   Alip,
 };
 

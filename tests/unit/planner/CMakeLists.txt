@@ -1,5 +1,5 @@
 pab_add_test(planner_test
-  SOURCES lip_planner_test.cpp step_map_test.cpp uncertainty_test.cpp
+  SOURCES lip_planner_test.cpp step_map_test.cpp uncertainty_test.cpp alip_state_test.cpp
   DEPENDS pab::planner)
 
 # The `pab analyze uncertainty` command, run as a user runs it.
