@@ -278,6 +278,32 @@ void MujocoCom(benchmark::State& st, FixtureFn fixture) {
   }
 }
 
+// --- angular momentum about the CoM (the ALIP planner state) -----------------
+void PabCentroidalMomentum(benchmark::State& st, FixtureFn fixture) {
+  Fixture& f = fixture();
+  int k = 0;
+  for (auto _ : st) {
+    const auto& s = f.states[static_cast<std::size_t>(k)];
+    benchmark::DoNotOptimize(centroidalAngularMomentum(f.model, *f.data, s.q, s.v).data());
+    k = (k + 1) % kStates;
+  }
+}
+void MujocoCentroidalMomentum(benchmark::State& st, FixtureFn fixture) {
+  Fixture& f = fixture();
+  const mjModel* m = f.reference->mujocoModel();
+  mjData* d = f.reference->mujocoData();
+  int k = 0;
+  for (auto _ : st) {
+    f.loadMujocoState(k);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_comVel(m, d);
+    mj_subtreeVel(m, d);
+    benchmark::DoNotOptimize(d->subtree_angmom);
+    k = (k + 1) % kStates;
+  }
+}
+
 #define PAB_PAIR(pab, mujoco)                                   \
   BENCHMARK_CAPTURE(pab, Mercury, &mercury);                    \
   BENCHMARK_CAPTURE(mujoco, Mercury, &mercury);                 \
@@ -290,6 +316,7 @@ PAB_PAIR(PabNonlinearEffects, MujocoBias);
 PAB_PAIR(PabFootJacobians, MujocoFootJacobians);
 PAB_PAIR(PabFootJacobiansOnly, MujocoFootJacobiansOnly);
 PAB_PAIR(PabCom, MujocoCom);
+PAB_PAIR(PabCentroidalMomentum, MujocoCentroidalMomentum);
 
 }  // namespace
 
