@@ -98,79 +98,72 @@ Fixture& tree() {
 
 using FixtureFn = Fixture& (*)();
 
-// --- mass matrix -----------------------------------------------------------
-void PabCrba(benchmark::State& st, FixtureFn fixture) {
-  Fixture& f = fixture();
+// One benchmark iteration per call of `body(state)`, cycling through the
+// fixture's states.
+template <class Body>
+void overStates(benchmark::State& st, Fixture& f, Body body) {
   int k = 0;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(crba(f.model, *f.data, f.states[static_cast<std::size_t>(k)].q).data());
+    body(f.states[static_cast<std::size_t>(k)]);
     k = (k + 1) % kStates;
   }
 }
-void MujocoCrb(benchmark::State& st, FixtureFn fixture) {
-  Fixture& f = fixture();
+
+// The same on MuJoCo's side: state k loaded into mjData, then `body(m, d)`.
+template <class Body>
+void overMujocoStates(benchmark::State& st, Fixture& f, Body body) {
   const mjModel* m = f.reference->mujocoModel();
   mjData* d = f.reference->mujocoData();
   int k = 0;
   for (auto _ : st) {
     f.loadMujocoState(k);
+    body(m, d);
+    k = (k + 1) % kStates;
+  }
+}
+
+// --- mass matrix -----------------------------------------------------------
+void PabCrba(benchmark::State& st, FixtureFn fixture) {
+  Fixture& f = fixture();
+  overStates(st, f, [&](const auto& s) { benchmark::DoNotOptimize(crba(f.model, *f.data, s.q).data()); });
+}
+void MujocoCrb(benchmark::State& st, FixtureFn fixture) {
+  overMujocoStates(st, fixture(), [](const mjModel* m, mjData* d) {
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_crb(m, d);
     benchmark::DoNotOptimize(d->qM);
-    k = (k + 1) % kStates;
-  }
+  });
 }
 
 // --- inverse dynamics and bias forces -----------------------------------------
 void PabRnea(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  int k = 0;
-  for (auto _ : st) {
-    const auto& s = f.states[static_cast<std::size_t>(k)];
-    benchmark::DoNotOptimize(rnea(f.model, *f.data, s.q, s.v, s.a).data());
-    k = (k + 1) % kStates;
-  }
+  overStates(st, f, [&](const auto& s) { benchmark::DoNotOptimize(rnea(f.model, *f.data, s.q, s.v, s.a).data()); });
 }
 void MujocoRne(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  const mjModel* m = f.reference->mujocoModel();
-  mjData* d = f.reference->mujocoData();
-  std::vector<mjtNum> tau(static_cast<std::size_t>(m->nv));
-  int k = 0;
-  for (auto _ : st) {
-    f.loadMujocoState(k);
+  std::vector<mjtNum> tau(static_cast<std::size_t>(f.reference->mujocoModel()->nv));
+  overMujocoStates(st, f, [&](const mjModel* m, mjData* d) {
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_comVel(m, d);
     mj_rne(m, d, 1, tau.data());
     benchmark::DoNotOptimize(tau.data());
-    k = (k + 1) % kStates;
-  }
+  });
 }
 void PabNonlinearEffects(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  int k = 0;
-  for (auto _ : st) {
-    const auto& s = f.states[static_cast<std::size_t>(k)];
-    benchmark::DoNotOptimize(nonlinearEffects(f.model, *f.data, s.q, s.v).data());
-    k = (k + 1) % kStates;
-  }
+  overStates(st, f, [&](const auto& s) { benchmark::DoNotOptimize(nonlinearEffects(f.model, *f.data, s.q, s.v).data()); });
 }
 void MujocoBias(benchmark::State& st, FixtureFn fixture) {
-  Fixture& f = fixture();
-  const mjModel* m = f.reference->mujocoModel();
-  mjData* d = f.reference->mujocoData();
-  int k = 0;
-  for (auto _ : st) {
-    f.loadMujocoState(k);
+  overMujocoStates(st, fixture(), [](const mjModel* m, mjData* d) {
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_comVel(m, d);
     mj_rne(m, d, 0, d->qfrc_bias);
     benchmark::DoNotOptimize(d->qfrc_bias);
-    k = (k + 1) % kStates;
-  }
+  });
 }
 
 // --- foot Jacobians and Jdot v ------------------------------------------------
@@ -178,9 +171,7 @@ void PabFootJacobians(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
   Eigen::MatrixXd J(3, f.model.nv);
   Eigen::Vector3d jdotv = Eigen::Vector3d::Zero();
-  int k = 0;
-  for (auto _ : st) {
-    const auto& s = f.states[static_cast<std::size_t>(k)];
+  overStates(st, f, [&](const auto& s) {
     forwardKinematics(f.model, *f.data, s.q, s.v);
     for (int foot : f.feet) {
       pointJacobian(f.model, *f.data, foot, Eigen::Vector3d::Zero(), J);
@@ -188,22 +179,18 @@ void PabFootJacobians(benchmark::State& st, FixtureFn fixture) {
       benchmark::DoNotOptimize(J.data());
     }
     benchmark::DoNotOptimize(jdotv.data());
-    k = (k + 1) % kStates;
-  }
+  });
 }
 // MuJoCo 2.2 has no Jdot v function: its equivalent is the classical
 // acceleration at qacc = 0 from cacc (mj_rnePostConstraint, which also
 // computes the body forces) read by mj_objectAcceleration.
 void MujocoFootJacobians(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  mjModel* m = const_cast<mjModel*>(f.reference->mujocoModel());
-  mjData* d = f.reference->mujocoData();
-  mju_zero3(m->opt.gravity);
-  std::vector<mjtNum> jacp(static_cast<std::size_t>(3 * m->nv));
+  mjModel* writable = const_cast<mjModel*>(f.reference->mujocoModel());
+  mju_zero3(writable->opt.gravity);
+  std::vector<mjtNum> jacp(static_cast<std::size_t>(3 * writable->nv));
   mjtNum acc[6];
-  int k = 0;
-  for (auto _ : st) {
-    f.loadMujocoState(k);
+  overMujocoStates(st, f, [&](const mjModel* m, mjData* d) {
     mju_zero(d->qacc, m->nv);
     mj_kinematics(m, d);
     mj_comPos(m, d);
@@ -215,93 +202,69 @@ void MujocoFootJacobians(benchmark::State& st, FixtureFn fixture) {
       benchmark::DoNotOptimize(jacp.data());
       benchmark::DoNotOptimize(acc);
     }
-    k = (k + 1) % kStates;
-  }
-  m->opt.gravity[2] = f.model.gravity.z();
+  });
+  writable->opt.gravity[2] = f.model.gravity.z();
 }
 // Jacobians alone (no Jdot v) for the direct comparison with mj_jac.
 void PabFootJacobiansOnly(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
   Eigen::MatrixXd J(3, f.model.nv);
-  int k = 0;
-  for (auto _ : st) {
-    forwardKinematics(f.model, *f.data, f.states[static_cast<std::size_t>(k)].q);
+  overStates(st, f, [&](const auto& s) {
+    forwardKinematics(f.model, *f.data, s.q);
     for (int foot : f.feet) {
       pointJacobian(f.model, *f.data, foot, Eigen::Vector3d::Zero(), J);
       benchmark::DoNotOptimize(J.data());
     }
-    k = (k + 1) % kStates;
-  }
+  });
 }
 void MujocoFootJacobiansOnly(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  const mjModel* m = f.reference->mujocoModel();
-  mjData* d = f.reference->mujocoData();
-  std::vector<mjtNum> jacp(static_cast<std::size_t>(3 * m->nv));
-  int k = 0;
-  for (auto _ : st) {
-    f.loadMujocoState(k);
+  std::vector<mjtNum> jacp(static_cast<std::size_t>(3 * f.reference->mujocoModel()->nv));
+  overMujocoStates(st, f, [&](const mjModel* m, mjData* d) {
     mj_kinematics(m, d);
     mj_comPos(m, d);
     for (std::size_t i = 0; i < f.footSites.size(); ++i) {
       mj_jac(m, d, jacp.data(), nullptr, d->site_xpos + 3 * f.footSites[i], f.footBodies[i]);
       benchmark::DoNotOptimize(jacp.data());
     }
-    k = (k + 1) % kStates;
-  }
+  });
 }
 
 // --- centre of mass and its Jacobian -------------------------------------------
 void PabCom(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  int k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(comJacobian(f.model, *f.data, f.states[static_cast<std::size_t>(k)].q).data());
+  overStates(st, f, [&](const auto& s) {
+    benchmark::DoNotOptimize(comJacobian(f.model, *f.data, s.q).data());
     benchmark::DoNotOptimize(f.data->com.data());
-    k = (k + 1) % kStates;
-  }
+  });
 }
 void MujocoCom(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  const mjModel* m = f.reference->mujocoModel();
-  mjData* d = f.reference->mujocoData();
-  std::vector<mjtNum> jacp(static_cast<std::size_t>(3 * m->nv));
-  int k = 0;
-  for (auto _ : st) {
-    f.loadMujocoState(k);
+  std::vector<mjtNum> jacp(static_cast<std::size_t>(3 * f.reference->mujocoModel()->nv));
+  overMujocoStates(st, f, [&](const mjModel* m, mjData* d) {
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_jacSubtreeCom(m, d, jacp.data(), 1);
     benchmark::DoNotOptimize(jacp.data());
     benchmark::DoNotOptimize(d->subtree_com);
-    k = (k + 1) % kStates;
-  }
+  });
 }
 
 // --- angular momentum about the CoM (the ALIP planner state) -----------------
 void PabCentroidalMomentum(benchmark::State& st, FixtureFn fixture) {
   Fixture& f = fixture();
-  int k = 0;
-  for (auto _ : st) {
-    const auto& s = f.states[static_cast<std::size_t>(k)];
+  overStates(st, f, [&](const auto& s) {
     benchmark::DoNotOptimize(centroidalAngularMomentum(f.model, *f.data, s.q, s.v).data());
-    k = (k + 1) % kStates;
-  }
+  });
 }
 void MujocoCentroidalMomentum(benchmark::State& st, FixtureFn fixture) {
-  Fixture& f = fixture();
-  const mjModel* m = f.reference->mujocoModel();
-  mjData* d = f.reference->mujocoData();
-  int k = 0;
-  for (auto _ : st) {
-    f.loadMujocoState(k);
+  overMujocoStates(st, fixture(), [](const mjModel* m, mjData* d) {
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_comVel(m, d);
     mj_subtreeVel(m, d);
     benchmark::DoNotOptimize(d->subtree_angmom);
-    k = (k + 1) % kStates;
-  }
+  });
 }
 
 #define PAB_PAIR(pab, mujoco)                                   \
