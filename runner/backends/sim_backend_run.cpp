@@ -22,6 +22,7 @@
 #include "common/input_error.hpp"
 #include "control/fall_detector.hpp"
 #include "control/step_metrics.hpp"
+#include "estimation/orientation.hpp"
 #include "control/walking_controller.hpp"
 #include "estimation/estimator.hpp"
 #include "experiment.hpp"
@@ -122,16 +123,10 @@ std::vector<LogColumn> SimStepBackend::traceColumns() const {
 
 namespace {
 
-// Z-Y-X Euler angles (roll, pitch, yaw) of a unit quaternion w x y z.
-Eigen::Vector3d rollPitchYaw(double w, double x, double y, double z) {
-  return {std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y)),
-          std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0)),
-          std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))};
-}
-
 // The trace_dynamics columns of one row, in traceColumns() order.
 void appendDynamics(const sim::GroundTruth& truth, const SimBackend& backend, std::vector<double>& row) {
-  const Eigen::Vector3d rpy = rollPitchYaw(truth.q[3], truth.q[4], truth.q[5], truth.q[6]);
+  const Eigen::Quaterniond base(truth.q[3], truth.q[4], truth.q[5], truth.q[6]);
+  const Eigen::Vector3d rpy = estimation::rollPitchYaw(base.normalized().toRotationMatrix());
   for (const Eigen::Vector3d* v : {&rpy, &truth.com, &truth.com_velocity, &truth.angular_momentum})
     row.insert(row.end(), v->data(), v->data() + 3);
   for (const auto* m : {&truth.foot_position, &truth.contact_force})
