@@ -5,18 +5,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 
 namespace pab::runner {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 std::string withoutUnit(const std::string& name) {
   const std::size_t bracket = name.find(" [");
@@ -89,7 +83,7 @@ LipResidual lipResidual(const TraceTable& trace, const LipResidualOptions& o, co
     const double dt = r[t] - p[t], denominator = r[com_vz] - p[com_vz] + o.gravity * dt;
     if (dt > 0.0 && std::abs(denominator) > 1e-9) masses.push_back((r[force_z[0]] + r[force_z[1]]) * dt / denominator);
   }
-  out.mass = median(masses);
+  out.mass = quantile(std::move(masses), 0.5);
 
   struct Sample {
     double swing_time, offset, stiffness, intercept, normal;
@@ -150,7 +144,7 @@ LipResidual lipResidual(const TraceTable& trace, const LipResidualOptions& o, co
     bin.offset /= bin.samples;
     bin.intercept /= bin.samples;
     bin.normal_force /= bin.samples;
-    bin.stiffness = median(std::move(stiffness));
+    bin.stiffness = quantile(std::move(stiffness), 0.5);
     out.bins.push_back(bin);
   }
   return out;

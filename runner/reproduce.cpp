@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -16,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/no_data.hpp"
 #include "figures.hpp"
 #include "run_directory.hpp"
 
@@ -119,12 +119,12 @@ std::string format(double v) {
 
 // A number of a summary object: `fallback` when the key is absent, NaN when
 // it is null (no data), else its value.
-constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();  // a metric the run did not report
+constexpr double kAbsent = kNoData;  // a metric the run did not report
 
 double number(const Json& object, const char* key, double fallback) {
   if (!object.contains(key)) return fallback;
   const Json& v = object[key];
-  return v.is_null() ? std::nan("") : v.get<double>();
+  return v.is_null() ? kNoData : v.get<double>();
 }
 
 Json readJson(const fs::path& path) {

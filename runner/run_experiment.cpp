@@ -1,6 +1,5 @@
 #include "run_experiment.hpp"
 
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
+#include "common/no_data.hpp"
 #include "config/value_codec.hpp"
 #include "experiment_loader.hpp"
 #include "figures.hpp"
@@ -175,7 +175,7 @@ RunSummary readSummary(const fs::path& directory) {
   if (j.contains("metrics"))
     for (const auto& [name, value] : j["metrics"].items()) {
       if (value.is_number()) s.metrics.set(name, value.get<double>());
-      if (value.is_null()) s.metrics.set(name, std::nan(""));  // no data (NaN is written as null)
+      if (value.is_null()) s.metrics.set(name, kNoData);  // NaN is written as null
     }
   return s;
 }

@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace pab::control {
 
 void StepMetrics::add(const StepRecord& record, const Eigen::Vector3d& actual_foot,
                       const Eigen::Vector2d& actual_com_position, const Eigen::Vector2d& actual_com_velocity) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  StepSample s{record, actual_foot, actual_com_position, actual_com_velocity, nan, nan};
+  StepSample s{record, actual_foot, actual_com_position, actual_com_velocity, kNoData, kNoData};
   if (record.planned) {
     s.landing_error = (record.planned_landing - actual_foot.head<2>()).norm();
     s.landing_error_estimated = (record.planned_landing - record.foot_position.head<2>()).norm();
@@ -18,8 +16,6 @@ void StepMetrics::add(const StepRecord& record, const Eigen::Vector3d& actual_fo
 }
 
 namespace {
-
-constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNoData;

@@ -5,10 +5,11 @@
 // vector), from the controller's StepRecord and the actual foot and base
 // state (ground truth in simulation, the estimate on hardware).
 
-#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "common/no_data.hpp"
 
 #include "control/walking_controller.hpp"
 
@@ -29,7 +30,6 @@ struct StepSample {
 // A statistic over no steps is NaN ("no data"), never 0: a run that fell
 // before its first counted step must not read as one that landed perfectly.
 struct StepSummary {
-  static constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
   long steps = 0;
   long planned_steps = 0;
   double median_landing_error = kNoData;  // m, over planned steps after `skip`

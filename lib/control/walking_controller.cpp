@@ -10,8 +10,8 @@
 #include "control/swing_adjustment.hpp"
 #include "control/swing_targets.hpp"
 #include "model/center_of_mass.hpp"
-#include "planner/alip_state.hpp"
 #include "model/kinematics.hpp"
+#include "planner/alip_state.hpp"
 
 namespace pab::control {
 namespace {

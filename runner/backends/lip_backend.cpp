@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 
+#include "common/no_data.hpp"
 #include "planner/uncertainty.hpp"
 
 namespace pab::runner {
@@ -83,8 +84,7 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   if (control.progress) control.progress(done, total);
 
   // Statistics over no seed (Ctrl-C before the first one finished) are no data.
-  const double none = std::numeric_limits<double>::quiet_NaN();
-  const auto over_seeds = [&](double v) { return seeds_run ? v : none; };
+  const auto over_seeds = [&](double v) { return seeds_run ? v : kNoData; };
   Metrics m;
   m.set("seeds_run", seeds_run);
   m.set("steps_per_seed", sim_.steps);

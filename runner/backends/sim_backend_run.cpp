@@ -21,20 +21,17 @@
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 #include "control/fall_detector.hpp"
+#include "common/no_data.hpp"
 #include "control/step_metrics.hpp"
-#include "estimation/orientation.hpp"
 #include "control/walking_controller.hpp"
 #include "estimation/estimator.hpp"
+#include "estimation/orientation.hpp"
 #include "experiment.hpp"
 #include "model/urdf_loader.hpp"
 #include "planner/uncertainty.hpp"
 #include "robot_config.hpp"
 
 namespace pab::runner {
-
-namespace {
-constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();  // a statistic over nothing
-}  // namespace
 
 struct SimStepBackend::Setup {
   Experiment experiment;

@@ -10,8 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <vector>
+
+#include "common/no_data.hpp"
 
 namespace pab::runner {
 
@@ -19,7 +20,7 @@ namespace pab::runner {
 // nothing is left.
 inline double quantile(std::vector<double> values, double q) {
   std::erase_if(values, [](double v) { return std::isnan(v); });
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (values.empty()) return kNoData;
   const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - (q > 0.0 ? 1 : 0);
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
@@ -64,7 +65,6 @@ class SeedStats {
   }
 
  private:
-  static constexpr double kNoData = std::numeric_limits<double>::quiet_NaN();
   double peak_velocity_ = 0.0, estimation_error_ = 0.0;
   double pending_peak_velocity_ = 0.0, pending_estimation_error_ = 0.0;
   std::vector<double> pending_observation_, observation_;

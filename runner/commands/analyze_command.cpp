@@ -4,10 +4,10 @@
 // whether the ball fits in the feasible set; writes uncertainty.json, run.json
 // and Fig. 5 (data, gnuplot script, PNGs) into a new run directory.
 #include <chrono>
-#include <filesystem>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>

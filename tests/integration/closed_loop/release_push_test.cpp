@@ -58,8 +58,6 @@ TEST(ReleasePush, ChangesTheFloatingRobotsMomentumByTheImpulse) {
   JointCommand hold;
   hold.resize(6);
   hold.q_desired = q0.tail(6);  // the servos hold the posture; internal forces only
-  double mass = 0.0;
-  for (const auto& body : model.bodies) mass += body.inertia.mass;
   const auto comVelocity = [&] {
     model::centerOfMass(model, data, backend.simTruth().q, backend.simTruth().v);
     return Eigen::Vector3d(data.comVelocity);
@@ -71,7 +69,7 @@ TEST(ReleasePush, ChangesTheFloatingRobotsMomentumByTheImpulse) {
     backend.write(hold);
     backend.advance();
   }
-  const Eigen::Vector3d expected = Eigen::Vector3d(12.0, -7.0, 0.0) * 0.05 / mass;  // m/s
+  const Eigen::Vector3d expected = Eigen::Vector3d(12.0, -7.0, 0.0) * 0.05 / model.mass;  // m/s
   const Eigen::Vector3d after = comVelocity();
   EXPECT_LT((after - expected).norm(), 1e-3 * expected.norm()) << after.transpose() << " vs " << expected.transpose();
 }
