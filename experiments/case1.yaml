@@ -18,6 +18,7 @@ expect:
   max_median_landing_error: ~
   max_lateral_estimation_error: ~
   max_lateral_velocity: ~
+  max_typical_window_lateral_velocity: ~
   max_survival_rate: 0.0               # falls within the 30 steps
   min_fall_step: 3                     # paper: after six steps; band 3-15
   max_fall_step: 15

@@ -11,6 +11,7 @@ expect:
   min_steps: ~
   ball_inside_feasible: ~
   max_lateral_velocity: ~
+  max_typical_window_lateral_velocity: ~   # reported (worst seed) by pab reproduce, not asserted
   max_median_landing_error: ~
   max_lateral_estimation_error: ~
   min_survival_rate: 0.95   # 19 of 20

@@ -21,3 +21,7 @@ expect:
   # switches after step 10): asserted at 0.25 as a regression bound, and shown
   # against the paper's figure by `pab reproduce`.
   max_lateral_velocity: 0.25
+  # [m/s] paper Fig. 7(b) is "an example phase path of four steps" within
+  # 0.1 m/s: the typical four steps (median over every four consecutive
+  # switches after step 10 of their largest |ydot|; measured 0.098).
+  max_typical_window_lateral_velocity: 0.1

@@ -11,4 +11,5 @@ expect:
   max_median_landing_error: ~
   max_lateral_estimation_error: ~
   max_lateral_velocity: ~
+  max_typical_window_lateral_velocity: ~
   ball_inside_feasible: ~

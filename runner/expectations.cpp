@@ -29,6 +29,9 @@ std::vector<Verdict> evaluate(const Expectations& e, const Metrics& m) {
   if (e.min_survival_rate) check(out, m, "min_survival_rate", "survival_rate", Relation::at_least, *e.min_survival_rate);
   if (e.max_survival_rate) check(out, m, "max_survival_rate", "survival_rate", Relation::at_most, *e.max_survival_rate);
   if (e.max_lateral_velocity) check(out, m, "max_lateral_velocity", "max_abs_ydot", Relation::at_most, *e.max_lateral_velocity);
+  if (e.max_typical_window_lateral_velocity)
+    check(out, m, "max_typical_window_lateral_velocity", "typical_window_abs_ydot", Relation::at_most,
+          *e.max_typical_window_lateral_velocity);
   if (e.max_lateral_position) check(out, m, "max_lateral_position", "max_abs_y", Relation::at_most, *e.max_lateral_position);
   if (e.max_step) check(out, m, "max_step", "max_step", Relation::at_most, *e.max_step);
   if (e.ball_inside_feasible)

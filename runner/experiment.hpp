@@ -54,6 +54,7 @@ struct LipConfig {
   double step_limit = 0.4;     // [m] paper Sec. IV-B assumption 1
   Eigen::Vector2d initial_position{0.0, 0.0};  // [m] CoM relative to the target (x, y)
   Eigen::Vector2d initial_velocity{0.0, 0.0};  // [m/s]
+  int skip_steps = 0;  // first switches left out of the statistics (the sim's start transient: sim.skip_steps)
 
   template <class V>
   void describe(V& v) {
@@ -61,6 +62,7 @@ struct LipConfig {
     v.field("step_limit", step_limit, {.unit = "m", .doc = "largest feasible step |p - x| per axis; beyond it the robot falls (paper Sec. IV-B: 0.4)", .min = 0.0, .max = 5.0, .min_exclusive = true});
     v.field("initial_position", initial_position, {.unit = "m", .doc = "CoM position relative to the target at the first switch (x, y)", .min = -10.0, .max = 10.0});
     v.field("initial_velocity", initial_velocity, {.unit = "m/s", .doc = "CoM velocity at the first switch (x, y)", .min = -10.0, .max = 10.0});
+    v.field("skip_steps", skip_steps, {.unit = "", .doc = "first switches left out of the position, velocity and step statistics of every seed", .min = 0.0, .max = 1e6});
   }
 };
 
@@ -83,6 +85,7 @@ struct Expectations {
   std::optional<double> min_survival_rate;
   std::optional<double> max_survival_rate;
   std::optional<double> max_lateral_velocity;
+  std::optional<double> max_typical_window_lateral_velocity;
   std::optional<double> max_lateral_position;
   std::optional<double> max_step;
   std::optional<bool> ball_inside_feasible;
@@ -104,6 +107,7 @@ struct Expectations {
     v.field("min_survival_rate", min_survival_rate, {.unit = "", .doc = "fraction of seeds that never exceed the step limit, at least", .min = 0.0, .max = 1.0});
     v.field("max_survival_rate", max_survival_rate, {.unit = "", .doc = "fraction of seeds that survive, at most (a case that must fail)", .min = 0.0, .max = 1.0});
     v.field("max_lateral_velocity", max_lateral_velocity, {.unit = "m/s", .doc = "max |y velocity| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
+    v.field("max_typical_window_lateral_velocity", max_typical_window_lateral_velocity, {.unit = "m/s", .doc = "sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)", .min = 0.0, .max = 100.0});
     v.field("max_lateral_position", max_lateral_position, {.unit = "m", .doc = "max |y| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
     v.field("max_step", max_step, {.unit = "m", .doc = "largest |p - x| over all steps and axes, at most", .min = 0.0, .max = 100.0});
     v.field("ball_inside_feasible", ball_inside_feasible, {.unit = "-", .doc = "the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false"});

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "backend.hpp"
+#include "backends/lip_backend.hpp"
 #include "config/did_you_mean.hpp"
 #include "config/overrides.hpp"
 #include "config/schema.hpp"
@@ -189,6 +190,7 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
   }
   planner::validate(out.config.planner, where("planner"));
   // The robot as backend `sim` will simulate it, before anything runs.
+  if (out.config.backend == "lip") validateLipExperiment(out.config, out.origins);
   if (out.config.backend == "sim") validateSimExperiment(out.robot, out.config, out.origins);
   if (out.config.backend == "hardware") validateHardwareExperiment(out.robot, out.config, out.origins);
   return out;

@@ -42,7 +42,7 @@ std::vector<Job> jobs(const fs::path& runs, int workers) {
   };
   return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
           run("kinematics-adjust"), run("atlas-oracle"), run("valkyrie-oracle"), run("mocap-no-adjust"), run("case1"),
-          run("lip-case2"), run("lip-case1"),
+          run("lip-case2"), run("lip-case1"), run("lip-case2-run"),
           Job{"uncertainty", {"analyze", "uncertainty", "--out", (runs / "uncertainty").string()}}};
 }
 
@@ -69,6 +69,10 @@ const std::map<std::string, ClaimText>& claimTexts() {
       {"case2:expect.ball_inside_feasible", {"analysis fed with case 2's errors: ball inside the feasible set", "yes"}},
       {"case2:expect.max_lateral_velocity",
        {"case 2 max lateral velocity after step 10 [m/s] (regression bound 0.25)", "within 0.1"}},
+      {"case2:expect.max_typical_window_lateral_velocity",
+       {"case 2 typical four-step phase path: median over the four-step windows after step 10 of their max lateral "
+        "velocity [m/s]",
+        "within 0.1 (Fig. 7b: four steps)"}},
       {"case1-seeds:expect.max_survival_rate", {"case 1 over 20 seeds: fraction that survives", "fails"}},
       {"case2-seeds:expect.min_survival_rate", {"case 2 over 20 seeds: fraction that balances 50 steps", "balances"}},
       {"lip-case1:expect.max_survival_rate", {"LIP, case 1 errors (0.03 / 0.045): fraction surviving 1000 steps", "-"}},
@@ -95,6 +99,13 @@ struct Deviation {
 };
 constexpr Deviation kDeviations[] = {
     {"case2", "max_abs_ydot", "case 2 max lateral velocity at the switches after step 10 [m/s]", "within 0.1", 0.0, 0.1},
+    {"case2-seeds", "typical_window_abs_ydot", "case 2 over 20 seeds: worst seed's typical four-step phase path [m/s]",
+     "within 0.1 (Fig. 7b)", 0.0, 0.1},
+    // The paper's planner and errors alone, without the robot: the strict
+    // maximum over a run is not 0.1 even on the model it plans with.
+    {"lip-case2-run", "median_seed_max_abs_ydot",
+     "LIP with case 2's errors, 100-step runs: median over 1000 seeds of the max lateral velocity after step 10 [m/s]",
+     "within 0.1", 0.0, 0.1},
     {"case1-seeds", "median_landing_error_within_reach",
      "case 1 over 20 seeds: worst seed's median landing error before the fall [m]", "0.01 to 0.05", 0.01, 0.05},
     {"case1", "median_landing_error", "case 1 median landing error over every step after the release, the fall included [m]",
@@ -108,6 +119,25 @@ constexpr Deviation kDeviations[] = {
      "walks (Fig. 4)", 20.0, 1e9},
     {"atlas-oracle", "min_steps_completed", "Atlas on damped passive ankles (oracle): steps before a fall, of 20",
      "walks (Fig. 4)", 20.0, 1e9},
+};
+
+// A measured value of one run against the spread another run predicts for
+// it: PAB's own cross-checks between the closed loop and the paper's model,
+// asserted (a failure fails the reproduction).
+struct Consistency {
+  const char* run;
+  const char* metric;
+  const char* claim;
+  const char* paper;
+  const char* reference_run;
+  const char* low_metric;
+  const char* high_metric;
+};
+constexpr Consistency kConsistencies[] = {
+    {"case2", "max_abs_ydot",
+     "case 2 max lateral velocity after step 10 within the 10-90 % range the LIP gives for the same errors and run "
+     "length (lip-case2-run) [m/s]",
+     "the planner analysed on the LIP (Sec. IV-B)", "lip-case2-run", "p10_seed_max_abs_ydot", "p90_seed_max_abs_ydot"},
 };
 
 std::string format(double v) {
@@ -285,6 +315,18 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
                         {"verdict", ok ? "pass" : "fail"}});
     }
   }
+  for (const Consistency& c : kConsistencies) {
+    const double value = number(summaries[c.run]["metrics"], c.metric, kAbsent);
+    const Json& reference = summaries[c.reference_run]["metrics"];
+    const double low = number(reference, c.low_metric, kAbsent), high = number(reference, c.high_metric, kAbsent);
+    const bool ok = value >= low && value <= high;  // false for no data
+    passed = passed && ok;
+    table << "| " << c.claim << " | " << c.paper << " | " << format(value) << " (in [" << format(low) << ", "
+          << format(high) << "]) | " << (ok ? "pass" : "FAIL") << " |\n";
+    claims.push_back({{"run", c.run}, {"key", c.metric}, {"claim", c.claim}, {"paper", c.paper}, {"value", value},
+                      {"band", {low, high}}, {"verdict", ok ? "pass" : "fail"}});
+  }
+
   for (const Deviation& d : kDeviations) {
     const Json& metrics = summaries[d.run]["metrics"];
     const double value = number(metrics, d.metric, kAbsent);
@@ -323,7 +365,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   summary["passed"] = passed;
   summary["claims"] = claims;
   summary["runs"] = rows;
-  for (const char* run : {"case1-seeds", "case2-seeds", "lip-case1", "lip-case2"}) summary["runs"][run] = summaries[run]["metrics"];
+  for (const char* run : {"case1-seeds", "case2-seeds", "lip-case1", "lip-case2", "lip-case2-run"}) summary["runs"][run] = summaries[run]["metrics"];
   dir.writeJson("summary.json", summary);
 
   std::ostringstream report;

@@ -3,9 +3,11 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "backends/closed_loop_setup.hpp"
+#include "backends/expectation_scope.hpp"
 #include "estimation/estimator.hpp"
 #include "experiment.hpp"
 
@@ -13,17 +15,8 @@ namespace pab::runner {
 
 namespace {
 
-// The expect: keys an experiment sets.
-struct SetExpectations {
-  std::vector<std::string> keys;
-  template <class T>
-  void field(const char* name, std::optional<T>& value, const config::FieldMeta&) {
-    if (value) keys.emplace_back(name);
-  }
-};
-
 // A robot reports no ground truth: these are the claims its estimate can carry.
-constexpr const char* kHardwareExpectations[] = {"min_steps", "min_survival_rate", "max_survival_rate"};
+constexpr std::string_view kHardwareExpectations[] = {"min_steps", "min_survival_rate", "max_survival_rate"};
 
 }  // namespace
 
@@ -37,18 +30,8 @@ void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& expe
   if (experiment.seeds != 1)
     throw InputError(originOf(origins, "seeds", top), "backend hardware runs one robot once: seeds must be 1, got " +
                                                     std::to_string(experiment.seeds));
-  SetExpectations set;
-  Expectations expect = experiment.expect;
-  expect.describe(set);
-  for (const std::string& key : set.keys) {
-    bool allowed = false;
-    for (const char* ok : kHardwareExpectations) allowed = allowed || key == ok;
-    if (!allowed)
-      throw InputError(originOf(origins, "expect." + key, originOf(origins, "expect", top)),
-                       "backend hardware cannot check expect." + key +
-                           ": it needs the simulator's ground truth (backend hardware checks expect.min_steps, "
-                           "expect.min_survival_rate and expect.max_survival_rate)");
-  }
+  requireCheckableExpectations(experiment, origins, "hardware", kHardwareExpectations,
+                               "it needs the simulator's ground truth");
   // The estimator's frames (IMU, feet, LEDs) exist: build it once, as a run would.
   try {
     const ClosedLoopSetup setup = makeClosedLoopSetup(experiment, experiment.hardware.swing_adjustment);

@@ -2,14 +2,33 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
+#include <string_view>
+#include <vector>
 
+#include "backends/expectation_scope.hpp"
+#include "backends/phase_path_window.hpp"
+#include "backends/sim_seed_stats.hpp"
 #include "common/no_data.hpp"
 #include "planner/uncertainty.hpp"
 
 namespace pab::runner {
 
 LipSimulation lipSimulation(const Experiment& e) { return {e.planner, e.lip, e.noise, e.steps}; }
+
+namespace {
+
+constexpr std::string_view kLipExpectations[] = {"min_steps",    "min_survival_rate", "max_survival_rate",
+                                                 "max_lateral_velocity", "max_lateral_position", "max_step",
+                                                 "ball_inside_feasible"};
+
+}  // namespace
+
+void validateLipExperiment(const Experiment& e, const std::map<std::string, SourceLocation>& origins) {
+  requireCheckableExpectations(e, origins, "lip", kLipExpectations,
+                               "a closed-loop claim, which needs backend sim");
+}
 
 LipBackend::LipBackend(const Experiment& e)
     : sim_(lipSimulation(e)),
@@ -49,12 +68,19 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   int min_completed = std::numeric_limits<int>::max();
   double sum_completed = 0.0;
   LipSeedOutcome worst;  // element-wise maxima over all seeds
+  bool any_counted = false;
+  // Per seed, for the distribution over seeds: its largest |ydot| and its
+  // typical four-step window (phase_path_window.hpp), the statistics a
+  // closed-loop run of the same length reports for its one seed.
+  std::vector<double> seed_max_ydot, seed_window_ydot, abs_ydot;
+  abs_ydot.reserve(static_cast<std::size_t>(sim_.steps));
   bool stopped = false;
 
   for (int s = 0; s < seeds_ && !stopped && !control.stopRequested(); ++s) {
     const std::uint64_t seed = first_seed_ + static_cast<std::uint64_t>(s);
     const bool logged = s < logged_seeds_;
     std::array<double, 18> row{};
+    abs_ydot.clear();
     const LipSeedOutcome outcome = simulateLipSeed(sim_, seed, [&](const LipStepRecord& r) {
       if (logged) {
         row = {static_cast<double>(seed), static_cast<double>(r.index), r.time,
@@ -63,6 +89,7 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
                r.eta.x(), r.eta.y(), r.foot.x(), r.foot.y(), r.step.x(), r.step.y(), r.fell ? 1.0 : 0.0};
         log.row(row);
       }
+      if (!r.fell && r.index >= sim_.lip.skip_steps) abs_ydot.push_back(std::abs(r.state.velocity.y()));
       if ((++done & 1023) == 0 && control.progress) control.progress(done, total);
       return !control.stopRequested();
     });
@@ -80,22 +107,30 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
     worst.max_abs_position = worst.max_abs_position.cwiseMax(outcome.max_abs_position);
     worst.max_abs_velocity = worst.max_abs_velocity.cwiseMax(outcome.max_abs_velocity);
     worst.max_step = std::max(worst.max_step, outcome.max_step);
+    any_counted = any_counted || outcome.steps_counted > 0;
+    if (outcome.steps_counted > 0) seed_max_ydot.push_back(outcome.max_abs_velocity.y());
+    seed_window_ydot.push_back(typicalWindowPeak(abs_ydot));
   }
   if (control.progress) control.progress(done, total);
 
   // Statistics over no seed (Ctrl-C before the first one finished) are no data.
   const auto over_seeds = [&](double v) { return seeds_run ? v : kNoData; };
+  const auto over_counted = [&](double v) { return any_counted ? v : kNoData; };
   Metrics m;
   m.set("seeds_run", seeds_run);
   m.set("steps_per_seed", sim_.steps);
   m.set("survival_rate", over_seeds(static_cast<double>(survived) / std::max(seeds_run, 1)));
   m.set("min_steps_completed", seeds_run ? min_completed : 0);
   m.set("mean_steps_completed", over_seeds(sum_completed / std::max(seeds_run, 1)));
-  m.set("max_abs_x", over_seeds(worst.max_abs_position.x()));
-  m.set("max_abs_y", over_seeds(worst.max_abs_position.y()));
-  m.set("max_abs_xdot", over_seeds(worst.max_abs_velocity.x()));
-  m.set("max_abs_ydot", over_seeds(worst.max_abs_velocity.y()));
-  m.set("max_step", over_seeds(worst.max_step));
+  m.set("max_abs_x", over_counted(worst.max_abs_position.x()));
+  m.set("max_abs_y", over_counted(worst.max_abs_position.y()));
+  m.set("max_abs_xdot", over_counted(worst.max_abs_velocity.x()));
+  m.set("max_abs_ydot", over_counted(worst.max_abs_velocity.y()));
+  m.set("max_step", over_counted(worst.max_step));
+  m.set("p10_seed_max_abs_ydot", quantile(seed_max_ydot, 0.1));
+  m.set("median_seed_max_abs_ydot", quantile(seed_max_ydot, kNominalQuantile));
+  m.set("p90_seed_max_abs_ydot", quantile(seed_max_ydot, kHighQuantile));
+  m.set("median_seed_typical_window_abs_ydot", quantile(seed_window_ydot, kNominalQuantile));
 
   // The paper's analysis for the same parameters (lateral axis), beside the
   // simulation: the Eq. 30 ball and the feasible set it must fit in.

@@ -17,6 +17,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <string>
 
 #include "backend.hpp"
 #include "backends/seeded_errors.hpp"
@@ -47,11 +49,12 @@ struct LipStepRecord {
 
 struct LipSeedOutcome {
   int steps_completed = 0;
+  int steps_counted = 0;  // completed switches from lip.skip_steps on: what the maxima are over
   bool survived = true;
   bool stopped = false;  // on_step asked to stop before the seed ended
-  Eigen::Vector2d max_abs_position = Eigen::Vector2d::Zero();  // over completed switches, relative to target
+  Eigen::Vector2d max_abs_position = Eigen::Vector2d::Zero();  // over counted switches, relative to target
   Eigen::Vector2d max_abs_velocity = Eigen::Vector2d::Zero();
-  double max_step = 0.0;  // largest |step| over completed steps and both axes
+  double max_step = 0.0;  // largest |step| over counted steps and both axes
 };
 
 // Runs one seed; `on_step(const LipStepRecord&) -> bool` sees every switch,
@@ -89,9 +92,12 @@ LipSeedOutcome simulateLipSeed(const LipSimulation& sim, std::uint64_t seed, OnS
       outcome.survived = false;
       break;
     }
-    outcome.max_abs_position = outcome.max_abs_position.cwiseMax((r.state.position - target).cwiseAbs());
-    outcome.max_abs_velocity = outcome.max_abs_velocity.cwiseMax(r.state.velocity.cwiseAbs());
-    outcome.max_step = std::max(outcome.max_step, r.step.cwiseAbs().maxCoeff());
+    if (k >= sim.lip.skip_steps) {
+      outcome.max_abs_position = outcome.max_abs_position.cwiseMax((r.state.position - target).cwiseAbs());
+      outcome.max_abs_velocity = outcome.max_abs_velocity.cwiseMax(r.state.velocity.cwiseAbs());
+      outcome.max_step = std::max(outcome.max_step, r.step.cwiseAbs().maxCoeff());
+      ++outcome.steps_counted;
+    }
     outcome.steps_completed = k + 1;
     r.state = planner::propagateLip(r.state, r.foot, omega, sim.lip.step_period);
   }
@@ -99,6 +105,10 @@ LipSeedOutcome simulateLipSeed(const LipSimulation& sim, std::uint64_t seed, OnS
 }
 
 LipSimulation lipSimulation(const Experiment& experiment);
+
+// Backend `lip` checks the footstep-level claims only; a closed-loop
+// expectation (falls, estimation and landing errors) is an InputError at its key.
+void validateLipExperiment(const Experiment& experiment, const std::map<std::string, SourceLocation>& origins);
 
 class LipBackend final : public StepBackend {
  public:

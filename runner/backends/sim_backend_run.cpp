@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "backends/closed_loop_setup.hpp"
+#include "backends/phase_path_window.hpp"
 #include "backends/sim_backend.hpp"
 #include "backends/sim_terrain.hpp"
 #include "backends/sim_seed_stats.hpp"
@@ -145,7 +146,7 @@ struct SimStepBackend::SeedOutcome {
     double observation_nominal = 0, observation_high = 0, observation_max = 0;
     double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
     double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_failures = 0, max_y = 0, max_step = 0;
-    double touchdown_height_range = 0;
+    double touchdown_height_range = 0, typical_window_ydot = 0;
   } n;
   static_assert(std::is_standard_layout_v<Numbers> && sizeof(Numbers) % sizeof(double) == 0,
                 "Numbers travels between processes as raw doubles");
@@ -235,16 +236,18 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.median_landing = summary.median_landing_error;
   n.median_landing_estimated = summary.median_landing_error_estimated;
   n.median_landing_within_reach = summary.median_landing_error_within_reach;
-  std::vector<double> landing;
+  std::vector<double> landing, abs_ydot;
   double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   for (std::size_t i = static_cast<std::size_t>(e.sim.skip_steps); i < metrics.samples().size(); ++i) {
     landing.push_back(metrics.samples()[i].landing_error);
+    abs_ydot.push_back(std::abs(metrics.samples()[i].actual_com_velocity.y()));
     lowest = std::min(lowest, metrics.samples()[i].actual_foot.z());
     highest = std::max(highest, metrics.samples()[i].actual_foot.z());
   }
   n.touchdown_height_range = landing.empty() ? kNoData : highest - lowest;
   n.high_landing = quantile(landing, kHighQuantile);
   n.max_ydot = summary.max_lateral_velocity;
+  n.typical_window_ydot = typicalWindowPeak(abs_ydot);
   n.max_landing = summary.max_landing_error;
   n.cadence = summary.cadence;
   n.qp_solved = static_cast<double>(controller.qpCounts().solved);
@@ -306,7 +309,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // without data for one (it fell before the step it needs) makes it no data.
   const bool none = have.empty() || !have[0];
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
-  double max_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0, touchdown_height_range = 0.0;
+  double max_ydot = 0.0, typical_window_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0, touchdown_height_range = 0.0;
   double worst_median_estimated = 0.0;
   double worst_median_within_reach = 0.0, min_median_within_reach = std::numeric_limits<double>::infinity();
   double first_fall_time = -1.0, first_fall_step = -1.0;
@@ -347,6 +350,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(max_observation, n.observation_max);
     worst(high_landing, n.high_landing);
     worst(max_ydot, n.max_ydot);
+    worst(typical_window_ydot, n.typical_window_ydot);
     worst(max_y, n.max_y);
     worst(max_step, n.max_step);
     worst(worst_median, n.median_landing);
@@ -358,7 +362,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     qp_failures += n.qp_failures;
   }
   if (none) {
-    for (double* v : {&max_ydot, &max_y, &max_step, &worst_median, &max_landing, &cadence, &touchdown_height_range,
+    for (double* v : {&max_ydot, &typical_window_ydot, &max_y, &max_step, &worst_median, &max_landing, &cadence, &touchdown_height_range,
                       &worst_median_estimated, &worst_median_within_reach, &min_median_within_reach, &min_peak_ydot,
                       &max_estimation, &min_estimation, &min_median, &nominal_observation, &high_observation,
                       &max_observation, &high_landing})
@@ -369,6 +373,9 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("min_steps_completed", seeds_run > 0 ? min_steps : 0);
   m.set("survival_rate", seeds_run > 0 ? static_cast<double>(survived) / seeds_run : 0.0);
   m.set("max_abs_ydot", max_ydot);
+  // Fig. 7(b)'s four-step phase path, typical rather than chosen
+  // (phase_path_window.hpp): worst seed.
+  m.set("typical_window_abs_ydot", typical_window_ydot);
   m.set("max_abs_y", max_y);
   m.set("max_step", max_step);
   m.set("median_landing_error", worst_median);

@@ -80,6 +80,7 @@ void checkFootBoxes(const LoadedRobot& robot, const sim::RobotDescription& descr
 void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocation>& origins) {
   if (e.sim.skip_steps < e.steps) return;
   const char* checked = e.expect.max_lateral_velocity       ? "expect.max_lateral_velocity"
+                        : e.expect.max_typical_window_lateral_velocity ? "expect.max_typical_window_lateral_velocity"
                         : e.expect.max_lateral_position     ? "expect.max_lateral_position"
                         : e.expect.max_step                 ? "expect.max_step"
                         : e.expect.min_median_landing_error ? "expect.min_median_landing_error"

@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -374,13 +377,41 @@ TEST_F(PabCommand, ARunThatFallsBeforeItsFirstStepHasNoDataAndPassesNoClaim) {
   EXPECT_NE(r.out.find("median_landing_error <= 0.015 (is no data)"), std::string::npos) << r.out;
   const auto summary = nlohmann::json::parse(readFile(dir_ / "limp" / "summary.json"));
   EXPECT_EQ(summary["metrics"]["min_steps_completed"], 0.0);
-  for (const char* name : {"median_landing_error", "max_abs_ydot", "max_observation_error", "analysis_ball_radius",
-                           "analysis_ball_inside_feasible"})
+  for (const char* name : {"median_landing_error", "max_abs_ydot", "typical_window_abs_ydot", "max_observation_error",
+                           "analysis_ball_radius", "analysis_ball_inside_feasible"})
     EXPECT_TRUE(summary["metrics"][name].is_null()) << name;
   ASSERT_FALSE(summary["expectations"].empty());
   for (const auto& v : summary["expectations"]) EXPECT_FALSE(v["passed"].get<bool>()) << v["key"];
   const auto compared = pab("compare limp --quiet --no-figures");
   EXPECT_EQ(compared.code, 0) << compared.err;
+}
+
+// The closed loop's Fig. 7(b) statistic, recomputed from log.csv: the true
+// lateral velocity at the switches after sim.skip_steps, the largest of every
+// four consecutive ones, their lower median; and the maximum beside it.
+TEST_F(PabCommand, TypicalFourStepWindowFollowsFromTheLog) {
+  const auto r = pab("run case2 --set steps=30 --set log.trace_every=0 --quiet --no-figures --out c2");
+  ASSERT_LE(r.code, 1) << r.err;
+  std::ifstream log(dir_ / "c2" / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  ASSERT_NE(line.find(",com_vy [m/s],"), std::string::npos) << line;
+  std::vector<double> abs_vy;
+  while (std::getline(log, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    if (v[1] > 10) abs_vy.push_back(std::abs(v[12]));  // step, com_vy
+  }
+  ASSERT_EQ(abs_vy.size(), 20u);
+  std::vector<double> peaks;
+  for (std::size_t i = 0; i + 4 <= abs_vy.size(); ++i)
+    peaks.push_back(*std::max_element(abs_vy.begin() + i, abs_vy.begin() + i + 4));
+  std::sort(peaks.begin(), peaks.end());
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "c2" / "summary.json"));
+  EXPECT_DOUBLE_EQ(summary["metrics"]["typical_window_abs_ydot"].get<double>(), peaks[(peaks.size() + 1) / 2 - 1]);
+  EXPECT_DOUBLE_EQ(summary["metrics"]["max_abs_ydot"].get<double>(),
+                   *std::max_element(abs_vy.begin(), abs_vy.end()));
 }
 
 TEST_F(PabCommand, TerrainCommandWritesTheMapThatARunReadsBack) {

@@ -53,7 +53,7 @@ TEST(PaperReproduction, ClaimsHoldAndMatchTheCommittedReference) {
   const Json fresh = readJson(dir / "summary.json");
   EXPECT_TRUE(fresh["passed"].get<bool>());
   for (const Json& c : fresh["claims"]) {
-    if (c.contains("limit")) {  // asserted claims; "deviation" rows have no limit
+    if (c.contains("limit") || c.contains("band")) {  // asserted claims; "deviation" rows have neither
       EXPECT_EQ(c["verdict"], "pass") << c["claim"] << ": " << c["value"];
     }
   }

@@ -4,10 +4,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "backends/lip_backend.hpp"
+#include "common/input_error.hpp"
 #include "experiment_loader.hpp"
 #include "planner/step_map.hpp"
 
@@ -140,6 +144,64 @@ TEST(LipBackend, MetricsReportTheWorstSeedAndTheAnalysis) {
   EXPECT_LE(*m.find("max_step"), e.lip.step_limit);
   EXPECT_EQ(*m.find("seeds_run"), 20.0);
   EXPECT_EQ(*m.find("analysis_ball_inside_feasible"), 0.0);
+}
+
+// The per-seed statistics, recomputed from every seed's log rows: each seed's
+// largest |ydot| over the switches after lip.skip_steps (the failing one
+// excluded), their 10/50/90 % nearest-rank quantiles, and the median of the
+// seeds' typical four-step windows.
+TEST(LipBackend, PerSeedStatisticsFollowFromTheLog) {
+  auto e = resolveExperiment("lip-case2-run", {"seeds=40", "steps=60", "lip.skip_steps=7", "log.seeds=40",
+                                               "noise.eta_max=0.05"})
+               .config;
+  LipBackend backend(e);
+  struct Rows : pab::runner::LogSink {
+    std::map<double, std::vector<double>> abs_ydot;  // seed -> |ydot| of the counted switches
+    void row(std::span<const double> v) override {
+      if (v[1] >= 7 && v[17] == 0.0) abs_ydot[v[0]].push_back(std::abs(v[6]));
+    }
+  } rows;
+  const Metrics m = backend.run(rows, {});
+  ASSERT_EQ(rows.abs_ydot.size(), 40u);
+  std::vector<double> maxima, windows;
+  double worst = 0.0;
+  for (const auto& [seed, v] : rows.abs_ydot) {
+    maxima.push_back(*std::max_element(v.begin(), v.end()));
+    worst = std::max(worst, maxima.back());
+    std::vector<double> peaks;
+    for (std::size_t i = 0; i + 4 <= v.size(); ++i) peaks.push_back(std::max({v[i], v[i + 1], v[i + 2], v[i + 3]}));
+    std::sort(peaks.begin(), peaks.end());
+    windows.push_back(peaks[(peaks.size() + 1) / 2 - 1]);
+  }
+  std::sort(maxima.begin(), maxima.end());
+  std::sort(windows.begin(), windows.end());
+  EXPECT_DOUBLE_EQ(*m.find("max_abs_ydot"), worst);
+  EXPECT_DOUBLE_EQ(*m.find("p10_seed_max_abs_ydot"), maxima[3]);   // rank ceil(0.1 * 40) = 4
+  EXPECT_DOUBLE_EQ(*m.find("median_seed_max_abs_ydot"), maxima[19]);
+  EXPECT_DOUBLE_EQ(*m.find("p90_seed_max_abs_ydot"), maxima[35]);
+  EXPECT_DOUBLE_EQ(*m.find("median_seed_typical_window_abs_ydot"), windows[19]);
+  // Leaving out the start changes what the maxima are over.
+  auto from_start = e;
+  from_start.lip.skip_steps = 0;
+  const auto all = simulateLipSeed(lipSimulation(from_start), e.seed, [](const LipStepRecord&) { return true; });
+  const auto later = simulateLipSeed(lipSimulation(e), e.seed, [](const LipStepRecord&) { return true; });
+  EXPECT_EQ(all.steps_counted - later.steps_counted, 7);
+  EXPECT_GE(all.max_abs_velocity.y(), later.max_abs_velocity.y());
+}
+
+// Backend lip cannot check a closed-loop claim: an input error at the key,
+// before anything runs.
+TEST(LipBackend, RejectsClosedLoopExpectations) {
+  try {
+    (void)resolveExperiment("lip-case2", {"expect.max_median_landing_error=0.01"});
+    FAIL() << "accepted";
+  } catch (const pab::InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("backend lip cannot check expect.max_median_landing_error"),
+              std::string::npos)
+        << err.what();
+    EXPECT_EQ(err.where().file, "--set expect.max_median_landing_error=0.01");
+  }
+  EXPECT_NO_THROW((void)resolveExperiment("lip-case2", {"expect.max_lateral_position=0.2"}));
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ lip:  # footstep-level LIP model (backend lip)
   step_limit: 0.4  # [m] largest feasible step |p - x| per axis; beyond it the robot falls (paper Sec. IV-B: 0.4)
   initial_position: [0, 0]  # [m] CoM position relative to the target at the first switch (x, y)
   initial_velocity: [0, 0]  # [m/s] CoM velocity at the first switch (x, y)
+  skip_steps: 0  # first switches left out of the position, velocity and step statistics of every seed
 noise:  # bounded observation and landing errors (Eq. 19-20)
   delta_max: 0  # [m, m/s] observation error bound |delta| (Eq. 20); the state is (position, velocity)
   eta_max: 0  # [m] landing error bound |eta| (Eq. 20)
@@ -31,6 +32,7 @@ noise:  # bounded observation and landing errors (Eq. 19-20)
 log:  # what log.csv holds
   seeds: 1  # how many seeds (from the first) log every step to log.csv; metrics cover all
   trace_every: 0  # [ticks] backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none
+  trace_dynamics: false  # backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP)
 sim:  # closed loop on the ODE simulator (backend sim)
   estimator: oracle  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
   swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
@@ -44,6 +46,9 @@ sim:  # closed loop on the ODE simulator (backend sim)
     extent: 2  # [m] kind bumps: tiles cover [-extent/2, extent/2]^2
     clear_half_width: 0.3  # [m] kind bumps: tiles within this of the origin stay flat (start-up)
     seed: 1  # kind bumps: tile heights
+  release_push:  # a seeded random push on the base at the release (the initial perturbation of each seed)
+    impulse: 0  # [N s] largest horizontal impulse on the base at the release; each seed draws its direction and a magnitude in [0, impulse] (0: no push)
+    duration: 0.1  # [s] the push is a constant force over this time from the release
   terrain_aware: false  # the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot
 hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emulates one)
   estimator: mocap  # state estimator: kinematics (case 1) or mocap (case 2); oracle needs a simulator
@@ -60,6 +65,7 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
   max_survival_rate: ~  # fraction of seeds that survive, at most (a case that must fail)
   max_lateral_velocity: ~  # [m/s] max |y velocity| at the switches of surviving steps, at most
+  max_typical_window_lateral_velocity: ~  # [m/s] sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)
   max_lateral_position: ~  # [m] max |y| at the switches of surviving steps, at most
   max_step: ~  # [m] largest |p - x| over all steps and axes, at most
   ball_inside_feasible: ~  # the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false
