@@ -25,6 +25,11 @@ constexpr std::span<const config::EnumEntry<ContactType>> enumEntries(ContactTyp
 constexpr std::array<config::EnumEntry<PlannerState>, 2> kPlannerStateNames{
     {{PlannerState::Base, "base"}, {PlannerState::Alip, "alip"}}};
 constexpr std::span<const config::EnumEntry<PlannerState>> enumEntries(PlannerState) { return kPlannerStateNames; }
+constexpr std::array<config::EnumEntry<SwingAdjustmentMode>, 2> kSwingAdjustmentModeNames{
+    {{SwingAdjustmentMode::Eq31, "eq31"}, {SwingAdjustmentMode::LegIk, "leg_ik"}}};
+constexpr std::span<const config::EnumEntry<SwingAdjustmentMode>> enumEntries(SwingAdjustmentMode) {
+  return kSwingAdjustmentModeNames;
+}
 constexpr std::array<config::EnumEntry<PostureAxis>, 3> kPostureAxisNames{
     {{PostureAxis::Height, "height"}, {PostureAxis::Roll, "roll"}, {PostureAxis::Pitch, "pitch"}}};
 constexpr std::span<const config::EnumEntry<PostureAxis>> enumEntries(PostureAxis) { return kPostureAxisNames; }
@@ -95,6 +100,7 @@ void describe(V& v, SwingTargetParams& p) {
 
 template <class V>
 void describe(V& v, SwingAdjustmentParams& p) {
+  v.field("mode", p.mode, {.unit = "-", .doc = "eq31: the paper's gains on abduction and hip; leg_ik: the swing leg re-solved each tick so the foot stays where the upright-base trajectory puts it, height included (an ablation)"});
   v.field("k_roll", p.k_roll, {.unit = "", .doc = "Eq. 31 K_phi, rad of abduction per rad of roll", .min = -100.0, .max = 100.0});
   v.field("k_pitch", p.k_pitch, {.unit = "", .doc = "Eq. 31 K_psi, rad of hip per rad of pitch", .min = -100.0, .max = 100.0});
 }
@@ -157,7 +163,7 @@ struct RobotController {
     v.field("ik_threshold_single_support", p.kinematics.threshold_single_support, {.unit = "", .doc = "and in single support (facts: 1e-7)", .min = 0.0, .max = 1.0});
     v.field("leg_ik", p.leg_ik, {.doc = "swing-leg IK (Newton)"});
     v.field("swing_targets", p.swing_targets, {.doc = "default landing and retract points"});
-    v.field("swing_adjustment", p.swing_adjustment, {.doc = "Eq. 31 gains"});
+    v.field("swing_adjustment", p.swing_adjustment, {.doc = "Eq. 31: how the swing leg follows the body's tilt"});
     v.field("gains", p.gains, {.doc = "WBDC joint task gains per phase"});
     v.field("wbdc", p.wbdc, {.doc = "whole-body dynamic controller QP (Eq. 9-10)"});
     ContactForceBounds forces{p.state_machine};

@@ -60,6 +60,28 @@ LegIkResult LegIk::solve(Side side, const Eigen::Vector3d& base_position, double
   return result;
 }
 
+LegIkResult LegIk::holdFootUnderTilt(Side side, const Eigen::Matrix3d& tilt,
+                                     const Eigen::Ref<const Eigen::VectorXd>& guess_joints,
+                                     Eigen::Ref<Eigen::VectorXd> leg_joints) {
+  const ResolvedLeg& leg = biped_.leg(side);
+  PseudoInverse& pinv = side == Side::Right ? pinv_right_ : pinv_left_;
+  placeBase(Eigen::Vector3d::Zero(), 0.0, guess_joints);
+  for (std::size_t k = 0; k < leg.joints.size(); ++k) q_[7 + leg.joints[k]] = leg_joints[static_cast<Eigen::Index>(k)];
+  model::forwardKinematics(model_, data_, q_);
+  const Eigen::Vector3d target = leg.type == ContactType::kPoint ? footPosition(data_, leg)
+                                                                 : model::framePosition(data_, leg.foot_frame);
+  const Eigen::Matrix3d target_rotation = model::frameRotation(data_, leg.foot_frame);
+  const Eigen::Quaterniond tilted(tilt);
+  q_.segment<4>(3) << tilted.w(), tilted.x(), tilted.y(), tilted.z();
+  LegIkResult result;
+  if (leg.type == ContactType::kPoint)
+    solvePoint(leg, pinv, target, result);
+  else
+    solveSurface(leg, pinv, target, target_rotation, result);
+  readLeg(leg, leg_joints, result);
+  return result;
+}
+
 void LegIk::placeBase(const Eigen::Vector3d& base_position, double base_yaw,
                       const Eigen::Ref<const Eigen::VectorXd>& guess_joints) {
   q_.head<3>() = base_position;

@@ -58,6 +58,15 @@ class LegIk {
                     const Eigen::Vector3d& foot_target, const Eigen::Ref<const Eigen::VectorXd>& guess_joints,
                     Eigen::Ref<Eigen::VectorXd> leg_joints);
 
+  // The leg joints that keep the foot where `leg_joints` put it relative to an
+  // upright base, when the base is tilted by `tilt` (its rotation relative to
+  // the upright, heading-aligned frame: roll and pitch only). leg_joints is
+  // read and overwritten; the other joints come from guess_joints. Eq. 31
+  // generalised: the paper's gains on abduction and hip pitch approximate it.
+  LegIkResult holdFootUnderTilt(Side side, const Eigen::Matrix3d& tilt,
+                                const Eigen::Ref<const Eigen::VectorXd>& guess_joints,
+                                Eigen::Ref<Eigen::VectorXd> leg_joints);
+
   // Surface feet only (throws std::invalid_argument for a point foot, whose
   // orientation the leg cannot set): the contact frame's target rotation
   // (world) is given, e.g. a sole on a slope.

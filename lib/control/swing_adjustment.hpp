@@ -12,10 +12,24 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+
 namespace pab::control {
+
+// How the swing leg's joints follow the body's tilt.
+enum class SwingAdjustmentMode : std::uint8_t {
+  // The paper's Eq. 31: K_phi roll on the abduction, K_psi pitch on the hip.
+  Eq31,
+  // An ablation, not the paper's: every joint of the swing leg re-solved
+  // (LegIk::holdFootUnderTilt) so the foot stays where the joint trajectory
+  // puts it relative to an upright base, its height included, which Eq. 31's
+  // two gains leave to the tilt (README "Pushed at the release").
+  LegIk,
+};
 
 struct SwingAdjustmentParams {
   bool enabled = true;        // the paper's case 2 uses it, case 1 does not
+  SwingAdjustmentMode mode = SwingAdjustmentMode::Eq31;  // the paper's
   double k_roll = -2.0;       // K_phi, rad of abduction per rad of roll [facts]
   double k_pitch = -3.0;      // K_psi, rad of hip per rad of pitch [facts]
 };

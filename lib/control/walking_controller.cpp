@@ -293,8 +293,11 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     if (current_step_.planned) {
       const Eigen::Matrix3d R = baseRotation(state.q);
       const Eigen::Matrix3d R_d(Eigen::AngleAxisd(yawOf(R), Eigen::Vector3d::UnitZ()));
-      applySwingAdjustment(params_.swing_adjustment, bodyTiltError(R, R_d), abduction_in_leg_[at(sw)],
-                           hip_in_leg_[at(sw)], leg_q_.head(n));
+      if (params_.swing_adjustment.enabled && params_.swing_adjustment.mode == SwingAdjustmentMode::LegIk)
+        leg_ik_.holdFootUnderTilt(sw, R_d.transpose() * R, state.q.tail(model_.nj), leg_q_.head(n));
+      else
+        applySwingAdjustment(params_.swing_adjustment, bodyTiltError(R, R_d), abduction_in_leg_[at(sw)],
+                             hip_in_leg_[at(sw)], leg_q_.head(n));
     }
     kinematics_.setSwingLeg(sw, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
   }

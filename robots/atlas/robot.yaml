@@ -101,6 +101,7 @@ controller:
   # i.e. -1.5 / -2.0 per radian (lib/control/swing_adjustment.hpp); chosen, as
   # Valkyrie and Mercury: -1, the pure kinematic compensation.
   swing_adjustment:
+    mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-]
     k_pitch: -1.0             # [-]
   gains:                      # WBDC joint tasks, facts: Atlas Kp 700, Kd 40

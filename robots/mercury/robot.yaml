@@ -66,6 +66,7 @@ controller:
     landing_offset_y: 0.13    # [m] facts
     swing_height: 0.1         # [m] facts
   swing_adjustment:           # Eq. 31, per radian of tilt (facts: -2.0 / -3.0 on quaternion parts)
+    mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-] the release's gain per radian
     k_pitch: -1.0             # [-] pure kinematic compensation (walking_controller_params.cpp)
   gains:                      # WBDC joint tasks

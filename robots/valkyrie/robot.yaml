@@ -89,6 +89,7 @@ controller:
     landing_offset_y: 0.14    # [m] chosen: the hip-yaw joints' 0.1016 plus the knee's 0.036 (URDF)
     swing_height: 0.1         # [m] facts (Mercury's)
   swing_adjustment:           # Eq. 31 per radian (facts: -3.0 / -4.0 on quaternion parts)
+    mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-] pure kinematic compensation, as Mercury (walking_controller_params.cpp)
     k_pitch: -1.0             # [-]
   gains:                      # WBDC joint tasks, facts: Valkyrie Kp 700, Kd 40

@@ -12,9 +12,11 @@ namespace pab::test {
 namespace {
 
 long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* steps, long* plans,
-                          control::PlannerState planner_state = control::PlannerState::Base) {
+                          control::PlannerState planner_state = control::PlannerState::Base,
+                          control::SwingAdjustmentMode adjustment = control::SwingAdjustmentMode::Eq31) {
   control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
   params.planner_state = planner_state;
+  params.swing_adjustment.mode = adjustment;
   ClosedLoop loop(params, mercurySimParams(), mode);
   long allocations = 0;
   const double until = params.state_machine.startup.release_time + 10 * 0.4;
@@ -47,6 +49,15 @@ TEST(ClosedLoopAllocation, ControlTickDoesNotAllocate) {
 TEST(ClosedLoopAllocation, ControlTickWithTheAlipPlannerStateDoesNotAllocate) {
   long ticks = 0, steps = 0, plans = 0;
   EXPECT_EQ(countTickAllocations(estimation::EstimatorMode::Mocap, &ticks, &steps, &plans, control::PlannerState::Alip), 0);
+  EXPECT_GE(plans, 2);
+}
+
+// The ablation's swing leg, re-solved under the body's tilt every swing tick.
+TEST(ClosedLoopAllocation, ControlTickWithTheLegIkSwingAdjustmentDoesNotAllocate) {
+  long ticks = 0, steps = 0, plans = 0;
+  EXPECT_EQ(countTickAllocations(estimation::EstimatorMode::Mocap, &ticks, &steps, &plans, control::PlannerState::Base,
+                                 control::SwingAdjustmentMode::LegIk),
+            0);
   EXPECT_GE(plans, 2);
 }
 

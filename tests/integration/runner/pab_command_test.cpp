@@ -271,6 +271,15 @@ TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
   }
 }
 
+// The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations.
+TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
+  const auto r = pab("run case2-leg-ik --quiet --no-figures --out leg-ik");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "leg-ik" / "summary.json"));
+  EXPECT_EQ(summary["robot"], "mercury-leg-ik");
+  EXPECT_EQ(summary["metrics"]["min_steps_completed"], 100.0);
+}
+
 TEST_F(PabCommand, FailedExpectationExitsOne) {
   const auto r = pab("run lip-case2 --set expect.max_step=0.01 --out out --no-figures");
   EXPECT_EQ(r.code, 1);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "control/swing_targets.hpp"
@@ -119,6 +120,76 @@ TEST(SwingTargets, DefaultLandingAndRetractByHand) {
   // Retract: x-y midpoint of start (1.1, 2.3) and the default (0.93, 2.13), 0.1 m up.
   const Eigen::Vector3d r = retractLocation(p, Side::Left, Eigen::Vector3d(1.1, 2.3, 0.0), base, 0.0, 0.0);
   EXPECT_LT((r - Eigen::Vector3d(1.015, 2.215, 0.1)).norm(), 1e-15);
+}
+
+// Foot position for the base at the origin rotated by R, the leg's joints set.
+Eigen::Vector3d footUnder(const model::Model& m, const ResolvedLeg& leg, const Eigen::Matrix3d& R,
+                          Eigen::VectorXd joints, const Eigen::VectorXd& leg_joints) {
+  for (std::size_t k = 0; k < leg.joints.size(); ++k) joints[leg.joints[k]] = leg_joints[static_cast<Eigen::Index>(k)];
+  Eigen::VectorXd q(m.nq);
+  const Eigen::Quaterniond r(R);
+  q << 0.0, 0.0, 0.0, r.w(), r.x(), r.y(), r.z(), joints;
+  model::Data data(m);
+  model::forwardKinematics(m, data, q);
+  return footPosition(data, leg);
+}
+
+// Under a tilted base the re-solved leg puts the foot where the original
+// joints put it with the base upright (forward kinematics of both, 1e-6 m),
+// over random swing configurations and tilts up to 0.1 rad of roll and pitch.
+TEST(LegIk, HoldFootUnderTiltKeepsTheUprightFootPosition) {
+  const model::Model& m = mercury();
+  LegIk ik(m, mercuryBiped());
+  const ResolvedBiped biped = resolve(m, mercuryBiped());
+  const Eigen::VectorXd guess = standingJoints(m);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> tilt(-0.1, 0.1), joint(-0.2, 0.2);
+  Eigen::VectorXd upright(3), tilted(3);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Side side = trial % 2 ? Side::Left : Side::Right;
+    const ResolvedLeg& leg = biped.leg(side);
+    for (Eigen::Index k = 0; k < 3; ++k) upright[k] = guess[leg.joints[static_cast<std::size_t>(k)]] + joint(rng);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY())).toRotationMatrix();
+    tilted = upright;
+    const LegIkResult r = ik.holdFootUnderTilt(side, R, guess, tilted);
+    ASSERT_TRUE(r.converged) << "trial " << trial;
+    const Eigen::Vector3d want = footUnder(m, leg, Eigen::Matrix3d::Identity(), guess, upright);
+    EXPECT_LT((footUnder(m, leg, R, guess, tilted) - want).norm(), 1e-6) << "trial " << trial;
+    EXPECT_GT((footUnder(m, leg, R, guess, upright) - want).norm(), 1e-3) << "the tilt moved the foot";
+  }
+}
+
+// For a small roll the abduction change is -roll to first order, Eq. 31's
+// K_phi = -1 (swing_adjustment.hpp); the rest of the change is the height
+// the swing hip lost, which Eq. 31 leaves uncorrected.
+TEST(LegIk, HoldFootUnderTiltMatchesEq31ToFirstOrderInTheAbduction) {
+  const model::Model& m = mercury();
+  LegIk ik(m, mercuryBiped());
+  const ResolvedBiped biped = resolve(m, mercuryBiped());
+  const Eigen::VectorXd guess = standingJoints(m);
+  const double roll = 1e-4;
+  for (Side side : kSides) {
+    const ResolvedLeg& leg = biped.leg(side);
+    Eigen::VectorXd upright(3), tilted(3);
+    for (Eigen::Index k = 0; k < 3; ++k) upright[k] = guess[leg.joints[static_cast<std::size_t>(k)]];
+    tilted = upright;
+    ik.holdFootUnderTilt(side, Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix(), guess, tilted);
+    EXPECT_NEAR((tilted[0] - upright[0]) / roll, -1.0, 0.02) << (side == Side::Left ? "left" : "right");
+  }
+}
+
+TEST(LegIk, HoldFootUnderTiltDoesNotAllocate) {
+  const model::Model& m = mercury();
+  LegIk ik(m, mercuryBiped());
+  const Eigen::VectorXd guess = standingJoints(m);
+  Eigen::VectorXd leg = Eigen::Vector3d(0.1, -0.3, 0.6);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  test::AllocationCounter counter;
+  const LegIkResult r = ik.holdFootUnderTilt(Side::Left, R, guess, leg);
+  const long count = counter.count();
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(count, 0);
 }
 
 TEST(LegIk, SolveDoesNotAllocate) {
