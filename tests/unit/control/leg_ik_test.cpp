@@ -35,16 +35,23 @@ Eigen::VectorXd standingJoints(const model::Model& m) {
   return j;
 }
 
-// Foot position for the upright base at p (yaw) with the leg's joints set.
-Eigen::Vector3d footAt(const model::Model& m, const ResolvedLeg& leg, const Eigen::Vector3d& p, double yaw,
-                       Eigen::VectorXd joints, const Eigen::VectorXd& leg_joints) {
+// Foot position for the base at p rotated by R, the leg's joints set.
+Eigen::Vector3d footUnder(const model::Model& m, const ResolvedLeg& leg, const Eigen::Vector3d& p,
+                          const Eigen::Matrix3d& R, Eigen::VectorXd joints, const Eigen::VectorXd& leg_joints) {
   for (std::size_t k = 0; k < leg.joints.size(); ++k) joints[leg.joints[k]] = leg_joints[static_cast<Eigen::Index>(k)];
   Eigen::VectorXd q(m.nq);
-  const Eigen::Quaterniond r(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond r(R);
   q << p, r.w(), r.x(), r.y(), r.z(), joints;
   model::Data data(m);
   model::forwardKinematics(m, data, q);
   return footPosition(data, leg);
+}
+
+// Foot position for the upright base at p (yaw) with the leg's joints set.
+Eigen::Vector3d footAt(const model::Model& m, const ResolvedLeg& leg, const Eigen::Vector3d& p, double yaw,
+                       const Eigen::VectorXd& joints, const Eigen::VectorXd& leg_joints) {
+  return footUnder(m, leg, p, Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(), joints,
+                   leg_joints);
 }
 
 // Planner step limits relative to the stance foot [facts]: x in [-0.35, 0.35],
@@ -122,18 +129,6 @@ TEST(SwingTargets, DefaultLandingAndRetractByHand) {
   EXPECT_LT((r - Eigen::Vector3d(1.015, 2.215, 0.1)).norm(), 1e-15);
 }
 
-// Foot position for the base at the origin rotated by R, the leg's joints set.
-Eigen::Vector3d footUnder(const model::Model& m, const ResolvedLeg& leg, const Eigen::Matrix3d& R,
-                          Eigen::VectorXd joints, const Eigen::VectorXd& leg_joints) {
-  for (std::size_t k = 0; k < leg.joints.size(); ++k) joints[leg.joints[k]] = leg_joints[static_cast<Eigen::Index>(k)];
-  Eigen::VectorXd q(m.nq);
-  const Eigen::Quaterniond r(R);
-  q << 0.0, 0.0, 0.0, r.w(), r.x(), r.y(), r.z(), joints;
-  model::Data data(m);
-  model::forwardKinematics(m, data, q);
-  return footPosition(data, leg);
-}
-
 // Under a tilted base the re-solved leg puts the foot where the original
 // joints put it with the base upright (forward kinematics of both, 1e-6 m),
 // over random swing configurations and tilts up to 0.1 rad of roll and pitch.
@@ -154,9 +149,9 @@ TEST(LegIk, HoldFootUnderTiltKeepsTheUprightFootPosition) {
     tilted = upright;
     const LegIkResult r = ik.holdFootUnderTilt(side, R, guess, tilted);
     ASSERT_TRUE(r.converged) << "trial " << trial;
-    const Eigen::Vector3d want = footUnder(m, leg, Eigen::Matrix3d::Identity(), guess, upright);
-    EXPECT_LT((footUnder(m, leg, R, guess, tilted) - want).norm(), 1e-6) << "trial " << trial;
-    EXPECT_GT((footUnder(m, leg, R, guess, upright) - want).norm(), 1e-3) << "the tilt moved the foot";
+    const Eigen::Vector3d want = footUnder(m, leg, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), guess, upright);
+    EXPECT_LT((footUnder(m, leg, Eigen::Vector3d::Zero(), R, guess, tilted) - want).norm(), 1e-6) << "trial " << trial;
+    EXPECT_GT((footUnder(m, leg, Eigen::Vector3d::Zero(), R, guess, upright) - want).norm(), 1e-3) << "the tilt moved the foot";
   }
 }
 
