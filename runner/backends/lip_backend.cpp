@@ -127,7 +127,7 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   m.set("max_abs_xdot", over_counted(worst.max_abs_velocity.x()));
   m.set("max_abs_ydot", over_counted(worst.max_abs_velocity.y()));
   m.set("max_step", over_counted(worst.max_step));
-  m.set("p10_seed_max_abs_ydot", quantile(seed_max_ydot, 0.1));
+  m.set("p10_seed_max_abs_ydot", quantile(seed_max_ydot, kLowQuantile));
   m.set("median_seed_max_abs_ydot", quantile(seed_max_ydot, kNominalQuantile));
   m.set("p90_seed_max_abs_ydot", quantile(seed_max_ydot, kHighQuantile));
   m.set("median_seed_typical_window_abs_ydot", quantile(seed_window_ydot, kNominalQuantile));

@@ -32,6 +32,7 @@ inline double quantile(std::vector<double> values, double q) {
 // (The landing median is control::StepSummary's.)
 inline constexpr double kNominalQuantile = 0.5;
 inline constexpr double kHighQuantile = 0.9;
+inline constexpr double kLowQuantile = 0.1;  // the other end of a 10-90 % spread
 
 class SeedStats {
  public:
