@@ -75,7 +75,7 @@ struct LogConfig {
   void describe(V& v) {
     v.field("seeds", seeds, {.unit = "", .doc = "how many seeds (from the first) log every step to log.csv; metrics cover all", .min = 0.0, .max = 100000.0});
     v.field("trace_every", trace_every, {.unit = "ticks", .doc = "backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none", .min = 0.0, .max = 1e6});
-    v.field("trace_dynamics", trace_dynamics, {.unit = "-", .doc = "backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP)"});
+    v.field("trace_dynamics", trace_dynamics, {.unit = "-", .doc = "backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP), and where the commanded joints put the feet on the true base"});
   }
 };
 

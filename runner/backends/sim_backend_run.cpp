@@ -21,6 +21,7 @@
 #include "backends/sim_terrain.hpp"
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
+#include "control/biped.hpp"
 #include "control/fall_detector.hpp"
 #include "common/no_data.hpp"
 #include "control/step_metrics.hpp"
@@ -28,6 +29,7 @@
 #include "estimation/estimator.hpp"
 #include "estimation/orientation.hpp"
 #include "experiment.hpp"
+#include "model/kinematics.hpp"
 #include "model/urdf_loader.hpp"
 #include "planner/uncertainty.hpp"
 #include "robot_config.hpp"
@@ -114,7 +116,13 @@ std::vector<LogColumn> SimStepBackend::traceColumns() const {
       {"right_fz", "N", "ground force on the right foot, z"},
       {"left_fx", "N", "ground force on the left foot, x"},
       {"left_fy", "N", "ground force on the left foot, y"},
-      {"left_fz", "N", "ground force on the left foot, z"}};
+      {"left_fz", "N", "ground force on the left foot, z"},
+      {"cmd_right_foot_x", "m", "right foot frame x where the commanded joints put it on the true base"},
+      {"cmd_right_foot_y", "m", "commanded right foot frame y (the same)"},
+      {"cmd_right_foot_z", "m", "commanded right foot frame z (the same)"},
+      {"cmd_left_foot_x", "m", "left foot frame x where the commanded joints put it on the true base"},
+      {"cmd_left_foot_y", "m", "commanded left foot frame y (the same)"},
+      {"cmd_left_foot_z", "m", "commanded left foot frame z (the same)"}};
   columns.insert(columns.end(), dynamics.begin(), dynamics.end());
   return columns;
 }
@@ -133,6 +141,29 @@ void appendDynamics(const sim::GroundTruth& truth, const SimBackend& backend, st
       row.insert(row.end(), c.data(), c.data() + 3);
     }
 }
+
+// The feet where the commanded joints put them on the true base pose: set
+// beside the true feet, what the servos and the swing's timing leave out.
+class CommandedFeet {
+ public:
+  CommandedFeet(const model::Model& model, const control::BipedDefinition& biped)
+      : model_(model), data_(model), biped_(control::resolve(model, biped)), q_(model.nq) {}
+  void append(const sim::GroundTruth& truth, const JointCommand& command, std::vector<double>& row) {
+    q_.head<7>() = truth.q.head<7>();
+    q_.tail(model_.nj) = command.q_desired;
+    model::forwardKinematics(model_, data_, q_);
+    for (control::Side side : control::kSides) {
+      const Eigen::Vector3d& p = model::framePosition(data_, biped_.leg(side).foot_frame);
+      row.insert(row.end(), p.data(), p.data() + 3);
+    }
+  }
+
+ private:
+  const model::Model& model_;
+  model::Data data_;
+  control::ResolvedBiped biped_;
+  Eigen::VectorXd q_;
+};
 
 }  // namespace
 
@@ -177,10 +208,12 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   const double until = release + kStepTimeBound * e.steps;
   SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);
   const bool traced = trace_ != nullptr && k < e.log.seeds;
+  CommandedFeet commanded_feet(model, s.controller.biped);
   long tick = 0;
   while (backend.simulator().time() < until && !control.stopRequested()) {
     backend.read(sensors);
-    backend.write(controller.update(sensors));
+    const JointCommand& command = controller.update(sensors);
+    backend.write(command);
     const estimation::RobotState& est = controller.state();
     const sim::GroundTruth& before = backend.simTruth();  // the state the estimate is for
     if (sensors.time >= release) stats.tick(before.q[1], before.v[1], est.q[1], est.v[1]);
@@ -190,7 +223,10 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                                 before.v[1], est.q[0], est.q[1], est.v[0], est.v[1], est.kinematic_base_position.x(),
                                 est.kinematic_base_position.y(), est.kinematic_base_velocity.x(),
                                 est.kinematic_base_velocity.y()});
-      if (e.log.trace_dynamics) appendDynamics(before, backend, out.trace_rows.back());
+      if (e.log.trace_dynamics) {
+        appendDynamics(before, backend, out.trace_rows.back());
+        commanded_feet.append(before, command, out.trace_rows.back());
+      }
     }
     backend.advance();
     const sim::GroundTruth& truth = backend.simTruth();

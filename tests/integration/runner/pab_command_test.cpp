@@ -176,9 +176,10 @@ TEST_F(PabCommand, JobsGiveTheSameRunAsOneProcess) {
   EXPECT_EQ(pab("run case1-seeds --jobs 0 --out zero").code, 2);  // CLI range check
 }
 
-// log.trace_dynamics adds the whole-body state and the ground forces to
-// trace.csv, and they obey Newton: after the release (no virtual spring, no
-// push) the CoM momentum changes by (ground forces + weight) h every tick.
+// log.trace_dynamics adds the whole-body state, the ground forces and the
+// commanded feet to trace.csv, and they obey Newton: after the release (no
+// virtual spring, no push) the CoM momentum changes by (ground forces +
+// weight) h every tick.
 TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
   const std::string run =
       "run mercury-oracle --set steps=2 --set sim.skip_steps=0 --set log.trace_every=1 --quiet --no-figures";
@@ -195,7 +196,7 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
     end = std::min(line.find(',', start), line.size());
     header.push_back(line.substr(start, end - start));
   }
-  ASSERT_EQ(header.size(), 15u + 24u);
+  ASSERT_EQ(header.size(), 15u + 30u);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     EXPECT_NE(it, header.end()) << name;
@@ -208,10 +209,18 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
                                {fz[0], fz[1]}};
   column("ang_mom_x [N m s]");
   column("roll [rad]");
+  const std::size_t phase = column("phase");
+  std::size_t foot[2][3], commanded[2][3];
+  for (int side = 0; side < 2; ++side)
+    for (int a = 0; a < 3; ++a) {
+      const std::string name = std::string(side == 0 ? "right" : "left") + "_foot_" + "xyz"[a] + " [m]";
+      foot[side][a] = column(name);
+      commanded[side][a] = column("cmd_" + name);
+    }
   const double mass = 20.2752, g = 9.81, h = 1.0 / 1500.0;  // kg: the URDF's links; Mercury's gravity and tick
   std::vector<double> previous;
-  int checked = 0;
-  double worst = 0.0;
+  int checked = 0, swings = 0;
+  double worst = 0.0, worst_swing_start = 0.0;
   while (std::getline(in, line)) {
     std::vector<double> row;
     for (std::size_t start = 0, end; start <= line.size(); start = end + 1) {
@@ -226,10 +235,25 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
       }
       ++checked;
     }
+    // A swing's joint trajectory starts at the measured joints (the oracle's
+    // are true), so on its first tick the commanded swing foot (the model's
+    // kinematics) is ODE's true foot, up to one tick of the trajectory.
+    if (!previous.empty() && previous[phase] != 5.0 && row[phase] == 5.0) {  // WalkPhase::Swing
+      double nearest = 1e9;
+      for (int side = 0; side < 2; ++side) {
+        double d2 = 0.0;
+        for (int a = 0; a < 3; ++a) d2 += std::pow(row[commanded[side][a]] - row[foot[side][a]], 2);
+        nearest = std::min(nearest, std::sqrt(d2));
+      }
+      worst_swing_start = std::max(worst_swing_start, nearest);
+      ++swings;
+    }
     previous = std::move(row);
   }
   EXPECT_GT(checked, 300);  // two steps' worth of ticks
   EXPECT_LT(worst, 1e-9);   // N s; the contact forces carry the weight
+  EXPECT_EQ(swings, 2);
+  EXPECT_LT(worst_swing_start, 2e-5);  // m; 4e-6 measured
 }
 
 // `pab analyze lip` reads a run's dynamics trace: Mercury's single support is
