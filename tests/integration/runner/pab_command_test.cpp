@@ -304,6 +304,37 @@ TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
   EXPECT_EQ(summary["metrics"]["min_steps_completed"], 100.0);
 }
 
+// `pab analyze landing` on a traced run: every analysed step sits in one bin,
+// swings end within their 0.33 s, and bad input exits 2 naming what is wrong.
+TEST_F(PabCommand, AnalyzeLandingSplitsTheLandingsOfATracedRun) {
+  const std::string run =
+      "run mercury-oracle --set steps=20 --set log.trace_every=1 --set log.trace_dynamics=true --quiet --no-figures";
+  ASSERT_EQ(pab(run + " --out traced").code, 1);  // 20 of the 200 steps the experiment expects
+  const auto r = pab("analyze landing traced --skip 2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["steps"], 18);  // steps 3-20
+  int binned = 0;
+  for (const auto& b : j["bins"]) {
+    binned += b["steps"].get<int>();
+    if (b["steps"].get<int>() == 0) continue;
+    EXPECT_GT(b["swing_time_s"].get<double>(), 0.1);
+    EXPECT_LE(b["swing_time_s"].get<double>(), 0.33);
+    EXPECT_LT(std::abs(b["landed_m"].get<double>()), 0.2);
+  }
+  EXPECT_EQ(binned, 18);
+  const auto table = pab("analyze landing traced");
+  EXPECT_EQ(table.code, 0) << table.err;
+  EXPECT_NE(table.out.find("after the first 10"), std::string::npos) << table.out;  // the run's sim.skip_steps
+
+  ASSERT_EQ(pab("run mercury-oracle --set steps=12 --quiet --no-figures --out untraced").code, 1);
+  const auto untraced = pab("analyze landing untraced");
+  EXPECT_EQ(untraced.code, 2);
+  EXPECT_NE(untraced.err.find("log.trace_dynamics"), std::string::npos) << untraced.err;
+  EXPECT_EQ(pab("analyze landing traced --edges 0.2,0.1").code, 2);
+  EXPECT_EQ(pab("analyze landing nowhere").code, 2);
+}
+
 TEST_F(PabCommand, FailedExpectationExitsOne) {
   const auto r = pab("run lip-case2 --set expect.max_step=0.01 --out out --no-figures");
   EXPECT_EQ(r.code, 1);
