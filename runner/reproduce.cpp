@@ -340,7 +340,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   // The 2 x 2 and the oracle row, as measured (no claims).
   std::ostringstream ablation;
-  ablation << "| experiment | steps | fell at step | median landing error [m] | the same, steps before the fall [m] | max lateral velocity at the switches after sim.skip_steps [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|---|\n";
+  ablation << "| experiment | steps | fell at step | median landing error [m] | the same, steps before the fall [m] | max lateral velocity at the switches after sim.skip_steps [m/s] | typical four steps [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|---|---|\n";
   Json rows = Json::object();
   for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
     const Json& m = summaries[run]["metrics"];
@@ -348,6 +348,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
              << format(number(m, "first_fall_step", kAbsent)) << " | " << format(number(m, "median_landing_error", kAbsent))
              << " | " << format(number(m, "median_landing_error_within_reach", kAbsent)) << " | "
              << format(number(m, "max_abs_ydot", kAbsent)) << " | "
+             << format(number(m, "typical_window_abs_ydot", kAbsent)) << " | "
              << format(number(m, "max_lateral_estimation_error", kAbsent)) << " |\n";
     rows[run] = m;
   }

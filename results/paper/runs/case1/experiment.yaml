@@ -33,7 +33,7 @@ noise:  # bounded observation and landing errors (Eq. 19-20)
 log:  # what log.csv holds
   seeds: 1  # how many seeds (from the first) log every step to log.csv; metrics cover all
   trace_every: 6  # [ticks] backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none
-  trace_dynamics: false  # backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP)
+  trace_dynamics: false  # backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP), and where the commanded joints put the feet on the true base
 sim:  # closed loop on the ODE simulator (backend sim)
   estimator: kinematics  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
   swing_adjustment: false  # swing-leg trajectory adjustment of paper Eq. 31
