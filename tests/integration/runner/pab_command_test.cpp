@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -287,11 +288,14 @@ TEST_F(PabCommand, AnalyzeLipReadsTheRunsDynamicsTrace) {
 // The ALIP-state ablations (robots/mercury-alip) hold their expect blocks:
 // the oracle's lateral velocity bound well under mercury-oracle's measured 0.20.
 TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
-  for (const char* experiment : {"mercury-oracle-alip", "case2-alip"}) {
+  const std::pair<const char*, const char*> runs[] = {{"mercury-oracle-alip", "mercury-alip"},
+                                                      {"case2-alip", "mercury-alip"},
+                                                      {"mercury-oracle-alip-leg-ik", "mercury-alip-leg-ik"}};
+  for (const auto& [experiment, robot] : runs) {
     const auto r = pab(std::string("run ") + experiment + " --quiet --no-figures --out " + experiment);
     EXPECT_EQ(r.code, 0) << experiment << "\n" << r.err;
     const auto summary = nlohmann::json::parse(readFile(dir_ / experiment / "summary.json"));
-    EXPECT_EQ(summary["robot"], "mercury-alip") << experiment;
+    EXPECT_EQ(summary["robot"], robot) << experiment;
   }
 }
 
