@@ -293,9 +293,16 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     if (current_step_.planned) {
       const Eigen::Matrix3d R = baseRotation(state.q);
       const Eigen::Matrix3d R_d(Eigen::AngleAxisd(yawOf(R), Eigen::Vector3d::UnitZ()));
-      if (params_.swing_adjustment.enabled && params_.swing_adjustment.mode == SwingAdjustmentMode::LegIk)
-        leg_ik_.holdFootUnderTilt(sw, R_d.transpose() * R, state.q.tail(model_.nj), leg_q_.head(n));
-      else
+      // The ablation re-solves the leg; where its Newton iteration does not
+      // converge (far outside the workspace), Eq. 31 stands in.
+      bool held = false;
+      if (params_.swing_adjustment.enabled && params_.swing_adjustment.mode == SwingAdjustmentMode::LegIk) {
+        leg_scratch_.head(n) = leg_q_.head(n);
+        held = leg_ik_.holdFootUnderTilt(sw, R_d.transpose() * R, state.q.tail(model_.nj), leg_scratch_.head(n))
+                   .converged;
+        if (held) leg_q_.head(n) = leg_scratch_.head(n);
+      }
+      if (!held)
         applySwingAdjustment(params_.swing_adjustment, bodyTiltError(R, R_d), abduction_in_leg_[at(sw)],
                              hip_in_leg_[at(sw)], leg_q_.head(n));
     }
