@@ -189,7 +189,8 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     throw InputError(where("backend"), why + "; this pab has: " + config::joinNames(names));
   }
   planner::validate(out.config.planner, where("planner"));
-  // The robot as backend `sim` will simulate it, before anything runs.
+  // What the backend needs of the experiment (and the robot as backend `sim`
+  // will simulate it), before anything runs.
   if (out.config.backend == "lip") validateLipExperiment(out.config, out.origins);
   if (out.config.backend == "sim") validateSimExperiment(out.robot, out.config, out.origins);
   if (out.config.backend == "hardware") validateHardwareExperiment(out.robot, out.config, out.origins);

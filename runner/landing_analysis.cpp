@@ -36,7 +36,12 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, 
   const std::size_t cmd_z[2] = {trace.column("cmd_right_foot_z", trace_source),
                                 trace.column("cmd_left_foot_z", trace_source)};
 
+  // Both files are in (seed, time) order: one cursor walks the trace.
+  const auto before_row = [&](const std::vector<double>& r, double seed, double t) {
+    return r[t_seed] < seed || (r[t_seed] == seed && r[t_t] <= t);
+  };
   std::vector<StepSample> samples;
+  std::size_t cursor = 0;
   for (std::size_t i = 1; i < log.rows.size(); ++i) {
     const std::vector<double>& row = log.rows[i];
     const std::vector<double>& before = log.rows[i - 1];
@@ -45,13 +50,12 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, 
     const double target = row[l_planned], stance = before[l_foot];
     const double outward = target >= stance ? 1.0 : -1.0;
     // The swing's single-support rows: after the previous touch-down, up to this one.
+    while (cursor < trace.rows.size() && before_row(trace.rows[cursor], row[l_seed], before[l_t])) ++cursor;
     std::size_t first = trace.rows.size(), last = trace.rows.size();
-    for (std::size_t k = 0; k < trace.rows.size(); ++k) {
-      const std::vector<double>& r = trace.rows[k];
-      if (r[t_seed] != row[l_seed] || r[t_t] <= before[l_t] || r[t_t] > row[l_t] || r[t_phase] != o.swing_phase)
-        continue;
-      if (first == trace.rows.size()) first = k;
-      last = k;
+    for (; cursor < trace.rows.size() && before_row(trace.rows[cursor], row[l_seed], row[l_t]); ++cursor) {
+      if (trace.rows[cursor][t_phase] != o.swing_phase) continue;
+      if (first == trace.rows.size()) first = cursor;
+      last = cursor;
     }
     if (first == trace.rows.size()) continue;  // this seed or step was not traced
     const std::vector<double>& td = trace.rows[last];

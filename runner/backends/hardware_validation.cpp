@@ -1,10 +1,8 @@
 // validateHardwareExperiment (hardware_config.hpp): what backend `hardware`
 // needs of an experiment and its robot, checked before anything connects.
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "backends/closed_loop_setup.hpp"
 #include "backends/expectation_scope.hpp"
