@@ -1,11 +1,11 @@
 #include "compare.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include "experiment_loader.hpp"
 #include "figures.hpp"
+#include "markdown_table.hpp"
 
 namespace pab::runner {
 
@@ -25,34 +25,14 @@ std::string compareTable(const std::vector<RunSummary>& runs) {
     std::vector<std::string> row{name};
     for (const auto& run : runs) {
       const double* v = run.metrics.find(name);
-      char buffer[32] = "-";
-      if (v) std::snprintf(buffer, sizeof buffer, std::isnan(*v) ? "no data" : "%.6g", *v);
-      row.emplace_back(buffer);
+      row.push_back(v ? metricText(*v) : "-");
     }
     cells.push_back(row);
   }
   std::vector<std::string> passed{"expectations"};
   for (const auto& run : runs) passed.push_back(!run.complete ? "incomplete" : run.passed ? "pass" : "FAIL");
   cells.push_back(passed);
-
-  std::vector<std::size_t> width(header.size(), 0);
-  for (const auto& row : cells)
-    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
-  std::string out;
-  for (std::size_t r = 0; r < cells.size(); ++r) {
-    out += "|";
-    for (std::size_t i = 0; i < cells[r].size(); ++i) {
-      const std::string& c = cells[r][i];
-      out += " " + c + std::string(width[i] - c.size(), ' ') + " |";
-    }
-    out += "\n";
-    if (r == 0) {
-      out += "|";
-      for (std::size_t i = 0; i < width.size(); ++i) out += std::string(width[i] + 2, '-') + "|";
-      out += "\n";
-    }
-  }
-  return out;
+  return markdownTable(cells);
 }
 
 CompareResult compareRuns(const CompareOptions& options) {

@@ -1,8 +1,8 @@
 // `pab run NAME|FILE [--set key=value]... [--seed N] [--out DIR] [--jobs N] [--quiet]`
-#include <cmath>
 #include <cstdio>
 
 #include "command_registry.hpp"
+#include "markdown_table.hpp"
 #include "run_experiment.hpp"
 
 namespace {
@@ -46,16 +46,12 @@ void addRunCommand(CLI::App& app) {
     if (*out) options.command_line += " --out " + args->out;
     const auto result = pab::runner::runExperiment(options);
     if (!args->quiet) {
-      const auto shown = [](double x) {  // NaN: a statistic over nothing
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, std::isnan(x) ? "no data" : "%.6g", x);
-        return std::string(buffer);
-      };
+      using pab::runner::metricText;
       for (const auto& [name, value] : result.metrics.values)
-        std::printf("  %-30s %s\n", name.c_str(), shown(value).c_str());
+        std::printf("  %-30s %s\n", name.c_str(), metricText(value).c_str());
       for (const auto& v : result.verdicts)
         std::printf("  %-4s %s: %s %s %.6g (is %s)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
-                    v.metric.c_str(), v.relation.c_str(), v.limit, shown(v.value).c_str());
+                    v.metric.c_str(), v.relation.c_str(), v.limit, metricText(v.value).c_str());
       std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),
                   result.directory.c_str());
     }

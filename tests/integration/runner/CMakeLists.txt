@@ -18,3 +18,10 @@ if(TARGET pab::hardware)
   target_compile_definitions(hardware_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
   add_dependencies(hardware_command_test pab)
 endif()
+
+# `pab sweep`: grid points as `pab run` makes them, robot keys through
+# generated robot files, bad input refused before anything is written.
+pab_add_test(sweep_command_test SOURCES sweep_command_test.cpp DEPENDS nlohmann_json::nlohmann_json
+             LABELS integration)
+target_compile_definitions(sweep_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
+add_dependencies(sweep_command_test pab)

@@ -17,45 +17,11 @@
 #include <utility>
 #include <vector>
 
+#include "pab_fixture.hpp"
+
+using namespace pab_test;
+
 namespace {
-
-namespace fs = std::filesystem;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-class PabCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("pab-cmd-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  struct Result {
-    int code;
-    std::string out, err;
-  };
-  // Runs `pab args` in the temp directory, stdout and stderr captured.
-  Result pab(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
-    const int status = std::system(cmd.c_str());
-    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stdout.txt"), readFile(dir_ / "stderr.txt")};
-    fs::remove(dir_ / "stdout.txt");
-    fs::remove(dir_ / "stderr.txt");
-    return r;
-  }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-  // Files under the directory besides the ones the test wrote itself.
-  bool nothingWritten() const { return !fs::exists(dir_ / "results") && !fs::exists(dir_ / "out"); }
-  fs::path dir_;
-};
 
 TEST_F(PabCommand, UnknownCommandIsNamed) {
   const auto r = pab("bogus");
@@ -64,7 +30,7 @@ TEST_F(PabCommand, UnknownCommandIsNamed) {
 }
 
 TEST_F(PabCommand, EveryCommandHasHelp) {
-  for (const char* c : {"list", "show", "run", "compare", "schema", "version"}) {
+  for (const char* c : {"list", "show", "run", "compare", "sweep", "schema", "version"}) {
     const auto r = pab(std::string(c) + " --help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

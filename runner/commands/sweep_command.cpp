@@ -1,0 +1,67 @@
+// `pab sweep NAME|FILE --vary KEY=LIST... [--vary-robot KEY=LIST]... [--set KEY=VALUE]...`
+#include <cstdio>
+
+#include "command_registry.hpp"
+#include "sweep.hpp"
+
+namespace {
+
+struct SweepArgs {
+  std::string experiment;
+  std::vector<std::string> vary, vary_robot, overrides, metrics;
+  std::string out;
+  bool quiet = false;
+  bool no_figures = false;
+  int jobs = 1;
+};
+
+void addSweepCommand(CLI::App& app) {
+  auto args = std::make_shared<SweepArgs>();
+  auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of key values, one table of every point's metrics");
+  cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
+  cmd->add_option("--vary", args->vary,
+                  "an experiment key and its values: KEY=[v1,v2,...] or KEY=START:STOP:COUNT (evenly spaced); "
+                  "several --vary make a grid")
+      ->type_name("KEY=LIST")->allow_extra_args(false);
+  cmd->add_option("--vary-robot", args->vary_robot,
+                  "a key of the robot file, e.g. sim.mocap.noise_sigma=[0.002,0.01]: each point runs a robot file "
+                  "that extends the experiment's robot")
+      ->type_name("KEY=LIST")->allow_extra_args(false);
+  cmd->add_option("--set", args->overrides, "override a key at every point, as pab run --set")
+      ->type_name("KEY=VALUE")->allow_extra_args(false);
+  cmd->add_option("--metrics", args->metrics,
+                  "metrics the table shows, comma-separated (default: those the expectations read); "
+                  "sweep.csv has every metric")
+      ->delimiter(',')->type_name("NAME,...");
+  auto* out = cmd->add_option("--out", args->out, "sweep directory to create (default results/sweeps/<name>-sweep-<UTC>)");
+  cmd->add_option("--jobs,-j", args->jobs, "backend sim: each point's seeds in this many processes (default 1)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
+  cmd->add_flag("--no-figures", args->no_figures, "skip each point's gnuplot figures");
+  cmd->footer("Points run one after another, the --vary axes before the --vary-robot ones, the last varying fastest. Exit status: 0 every point's expectations "
+              "hold, 1 one failed (the table shows which), 2 bad input (nothing written), 130 interrupted.");
+  cmd->callback([args, out] {
+    pab::runner::SweepOptions options;
+    options.experiment = args->experiment;
+    options.overrides = args->overrides;
+    for (const auto& v : args->vary) options.axes.push_back(pab::runner::parseSweepAxis(v, false));
+    for (const auto& v : args->vary_robot) options.axes.push_back(pab::runner::parseSweepAxis(v, true));
+    options.metrics = args->metrics;
+    if (*out) options.out = args->out;
+    options.quiet = args->quiet;
+    options.figures = !args->no_figures;
+    options.jobs = args->jobs;
+    options.command_line = "pab sweep " + args->experiment;
+    for (const auto& v : args->vary) options.command_line += " --vary '" + v + "'";
+    for (const auto& v : args->vary_robot) options.command_line += " --vary-robot '" + v + "'";
+    for (const auto& o : args->overrides) options.command_line += " --set '" + o + "'";
+    const auto result = pab::runner::runSweep(options);
+    std::printf("%s", result.table.c_str());
+    if (!args->quiet) std::printf("written: %s\n", result.directory.c_str());
+    pab::cli::exitCode() = result.exit_code;
+  });
+}
+
+pab::cli::CommandRegistration sweep_registration{"sweep", 55, &addSweepCommand};
+
+}  // namespace

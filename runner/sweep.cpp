@@ -1,0 +1,389 @@
+#include "sweep.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <regex>
+
+#include "common/input_error.hpp"
+#include "config/did_you_mean.hpp"
+#include "config/value_codec.hpp"
+#include "config/yaml_reader.hpp"
+#include "experiment_loader.hpp"
+#include "markdown_table.hpp"
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+SweepAxis parseSweepAxis(const std::string& assignment, bool robot) {
+  const std::string option = robot ? "--vary-robot" : "--vary";
+  const SourceLocation at{option + " " + assignment, 0, 0};
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(at, "expected " + option + " key.path=[v1, v2, ...] or key.path=start:stop:count");
+  SweepAxis axis;
+  axis.key = assignment.substr(0, eq);
+  axis.robot = robot;
+  const std::string list = assignment.substr(eq + 1);
+
+  static const std::regex range(R"(^\s*([-+.0-9eE]+)\s*:\s*([-+.0-9eE]+)\s*:\s*([0-9]+)\s*$)");
+  if (std::smatch m; std::regex_match(list, m, range)) {
+    double start = 0.0, stop = 0.0;
+    try {
+      start = std::stod(m[1].str());
+      stop = std::stod(m[2].str());
+    } catch (const std::exception&) {
+      throw InputError(at, "start:stop:count needs two numbers, got '" + m[1].str() + "' and '" + m[2].str() + "'");
+    }
+    const long count = std::stol(m[3].str());
+    if (count < 2 || count > 10000) throw InputError(at, "start:stop:count needs a count from 2 to 10000");
+    for (long i = 0; i < count; ++i) {
+      const double x = i + 1 == count ? stop : start + (stop - start) * static_cast<double>(i) / static_cast<double>(count - 1);
+      char text[32];
+      std::snprintf(text, sizeof text, "%.12g", x);  // 0.3, not 0.30000000000000004
+      axis.values.emplace_back(text);
+    }
+    return axis;
+  }
+  const YAML::Node node = config::parseYaml(list, at.file);
+  if (!node.IsSequence() || node.size() == 0)
+    throw InputError(at, "the values must be a non-empty YAML list, e.g. [0.01, 0.02], or start:stop:count; got " +
+                             (node.IsSequence() ? std::string("an empty list") : config::nodeKind(node)));
+  for (const YAML::Node& value : node) {
+    YAML::Emitter out;
+    out << YAML::Flow << value;
+    axis.values.emplace_back(out.c_str());
+  }
+  return axis;
+}
+
+std::vector<std::vector<std::size_t>> sweepGrid(const std::vector<SweepAxis>& axes) {
+  std::vector<std::vector<std::size_t>> grid{{}};
+  for (const SweepAxis& axis : axes) {
+    std::vector<std::vector<std::size_t>> next;
+    for (const auto& point : grid)
+      for (std::size_t v = 0; v < axis.values.size(); ++v) {
+        next.push_back(point);
+        next.back().push_back(v);
+      }
+    grid = std::move(next);
+  }
+  return grid;
+}
+
+namespace {
+
+// Dotted keys as a tree, so two keys of one section share its mapping.
+struct KeyTree {
+  std::map<std::string, KeyTree> children;
+  std::optional<std::string> value;
+
+  void insert(const std::string& key, const std::string& text) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) {
+      children[key].value = text;
+      return;
+    }
+    children[key.substr(0, dot)].insert(key.substr(dot + 1), text);
+  }
+  void write(std::string& out, int indent) const {
+    for (const auto& [name, child] : children) {
+      out += std::string(static_cast<std::size_t>(indent), ' ') + name + ":";
+      if (child.value) {
+        out += " " + *child.value + "\n";
+      } else {
+        out += "\n";
+        child.write(out, indent + 2);
+      }
+    }
+  }
+};
+
+std::string pointName(std::size_t index, std::size_t count) {
+  const std::size_t width = std::max<std::size_t>(2, std::to_string(count).size());
+  std::string name = std::to_string(index + 1);
+  return std::string(width - std::min(width, name.size()), '0') + name;
+}
+
+std::string describePoint(const std::vector<SweepAxis>& axes, const std::vector<std::string>& values) {
+  std::string out;
+  for (std::size_t a = 0; a < axes.size(); ++a) out += (a ? ", " : "") + axes[a].label() + "=" + values[a];
+  return out;
+}
+
+// One grid point, resolved: what `pab run` needs to run it.
+struct PlannedPoint {
+  std::vector<std::string> values;
+  std::vector<std::string> overrides;  // --set for the point's run
+  std::string robot_yaml;              // its robot file; "" when no robot key varies
+};
+
+// The point's overrides with its robot file at `robot_path` (if it has one).
+std::vector<std::string> withRobot(const PlannedPoint& point, const fs::path& robot_path) {
+  std::vector<std::string> overrides = point.overrides;
+  if (!point.robot_yaml.empty()) overrides.push_back("robot=" + robot_path.string());
+  return overrides;
+}
+
+// A directory that exists for the scope only (validation of robot variants).
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    static int counter = 0;
+    path_ = fs::temp_directory_path() /
+            ("pab-sweep-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The point's experiment; an error in a swept value names its --vary, not
+// the --set it becomes.
+ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std::vector<std::string>& overrides) {
+  try {
+    return resolveExperiment(options.experiment, overrides);
+  } catch (const InputError& e) {
+    const std::string& file = e.where().file;
+    for (std::size_t i = options.overrides.size(); i < overrides.size(); ++i)
+      if (file == "--set " + overrides[i]) throw InputError({"--vary " + overrides[i], 0, 0}, e.reason());
+    throw;
+  }
+}
+
+// The metric names the experiment's backend reports, from a one-step run
+// that writes nothing.
+std::vector<std::string> reportedMetrics(const ResolvedExperiment& experiment) {
+  struct NullSink final : LogSink {
+    void row(std::span<const double>) override {}
+  } sink;
+  Experiment probe = experiment.config;
+  probe.steps = 1;
+  probe.seeds = 1;
+  probe.log.seeds = 0;
+  probe.log.trace_every = 0;
+  const std::unique_ptr<StepBackend> backend = findBackend(probe.backend)->make_step(probe);
+  std::vector<std::string> names;
+  for (const auto& [name, value] : backend->run(sink, RunControl{}).values) names.push_back(name);
+  return names;
+}
+
+// Table columns: the metrics asked for, else those the expectations read
+// (and the survival rate), else every metric.
+std::vector<std::string> tableMetrics(const SweepOptions& options, const std::vector<SweepPoint>& points) {
+  if (!options.metrics.empty()) return options.metrics;
+  std::vector<std::string> names;
+  const auto add = [&](const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  };
+  for (const SweepPoint& p : points)
+    for (const Verdict& v : p.run.verdicts) add(v.metric);
+  for (const SweepPoint& p : points)
+    if (p.run.metrics.find("survival_rate")) add("survival_rate");
+  if (names.empty())
+    for (const SweepPoint& p : points)
+      for (const auto& [name, value] : p.run.metrics.values) add(name);
+  return names;
+}
+
+std::string statusText(const RunResult& run) { return std::string(statusName(run.status)); }
+
+std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepPoint>& points,
+                     const std::vector<std::string>& directories) {
+  std::vector<std::string> metrics;
+  for (const SweepPoint& p : points)
+    for (const auto& [name, value] : p.run.metrics.values)
+      if (std::find(metrics.begin(), metrics.end(), name) == metrics.end()) metrics.push_back(name);
+  std::string out = "point";
+  for (const SweepAxis& axis : axes) out += "," + csvField(axis.label());
+  out += ",status,directory";
+  for (const std::string& name : metrics) out += "," + name;
+  out += "\n";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out += std::to_string(i + 1);
+    for (const std::string& value : points[i].values) out += "," + csvField(value);
+    out += "," + statusText(points[i].run) + "," + csvField(directories[i]);
+    for (const std::string& name : metrics) {
+      const double* v = points[i].run.metrics.find(name);
+      out += ",";
+      if (v && !std::isnan(*v)) out += config::formatDouble(*v);  // empty: not reported, or no data
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string sweepTable(const std::vector<SweepAxis>& axes, const std::vector<SweepPoint>& points,
+                       const std::vector<std::string>& metrics) {
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::string> header{"point"};
+  for (const SweepAxis& axis : axes) header.push_back(axis.label());
+  header.push_back("status");
+  header.insert(header.end(), metrics.begin(), metrics.end());
+  cells.push_back(header);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::vector<std::string> row{std::to_string(i + 1)};
+    row.insert(row.end(), points[i].values.begin(), points[i].values.end());
+    row.push_back(statusText(points[i].run));
+    for (const std::string& name : metrics) {
+      const double* v = points[i].run.metrics.find(name);
+      row.push_back(v ? metricText(*v) : "-");
+    }
+    cells.push_back(row);
+  }
+  return markdownTable(cells);
+}
+
+}  // namespace
+
+std::string robotVariantYaml(const std::string& base_robot,
+                             const std::vector<std::pair<std::string, std::string>>& keys) {
+  YAML::Emitter extends;
+  extends << YAML::DoubleQuoted << base_robot;
+  std::string out = "# written by pab sweep: " + base_robot + " with the point's robot keys\nextends: " +
+                    std::string(extends.c_str()) + "\n";
+  KeyTree tree;
+  for (const auto& [key, value] : keys) tree.insert(key, value);
+  tree.write(out, 0);
+  return out;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+SweepResult runSweep(const SweepOptions& options) {
+  if (options.axes.empty()) throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
+  for (std::size_t a = 0; a < options.axes.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (options.axes[a].label() == options.axes[b].label())
+        throw InputError({options.axes[a].robot ? "--vary-robot" : "--vary", 0, 0},
+                         "'" + options.axes[a].key + "' is swept twice");
+
+  // Plan and resolve every point before anything is written. Robot variants
+  // are resolved from a scratch directory; an error in one names its --vary-robot.
+  const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
+  std::vector<PlannedPoint> planned;
+  std::string experiment_name;
+  std::optional<std::vector<std::string>> metric_names;
+  {
+    ScratchDirectory scratch;
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      PlannedPoint point;
+      point.overrides = options.overrides;
+      std::vector<std::pair<std::string, std::string>> robot_keys;
+      for (std::size_t a = 0; a < options.axes.size(); ++a) {
+        const SweepAxis& axis = options.axes[a];
+        point.values.push_back(axis.values[grid[i][a]]);
+        if (axis.robot)
+          robot_keys.emplace_back(axis.key, point.values.back());
+        else
+          point.overrides.push_back(axis.key + "=" + point.values.back());
+      }
+      ResolvedExperiment resolved = resolveSweptExperiment(options, point.overrides);
+      if (resolved.config.backend == "hardware")
+        throw InputError({options.experiment, 0, 0}, "backend hardware runs one experiment at a time (a robot to "
+                                                     "reset between points); sweep backends lip and sim");
+      if (!robot_keys.empty()) {
+        point.robot_yaml = robotVariantYaml(resolved.config.robot, robot_keys);
+        const fs::path file = scratch.path() / (pointName(i, grid.size()) + ".yaml");
+        writeFileAtomic(file, point.robot_yaml);
+        try {
+          resolved = resolveExperiment(options.experiment, withRobot(point, file));
+        } catch (const InputError& e) {
+          if (e.where().file != file.string()) throw;
+          std::string axes;
+          for (const auto& [key, value] : robot_keys) axes += (axes.empty() ? "" : " ") + key + "=" + value;
+          throw InputError({"--vary-robot " + axes, 0, 0}, e.reason());
+        }
+      }
+      experiment_name = resolved.name;
+      if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
+      planned.push_back(std::move(point));
+    }
+  }
+  if (metric_names)
+    for (const std::string& name : options.metrics)
+      if (std::find(metric_names->begin(), metric_names->end(), name) == metric_names->end())
+        throw InputError({"--metrics", 0, 0}, "unknown metric '" + name + "'" +
+                                                  config::suggestionSuffix(name, *metric_names) +
+                                                  "; this experiment reports: " + config::joinNames(*metric_names));
+
+  const RunDirectory dir = RunDirectory::createNamed(
+      options.root, experiment_name + "-sweep-" + utcStamp(std::chrono::system_clock::now()), options.out);
+  SweepResult result;
+  result.directory = dir.path();
+  std::vector<std::string> point_dirs;
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const PlannedPoint& point = planned[i];
+    const std::string name = pointName(i, planned.size());
+    const fs::path robot_file = fs::absolute(dir.path() / "robots" / (name + ".yaml"));
+    if (!point.robot_yaml.empty()) {
+      fs::create_directories(robot_file.parent_path());
+      writeFileAtomic(robot_file, point.robot_yaml);
+    }
+    RunOptions run;
+    run.experiment = options.experiment;
+    run.overrides = withRobot(point, robot_file);
+    run.out = dir.path() / "points" / name;
+    run.quiet = true;
+    run.figures = options.figures;
+    run.jobs = options.jobs;
+    run.command_line = "pab run " + options.experiment;
+    for (const std::string& o : run.overrides) run.command_line += " --set '" + o + "'";
+    const auto start = std::chrono::steady_clock::now();
+    SweepPoint done{point.values, runExperiment(run)};
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!options.quiet)
+      std::fprintf(stderr, "sweep [%zu/%zu] %s: %s (%.1f s)\n", i + 1, planned.size(),
+                   describePoint(options.axes, point.values).c_str(), statusText(done.run).c_str(), seconds);
+    const RunStatus status = done.run.status;
+    point_dirs.push_back(fs::relative(done.run.directory, dir.path()).string());
+    result.points.push_back(std::move(done));
+    if (status == RunStatus::interrupted) break;
+  }
+
+  const std::vector<std::string> metrics = tableMetrics(options, result.points);
+  result.table = sweepTable(options.axes, result.points, metrics);
+  std::string md = "# pab sweep " + experiment_name + "\n\n`" + options.command_line + "`\n\n";
+  for (const SweepAxis& axis : options.axes) {
+    md += "- " + axis.label() + ":";
+    for (const std::string& v : axis.values) md += " " + v;
+    md += "\n";
+  }
+  md += "\nPoint NN's run is in points/NN/";
+  md += std::any_of(planned.begin(), planned.end(), [](const PlannedPoint& p) { return !p.robot_yaml.empty(); })
+            ? ", its robot file in robots/NN.yaml.\n\n"
+            : ".\n\n";
+  if (result.points.size() < planned.size())
+    md += "Interrupted: " + std::to_string(result.points.size()) + " of " + std::to_string(planned.size()) +
+          " points ran.\n\n";
+  dir.writeAtomic("sweep.md", md + result.table);
+  dir.writeAtomic("sweep.csv", sweepCsv(options.axes, result.points, point_dirs));
+
+  result.exit_code = 0;
+  for (const SweepPoint& p : result.points) {
+    if (p.run.status == RunStatus::interrupted) result.exit_code = 130;
+    if (p.run.exit_code == 1 && result.exit_code == 0) result.exit_code = 1;
+  }
+  return result;
+}
+
+}  // namespace pab::runner

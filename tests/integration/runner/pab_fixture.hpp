@@ -1,0 +1,54 @@
+#pragma once
+// The fixture of the command-level tests: `pab` as a user runs it, from an
+// empty temporary directory outside the repository (PAB_BINARY is the built
+// binary, defined per test target).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace pab_test {
+
+namespace fs = std::filesystem;
+
+inline std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+class PabCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("pab-cmd-" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  struct Result {
+    int code;
+    std::string out, err;
+  };
+  // Runs `pab args` in the temp directory, stdout and stderr captured.
+  Result pab(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stdout.txt"), readFile(dir_ / "stderr.txt")};
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return r;
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  // Files under the directory besides the ones the test wrote itself.
+  bool nothingWritten() const { return !fs::exists(dir_ / "results") && !fs::exists(dir_ / "out"); }
+  fs::path dir_;
+};
+
+}  // namespace pab_test

@@ -1,0 +1,133 @@
+// `pab sweep` as a user runs it: every grid point a run that `pab run` gives
+// alike, one table of them, nothing written for bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pab_fixture.hpp"
+
+using namespace pab_test;
+
+namespace {
+
+nlohmann::json metricsOf(const fs::path& run) {
+  return nlohmann::json::parse(readFile(run / "summary.json"))["metrics"];
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& path) {  // fields without quotes or commas
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readFile(path));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(field);
+    if (!line.empty() && line.back() == ',') row.emplace_back();
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class PabSweep : public PabCommand {};
+
+TEST_F(PabSweep, RunsEveryGridPointAsPabRunWouldAndTabulatesTheirSummaries) {
+  const std::string common = " --set seeds=4 --set steps=200 --no-figures";
+  const auto r = pab("sweep lip-case2 --vary 'noise.eta_max=[0.015, 0.045]' --vary noise.delta_max=0.002:0.03:2" +
+                     common + " --out sw");
+  const fs::path sw = dir_ / "sw";
+  const auto csv = readCsv(sw / "sweep.csv");
+  ASSERT_EQ(csv.size(), 5u) << r.err;
+  const std::vector<std::string>& header = csv[0];
+  ASSERT_GE(header.size(), 6u);
+  EXPECT_EQ(header[1], "noise.eta_max");
+  EXPECT_EQ(header[2], "noise.delta_max");
+  // The last axis varies fastest.
+  const std::vector<std::pair<std::string, std::string>> expected{
+      {"0.015", "0.002"}, {"0.015", "0.03"}, {"0.045", "0.002"}, {"0.045", "0.03"}};
+  bool all_passed = true;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto& row = csv[i + 1];
+    ASSERT_EQ(row.size(), header.size()) << i;
+    EXPECT_EQ(row[1], expected[i].first);
+    EXPECT_EQ(row[2], expected[i].second);
+    const fs::path point = sw / row[4];
+    const std::string shown = readFile(point / "experiment.yaml");
+    EXPECT_NE(shown.find("eta_max: " + expected[i].first), std::string::npos) << shown;
+    EXPECT_NE(shown.find("delta_max: " + expected[i].second), std::string::npos) << shown;
+    // Every metric column is the point's summary.json.
+    const auto metrics = metricsOf(point);
+    for (std::size_t c = 5; c < header.size(); ++c) {
+      if (metrics[header[c]].is_null()) {
+        EXPECT_EQ(row[c], "") << header[c];
+        continue;
+      }
+      EXPECT_DOUBLE_EQ(std::stod(row[c]), metrics[header[c]].get<double>()) << header[c];
+    }
+    all_passed = all_passed && nlohmann::json::parse(readFile(point / "summary.json"))["passed"].get<bool>();
+  }
+  EXPECT_EQ(r.code, all_passed ? 0 : 1) << r.err;
+  EXPECT_NE(r.out.find("| point | noise.eta_max | noise.delta_max | status"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(sw / "sweep.md"));
+  EXPECT_NE(r.err.find("sweep [4/4] noise.eta_max=0.045, noise.delta_max=0.03"), std::string::npos) << r.err;
+
+  // Point 3 is the run `pab run` makes of the same keys.
+  ASSERT_LE(pab("run lip-case2 --set noise.eta_max=0.045 --set noise.delta_max=0.002 --out direct -q" + common).code, 1);
+  EXPECT_EQ(metricsOf(dir_ / "direct"), metricsOf(sw / "points" / "03"));
+}
+
+TEST_F(PabSweep, SweptRobotKeysRunFromAFileThatReproducesThePoint) {
+  const std::string common = " --set seeds=3 --set steps=100 --no-figures -q";
+  const auto r = pab("sweep lip-case2 --vary-robot 'timing.swing=[0.3, 0.36]' --out sw" + common);
+  ASSERT_LE(r.code, 1) << r.err;
+  const fs::path sw = dir_ / "sw";
+  const std::string robot = readFile(sw / "robots" / "02.yaml");
+  EXPECT_NE(robot.find("extends: \"mercury\""), std::string::npos) << robot;
+  EXPECT_NE(robot.find("swing: 0.36"), std::string::npos) << robot;
+  EXPECT_NE(r.out.find("robot:timing.swing"), std::string::npos) << r.out;
+  // The LIP's step period defaults to the robot's swing time: the same run
+  // set on the experiment instead.
+  ASSERT_LE(pab("run lip-case2 --set lip.step_period=0.36 --out direct" + common).code, 1);
+  EXPECT_EQ(metricsOf(dir_ / "direct"), metricsOf(sw / "points" / "02"));
+  EXPECT_NE(metricsOf(sw / "points" / "01"), metricsOf(sw / "points" / "02"));
+  // The point's experiment.yaml names its robot file by absolute path: it
+  // runs again from anywhere.
+  fs::create_directories(dir_ / "elsewhere");
+  ASSERT_LE(pab("run '" + (sw / "points" / "02" / "experiment.yaml").string() + "' --out elsewhere/again -q --no-figures").code, 1);
+  EXPECT_EQ(metricsOf(dir_ / "elsewhere" / "again"), metricsOf(sw / "points" / "02"));
+}
+
+TEST_F(PabSweep, ClosedLoopPointsShowTheMetricsAskedFor) {
+  const auto r = pab("sweep case2 --vary 'sim.swing_adjustment=[true, false]' --set steps=12 --set sim.skip_steps=2 "
+                     "--metrics min_steps_completed,median_landing_error --no-figures -q --out sw");
+  ASSERT_LE(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("| point | sim.swing_adjustment | status"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| min_steps_completed | median_landing_error |\n"), std::string::npos) << r.out;
+  EXPECT_EQ(readCsv(dir_ / "sw" / "sweep.csv").size(), 3u);
+}
+
+TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"lip-case2", "nothing to sweep"},
+      {"lip-case2 --vary noise.eta=[1,2]", "--vary noise.eta=1: unknown key 'eta'"},
+      {"lip-case2 --vary noise.eta_max=0.1", "must be a non-empty YAML list"},
+      {"lip-case2 --vary noise.eta_max=[0.01,abc]", "--vary noise.eta_max=abc"},
+      {"lip-case2 --vary noise.eta_max=1:2:1", "count from 2"},
+      {"lip-case2 --vary noise.eta_max=[1] --vary noise.eta_max=[2]", "swept twice"},
+      {"lip-case2 --vary-robot sim.mocap.noise=[0.01]", "--vary-robot sim.mocap.noise=0.01: unknown key 'noise'"},
+      {"lip-case2 --vary-robot timing.swing=[0.3,-1]", "--vary-robot timing.swing=-1"},
+      {"lip-case2 --vary noise.eta_max=[0.01] --metrics survival_rat", "did you mean 'survival_rate'"},
+      {"case2 --vary sim.swing_adjustment=[true] --metrics landing", "unknown metric 'landing'"},
+      {"mercury-hardware --vary hardware.port=[7700,7701]", "one experiment at a time"},
+      {"nosuch --vary noise.eta_max=[0.01]", "nosuch"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = pab("sweep " + args + " --out out -q");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_TRUE(nothingWritten()) << args;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,97 @@
+// pab sweep's pieces: axis values, the grid, robot variant files, CSV fields.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+
+#include "common/input_error.hpp"
+#include "markdown_table.hpp"
+#include "sweep.hpp"
+
+namespace {
+
+using namespace pab::runner;
+
+TEST(SweepAxis, ListValuesKeepTheirYamlText) {
+  const SweepAxis a = parseSweepAxis("planner.kappa=[[0.1, 0.1], [0.2,0.3]]", false);
+  EXPECT_EQ(a.key, "planner.kappa");
+  EXPECT_FALSE(a.robot);
+  ASSERT_EQ(a.values.size(), 2u);
+  // Each value parses back to the list it was.
+  const YAML::Node second = YAML::Load(a.values[1]);
+  ASSERT_TRUE(second.IsSequence());
+  EXPECT_DOUBLE_EQ(second[0].as<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(second[1].as<double>(), 0.3);
+  EXPECT_EQ(parseSweepAxis("robot=[mercury, mercury-leg-ik]", false).values,
+            (std::vector<std::string>{"mercury", "mercury-leg-ik"}));
+}
+
+TEST(SweepAxis, RangeIsEvenlySpacedWithBothEndsExact) {
+  const SweepAxis a = parseSweepAxis("noise.eta_max=0.1:0.3:5", true);
+  EXPECT_TRUE(a.robot);
+  EXPECT_EQ(a.label(), "robot:noise.eta_max");
+  EXPECT_EQ(a.values, (std::vector<std::string>{"0.1", "0.15", "0.2", "0.25", "0.3"}));
+  EXPECT_EQ(parseSweepAxis("x=2:-2:3", false).values, (std::vector<std::string>{"2", "0", "-2"}));
+  EXPECT_EQ(parseSweepAxis("x=1e-3:3e-3:3", false).values, (std::vector<std::string>{"0.001", "0.002", "0.003"}));
+}
+
+TEST(SweepAxis, MalformedAxesAreInputErrorsNamingTheOption) {
+  for (const char* bad : {"noeq", "=[1]", "k=0.1", "k=[]", "k=1:2:1", "k=1:2:x", "k={a: 1}", "k=[1"}) {
+    try {
+      (void)parseSweepAxis(bad, false);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const pab::InputError& e) {
+      EXPECT_EQ(e.where().file.rfind("--vary ", 0), 0u) << bad << ": " << e.what();
+    }
+  }
+  try {
+    (void)parseSweepAxis("k=1", true);
+    ADD_FAILURE();
+  } catch (const pab::InputError& e) {
+    EXPECT_EQ(e.where().file.rfind("--vary-robot ", 0), 0u) << e.what();
+  }
+}
+
+TEST(SweepGrid, IsTheCartesianProductWithTheLastAxisFastest) {
+  const std::vector<SweepAxis> axes{{"a", false, {"1", "2"}}, {"b", true, {"x", "y", "z"}}, {"c", false, {"0"}}};
+  const auto grid = sweepGrid(axes);
+  ASSERT_EQ(grid.size(), 6u);
+  EXPECT_EQ(grid[0], (std::vector<std::size_t>{0, 0, 0}));
+  EXPECT_EQ(grid[1], (std::vector<std::size_t>{0, 1, 0}));
+  EXPECT_EQ(grid[3], (std::vector<std::size_t>{1, 0, 0}));
+  EXPECT_EQ(grid[5], (std::vector<std::size_t>{1, 2, 0}));
+  std::set<std::vector<std::size_t>> distinct(grid.begin(), grid.end());
+  EXPECT_EQ(distinct.size(), grid.size());
+}
+
+TEST(RobotVariant, NestsTheKeysUnderOneMappingPerSection) {
+  const std::string text =
+      robotVariantYaml("/some dir/robot.yaml", {{"sim.mocap.noise_sigma", "0.01"},
+                                                {"sim.mocap.latency", "0.008"},
+                                                {"planner.kappa", "[0.2, 0.1]"},
+                                                {"timing.swing", "0.3"}});
+  const YAML::Node doc = YAML::Load(text);
+  EXPECT_EQ(doc["extends"].as<std::string>(), "/some dir/robot.yaml");
+  EXPECT_DOUBLE_EQ(doc["sim"]["mocap"]["noise_sigma"].as<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(doc["sim"]["mocap"]["latency"].as<double>(), 0.008);
+  EXPECT_DOUBLE_EQ(doc["planner"]["kappa"][1].as<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(doc["timing"]["swing"].as<double>(), 0.3);
+  EXPECT_EQ(doc.size(), 4u);  // extends, sim, planner, timing
+  // One `sim:` and one `mocap:` (yaml-cpp would keep a duplicate key's first value silently).
+  EXPECT_EQ(text.find("sim:"), text.rfind("sim:")) << text;
+  EXPECT_EQ(text.find("mocap:"), text.rfind("mocap:")) << text;
+}
+
+TEST(SweepCsv, QuotesOnlyWhatNeedsIt) {
+  EXPECT_EQ(csvField("0.01"), "0.01");
+  EXPECT_EQ(csvField("[0.1, 0.2]"), "\"[0.1, 0.2]\"");
+  EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+}
+
+TEST(MarkdownTable, PadsEveryColumnToItsWidestCell) {
+  EXPECT_EQ(markdownTable({{"a", "bb"}, {"ccc", "d"}}), "| a   | bb |\n|-----|----|\n| ccc | d  |\n");
+  EXPECT_EQ(metricText(0.123456789), "0.123457");
+  EXPECT_EQ(metricText(std::nan("")), "no data");
+}
+
+}  // namespace
