@@ -2,6 +2,7 @@
 // alike, one table of them, nothing written for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -105,6 +106,37 @@ TEST_F(PabSweep, ClosedLoopPointsShowTheMetricsAskedFor) {
   EXPECT_NE(r.out.find("| point | sim.swing_adjustment | status"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("| min_steps_completed | median_landing_error |\n"), std::string::npos) << r.out;
   EXPECT_EQ(readCsv(dir_ / "sw" / "sweep.csv").size(), 3u);
+}
+
+// The paper's analysis as a sufficient condition (Sec. IV-B): over a grid of
+// error bounds, with the errors at the bounds (the worst case it bounds),
+// every point whose Eq. 30 ball lies inside the feasible set balances every
+// seed for 1000 steps, and the grid reaches past it to points that fall.
+TEST_F(PabSweep, Eq30BallInsideMeansEverySeedBalancesUnderErrorsAtTheBounds) {
+  const auto r = pab("sweep lip-case2 --vary noise.delta_max=0:0.03:4 --vary noise.eta_max=0:0.06:5 "
+                     "--set noise.distribution=extreme --no-figures -q --out sw");
+  ASSERT_LE(r.code, 1) << r.err;
+  const auto csv = readCsv(dir_ / "sw" / "sweep.csv");
+  ASSERT_EQ(csv.size(), 21u);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(csv[0].begin(), csv[0].end(), name);
+    EXPECT_NE(it, csv[0].end()) << name;
+    return static_cast<std::size_t>(it - csv[0].begin());
+  };
+  const std::size_t inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate");
+  int certified = 0, falling = 0;
+  for (std::size_t i = 1; i < csv.size(); ++i) {
+    const bool in = std::stod(csv[i][inside]) == 1.0;
+    const double rate = std::stod(csv[i][survival]);
+    if (in) {
+      ++certified;
+      EXPECT_EQ(rate, 1.0) << "point " << csv[i][0] << ": certified, but seeds fell";
+    } else if (rate < 1.0) {
+      ++falling;
+    }
+  }
+  EXPECT_GE(certified, 4);
+  EXPECT_GE(falling, 10);
 }
 
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
