@@ -18,27 +18,11 @@
 
 #include "hardware/udp_link.hpp"
 #include "hardware/wire_format.hpp"
+#include "pab_fixture.hpp"
+
+using namespace pab_test;
 
 namespace {
-
-namespace fs = std::filesystem;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(readFile(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream cells_in(line);
-    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 std::size_t column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i)
@@ -67,26 +51,8 @@ struct Bridge {
   }
 };
 
-class HardwareCommand : public ::testing::Test {
+class HardwareCommand : public PabCommand {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("pab-hw-" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  struct Result {
-    int code;
-    std::string out, err;
-  };
-  Result pab(const std::string& args, const std::string& tag = "run") {
-    const std::string out = tag + ".stdout", err = tag + ".stderr";
-    const std::string cmd = "cd '" + dir_.string() + "' && '" PAB_BINARY "' " + args + " >" + out + " 2>" + err;
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / out), readFile(dir_ / err)};
-  }
-
   // Starts `pab bridge args --port 0` and reads the port it bound.
   void startBridge(Bridge& bridge, const std::string& args) {
     int pipe_fds[2];
@@ -114,7 +80,6 @@ class HardwareCommand : public ::testing::Test {
     bridge.port = std::stoi(text.substr(at + 9));
     ASSERT_GT(bridge.port, 0);
   }
-  fs::path dir_;
 };
 
 // The claim of backend hardware: the controller over the link is the
@@ -135,7 +100,7 @@ TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
 
   // case2: the same estimator, Eq. 31 and planner, on backend sim. Its own
   // expectations are for 100 steps; only its log matters here.
-  (void)pab("run case2 --no-figures -q --out sim --set steps=30" + push, "sim");
+  (void)pab("run case2 --no-figures -q --out sim --set steps=30" + push);
   const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
   ASSERT_EQ(a.size(), 31u);
   ASSERT_EQ(b.size(), 31u);

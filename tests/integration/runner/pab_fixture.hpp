@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace pab_test {
 
@@ -18,6 +20,20 @@ namespace fs = std::filesystem;
 inline std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// A CSV file of fields without quotes or commas (log.csv, sweep.csv), as rows of fields.
+inline std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readFile(p));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream fields_in(line);
+    for (std::string field; std::getline(fields_in, field, ',');) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();  // a last field left empty
+    rows.push_back(fields);
+  }
+  return rows;
 }
 
 class PabCommand : public ::testing::Test {

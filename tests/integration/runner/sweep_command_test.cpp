@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,19 +15,6 @@ namespace {
 
 nlohmann::json metricsOf(const fs::path& run) {
   return nlohmann::json::parse(readFile(run / "summary.json"))["metrics"];
-}
-
-std::vector<std::vector<std::string>> readCsv(const fs::path& path) {  // fields without quotes or commas
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(readFile(path));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> row;
-    std::istringstream fields(line);
-    for (std::string field; std::getline(fields, field, ',');) row.push_back(field);
-    if (!line.empty() && line.back() == ',') row.emplace_back();
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 class PabSweep : public PabCommand {};
