@@ -26,23 +26,19 @@ namespace {
 
 extern "C" void onInterrupt(int) { interruptFlag().store(true); }
 
-// Installs the SIGINT handler for the scope of a run, then restores the old one.
-class InterruptScope {
- public:
-  InterruptScope() {
-    interruptFlag().store(false);
-    struct sigaction action {};
-    action.sa_handler = &onInterrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_);
-  }
-  ~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
+}  // namespace
 
- private:
-  struct sigaction previous_ {};
-};
+InterruptScope::InterruptScope() {
+  interruptFlag().store(false);
+  struct sigaction action {};
+  action.sa_handler = &onInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous_);
+}
+
+InterruptScope::~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
+
+namespace {
 
 // log.csv: header "name [unit]", then one line per row, shortest round-trip numbers.
 class CsvLog final : public LogSink {

@@ -11,6 +11,8 @@
 //   figures/         PNGs drawn by gnuplot from log.csv
 // Every input problem is raised before the directory exists.
 
+#include <signal.h>
+
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -48,6 +50,19 @@ RunResult runExperiment(const RunOptions& options);
 
 // Set by the SIGINT handler that runExperiment installs while it runs.
 std::atomic<bool>& interruptFlag();
+
+// Installs that handler (and clears the flag) for its scope, then restores
+// the previous one.
+class InterruptScope {
+ public:
+  InterruptScope();
+  ~InterruptScope();
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
 
 // Summary of a finished run directory, for `pab compare`.
 struct RunSummary {

@@ -1,16 +1,22 @@
 #include "sweep.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <fstream>
+#include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "common/input_error.hpp"
+#include "common/no_data.hpp"
 #include "config/did_you_mean.hpp"
 #include "config/value_codec.hpp"
 #include "config/yaml_reader.hpp"
@@ -214,7 +220,7 @@ std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<Sweep
   for (const std::string& name : metrics) out += "," + name;
   out += "\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
-    out += std::to_string(i + 1);
+    out += std::to_string(points[i].number);
     for (const std::string& value : points[i].values) out += "," + csvField(value);
     out += "," + statusText(points[i].run) + "," + csvField(directories[i]);
     for (const std::string& name : metrics) {
@@ -236,7 +242,7 @@ std::string sweepTable(const std::vector<SweepAxis>& axes, const std::vector<Swe
   header.insert(header.end(), metrics.begin(), metrics.end());
   cells.push_back(header);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    std::vector<std::string> row{std::to_string(i + 1)};
+    std::vector<std::string> row{std::to_string(points[i].number)};
     row.insert(row.end(), points[i].values.begin(), points[i].values.end());
     row.push_back(statusText(points[i].run));
     for (const std::string& name : metrics) {
@@ -246,6 +252,78 @@ std::string sweepTable(const std::vector<SweepAxis>& axes, const std::vector<Swe
     cells.push_back(row);
   }
   return markdownTable(cells);
+}
+
+// What a point's child process did, read back from its run directory: the
+// exit code says how it ended, summary.json what it measured.
+RunResult readPointResult(const fs::path& directory, int exit_code) {
+  RunResult run;
+  run.directory = directory;
+  run.exit_code = exit_code;
+  run.status = exit_code == 0 ? RunStatus::completed
+               : exit_code == 1 ? RunStatus::expectations_failed
+               : exit_code == 130 ? RunStatus::interrupted
+                                  : RunStatus::failed;
+  std::ifstream in(directory / "summary.json");
+  if (!in) {
+    if (run.status != RunStatus::failed) run.status = RunStatus::failed;
+    return run;
+  }
+  const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
+  const auto value = [](const nlohmann::ordered_json& v) { return v.is_number() ? v.get<double>() : kNoData; };
+  for (const auto& [name, v] : summary["metrics"].items()) run.metrics.set(name, value(v));
+  for (const auto& e : summary["expectations"])
+    run.verdicts.push_back({e["key"], e["metric"], e["relation"], value(e["limit"]), value(e["value"]), e["passed"]});
+  return run;
+}
+
+// Runs the points `workers` at a time, each in a forked child that runs it as
+// `pab run` would (the simulator keeps no state between runs, so a fork is
+// a clean start). Ctrl-C reaches the children, which stop as `pab run` does;
+// no further point starts.
+void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector<std::optional<RunResult>>& done,
+                   const std::function<void(std::size_t, const RunResult&, double)>& report) {
+  InterruptScope interrupt;
+  struct Running {
+    std::size_t point;
+    std::chrono::steady_clock::time_point start;
+  };
+  std::map<pid_t, Running> running;
+  std::size_t next = 0;
+  while (true) {
+    while (!interruptFlag().load() && next < runs.size() && static_cast<int>(running.size()) < workers) {
+      std::fflush(nullptr);  // nothing buffered is written twice
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error("sweep: fork failed");
+      if (pid == 0) {
+        // The child owns point `next` only: every way out is _exit.
+        int code = 3;
+        try {
+          code = runExperiment(runs[next]).exit_code;
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "pab: sweep point %zu: %s\n", next + 1, e.what());
+        }
+        std::fflush(nullptr);
+        ::_exit(code);
+      }
+      running[pid] = {next++, std::chrono::steady_clock::now()};
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;  // Ctrl-C: wait for the children to stop
+      throw std::runtime_error("sweep: waitpid failed");
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Running r = it->second;
+    running.erase(it);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    done[r.point] = readPointResult(*runs[r.point].out, code);
+    report(r.point, *done[r.point],
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count());
+  }
 }
 
 }  // namespace
@@ -282,6 +360,7 @@ SweepResult runSweep(const SweepOptions& options) {
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   std::vector<PlannedPoint> planned;
   std::string experiment_name;
+  std::uint64_t first_seeds = 1;
   std::optional<std::vector<std::string>> metric_names;
   {
     ScratchDirectory scratch;
@@ -315,6 +394,7 @@ SweepResult runSweep(const SweepOptions& options) {
         }
       }
       experiment_name = resolved.name;
+      if (i == 0) first_seeds = resolved.config.seeds;
       if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
       planned.push_back(std::move(point));
     }
@@ -330,7 +410,10 @@ SweepResult runSweep(const SweepOptions& options) {
       options.root, experiment_name + "-sweep-" + utcStamp(std::chrono::system_clock::now()), options.out);
   SweepResult result;
   result.directory = dir.path();
-  std::vector<std::string> point_dirs;
+  // -j: each point's seeds in that many processes when the experiment has
+  // several seeds, otherwise that many points at a time.
+  const int point_workers = first_seeds > 1 ? 1 : options.jobs;
+  std::vector<RunOptions> runs;
   for (std::size_t i = 0; i < planned.size(); ++i) {
     const PlannedPoint& point = planned[i];
     const std::string name = pointName(i, planned.size());
@@ -345,19 +428,32 @@ SweepResult runSweep(const SweepOptions& options) {
     run.out = dir.path() / "points" / name;
     run.quiet = true;
     run.figures = options.figures;
-    run.jobs = options.jobs;
+    run.jobs = first_seeds > 1 ? options.jobs : 1;
     run.command_line = "pab run " + options.experiment;
     for (const std::string& o : run.overrides) run.command_line += " --set '" + o + "'";
-    const auto start = std::chrono::steady_clock::now();
-    SweepPoint done{point.values, runExperiment(run)};
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!options.quiet)
-      std::fprintf(stderr, "sweep [%zu/%zu] %s: %s (%.1f s)\n", i + 1, planned.size(),
-                   describePoint(options.axes, point.values).c_str(), statusText(done.run).c_str(), seconds);
-    const RunStatus status = done.run.status;
-    point_dirs.push_back(fs::relative(done.run.directory, dir.path()).string());
-    result.points.push_back(std::move(done));
-    if (status == RunStatus::interrupted) break;
+    runs.push_back(std::move(run));
+  }
+  const auto report = [&](std::size_t i, const RunResult& run, double seconds) {
+    if (options.quiet) return;
+    std::fprintf(stderr, "sweep [%zu/%zu] %s: %s (%.1f s)\n", i + 1, planned.size(),
+                 describePoint(options.axes, planned[i].values).c_str(), statusText(run).c_str(), seconds);
+  };
+  std::vector<std::optional<RunResult>> done(planned.size());
+  if (point_workers > 1) {
+    runInParallel(runs, point_workers, done, report);
+  } else {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      done[i] = runExperiment(runs[i]);
+      report(i, *done[i], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      if (done[i]->status == RunStatus::interrupted) break;
+    }
+  }
+  std::vector<std::string> point_dirs;
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    if (!done[i]) continue;
+    point_dirs.push_back(fs::relative(done[i]->directory, dir.path()).string());
+    result.points.push_back({i + 1, planned[i].values, std::move(*done[i])});
   }
 
   const std::vector<std::string> metrics = tableMetrics(options, result.points);
@@ -381,7 +477,7 @@ SweepResult runSweep(const SweepOptions& options) {
   result.exit_code = 0;
   for (const SweepPoint& p : result.points) {
     if (p.run.status == RunStatus::interrupted) result.exit_code = 130;
-    if (p.run.exit_code == 1 && result.exit_code == 0) result.exit_code = 1;
+    if ((p.run.exit_code == 1 || p.run.status == RunStatus::failed) && result.exit_code == 0) result.exit_code = 1;
   }
   return result;
 }

@@ -56,18 +56,21 @@ struct SweepOptions {
   std::optional<std::filesystem::path> out;
   bool quiet = false;    // no per-point progress lines
   bool figures = true;   // each point's figures
-  int jobs = 1;          // each point's seed workers (backend sim)
+  // Processes: each point's seeds in this many when the experiment has
+  // several seeds (backend sim), otherwise this many points at a time.
+  int jobs = 1;
   std::string command_line;
 };
 
 struct SweepPoint {
+  std::size_t number = 0;           // 1-based, in grid order
   std::vector<std::string> values;  // one per axis
   RunResult run;
 };
 
 struct SweepResult {
   std::filesystem::path directory;
-  std::vector<SweepPoint> points;  // those that ran
+  std::vector<SweepPoint> points;  // those that ran, in grid order
   std::string table;               // Markdown, as in sweep.md
   int exit_code = 0;  // 0 every point's expectations held, 1 one failed, 130 interrupted
 };

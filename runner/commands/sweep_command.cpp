@@ -34,7 +34,9 @@ void addSweepCommand(CLI::App& app) {
                   "sweep.csv has every metric")
       ->delimiter(',')->type_name("NAME,...");
   auto* out = cmd->add_option("--out", args->out, "sweep directory to create (default results/sweeps/<name>-sweep-<UTC>)");
-  cmd->add_option("--jobs,-j", args->jobs, "backend sim: each point's seeds in this many processes (default 1)")
+  cmd->add_option("--jobs,-j", args->jobs,
+                  "processes: each point's seeds in this many when the experiment has several seeds, otherwise "
+                  "this many points at a time (same results as 1; default 1)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
   cmd->add_flag("--no-figures", args->no_figures, "skip each point's gnuplot figures");

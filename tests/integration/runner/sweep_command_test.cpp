@@ -85,13 +85,26 @@ TEST_F(PabSweep, SweptRobotKeysRunFromAFileThatReproducesThePoint) {
   EXPECT_EQ(metricsOf(dir_ / "elsewhere" / "again"), metricsOf(sw / "points" / "02"));
 }
 
-TEST_F(PabSweep, ClosedLoopPointsShowTheMetricsAskedFor) {
-  const auto r = pab("sweep case2 --vary 'sim.swing_adjustment=[true, false]' --set steps=12 --set sim.skip_steps=2 "
-                     "--metrics min_steps_completed,median_landing_error --no-figures -q --out sw");
+TEST_F(PabSweep, ClosedLoopPointsShowTheMetricsAskedForAndRunTwoAtATimeAlike) {
+  const std::string sweep = "sweep case2 --vary 'sim.swing_adjustment=[true, false]' --set steps=12 "
+                            "--set sim.skip_steps=2 --metrics min_steps_completed,median_landing_error --no-figures";
+  const auto r = pab(sweep + " --out one -q");
   ASSERT_LE(r.code, 1) << r.err;
   EXPECT_NE(r.out.find("| point | sim.swing_adjustment | status"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("| min_steps_completed | median_landing_error |\n"), std::string::npos) << r.out;
-  EXPECT_EQ(readCsv(dir_ / "sw" / "sweep.csv").size(), 3u);
+  EXPECT_EQ(readCsv(dir_ / "one" / "sweep.csv").size(), 3u);
+  // One seed per point: -j2 runs the two points at once, in two processes,
+  // with the same bytes.
+  const auto two = pab(sweep + " --out two -j2");
+  EXPECT_EQ(two.code, r.code) << two.err;
+  EXPECT_EQ(two.out.substr(0, two.out.find("written:")), r.out);
+  EXPECT_NE(two.err.find("sweep [2/2] sim.swing_adjustment=false"), std::string::npos) << two.err;
+  for (const char* point : {"01", "02"}) {
+    EXPECT_EQ(readFile(dir_ / "two" / "points" / point / "summary.json"),
+              readFile(dir_ / "one" / "points" / point / "summary.json")) << point;
+    EXPECT_EQ(readFile(dir_ / "two" / "points" / point / "log.csv"), readFile(dir_ / "one" / "points" / point / "log.csv"));
+  }
+  EXPECT_EQ(readFile(dir_ / "two" / "sweep.csv"), readFile(dir_ / "one" / "sweep.csv"));
 }
 
 // The paper's analysis as a sufficient condition (Sec. IV-B): over a grid of
