@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,12 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
+// Eq. 30 as the sufficient condition Sec. IV-B states: a grid of error
+// bounds from none to past case 1's (0.03 m / 0.045 m), every error drawn at
+// its bound (the worst case the ball bounds), on the LIP.
+constexpr const char* kSufficiencyDelta = "noise.delta_max=0:0.03:4";
+constexpr const char* kSufficiencyEta = "noise.eta_max=0:0.06:5";
+
 // Longest first, so two jobs finish together. `args` follow the binary. A
 // run with seeds splits them over `workers` processes as well (pab run
 // --jobs), so the 20-seed runs do not hold one core while the other idles.
@@ -43,7 +50,10 @@ std::vector<Job> jobs(const fs::path& runs, int workers) {
   return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
           run("kinematics-adjust"), run("atlas-oracle"), run("valkyrie-oracle"), run("mocap-no-adjust"), run("case1"),
           run("lip-case2"), run("lip-case1"), run("lip-case2-run"),
-          Job{"uncertainty", {"analyze", "uncertainty", "--out", (runs / "uncertainty").string()}}};
+          Job{"uncertainty", {"analyze", "uncertainty", "--out", (runs / "uncertainty").string()}},
+          Job{"sufficiency", {"sweep", "lip-case2", "--vary", kSufficiencyDelta, "--vary", kSufficiencyEta, "--set",
+                              "noise.distribution=extreme", "--set", "log.seeds=0", "--out", (runs / "sufficiency").string(), "--quiet",
+                              "--no-figures"}}};
 }
 
 // What each asserted expectation means in the paper's words.
@@ -207,6 +217,43 @@ void runJobs(const std::vector<Job>& list, const ReproduceOptions& o, const fs::
   }
 }
 
+// The sufficiency sweep's certified points (Eq. 30's ball inside the
+// feasible set) and how many of their seeds fell, from its sweep.csv.
+struct Sufficiency {
+  int points = 0, certified_points = 0;
+  long certified_seeds = 0, fallen_seeds = 0;
+};
+Sufficiency certifiedFalls(const fs::path& csv, const Json& lip_case2) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error("reproduce: missing " + csv.string());
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) out.push_back(f);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = fields(line);
+  const auto column = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("reproduce: " + csv.string() + " has no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate");
+  const long seeds = static_cast<long>(number(lip_case2, "seeds", 0.0));  // every point runs lip-case2's seeds
+  Sufficiency s;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = fields(line);
+    ++s.points;
+    if (f.size() <= std::max(inside, survival) || f[inside] != "1") continue;
+    ++s.certified_points;
+    s.certified_seeds += seeds;
+    s.fallen_seeds += std::lround((1.0 - std::stod(f[survival])) * static_cast<double>(seeds));
+  }
+  return s;
+}
+
 // Touch-down time of `step` in a sim run's log.csv (column 3), or NaN.
 double stepTime(const fs::path& log, int step) {
   std::ifstream in(log);
@@ -293,7 +340,8 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   std::map<std::string, Json> summaries;
   for (const Job& job : list)
-    if (job.name != "uncertainty") summaries[job.name] = readJson(runs / job.name / "summary.json");
+    if (job.name != "uncertainty" && job.name != "sufficiency")
+      summaries[job.name] = readJson(runs / job.name / "summary.json");
 
   Json claims = Json::array();
   bool passed = true;
@@ -325,6 +373,21 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
           << format(high) << "]) | " << (ok ? "pass" : "FAIL") << " |\n";
     claims.push_back({{"run", c.run}, {"key", c.metric}, {"claim", c.claim}, {"paper", c.paper}, {"value", value},
                       {"band", {low, high}}, {"verdict", ok ? "pass" : "fail"}});
+  }
+
+  {
+    const Sufficiency c = certifiedFalls(runs / "sufficiency" / "sweep.csv", summaries["lip-case2"]);
+    const bool ok = c.certified_points > 0 && c.fallen_seeds == 0;
+    passed = passed && ok;
+    const std::string claim =
+        "Eq. 30 as a sufficient condition: LIP seeds that fell at error bounds whose ball is inside the feasible set "
+        "(" + std::string(kSufficiencyDelta) + ", " + kSufficiencyEta + ", every error at its bound; " +
+        std::to_string(c.certified_points) + " of " + std::to_string(c.points) + " points certified)";
+    table << "| " << claim << " | none (Sec. IV-B) | " << c.fallen_seeds << " of " << c.certified_seeds
+          << " (== 0) | " << (ok ? "pass" : "FAIL") << " |\n";
+    claims.push_back({{"run", "sufficiency"}, {"key", "certified_fallen_seeds"}, {"claim", claim},
+                      {"paper", "none (Sec. IV-B)"}, {"value", c.fallen_seeds}, {"relation", "=="}, {"limit", 0},
+                      {"verdict", ok ? "pass" : "fail"}});
   }
 
   for (const Deviation& d : kDeviations) {
