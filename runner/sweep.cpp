@@ -22,6 +22,7 @@
 #include "config/yaml_reader.hpp"
 #include "experiment_loader.hpp"
 #include "markdown_table.hpp"
+#include "sweep_figures.hpp"
 
 namespace pab::runner {
 
@@ -472,6 +473,7 @@ SweepResult runSweep(const SweepOptions& options) {
     md += "Interrupted: " + std::to_string(result.points.size()) + " of " + std::to_string(planned.size()) +
           " points ran.\n\n";
   dir.writeAtomic("sweep.md", md + result.table);
+  if (options.figures) drawSweepFigures(dir.path(), options.axes, result.points, metrics);
   dir.writeAtomic("sweep.csv", sweepCsv(options.axes, result.points, point_dirs));
 
   result.exit_code = 0;

@@ -55,7 +55,7 @@ struct SweepOptions {
   std::filesystem::path root = "results/sweeps";
   std::optional<std::filesystem::path> out;
   bool quiet = false;    // no per-point progress lines
-  bool figures = true;   // each point's figures
+  bool figures = true;   // the sweep's figures and each point's
   // Processes: each point's seeds in this many when the experiment has
   // several seeds (backend sim), otherwise this many points at a time.
   int jobs = 1;

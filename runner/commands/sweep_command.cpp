@@ -39,7 +39,7 @@ void addSweepCommand(CLI::App& app) {
                   "this many points at a time (same results as 1; default 1)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
-  cmd->add_flag("--no-figures", args->no_figures, "skip each point's gnuplot figures");
+  cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures (the sweep's and each point's)");
   cmd->footer("Points run one after another, the --vary axes before the --vary-robot ones, the last varying fastest. Exit status: 0 every point's expectations "
               "hold, 1 one failed (the table shows which), 2 bad input (nothing written), 130 interrupted.");
   cmd->callback([args, out] {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -136,6 +137,36 @@ TEST_F(PabSweep, Eq30BallInsideMeansEverySeedBalancesUnderErrorsAtTheBounds) {
   }
   EXPECT_GE(certified, 4);
   EXPECT_GE(falling, 10);
+}
+
+TEST_F(PabSweep, FiguresPlotEachMetricOverTheFirstAxisOneCurvePerOtherValue) {
+  ASSERT_LE(pab("sweep lip-case2 --vary 'noise.eta_max=[0, 0.045]' --vary 'noise.delta_max=[0, 0.03]' --set seeds=5 "
+                "--set steps=100 --metrics survival_rate,max_abs_ydot -q --out sw").code, 1);
+  const fs::path figures = dir_ / "sw" / "figures";
+  EXPECT_TRUE(fs::exists(figures / "survival_rate.png"));
+  EXPECT_TRUE(fs::exists(figures / "max_abs_ydot.png"));
+  // The plotted data: one block per delta_max, eta_max against the metric,
+  // the same numbers as sweep.csv (points 1, 3 for delta 0; 2, 4 for 0.03).
+  const auto csv = readCsv(dir_ / "sw" / "sweep.csv");
+  const std::size_t survival = static_cast<std::size_t>(
+      std::find(csv[0].begin(), csv[0].end(), "survival_rate") - csv[0].begin());
+  std::ifstream data(figures / "survival_rate.dat");
+  std::vector<std::vector<std::string>> blocks(1);
+  for (std::string line; std::getline(data, line);) {
+    if (line.empty() || line[0] == '#') {
+      if (line.empty() && !blocks.back().empty()) blocks.emplace_back();
+      continue;
+    }
+    blocks.back().push_back(line);
+  }
+  if (blocks.back().empty()) blocks.pop_back();
+  ASSERT_EQ(blocks.size(), 2u);
+  const auto row = [&](int point) { return csv[static_cast<std::size_t>(point)]; };
+  EXPECT_EQ(blocks[0], (std::vector<std::string>{"0 " + row(1)[survival], "0.045 " + row(3)[survival]}));
+  EXPECT_EQ(blocks[1], (std::vector<std::string>{"0 " + row(2)[survival], "0.045 " + row(4)[survival]}));
+  // A first axis of names has no figures.
+  ASSERT_LE(pab("sweep lip-case2 --vary 'robot=[mercury, mercury-leg-ik]' --set seeds=2 --set steps=50 -q --out names").code, 1);
+  EXPECT_FALSE(fs::exists(dir_ / "names" / "figures"));
 }
 
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {

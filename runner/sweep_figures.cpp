@@ -1,0 +1,82 @@
+#include "sweep_figures.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+
+#include "config/value_codec.hpp"
+#include "figures.hpp"
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<double> numberOf(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(text, &used);
+    return used == text.size() ? std::optional<double>(x) : std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string gnuplotQuoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+void drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& axes,
+                      const std::vector<SweepPoint>& points, const std::vector<std::string>& metrics) {
+  if (axes.empty() || points.size() < 2 || metrics.empty()) return;
+  for (const SweepPoint& p : points)
+    if (!numberOf(p.values[0])) return;
+
+  // Curves: the points that share the other axes' values, in grid order
+  // (the first axis varies slowest, so each curve is in its order).
+  std::vector<std::string> curve_labels;
+  std::vector<std::vector<const SweepPoint*>> curves;
+  for (const SweepPoint& p : points) {
+    std::string label;
+    for (std::size_t a = 1; a < axes.size(); ++a) label += (a > 1 ? ", " : "") + axes[a].label() + "=" + p.values[a];
+    std::size_t c = 0;
+    while (c < curve_labels.size() && curve_labels[c] != label) ++c;
+    if (c == curve_labels.size()) {
+      curve_labels.push_back(label);
+      curves.emplace_back();
+    }
+    curves[c].push_back(&p);
+  }
+
+  const fs::path figures = directory / "figures";
+  fs::create_directories(figures);
+  std::string script = "set terminal pngcairo size 900,600 noenhanced\nset grid\nset key outside right\n";
+  for (const std::string& metric : metrics) {
+    const fs::path data = figures / (metric + ".dat");
+    std::ofstream out(data);
+    out << "# " << axes[0].label() << " " << metric << ", one block per curve\n";
+    for (const auto& curve : curves) {
+      for (const SweepPoint* p : curve) {
+        const double* v = p->run.metrics.find(metric);
+        out << p->values[0] << " " << (v && !std::isnan(*v) ? config::formatDouble(*v) : "NaN") << "\n";
+      }
+      out << "\n\n";
+    }
+    script += "set output " + gnuplotQuoted((figures / (metric + ".png")).string()) + "\n";
+    script += "set xlabel " + gnuplotQuoted(axes[0].label()) + "\nset ylabel " + gnuplotQuoted(metric) + "\n";
+    script += "set title " + gnuplotQuoted(metric + " over the sweep") + "\nplot ";
+    for (std::size_t c = 0; c < curves.size(); ++c)
+      script += (c ? ", " : "") + gnuplotQuoted(data.string()) + " index " + std::to_string(c) +
+                " using 1:2 with linespoints pt 7 " +
+                (curve_labels[c].empty() ? std::string("notitle") : "title " + gnuplotQuoted(curve_labels[c]));
+    script += "\n";
+  }
+  runGnuplot(script);
+}
+
+}  // namespace pab::runner

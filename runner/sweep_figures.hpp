@@ -1,0 +1,19 @@
+#pragma once
+// Figures of a sweep: each table metric against the first axis, one curve
+// per combination of the other axes' values (gnuplot, from data files beside
+// the PNGs, so they can be redrawn).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sweep.hpp"
+
+namespace pab::runner {
+
+// figures/<metric>.png and .dat in `directory`, when the first axis' values
+// are all numbers and at least two points ran; nothing otherwise.
+void drawSweepFigures(const std::filesystem::path& directory, const std::vector<SweepAxis>& axes,
+                      const std::vector<SweepPoint>& points, const std::vector<std::string>& metrics);
+
+}  // namespace pab::runner
