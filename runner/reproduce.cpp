@@ -43,17 +43,19 @@ struct Job {
   std::vector<std::string> args;
 };
 
-std::vector<Job> jobs(const fs::path& runs, int workers) {
+std::vector<Job> jobs(const fs::path& runs, int workers, bool figures) {
   auto run = [&](const char* name) {
     return Job{name, {"run", name, "--out", (runs / name).string(), "--quiet", "--jobs", std::to_string(workers)}};
   };
+  Job sufficiency{"sufficiency", {"sweep", "lip-case2", "--vary", kSufficiencyDelta, "--vary", kSufficiencyEta, "--set",
+                                  "noise.distribution=extreme", "--set", "log.seeds=0", "--out",
+                                  (runs / "sufficiency").string(), "--quiet"}};
+  if (!figures) sufficiency.args.emplace_back("--no-figures");
   return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
           run("kinematics-adjust"), run("atlas-oracle"), run("valkyrie-oracle"), run("mocap-no-adjust"), run("case1"),
           run("lip-case2"), run("lip-case1"), run("lip-case2-run"),
           Job{"uncertainty", {"analyze", "uncertainty", "--out", (runs / "uncertainty").string()}},
-          Job{"sufficiency", {"sweep", "lip-case2", "--vary", kSufficiencyDelta, "--vary", kSufficiencyEta, "--set",
-                              "noise.distribution=extreme", "--set", "log.seeds=0", "--out", (runs / "sufficiency").string(), "--quiet",
-                              "--no-figures"}}};
+          sufficiency};
 }
 
 // What each asserted expectation means in the paper's words.
@@ -335,7 +337,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   const fs::path runs = dir.path() / "runs";
   fs::create_directories(runs);
 
-  const std::vector<Job> list = jobs(runs, o.jobs);
+  const std::vector<Job> list = jobs(runs, o.jobs, o.figures);
   runJobs(list, o, runs, start);
 
   std::map<std::string, Json> summaries;
@@ -440,6 +442,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   for (const char* f : {"fig5a_phase", "fig5b_uncertainty", "fig6a_base_position", "fig6b_base_velocity",
                         "fig7a_case1_phase", "fig7b_case2_phase", "fig7c_estimation_error", "fig7d_case2_position"})
     report << "![" << f << "](figures/" << f << ".png)\n";
+  report << "![sufficiency: LIP seeds balancing over the error bounds](runs/sufficiency/figures/survival_rate.png)\n";
   dir.writeAtomic("report.md", report.str());
   result.table += "\n" + ablation.str();
   return result;
