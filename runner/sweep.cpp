@@ -2,115 +2,29 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <optional>
 
 #include "common/input_error.hpp"
 #include "common/no_data.hpp"
 #include "config/did_you_mean.hpp"
-#include "config/value_codec.hpp"
-#include "config/yaml_reader.hpp"
 #include "experiment_loader.hpp"
-#include "markdown_table.hpp"
 #include "sweep_figures.hpp"
+#include "sweep_tables.hpp"
 
 namespace pab::runner {
 
 namespace fs = std::filesystem;
 
-SweepAxis parseSweepAxis(const std::string& assignment, bool robot) {
-  const std::string option = robot ? "--vary-robot" : "--vary";
-  const SourceLocation at{option + " " + assignment, 0, 0};
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(at, "expected " + option + " key.path=[v1, v2, ...] or key.path=start:stop:count");
-  SweepAxis axis;
-  axis.key = assignment.substr(0, eq);
-  axis.robot = robot;
-  const std::string list = assignment.substr(eq + 1);
-
-  static const std::regex range(R"(^\s*([-+.0-9eE]+)\s*:\s*([-+.0-9eE]+)\s*:\s*([0-9]+)\s*$)");
-  if (std::smatch m; std::regex_match(list, m, range)) {
-    double start = 0.0, stop = 0.0;
-    try {
-      start = std::stod(m[1].str());
-      stop = std::stod(m[2].str());
-    } catch (const std::exception&) {
-      throw InputError(at, "start:stop:count needs two numbers, got '" + m[1].str() + "' and '" + m[2].str() + "'");
-    }
-    const long count = std::stol(m[3].str());
-    if (count < 2 || count > 10000) throw InputError(at, "start:stop:count needs a count from 2 to 10000");
-    for (long i = 0; i < count; ++i) {
-      const double x = i + 1 == count ? stop : start + (stop - start) * static_cast<double>(i) / static_cast<double>(count - 1);
-      char text[32];
-      std::snprintf(text, sizeof text, "%.12g", x);  // 0.3, not 0.30000000000000004
-      axis.values.emplace_back(text);
-    }
-    return axis;
-  }
-  const YAML::Node node = config::parseYaml(list, at.file);
-  if (!node.IsSequence() || node.size() == 0)
-    throw InputError(at, "the values must be a non-empty YAML list, e.g. [0.01, 0.02], or start:stop:count; got " +
-                             (node.IsSequence() ? std::string("an empty list") : config::nodeKind(node)));
-  for (const YAML::Node& value : node) {
-    YAML::Emitter out;
-    out << YAML::Flow << value;
-    axis.values.emplace_back(out.c_str());
-  }
-  return axis;
-}
-
-std::vector<std::vector<std::size_t>> sweepGrid(const std::vector<SweepAxis>& axes) {
-  std::vector<std::vector<std::size_t>> grid{{}};
-  for (const SweepAxis& axis : axes) {
-    std::vector<std::vector<std::size_t>> next;
-    for (const auto& point : grid)
-      for (std::size_t v = 0; v < axis.values.size(); ++v) {
-        next.push_back(point);
-        next.back().push_back(v);
-      }
-    grid = std::move(next);
-  }
-  return grid;
-}
-
 namespace {
-
-// Dotted keys as a tree, so two keys of one section share its mapping.
-struct KeyTree {
-  std::map<std::string, KeyTree> children;
-  std::optional<std::string> value;
-
-  void insert(const std::string& key, const std::string& text) {
-    const auto dot = key.find('.');
-    if (dot == std::string::npos) {
-      children[key].value = text;
-      return;
-    }
-    children[key.substr(0, dot)].insert(key.substr(dot + 1), text);
-  }
-  void write(std::string& out, int indent) const {
-    for (const auto& [name, child] : children) {
-      out += std::string(static_cast<std::size_t>(indent), ' ') + name + ":";
-      if (child.value) {
-        out += " " + *child.value + "\n";
-      } else {
-        out += "\n";
-        child.write(out, indent + 2);
-      }
-    }
-  }
-};
 
 std::string pointName(std::size_t index, std::size_t count) {
   const std::size_t width = std::max<std::size_t>(2, std::to_string(count).size());
@@ -207,54 +121,6 @@ std::vector<std::string> tableMetrics(const SweepOptions& options, const std::ve
   return names;
 }
 
-std::string statusText(const RunResult& run) { return std::string(statusName(run.status)); }
-
-std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepPoint>& points,
-                     const std::vector<std::string>& directories) {
-  std::vector<std::string> metrics;
-  for (const SweepPoint& p : points)
-    for (const auto& [name, value] : p.run.metrics.values)
-      if (std::find(metrics.begin(), metrics.end(), name) == metrics.end()) metrics.push_back(name);
-  std::string out = "point";
-  for (const SweepAxis& axis : axes) out += "," + csvField(axis.label());
-  out += ",status,directory";
-  for (const std::string& name : metrics) out += "," + name;
-  out += "\n";
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    out += std::to_string(points[i].number);
-    for (const std::string& value : points[i].values) out += "," + csvField(value);
-    out += "," + statusText(points[i].run) + "," + csvField(directories[i]);
-    for (const std::string& name : metrics) {
-      const double* v = points[i].run.metrics.find(name);
-      out += ",";
-      if (v && !std::isnan(*v)) out += config::formatDouble(*v);  // empty: not reported, or no data
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-std::string sweepTable(const std::vector<SweepAxis>& axes, const std::vector<SweepPoint>& points,
-                       const std::vector<std::string>& metrics) {
-  std::vector<std::vector<std::string>> cells;
-  std::vector<std::string> header{"point"};
-  for (const SweepAxis& axis : axes) header.push_back(axis.label());
-  header.push_back("status");
-  header.insert(header.end(), metrics.begin(), metrics.end());
-  cells.push_back(header);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::vector<std::string> row{std::to_string(points[i].number)};
-    row.insert(row.end(), points[i].values.begin(), points[i].values.end());
-    row.push_back(statusText(points[i].run));
-    for (const std::string& name : metrics) {
-      const double* v = points[i].run.metrics.find(name);
-      row.push_back(v ? metricText(*v) : "-");
-    }
-    cells.push_back(row);
-  }
-  return markdownTable(cells);
-}
-
 // What a point's child process did, read back from its run directory: the
 // exit code says how it ended, summary.json what it measured.
 RunResult readPointResult(const fs::path& directory, int exit_code) {
@@ -328,25 +194,6 @@ void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector
 }
 
 }  // namespace
-
-std::string robotVariantYaml(const std::string& base_robot,
-                             const std::vector<std::pair<std::string, std::string>>& keys) {
-  YAML::Emitter extends;
-  extends << YAML::DoubleQuoted << base_robot;
-  std::string out = "# written by pab sweep: " + base_robot + " with the point's robot keys\nextends: " +
-                    std::string(extends.c_str()) + "\n";
-  KeyTree tree;
-  for (const auto& [key, value] : keys) tree.insert(key, value);
-  tree.write(out, 0);
-  return out;
-}
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 SweepResult runSweep(const SweepOptions& options) {
   if (options.axes.empty()) throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
@@ -437,7 +284,8 @@ SweepResult runSweep(const SweepOptions& options) {
   const auto report = [&](std::size_t i, const RunResult& run, double seconds) {
     if (options.quiet) return;
     std::fprintf(stderr, "sweep [%zu/%zu] %s: %s (%.1f s)\n", i + 1, planned.size(),
-                 describePoint(options.axes, planned[i].values).c_str(), statusText(run).c_str(), seconds);
+                 describePoint(options.axes, planned[i].values).c_str(), std::string(statusName(run.status)).c_str(),
+                 seconds);
   };
   std::vector<std::optional<RunResult>> done(planned.size());
   if (point_workers > 1) {

@@ -7,6 +7,7 @@
 #include "common/input_error.hpp"
 #include "markdown_table.hpp"
 #include "sweep.hpp"
+#include "sweep_tables.hpp"
 
 namespace {
 
