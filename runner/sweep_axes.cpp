@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -13,60 +14,107 @@
 
 namespace pab::runner {
 
-SweepAxis parseSweepAxis(const std::string& assignment, bool robot) {
+namespace {
+
+// The values of START:STOP:COUNT, or nullopt when `list` is not of that form.
+std::optional<std::vector<std::string>> rangeValues(const std::string& list, const SourceLocation& at) {
+  static const std::regex range(R"(^\s*([-+.0-9eE]+)\s*:\s*([-+.0-9eE]+)\s*:\s*([0-9]+)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(list, m, range)) return std::nullopt;
+  double start = 0.0, stop = 0.0;
+  try {
+    start = std::stod(m[1].str());
+    stop = std::stod(m[2].str());
+  } catch (const std::exception&) {
+    throw InputError(at, "start:stop:count needs two numbers, got '" + m[1].str() + "' and '" + m[2].str() + "'");
+  }
+  const long count = std::stol(m[3].str());
+  if (count < 2 || count > 10000) throw InputError(at, "start:stop:count needs a count from 2 to 10000");
+  std::vector<std::string> values;
+  for (long i = 0; i < count; ++i) {
+    const double x = i + 1 == count ? stop : start + (stop - start) * static_cast<double>(i) / static_cast<double>(count - 1);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", x);  // 0.3, not 0.30000000000000004
+    values.emplace_back(text);
+  }
+  return values;
+}
+
+std::string flowText(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+}  // namespace
+
+std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot, std::size_t group) {
   const std::string option = robot ? "--vary-robot" : "--vary";
   const SourceLocation at{option + " " + assignment, 0, 0};
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(at, "expected " + option + " key.path=[v1, v2, ...] or key.path=start:stop:count");
-  SweepAxis axis;
-  axis.key = assignment.substr(0, eq);
-  axis.robot = robot;
+  std::vector<SweepAxis> axes;
+  const std::string keys = assignment.substr(0, eq);
+  for (std::size_t start = 0;;) {
+    const auto comma = keys.find(',', start);
+    axes.push_back({keys.substr(start, comma - start), robot, {}, group});
+    if (axes.back().key.empty()) throw InputError(at, "empty key in '" + keys + "'");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
   const std::string list = assignment.substr(eq + 1);
 
-  static const std::regex range(R"(^\s*([-+.0-9eE]+)\s*:\s*([-+.0-9eE]+)\s*:\s*([0-9]+)\s*$)");
-  if (std::smatch m; std::regex_match(list, m, range)) {
-    double start = 0.0, stop = 0.0;
-    try {
-      start = std::stod(m[1].str());
-      stop = std::stod(m[2].str());
-    } catch (const std::exception&) {
-      throw InputError(at, "start:stop:count needs two numbers, got '" + m[1].str() + "' and '" + m[2].str() + "'");
-    }
-    const long count = std::stol(m[3].str());
-    if (count < 2 || count > 10000) throw InputError(at, "start:stop:count needs a count from 2 to 10000");
-    for (long i = 0; i < count; ++i) {
-      const double x = i + 1 == count ? stop : start + (stop - start) * static_cast<double>(i) / static_cast<double>(count - 1);
-      char text[32];
-      std::snprintf(text, sizeof text, "%.12g", x);  // 0.3, not 0.30000000000000004
-      axis.values.emplace_back(text);
-    }
-    return axis;
+  if (auto values = rangeValues(list, at)) {
+    if (axes.size() > 1)
+      throw InputError(at, "keys varied together take a list of lists, [[a1, b1], [a2, b2], ...], not start:stop:count");
+    axes[0].values = std::move(*values);
+    return axes;
   }
   const YAML::Node node = config::parseYaml(list, at.file);
   if (!node.IsSequence() || node.size() == 0)
     throw InputError(at, "the values must be a non-empty YAML list, e.g. [0.01, 0.02], or start:stop:count; got " +
                              (node.IsSequence() ? std::string("an empty list") : config::nodeKind(node)));
   for (const YAML::Node& value : node) {
-    YAML::Emitter out;
-    out << YAML::Flow << value;
-    axis.values.emplace_back(out.c_str());
+    if (axes.size() == 1) {
+      axes[0].values.push_back(flowText(value));
+      continue;
+    }
+    if (!value.IsSequence() || value.size() != axes.size())
+      throw InputError(at, "each value of " + std::to_string(axes.size()) + " keys varied together is a list of " +
+                               std::to_string(axes.size()) + " values, one per key; got " + flowText(value));
+    for (std::size_t k = 0; k < axes.size(); ++k) axes[k].values.push_back(flowText(value[k]));
   }
-  return axis;
+  return axes;
 }
 
 std::vector<std::vector<std::size_t>> sweepGrid(const std::vector<SweepAxis>& axes) {
+  // One grid dimension per group (the keys of one --vary move together), in
+  // the order the groups first appear.
+  std::vector<std::size_t> groups, sizes;
+  for (const SweepAxis& axis : axes)
+    if (std::find(groups.begin(), groups.end(), axis.group) == groups.end()) {
+      groups.push_back(axis.group);
+      sizes.push_back(axis.values.size());
+    }
   std::vector<std::vector<std::size_t>> grid{{}};
-  for (const SweepAxis& axis : axes) {
+  for (const std::size_t size : sizes) {
     std::vector<std::vector<std::size_t>> next;
     for (const auto& point : grid)
-      for (std::size_t v = 0; v < axis.values.size(); ++v) {
+      for (std::size_t v = 0; v < size; ++v) {
         next.push_back(point);
         next.back().push_back(v);
       }
     grid = std::move(next);
   }
-  return grid;
+  std::vector<std::vector<std::size_t>> points;
+  for (const auto& indices : grid) {
+    std::vector<std::size_t> point;
+    for (const SweepAxis& axis : axes)
+      point.push_back(indices[static_cast<std::size_t>(std::find(groups.begin(), groups.end(), axis.group) - groups.begin())]);
+    points.push_back(std::move(point));
+  }
+  return points;
 }
 
 namespace {

@@ -13,16 +13,19 @@ struct SweepAxis {
   std::string key;   // dotted path
   bool robot = false;  // a key of the robot file rather than of the experiment
   std::vector<std::string> values;
+  std::size_t group = 0;  // keys of one group (one --vary) take their values together
   std::string label() const { return robot ? "robot:" + key : key; }
 };
 
-// "KEY=[v1, v2, ...]" (a YAML sequence) or "KEY=START:STOP:COUNT" (COUNT >= 2
-// evenly spaced numbers, both ends included). Throws InputError (at
-// "--vary KEY=..." or "--vary-robot KEY=...") for anything else.
-SweepAxis parseSweepAxis(const std::string& assignment, bool robot);
+// One --vary (robot: --vary-robot): "KEY=[v1, v2, ...]" (a YAML sequence),
+// "KEY=START:STOP:COUNT" (COUNT >= 2 evenly spaced numbers, both ends
+// included), or "KEY1,KEY2=[[a1, b1], [a2, b2], ...]" for keys that move
+// together (one axis each, all in `group`). Throws InputError (at
+// "--vary ..." or "--vary-robot ...") for anything else.
+std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot, std::size_t group);
 
-// Every combination of the axes' values, the last axis varying fastest; each
-// point holds one value index per axis.
+// Every combination of the groups' values, the last group varying fastest;
+// each point holds one value index per axis (the same for axes of a group).
 std::vector<std::vector<std::size_t>> sweepGrid(const std::vector<SweepAxis>& axes);
 
 // A robot file that `extends: base_robot` (a robot name or a robot.yaml path)

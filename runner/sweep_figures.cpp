@@ -43,7 +43,9 @@ void drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& a
   std::vector<std::vector<const SweepPoint*>> curves;
   for (const SweepPoint& p : points) {
     std::string label;
-    for (std::size_t a = 1; a < axes.size(); ++a) label += (a > 1 ? ", " : "") + axes[a].label() + "=" + p.values[a];
+    for (std::size_t a = 1; a < axes.size(); ++a)
+      if (axes[a].group != axes[0].group)  // keys moving with the first axis are on the x axis already
+        label += (label.empty() ? "" : ", ") + axes[a].label() + "=" + p.values[a];
     std::size_t c = 0;
     while (c < curve_labels.size() && curve_labels[c] != label) ++c;
     if (c == curve_labels.size()) {

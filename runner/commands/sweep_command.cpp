@@ -20,8 +20,8 @@ void addSweepCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of key values, one table of every point's metrics");
   cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
   cmd->add_option("--vary", args->vary,
-                  "an experiment key and its values: KEY=[v1,v2,...] or KEY=START:STOP:COUNT (evenly spaced); "
-                  "several --vary make a grid")
+                  "an experiment key and its values: KEY=[v1,v2,...], KEY=START:STOP:COUNT (evenly spaced) or "
+                  "KEY1,KEY2=[[a1,b1],[a2,b2],...] (keys that move together); several --vary make a grid")
       ->type_name("KEY=LIST")->allow_extra_args(false);
   cmd->add_option("--vary-robot", args->vary_robot,
                   "a key of the robot file, e.g. sim.mocap.noise_sigma=[0.002,0.01]: each point runs a robot file "
@@ -46,8 +46,10 @@ void addSweepCommand(CLI::App& app) {
     pab::runner::SweepOptions options;
     options.experiment = args->experiment;
     options.overrides = args->overrides;
-    for (const auto& v : args->vary) options.axes.push_back(pab::runner::parseSweepAxis(v, false));
-    for (const auto& v : args->vary_robot) options.axes.push_back(pab::runner::parseSweepAxis(v, true));
+    std::size_t group = 0;
+    for (const auto& list : {std::pair{&args->vary, false}, std::pair{&args->vary_robot, true}})
+      for (const auto& v : *list.first)
+        for (auto& axis : pab::runner::parseSweepAxes(v, list.second, group++)) options.axes.push_back(std::move(axis));
     options.metrics = args->metrics;
     if (*out) options.out = args->out;
     options.quiet = args->quiet;

@@ -84,6 +84,14 @@ TEST_F(PabSweep, SweptRobotKeysRunFromAFileThatReproducesThePoint) {
   fs::create_directories(dir_ / "elsewhere");
   ASSERT_LE(pab("run '" + (sw / "points" / "02" / "experiment.yaml").string() + "' --out elsewhere/again -q --no-figures").code, 1);
   EXPECT_EQ(metricsOf(dir_ / "elsewhere" / "again"), metricsOf(sw / "points" / "02"));
+
+  // Keys that move together: one point per pair, both in the point's robot file.
+  ASSERT_LE(pab("sweep lip-case2 --vary-robot 'timing.swing,planner.kappa=[[0.3, [0.12, 0.09]], [0.36, [0.2, 0.2]]]'"
+                " --out zipped" + common).code, 1);
+  EXPECT_EQ(readCsv(dir_ / "zipped" / "sweep.csv").size(), 3u);
+  const std::string zipped = readFile(dir_ / "zipped" / "robots" / "02.yaml");
+  EXPECT_NE(zipped.find("swing: 0.36"), std::string::npos) << zipped;
+  EXPECT_NE(zipped.find("kappa: [0.2, 0.2]"), std::string::npos) << zipped;
 }
 
 TEST_F(PabSweep, ClosedLoopPointsShowTheMetricsAskedForAndRunTwoAtATimeAlike) {

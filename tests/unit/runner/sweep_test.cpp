@@ -14,7 +14,7 @@ namespace {
 using namespace pab::runner;
 
 TEST(SweepAxis, ListValuesKeepTheirYamlText) {
-  const SweepAxis a = parseSweepAxis("planner.kappa=[[0.1, 0.1], [0.2,0.3]]", false);
+  const SweepAxis a = parseSweepAxes("planner.kappa=[[0.1, 0.1], [0.2,0.3]]", false, 0)[0];
   EXPECT_EQ(a.key, "planner.kappa");
   EXPECT_FALSE(a.robot);
   ASSERT_EQ(a.values.size(), 2u);
@@ -23,30 +23,31 @@ TEST(SweepAxis, ListValuesKeepTheirYamlText) {
   ASSERT_TRUE(second.IsSequence());
   EXPECT_DOUBLE_EQ(second[0].as<double>(), 0.2);
   EXPECT_DOUBLE_EQ(second[1].as<double>(), 0.3);
-  EXPECT_EQ(parseSweepAxis("robot=[mercury, mercury-leg-ik]", false).values,
+  EXPECT_EQ(parseSweepAxes("robot=[mercury, mercury-leg-ik]", false, 0)[0].values,
             (std::vector<std::string>{"mercury", "mercury-leg-ik"}));
 }
 
 TEST(SweepAxis, RangeIsEvenlySpacedWithBothEndsExact) {
-  const SweepAxis a = parseSweepAxis("noise.eta_max=0.1:0.3:5", true);
+  const SweepAxis a = parseSweepAxes("noise.eta_max=0.1:0.3:5", true, 0)[0];
   EXPECT_TRUE(a.robot);
   EXPECT_EQ(a.label(), "robot:noise.eta_max");
   EXPECT_EQ(a.values, (std::vector<std::string>{"0.1", "0.15", "0.2", "0.25", "0.3"}));
-  EXPECT_EQ(parseSweepAxis("x=2:-2:3", false).values, (std::vector<std::string>{"2", "0", "-2"}));
-  EXPECT_EQ(parseSweepAxis("x=1e-3:3e-3:3", false).values, (std::vector<std::string>{"0.001", "0.002", "0.003"}));
+  EXPECT_EQ(parseSweepAxes("x=2:-2:3", false, 0)[0].values, (std::vector<std::string>{"2", "0", "-2"}));
+  EXPECT_EQ(parseSweepAxes("x=1e-3:3e-3:3", false, 0)[0].values, (std::vector<std::string>{"0.001", "0.002", "0.003"}));
 }
 
 TEST(SweepAxis, MalformedAxesAreInputErrorsNamingTheOption) {
-  for (const char* bad : {"noeq", "=[1]", "k=0.1", "k=[]", "k=1:2:1", "k=1:2:x", "k={a: 1}", "k=[1"}) {
+  for (const char* bad : {"noeq", "=[1]", "k=0.1", "k=[]", "k=1:2:1", "k=1:2:x", "k={a: 1}", "k=[1", "a,=[1]",
+                          "a,b=[1, 2]", "a,b=[[1, 2], [3]]", "a,b=0:1:3"}) {
     try {
-      (void)parseSweepAxis(bad, false);
+      (void)parseSweepAxes(bad, false, 0);
       ADD_FAILURE() << bad << " was accepted";
     } catch (const pab::InputError& e) {
       EXPECT_EQ(e.where().file.rfind("--vary ", 0), 0u) << bad << ": " << e.what();
     }
   }
   try {
-    (void)parseSweepAxis("k=1", true);
+    (void)parseSweepAxes("k=1", true, 0);
     ADD_FAILURE();
   } catch (const pab::InputError& e) {
     EXPECT_EQ(e.where().file.rfind("--vary-robot ", 0), 0u) << e.what();
@@ -54,7 +55,7 @@ TEST(SweepAxis, MalformedAxesAreInputErrorsNamingTheOption) {
 }
 
 TEST(SweepGrid, IsTheCartesianProductWithTheLastAxisFastest) {
-  const std::vector<SweepAxis> axes{{"a", false, {"1", "2"}}, {"b", true, {"x", "y", "z"}}, {"c", false, {"0"}}};
+  const std::vector<SweepAxis> axes{{"a", false, {"1", "2"}, 0}, {"b", true, {"x", "y", "z"}, 1}, {"c", false, {"0"}, 2}};
   const auto grid = sweepGrid(axes);
   ASSERT_EQ(grid.size(), 6u);
   EXPECT_EQ(grid[0], (std::vector<std::size_t>{0, 0, 0}));
@@ -63,6 +64,22 @@ TEST(SweepGrid, IsTheCartesianProductWithTheLastAxisFastest) {
   EXPECT_EQ(grid[5], (std::vector<std::size_t>{1, 2, 0}));
   std::set<std::vector<std::size_t>> distinct(grid.begin(), grid.end());
   EXPECT_EQ(distinct.size(), grid.size());
+}
+
+TEST(SweepGrid, KeysVariedTogetherShareOneDimension) {
+  std::vector<SweepAxis> axes = parseSweepAxes("sim.mocap.noise_sigma,estimator.mocap.led_sigma=[[0.002, 0.002], "
+                                               "[0.01, 0.01], [0.02, 0.005]]",
+                                               true, 0);
+  ASSERT_EQ(axes.size(), 2u);
+  EXPECT_EQ(axes[0].key, "sim.mocap.noise_sigma");
+  EXPECT_EQ(axes[1].key, "estimator.mocap.led_sigma");
+  EXPECT_EQ(axes[1].values, (std::vector<std::string>{"0.002", "0.01", "0.005"}));
+  axes.push_back(parseSweepAxes("steps=[10, 20]", false, 1)[0]);
+  const auto grid = sweepGrid(axes);
+  ASSERT_EQ(grid.size(), 6u);  // 3 x 2, not 3 x 3 x 2
+  for (const auto& point : grid) EXPECT_EQ(point[0], point[1]);
+  EXPECT_EQ(grid[1], (std::vector<std::size_t>{0, 0, 1}));
+  EXPECT_EQ(grid[5], (std::vector<std::size_t>{2, 2, 1}));
 }
 
 TEST(RobotVariant, NestsTheKeysUnderOneMappingPerSection) {
