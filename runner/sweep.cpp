@@ -132,8 +132,8 @@ RunResult readPointResult(const fs::path& directory, int exit_code) {
                : exit_code == 130 ? RunStatus::interrupted
                                   : RunStatus::failed;
   std::ifstream in(directory / "summary.json");
-  if (!in) {
-    if (run.status != RunStatus::failed) run.status = RunStatus::failed;
+  if (!in) {  // the child died before its run wrote a summary
+    run.status = RunStatus::failed;
     return run;
   }
   const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
@@ -193,9 +193,17 @@ void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector
   }
 }
 
-}  // namespace
+// The grid's points, each resolved as the run it will be.
+struct SweepPlan {
+  std::vector<PlannedPoint> points;
+  std::string experiment_name;
+  std::uint64_t first_seeds = 1;  // seeds of the first point
+};
 
-SweepResult runSweep(const SweepOptions& options) {
+// Every point resolved, and so validated, before anything is written. Robot
+// variants are resolved from a scratch directory; an error in one names its
+// --vary-robot.
+SweepPlan planSweep(const SweepOptions& options) {
   if (options.axes.empty()) throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
   for (std::size_t a = 0; a < options.axes.size(); ++a)
     for (std::size_t b = 0; b < a; ++b)
@@ -203,12 +211,8 @@ SweepResult runSweep(const SweepOptions& options) {
         throw InputError({options.axes[a].robot ? "--vary-robot" : "--vary", 0, 0},
                          "'" + options.axes[a].key + "' is swept twice");
 
-  // Plan and resolve every point before anything is written. Robot variants
-  // are resolved from a scratch directory; an error in one names its --vary-robot.
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
-  std::vector<PlannedPoint> planned;
-  std::string experiment_name;
-  std::uint64_t first_seeds = 1;
+  SweepPlan plan;
   std::optional<std::vector<std::string>> metric_names;
   {
     ScratchDirectory scratch;
@@ -241,10 +245,10 @@ SweepResult runSweep(const SweepOptions& options) {
           throw InputError({"--vary-robot " + axes, 0, 0}, e.reason());
         }
       }
-      experiment_name = resolved.name;
-      if (i == 0) first_seeds = resolved.config.seeds;
+      plan.experiment_name = resolved.name;
+      if (i == 0) plan.first_seeds = resolved.config.seeds;
       if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
-      planned.push_back(std::move(point));
+      plan.points.push_back(std::move(point));
     }
   }
   if (metric_names)
@@ -253,6 +257,34 @@ SweepResult runSweep(const SweepOptions& options) {
         throw InputError({"--metrics", 0, 0}, "unknown metric '" + name + "'" +
                                                   config::suggestionSuffix(name, *metric_names) +
                                                   "; this experiment reports: " + config::joinNames(*metric_names));
+  return plan;
+}
+
+// sweep.md above its table: the command, the axes, where the points are.
+std::string sweepMarkdown(const SweepOptions& options, const SweepPlan& plan, std::size_t points_run) {
+  std::string md = "# pab sweep " + plan.experiment_name + "\n\n`" + options.command_line + "`\n\n";
+  for (const SweepAxis& axis : options.axes) {
+    md += "- " + axis.label() + ":";
+    for (const std::string& v : axis.values) md += " " + v;
+    md += "\n";
+  }
+  md += "\nPoint NN's run is in points/NN/";
+  md += std::any_of(plan.points.begin(), plan.points.end(), [](const PlannedPoint& p) { return !p.robot_yaml.empty(); })
+            ? ", its robot file in robots/NN.yaml.\n\n"
+            : ".\n\n";
+  if (points_run < plan.points.size())
+    md += "Interrupted: " + std::to_string(points_run) + " of " + std::to_string(plan.points.size()) +
+          " points ran.\n\n";
+  return md;
+}
+
+}  // namespace
+
+SweepResult runSweep(const SweepOptions& options) {
+  const SweepPlan plan = planSweep(options);
+  const std::vector<PlannedPoint>& planned = plan.points;
+  const std::uint64_t first_seeds = plan.first_seeds;
+  const std::string& experiment_name = plan.experiment_name;
 
   const RunDirectory dir = RunDirectory::createNamed(
       options.root, experiment_name + "-sweep-" + utcStamp(std::chrono::system_clock::now()), options.out);
@@ -307,19 +339,7 @@ SweepResult runSweep(const SweepOptions& options) {
 
   const std::vector<std::string> metrics = tableMetrics(options, result.points);
   result.table = sweepTable(options.axes, result.points, metrics);
-  std::string md = "# pab sweep " + experiment_name + "\n\n`" + options.command_line + "`\n\n";
-  for (const SweepAxis& axis : options.axes) {
-    md += "- " + axis.label() + ":";
-    for (const std::string& v : axis.values) md += " " + v;
-    md += "\n";
-  }
-  md += "\nPoint NN's run is in points/NN/";
-  md += std::any_of(planned.begin(), planned.end(), [](const PlannedPoint& p) { return !p.robot_yaml.empty(); })
-            ? ", its robot file in robots/NN.yaml.\n\n"
-            : ".\n\n";
-  if (result.points.size() < planned.size())
-    md += "Interrupted: " + std::to_string(result.points.size()) + " of " + std::to_string(planned.size()) +
-          " points ran.\n\n";
+  const std::string md = sweepMarkdown(options, plan, result.points.size());
   dir.writeAtomic("sweep.md", md + result.table);
   if (options.figures) drawSweepFigures(dir.path(), options.axes, result.points, metrics);
   dir.writeAtomic("sweep.csv", sweepCsv(options.axes, result.points, point_dirs));
