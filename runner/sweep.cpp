@@ -313,11 +313,17 @@ SweepResult runSweep(const SweepOptions& options) {
     for (const std::string& o : run.overrides) run.command_line += " --set '" + o + "'";
     runs.push_back(std::move(run));
   }
+  // One line per finished point, with what is left at the pace so far.
+  const auto sweep_start = std::chrono::steady_clock::now();
+  std::size_t finished = 0;
   const auto report = [&](std::size_t i, const RunResult& run, double seconds) {
+    ++finished;
     if (options.quiet) return;
-    std::fprintf(stderr, "sweep [%zu/%zu] %s: %s (%.1f s)\n", i + 1, planned.size(),
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - sweep_start).count();
+    const double left = elapsed / static_cast<double>(finished) * static_cast<double>(planned.size() - finished);
+    std::fprintf(stderr, "sweep [%zu/%zu] %s: %s (%.1f s; about %.0f s left)\n", i + 1, planned.size(),
                  describePoint(options.axes, planned[i].values).c_str(), std::string(statusName(run.status)).c_str(),
-                 seconds);
+                 seconds, left);
   };
   std::vector<std::optional<RunResult>> done(planned.size());
   if (point_workers > 1) {
