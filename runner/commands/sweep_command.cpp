@@ -24,8 +24,8 @@ void addSweepCommand(CLI::App& app) {
                   "KEY1,KEY2=[[a1,b1],[a2,b2],...] (keys that move together); several --vary make a grid")
       ->type_name("KEY=LIST")->allow_extra_args(false);
   cmd->add_option("--vary-robot", args->vary_robot,
-                  "a key of the robot file, e.g. sim.mocap.noise_sigma=[0.002,0.01]: each point runs a robot file "
-                  "that extends the experiment's robot")
+                  "a key of the robot file and its values, as --vary (e.g. sim.mocap.noise_sigma=[0.002,0.01]): "
+                  "each point runs a robot file that extends the experiment's robot")
       ->type_name("KEY=LIST")->allow_extra_args(false);
   cmd->add_option("--set", args->overrides, "override a key at every point, as pab run --set")
       ->type_name("KEY=VALUE")->allow_extra_args(false);
@@ -40,8 +40,9 @@ void addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures (the sweep's and each point's)");
-  cmd->footer("Points run one after another, the --vary axes before the --vary-robot ones, the last varying fastest. Exit status: 0 every point's expectations "
-              "hold, 1 one failed (the table shows which), 2 bad input (nothing written), 130 interrupted.");
+  cmd->footer("The grid's axes are the --vary ones, then the --vary-robot ones, the last varying fastest. Exit status: "
+              "0 every point's expectations hold, 1 one failed (the table shows which), 2 bad input (nothing "
+              "written), 130 interrupted.");
   cmd->callback([args, out] {
     pab::runner::SweepOptions options;
     options.experiment = args->experiment;
