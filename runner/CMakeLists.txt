@@ -5,6 +5,7 @@
 # Experiments and robots compiled in, regenerated when any of them changes.
 file(GLOB embedded_inputs CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
      ${PROJECT_SOURCE_DIR}/experiments/*.yaml
+     ${PROJECT_SOURCE_DIR}/sweeps/*.yaml
      ${PROJECT_SOURCE_DIR}/robots/*/robot.yaml
      ${PROJECT_SOURCE_DIR}/robots/*/*.urdf)
 list(SORT embedded_inputs)

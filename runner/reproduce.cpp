@@ -29,12 +29,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-// Eq. 30 as the sufficient condition Sec. IV-B states: a grid of error
-// bounds from none to past case 1's (0.03 m / 0.045 m), every error drawn at
-// its bound (the worst case the ball bounds), on the LIP.
-constexpr const char* kSufficiencyDelta = "noise.delta_max=0:0.03:4";
-constexpr const char* kSufficiencyEta = "noise.eta_max=0:0.06:5";
-
 // Longest first, so two jobs finish together. `args` follow the binary. A
 // run with seeds splits them over `workers` processes as well (pab run
 // --jobs), so the 20-seed runs do not hold one core while the other idles.
@@ -47,9 +41,8 @@ std::vector<Job> jobs(const fs::path& runs, int workers, bool figures) {
   auto run = [&](const char* name) {
     return Job{name, {"run", name, "--out", (runs / name).string(), "--quiet", "--jobs", std::to_string(workers)}};
   };
-  Job sufficiency{"sufficiency", {"sweep", "lip-case2", "--vary", kSufficiencyDelta, "--vary", kSufficiencyEta, "--set",
-                                  "noise.distribution=extreme", "--set", "log.seeds=0", "--out",
-                                  (runs / "sufficiency").string(), "--quiet"}};
+  // Eq. 30 as the sufficient condition Sec. IV-B states (sweeps/eq30-sufficiency.yaml).
+  Job sufficiency{"sufficiency", {"sweep", "eq30-sufficiency", "--out", (runs / "sufficiency").string(), "--quiet"}};
   if (!figures) sufficiency.args.emplace_back("--no-figures");
   return {run("case2-seeds"), run("mercury-oracle"), run("case1-seeds"), run("case2"),
           run("kinematics-adjust"), run("atlas-oracle"), run("valkyrie-oracle"), run("mocap-no-adjust"), run("case1"),
@@ -383,7 +376,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
     passed = passed && ok;
     const std::string claim =
         "Eq. 30 as a sufficient condition: LIP seeds that fell at error bounds whose ball is inside the feasible set "
-        "(" + std::string(kSufficiencyDelta) + ", " + kSufficiencyEta + ", every error at its bound; " +
+        "(sweep eq30-sufficiency: delta 0-0.03, eta 0-0.06, every error at its bound; " +
         std::to_string(c.certified_points) + " of " + std::to_string(c.points) + " points certified)";
     table << "| " << claim << " | none (Sec. IV-B) | " << c.fallen_seeds << " of " << c.certified_seeds
           << " (== 0) | " << (ok ? "pass" : "FAIL") << " |\n";

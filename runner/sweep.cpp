@@ -73,15 +73,25 @@ class ScratchDirectory {
   fs::path path_;
 };
 
-// The point's experiment; an error in a swept value names its --vary, not
-// the --set it becomes.
-ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std::vector<std::string>& overrides) {
+// The point's experiment. An error in a swept value or a --set names where
+// it was given (the sweep file's line, or --vary), not the --set it becomes.
+ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std::vector<std::string>& overrides,
+                                          const std::vector<const SweepAxis*>& axis_of_override) {
   try {
     return resolveExperiment(options.experiment, overrides);
   } catch (const InputError& e) {
     const std::string& file = e.where().file;
-    for (std::size_t i = options.overrides.size(); i < overrides.size(); ++i)
-      if (file == "--set " + overrides[i]) throw InputError({"--vary " + overrides[i], 0, 0}, e.reason());
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+      if (file != "--set " + overrides[i]) continue;
+      if (i < options.overrides.size()) {
+        const auto origin = options.override_origins.find(overrides[i]);
+        if (origin != options.override_origins.end()) throw InputError(origin->second, "set " + overrides[i] + ": " + e.reason());
+        break;
+      }
+      const SweepAxis* axis = axis_of_override[i - options.overrides.size()];
+      if (!axis->origin.file.empty()) throw InputError(axis->origin, "vary " + overrides[i] + ": " + e.reason());
+      throw InputError({"--vary " + overrides[i], 0, 0}, e.reason());
+    }
     throw;
   }
 }
@@ -220,15 +230,20 @@ SweepPlan planSweep(const SweepOptions& options) {
       PlannedPoint point;
       point.overrides = options.overrides;
       std::vector<std::pair<std::string, std::string>> robot_keys;
+      std::vector<const SweepAxis*> axis_of_override;
+      const SweepAxis* first_robot_axis = nullptr;
       for (std::size_t a = 0; a < options.axes.size(); ++a) {
         const SweepAxis& axis = options.axes[a];
         point.values.push_back(axis.values[grid[i][a]]);
-        if (axis.robot)
+        if (axis.robot) {
           robot_keys.emplace_back(axis.key, point.values.back());
-        else
+          if (!first_robot_axis) first_robot_axis = &axis;
+        } else {
           point.overrides.push_back(axis.key + "=" + point.values.back());
+          axis_of_override.push_back(&axis);
+        }
       }
-      ResolvedExperiment resolved = resolveSweptExperiment(options, point.overrides);
+      ResolvedExperiment resolved = resolveSweptExperiment(options, point.overrides, axis_of_override);
       if (resolved.config.backend == "hardware")
         throw InputError({options.experiment, 0, 0}, "backend hardware runs one experiment at a time (a robot to "
                                                      "reset between points); sweep backends lip and sim");
@@ -242,6 +257,8 @@ SweepPlan planSweep(const SweepOptions& options) {
           if (e.where().file != file.string()) throw;
           std::string axes;
           for (const auto& [key, value] : robot_keys) axes += (axes.empty() ? "" : " ") + key + "=" + value;
+          if (!first_robot_axis->origin.file.empty())
+            throw InputError(first_robot_axis->origin, "vary_robot " + axes + ": " + e.reason());
           throw InputError({"--vary-robot " + axes, 0, 0}, e.reason());
         }
       }

@@ -14,6 +14,7 @@
 // Every point is resolved, and so validated, before anything is written.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,6 +28,7 @@ namespace pab::runner {
 struct SweepOptions {
   std::string experiment;               // name or path
   std::vector<std::string> overrides;   // --set, applied to every point before its axes
+  std::map<std::string, SourceLocation> override_origins;  // of the overrides a sweep file sets
   std::vector<SweepAxis> axes;
   std::vector<std::string> metrics;     // table columns; empty: what the expectations read
   std::filesystem::path root = "results/sweeps";

@@ -40,13 +40,13 @@ std::optional<std::vector<std::string>> rangeValues(const std::string& list, con
   return values;
 }
 
-std::string flowText(const YAML::Node& node) {
+}  // namespace
+
+std::string yamlFlowText(const YAML::Node& node) {
   YAML::Emitter out;
   out << YAML::Flow << node;
   return out.c_str();
 }
-
-}  // namespace
 
 std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot, std::size_t group) {
   const std::string option = robot ? "--vary-robot" : "--vary";
@@ -58,7 +58,7 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
   const std::string keys = assignment.substr(0, eq);
   for (std::size_t start = 0;;) {
     const auto comma = keys.find(',', start);
-    axes.push_back({keys.substr(start, comma - start), robot, {}, group});
+    axes.push_back({keys.substr(start, comma - start), robot, {}, group, {}});
     if (axes.back().key.empty()) throw InputError(at, "empty key in '" + keys + "'");
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -77,13 +77,13 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
                              (node.IsSequence() ? std::string("an empty list") : config::nodeKind(node)));
   for (const YAML::Node& value : node) {
     if (axes.size() == 1) {
-      axes[0].values.push_back(flowText(value));
+      axes[0].values.push_back(yamlFlowText(value));
       continue;
     }
     if (!value.IsSequence() || value.size() != axes.size())
       throw InputError(at, "each value of " + std::to_string(axes.size()) + " keys varied together is a list of " +
-                               std::to_string(axes.size()) + " values, one per key; got " + flowText(value));
-    for (std::size_t k = 0; k < axes.size(); ++k) axes[k].values.push_back(flowText(value[k]));
+                               std::to_string(axes.size()) + " values, one per key; got " + yamlFlowText(value));
+    for (std::size_t k = 0; k < axes.size(); ++k) axes[k].values.push_back(yamlFlowText(value[k]));
   }
   return axes;
 }

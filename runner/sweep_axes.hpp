@@ -6,6 +6,12 @@
 #include <utility>
 #include <vector>
 
+#include "common/input_error.hpp"
+
+namespace YAML {
+class Node;
+}
+
 namespace pab::runner {
 
 // One swept key and its values, each as YAML flow text ("0.01", "[0.1, 0.1]").
@@ -14,6 +20,7 @@ struct SweepAxis {
   bool robot = false;  // a key of the robot file rather than of the experiment
   std::vector<std::string> values;
   std::size_t group = 0;  // keys of one group (one --vary) take their values together
+  SourceLocation origin;  // where a sweep file names it; empty file: the command line
   std::string label() const { return robot ? "robot:" + key : key; }
 };
 
@@ -27,6 +34,10 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
 // Every combination of the groups' values, the last group varying fastest;
 // each point holds one value index per axis (the same for axes of a group).
 std::vector<std::vector<std::size_t>> sweepGrid(const std::vector<SweepAxis>& axes);
+
+// A YAML value as one line of flow text ("0.01", "[0.1, 0.1]"), as the axes
+// keep their values.
+std::string yamlFlowText(const YAML::Node& node);
 
 // A robot file that `extends: base_robot` (a robot name or a robot.yaml path)
 // and sets `keys` (dotted path, YAML flow value), nested as YAML.

@@ -1,8 +1,10 @@
-// `pab sweep NAME|FILE --vary KEY=LIST... [--vary-robot KEY=LIST]... [--set KEY=VALUE]...`
+// `pab sweep SWEEP|EXPERIMENT [--vary KEY=LIST]... [--vary-robot KEY=LIST]... [--set KEY=VALUE]...`
+#include <algorithm>
 #include <cstdio>
 
 #include "command_registry.hpp"
 #include "sweep.hpp"
+#include "sweep_file.hpp"
 
 namespace {
 
@@ -18,7 +20,9 @@ struct SweepArgs {
 void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of key values, one table of every point's metrics");
-  cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
+  cmd->add_option("experiment", args->experiment,
+                  "a named sweep (pab list), a sweep file, or an experiment (name or .yaml file) with --vary")
+      ->required();
   cmd->add_option("--vary", args->vary,
                   "an experiment key and its values: KEY=[v1,v2,...], KEY=START:STOP:COUNT (evenly spaced) or "
                   "KEY1,KEY2=[[a1,b1],[a2,b2],...] (keys that move together); several --vary make a grid")
@@ -44,14 +48,17 @@ void addSweepCommand(CLI::App& app) {
               "0 every point's expectations hold, 1 one failed (the table shows which), 2 bad input (nothing "
               "written), 130 interrupted.");
   cmd->callback([args, out] {
+    // A named sweep (or sweep file) gives the base; the command line adds to it.
     pab::runner::SweepOptions options;
     options.experiment = args->experiment;
-    options.overrides = args->overrides;
+    if (auto file = pab::runner::findSweepFile(args->experiment)) options = std::move(file->options);
+    options.overrides.insert(options.overrides.end(), args->overrides.begin(), args->overrides.end());
     std::size_t group = 0;
+    for (const auto& axis : options.axes) group = std::max(group, axis.group + 1);
     for (const auto& list : {std::pair{&args->vary, false}, std::pair{&args->vary_robot, true}})
       for (const auto& v : *list.first)
         for (auto& axis : pab::runner::parseSweepAxes(v, list.second, group++)) options.axes.push_back(std::move(axis));
-    options.metrics = args->metrics;
+    if (!args->metrics.empty()) options.metrics = args->metrics;
     if (*out) options.out = args->out;
     options.quiet = args->quiet;
     options.figures = !args->no_figures;

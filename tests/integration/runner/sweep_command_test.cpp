@@ -121,8 +121,7 @@ TEST_F(PabSweep, ClosedLoopPointsShowTheMetricsAskedForAndRunTwoAtATimeAlike) {
 // every point whose Eq. 30 ball lies inside the feasible set balances every
 // seed for 1000 steps, and the grid reaches past it to points that fall.
 TEST_F(PabSweep, Eq30BallInsideMeansEverySeedBalancesUnderErrorsAtTheBounds) {
-  const auto r = pab("sweep lip-case2 --vary noise.delta_max=0:0.03:4 --vary noise.eta_max=0:0.06:5 "
-                     "--set noise.distribution=extreme --no-figures -q --out sw");
+  const auto r = pab("sweep eq30-sufficiency --no-figures -q --out sw");  // sweeps/eq30-sufficiency.yaml
   ASSERT_LE(r.code, 1) << r.err;
   const auto csv = readCsv(dir_ / "sw" / "sweep.csv");
   ASSERT_EQ(csv.size(), 21u);
@@ -175,6 +174,49 @@ TEST_F(PabSweep, FiguresPlotEachMetricOverTheFirstAxisOneCurvePerOtherValue) {
   // A first axis of names has no figures.
   ASSERT_LE(pab("sweep lip-case2 --vary 'robot=[mercury, mercury-leg-ik]' --set seeds=2 --set steps=50 -q --out names").code, 1);
   EXPECT_FALSE(fs::exists(dir_ / "names" / "figures"));
+}
+
+TEST_F(PabSweep, NamedSweepRunsFromAnywhereAsItsCommandLineWould) {
+  const auto list = pab("list");
+  EXPECT_NE(list.out.find("Sweeps (pab sweep NAME):\n  eq30-sufficiency"), std::string::npos) << list.out;
+  const std::string less = " --set seeds=5 --set steps=100 --no-figures -q";
+  ASSERT_LE(pab("sweep eq30-sufficiency --out named" + less).code, 1);
+  ASSERT_LE(pab("sweep lip-case2 --vary noise.delta_max=0:0.03:4 --vary noise.eta_max=0:0.06:5 "
+                "--set noise.distribution=extreme --set log.seeds=0 --metrics survival_rate,"
+                "analysis_ball_inside_feasible,analysis_ball_radius,max_abs_ydot --out typed" + less).code, 1);
+  EXPECT_EQ(readFile(dir_ / "named" / "sweep.csv"), readFile(dir_ / "typed" / "sweep.csv"));
+  EXPECT_EQ(readCsv(dir_ / "named" / "sweep.csv").size(), 21u);
+
+  // A sweep file on disk: its experiment relative to it, more --vary on the
+  // command line.
+  fs::create_directories(dir_ / "mine");
+  write("mine/exp.yaml", "extends: lip-case2\nseeds: 3\nsteps: 50\n");
+  write("mine/sweep.yaml", "description: mine\nexperiment: exp.yaml\nvary:\n  noise.eta_max: [0, 0.03]\n");
+  const auto r = pab("sweep mine/sweep.yaml --vary 'noise.delta_max=[0, 0.01]' --no-figures -q --out own");
+  ASSERT_LE(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("| point | noise.eta_max | noise.delta_max |"), std::string::npos) << r.out;
+  EXPECT_EQ(readCsv(dir_ / "own" / "sweep.csv").size(), 5u);
+}
+
+TEST_F(PabSweep, SweepFileErrorsNameTheirLine) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"description: x\nexperiment: lip-case2\nvary:\n  noise.eta_max: [0]\nmetrix: [a]\n",
+       "bad.yaml:5:1: unknown key 'metrix' in a sweep file (did you mean 'metrics'?)"},
+      {"description: x\nexperiment: lip-case2\nvary:\n  noise.eta_max: 0.1\n", "bad.yaml:4:18: vary.noise.eta_max"},
+      {"description: x\nexperiment: lip-case2\nvary:\n  noise.eta: [0]\n", "bad.yaml:4:3: vary noise.eta=0: unknown key"},
+      {"description: x\nexperiment: lip-case2\nvary:\n  noise.eta_max: [0]\nset:\n  noise.distribution: worst\n",
+       "bad.yaml:6:3: set noise.distribution=worst"},
+      {"description: x\nexperiment: lip-case2\nvary_robot:\n  timing.swing: [-1]\n",
+       "bad.yaml:4:3: vary_robot timing.swing=-1"},
+      {"experiment: lip-case2\nvary:\n  noise.eta_max: [0]\n", "bad.yaml:1:1: a sweep file needs `description:`"},
+  };
+  for (const auto& [text, message] : cases) {
+    write("bad.yaml", text);
+    const auto r = pab("sweep bad.yaml --out out -q");
+    EXPECT_EQ(r.code, 2) << text;
+    EXPECT_NE(r.err.find(message), std::string::npos) << text << r.err;
+    EXPECT_TRUE(nothingWritten()) << text;
+  }
 }
 
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {

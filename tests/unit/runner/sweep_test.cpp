@@ -6,7 +6,9 @@
 
 #include "common/input_error.hpp"
 #include "markdown_table.hpp"
+#include "experiment_loader.hpp"
 #include "sweep.hpp"
+#include "sweep_file.hpp"
 #include "sweep_tables.hpp"
 
 namespace {
@@ -55,7 +57,8 @@ TEST(SweepAxis, MalformedAxesAreInputErrorsNamingTheOption) {
 }
 
 TEST(SweepGrid, IsTheCartesianProductWithTheLastAxisFastest) {
-  const std::vector<SweepAxis> axes{{"a", false, {"1", "2"}, 0}, {"b", true, {"x", "y", "z"}, 1}, {"c", false, {"0"}, 2}};
+  const std::vector<SweepAxis> axes{
+      {"a", false, {"1", "2"}, 0, {}}, {"b", true, {"x", "y", "z"}, 1, {}}, {"c", false, {"0"}, 2, {}}};
   const auto grid = sweepGrid(axes);
   ASSERT_EQ(grid.size(), 6u);
   EXPECT_EQ(grid[0], (std::vector<std::size_t>{0, 0, 0}));
@@ -110,6 +113,19 @@ TEST(MarkdownTable, PadsEveryColumnToItsWidestCell) {
   EXPECT_EQ(markdownTable({{"a", "bb"}, {"ccc", "d"}}), "| a   | bb |\n|-----|----|\n| ccc | d  |\n");
   EXPECT_EQ(metricText(0.123456789), "0.123457");
   EXPECT_EQ(metricText(std::nan("")), "no data");
+}
+
+TEST(NamedSweeps, AreEmbeddedUnderNamesNoExperimentHas) {
+  const auto sweeps = embeddedSweeps();
+  ASSERT_FALSE(sweeps.empty());
+  for (const auto& sweep : sweeps) {
+    for (const auto& experiment : embeddedExperiments())
+      EXPECT_NE(sweep.name, experiment.name) << "pab sweep " << sweep.name << " would hide the experiment";
+    const auto file = findSweepFile(sweep.name);
+    ASSERT_TRUE(file.has_value());
+    EXPECT_FALSE(file->options.axes.empty()) << sweep.name;
+    EXPECT_NO_THROW((void)resolveExperiment(file->options.experiment, file->options.overrides)) << sweep.name;
+  }
 }
 
 }  // namespace

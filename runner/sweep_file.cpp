@@ -1,0 +1,128 @@
+#include "sweep_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/input_error.hpp"
+#include "config/did_you_mean.hpp"
+#include "config/value_codec.hpp"
+#include "config/yaml_reader.hpp"
+#include "embedded_files.hpp"
+
+namespace pab::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kKeys{"description", "experiment", "vary", "vary_robot", "set", "metrics"};
+
+const YAML::Node& requireMap(const YAML::Node& node, const std::string& label, const std::string& key) {
+  if (!node.IsMap())
+    throw InputError(config::locate(label, node), key + ": expected a mapping of keys to values, got " +
+                                                      config::nodeKind(node));
+  return node;
+}
+
+std::string scalarKey(const YAML::Node& key, const std::string& label) {
+  if (!key.IsScalar()) throw InputError(config::locate(label, key), "expected a key, got " + config::nodeKind(key));
+  return key.Scalar();
+}
+
+}  // namespace
+
+SweepFile readSweepFile(const std::string& text, const std::string& label, const std::string& name,
+                        const std::string& directory) {
+  const YAML::Node doc = config::parseYaml(text, label);
+  if (!doc.IsMap()) throw InputError({label, 1, 1}, "a sweep file is a mapping, got " + config::nodeKind(doc));
+  SweepFile file;
+  file.name = name;
+  for (const auto& entry : doc) {
+    const std::string key = scalarKey(entry.first, label);
+    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
+      throw InputError(config::locate(label, entry.first), "unknown key '" + key + "' in a sweep file" +
+                                                               config::suggestionSuffix(key, kKeys) +
+                                                               "; expected one of: " + config::joinNames(kKeys));
+  }
+  const auto required = [&](const char* key) {
+    const YAML::Node node = doc[key];
+    if (!node) throw InputError({label, 1, 1}, std::string("a sweep file needs `") + key + ":`");
+    return config::readString({label, key}, node);
+  };
+  file.description = required("description");
+  file.options.experiment = required("experiment");
+  const bool is_path = file.options.experiment.find('/') != std::string::npos ||
+                       file.options.experiment.ends_with(".yaml") || file.options.experiment.ends_with(".yml");
+  if (is_path && !directory.empty() && fs::path(file.options.experiment).is_relative())
+    file.options.experiment = (fs::path(directory) / file.options.experiment).lexically_normal().string();
+
+  std::size_t group = 0;
+  for (const auto& [key, robot] : {std::pair{"vary", false}, std::pair{"vary_robot", true}}) {
+    const YAML::Node axes = doc[key];
+    if (!axes) continue;
+    for (const auto& entry : requireMap(axes, label, key)) {
+      const std::string keys = scalarKey(entry.first, label);
+      const std::string values = entry.second.IsScalar() ? entry.second.Scalar() : yamlFlowText(entry.second);
+      try {
+        for (SweepAxis& axis : parseSweepAxes(keys + "=" + values, robot, group)) {
+          axis.origin = config::locate(label, entry.first);
+          file.options.axes.push_back(std::move(axis));
+        }
+      } catch (const InputError& e) {
+        throw InputError(config::locate(label, entry.second), std::string(key) + "." + keys + ": " + e.reason());
+      }
+      ++group;
+    }
+  }
+  if (const YAML::Node set = doc["set"])
+    for (const auto& entry : requireMap(set, label, "set")) {
+      const std::string override_text = scalarKey(entry.first, label) + "=" + yamlFlowText(entry.second);
+      file.options.overrides.push_back(override_text);
+      file.options.override_origins[override_text] = config::locate(label, entry.first);
+    }
+  if (const YAML::Node metrics = doc["metrics"]) {
+    if (!metrics.IsSequence())
+      throw InputError(config::locate(label, metrics), "metrics: expected a list of metric names, got " +
+                                                           config::nodeKind(metrics));
+    for (const YAML::Node& m : metrics) file.options.metrics.push_back(config::readString({label, "metrics"}, m));
+  }
+  return file;
+}
+
+std::optional<SweepFile> findSweepFile(const std::string& name_or_path) {
+  const std::string embedded = "sweeps/" + name_or_path + ".yaml";
+  if (const auto text = embeddedFile(embedded))
+    return readSweepFile(std::string(*text), "<embedded:" + embedded + ">", name_or_path, "");
+  if (!fs::is_regular_file(name_or_path)) return std::nullopt;
+  std::ifstream in(name_or_path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  // A sweep file has `experiment:`; an experiment file never does.
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text.str());
+  } catch (const YAML::Exception&) {
+    return std::nullopt;  // not a sweep: the experiment loader reports the YAML error
+  }
+  if (!doc.IsMap() || !doc["experiment"]) return std::nullopt;
+  return readSweepFile(text.str(), name_or_path, fs::path(name_or_path).stem().string(),
+                       fs::path(name_or_path).parent_path().string());
+}
+
+std::vector<SweepListing> embeddedSweeps() {
+  std::vector<SweepListing> out;
+  for (const auto& file : embeddedFiles()) {
+    const fs::path p(file.path);
+    if (p.parent_path() != "sweeps" || p.extension() != ".yaml") continue;
+    const std::string name = p.stem().string();
+    out.push_back({name, findSweepFile(name)->description});
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return out;
+}
+
+}  // namespace pab::runner
