@@ -178,7 +178,10 @@ TEST_F(PabSweep, FiguresPlotEachMetricOverTheFirstAxisOneCurvePerOtherValue) {
 
 TEST_F(PabSweep, NamedSweepRunsFromAnywhereAsItsCommandLineWould) {
   const auto list = pab("list");
-  EXPECT_NE(list.out.find("Sweeps (pab sweep NAME):\n  eq30-sufficiency"), std::string::npos) << list.out;
+  const auto sweeps = list.out.find("Sweeps (pab sweep NAME):\n");
+  ASSERT_NE(sweeps, std::string::npos) << list.out;
+  EXPECT_LT(sweeps, list.out.find("\n  eq30-sufficiency ")) << list.out;
+  EXPECT_GT(list.out.find("Robots:"), list.out.find("\n  eq30-sufficiency ")) << list.out;
   const std::string less = " --set seeds=5 --set steps=100 --no-figures -q";
   ASSERT_LE(pab("sweep eq30-sufficiency --out named" + less).code, 1);
   ASSERT_LE(pab("sweep lip-case2 --vary noise.delta_max=0:0.03:4 --vary noise.eta_max=0:0.06:5 "
