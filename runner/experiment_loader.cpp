@@ -1,4 +1,5 @@
 #include "experiment_loader.hpp"
+#include "file_name.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -32,10 +33,7 @@ struct Source {
   std::string text;
 };
 
-bool looksLikePath(const std::string& s) {
-  return s.find('/') != std::string::npos || s.ends_with(".yaml") || s.ends_with(".yml") ||
-         fs::is_regular_file(s);
-}
+bool looksLikePath(const std::string& s) { return namesAFile(s) || fs::is_regular_file(s); }
 
 std::vector<std::string> embeddedNames() {
   std::vector<std::string> names;

@@ -218,7 +218,7 @@ struct Sufficiency {
   int points = 0, certified_points = 0;
   long certified_seeds = 0, fallen_seeds = 0;
 };
-Sufficiency certifiedFalls(const fs::path& csv, const Json& lip_case2) {
+Sufficiency certifiedFalls(const fs::path& csv) {
   std::ifstream in(csv);
   if (!in) throw std::runtime_error("reproduce: missing " + csv.string());
   const auto fields = [](const std::string& line) {
@@ -235,13 +235,14 @@ Sufficiency certifiedFalls(const fs::path& csv, const Json& lip_case2) {
     if (it == header.end()) throw std::runtime_error("reproduce: " + csv.string() + " has no column " + name);
     return static_cast<std::size_t>(it - header.begin());
   };
-  const std::size_t inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate");
-  const long seeds = static_cast<long>(number(lip_case2, "seeds", 0.0));  // every point runs lip-case2's seeds
+  const std::size_t inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate"),
+                    seeds_run = column("seeds_run");
   Sufficiency s;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = fields(line);
     ++s.points;
-    if (f.size() <= std::max(inside, survival) || f[inside] != "1") continue;
+    if (f.size() <= std::max({inside, survival, seeds_run}) || f[inside] != "1") continue;
+    const long seeds = std::lround(std::stod(f[seeds_run]));
     ++s.certified_points;
     s.certified_seeds += seeds;
     s.fallen_seeds += std::lround((1.0 - std::stod(f[survival])) * static_cast<double>(seeds));
@@ -371,7 +372,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   }
 
   {
-    const Sufficiency c = certifiedFalls(runs / "sufficiency" / "sweep.csv", summaries["lip-case2"]);
+    const Sufficiency c = certifiedFalls(runs / "sufficiency" / "sweep.csv");
     const bool ok = c.certified_points > 0 && c.fallen_seeds == 0;
     passed = passed && ok;
     const std::string claim =

@@ -11,6 +11,7 @@
 #include "config/yaml_reader.hpp"
 #include "embedded_files.hpp"
 #include "extends_key.hpp"
+#include "file_name.hpp"
 #include "model/urdf_loader.hpp"
 
 namespace pab::runner {
@@ -210,10 +211,7 @@ std::vector<std::string> robotNames() {
   return names;
 }
 
-bool isRobotPath(const std::string& name_or_path) {
-  return name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".yaml") ||
-         name_or_path.ends_with(".yml");
-}
+bool isRobotPath(const std::string& name_or_path) { return namesAFile(name_or_path); }
 
 LoadedRobot loadRobot(const std::string& name_or_path, const SourceLocation& where) {
   LoadedRobot robot;

@@ -168,11 +168,14 @@ RunSummary readSummary(const fs::path& directory) {
   s.experiment = j.value("experiment", directory.filename().string());
   s.passed = j.value("passed", false);
   s.complete = j.value("complete", false);
+  const auto number = [](const nlohmann::ordered_json& v) { return v.is_number() ? v.get<double>() : kNoData; };
   if (j.contains("metrics"))
-    for (const auto& [name, value] : j["metrics"].items()) {
-      if (value.is_number()) s.metrics.set(name, value.get<double>());
-      if (value.is_null()) s.metrics.set(name, kNoData);  // NaN is written as null
-    }
+    for (const auto& [name, value] : j["metrics"].items())
+      if (value.is_number() || value.is_null()) s.metrics.set(name, number(value));  // NaN is written as null
+  if (j.contains("expectations"))
+    for (const auto& e : j["expectations"])
+      s.verdicts.push_back({e.value("key", ""), e.value("metric", ""), e.value("relation", ""), number(e["limit"]),
+                            number(e["value"]), e.value("passed", false)});
   return s;
 }
 

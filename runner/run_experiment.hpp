@@ -64,11 +64,12 @@ class InterruptScope {
   struct sigaction previous_ {};
 };
 
-// Summary of a finished run directory, for `pab compare`.
+// Summary of a finished run directory, for `pab compare` and `pab sweep`.
 struct RunSummary {
   std::filesystem::path directory;
   std::string experiment;
   Metrics metrics;
+  std::vector<Verdict> verdicts;
   bool passed = false;
   bool complete = false;
 };

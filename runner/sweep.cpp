@@ -7,14 +7,11 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "common/input_error.hpp"
-#include "common/no_data.hpp"
 #include "config/did_you_mean.hpp"
 #include "experiment_loader.hpp"
 #include "sweep_figures.hpp"
@@ -141,16 +138,13 @@ RunResult readPointResult(const fs::path& directory, int exit_code) {
                : exit_code == 1 ? RunStatus::expectations_failed
                : exit_code == 130 ? RunStatus::interrupted
                                   : RunStatus::failed;
-  std::ifstream in(directory / "summary.json");
-  if (!in) {  // the child died before its run wrote a summary
+  if (!fs::exists(directory / "summary.json")) {  // the child died before its run wrote a summary
     run.status = RunStatus::failed;
     return run;
   }
-  const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
-  const auto value = [](const nlohmann::ordered_json& v) { return v.is_number() ? v.get<double>() : kNoData; };
-  for (const auto& [name, v] : summary["metrics"].items()) run.metrics.set(name, value(v));
-  for (const auto& e : summary["expectations"])
-    run.verdicts.push_back({e["key"], e["metric"], e["relation"], value(e["limit"]), value(e["value"]), e["passed"]});
+  RunSummary summary = readSummary(directory);
+  run.metrics = std::move(summary.metrics);
+  run.verdicts = std::move(summary.verdicts);
   return run;
 }
 

@@ -12,6 +12,7 @@
 #include "config/value_codec.hpp"
 #include "config/yaml_reader.hpp"
 #include "embedded_files.hpp"
+#include "file_name.hpp"
 
 namespace pab::runner {
 
@@ -55,9 +56,7 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
   };
   file.description = required("description");
   file.options.experiment = required("experiment");
-  const bool is_path = file.options.experiment.find('/') != std::string::npos ||
-                       file.options.experiment.ends_with(".yaml") || file.options.experiment.ends_with(".yml");
-  if (is_path && !directory.empty() && fs::path(file.options.experiment).is_relative())
+  if (namesAFile(file.options.experiment) && !directory.empty() && fs::path(file.options.experiment).is_relative())
     file.options.experiment = (fs::path(directory) / file.options.experiment).lexically_normal().string();
 
   std::size_t group = 0;
