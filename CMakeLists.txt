@@ -27,7 +27,7 @@ find_package(octomap REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
-# Each component is one library in lib/<name>/ (see README, "Architecture").
+# Each component is one library in lib/<name>/ (see README, "Layout").
 # A component folder without a CMakeLists.txt yet is skipped, so the tree
 # builds at every stage of bring-up.
 set(PAB_COMPONENTS common config model qp planner control estimation terrain sim)

@@ -1,6 +1,6 @@
 # Ablation of case2, not the paper's claim: paper case 2 (MoCap fusion, Eq. 31)
 # with the planner on the ALIP state (robots/mercury-alip). The estimator's
-# ALIP velocity is off by 8.8 mm/s RMS in single support (README).
+# ALIP velocity is off by 8.8 mm/s RMS in single support (docs/case1-case2.md).
 extends: case2
 description: "Mercury sim, case 2 with the planner on the ALIP state (an ablation, not the paper's)"
 robot: mercury-alip

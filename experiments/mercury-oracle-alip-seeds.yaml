@@ -2,7 +2,7 @@
 # the full 200 steps with the planner on the ALIP state (robots/mercury-alip)
 # and pushes up to 0.5 N s (0.025 m/s on the 20.3 kg robot, chosen: a small
 # initial perturbation; at 2 N s the release step is beyond reach with either
-# state, README "Pushed at the release"). Measured 2026-12-17: 20 of 20 (the
+# state, docs/pushed-seeds.md). Measured 2026-12-17: 20 of 20 (the
 # paper's state: 14 of 20). 50 s of wall time on 2 cores with --jobs 2, so not
 # in ctest.
 extends: mercury-oracle-seeds

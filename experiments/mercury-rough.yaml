@@ -5,7 +5,7 @@
 # planned at the stance foot's height and the contact switch ends the swing.
 # Measured (2026-12-16, 8 seeds: sensor noise differs, the map is the same):
 # 8 of 8 balance for 150 steps on 1 cm, 6 of 8 on 2 cm (falls at steps
-# 25-37), 1 of 8 on 3 cm (falls at 7-11): README, "Terrain".
+# 25-37), 1 of 8 on 3 cm (falls at 7-11): docs/terrain.md.
 description: "Mercury sim, case 2 controller, blind on 1 cm OctoMap bumps: balances"
 robot: mercury
 backend: sim

@@ -1,6 +1,6 @@
 # The paper's planner state and Eq. 31 against the two ablations and both
 # together, over the oracle's 20 seeds pushed up to 0.5 N s at the release,
-# 200 steps each (README "Pushed at the release": 14, 20, 20, 20 of 20).
+# 200 steps each (docs/pushed-seeds.md: 14, 20, 20, 20 of 20).
 description: "Mercury sim, oracle, 20 pushed seeds x 200 steps: paper's controller vs the ALIP and leg_ik ablations"
 experiment: mercury-oracle-seeds
 vary:

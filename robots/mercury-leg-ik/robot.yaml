@@ -5,8 +5,8 @@
 # abduction and hip pitch. Everything else is robots/mercury's.
 # Why: on large outward steps the body rolls toward the swing side (0.05-0.08
 # rad at touch-down), which Eq. 31 corrects sideways but not in height: the
-# swing hip drops, the foot touches down early and short (README "Pushed at
-# the release").
+# swing hip drops, the foot touches down early and short (docs/pushed-seeds.md,
+# "The swing leg re-solved under the tilt").
 extends: mercury
 name: mercury-leg-ik
 controller:
