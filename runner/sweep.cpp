@@ -358,7 +358,7 @@ SweepResult runSweep(const SweepOptions& options) {
   result.table = sweepTable(options.axes, result.points, metrics);
   const std::string md = sweepMarkdown(options, plan, result.points.size());
   dir.writeAtomic("sweep.md", md + result.table);
-  if (options.figures) drawSweepFigures(dir.path(), options.axes, result.points, metrics);
+  if (options.figures) result.metrics_without_figure = drawSweepFigures(dir.path(), options.axes, result.points, metrics);
   dir.writeAtomic("sweep.csv", sweepCsv(options.axes, result.points, point_dirs));
 
   result.exit_code = 0;

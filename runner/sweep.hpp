@@ -51,6 +51,7 @@ struct SweepResult {
   std::filesystem::path directory;
   std::vector<SweepPoint> points;  // those that ran, in grid order
   std::string table;               // Markdown, as in sweep.md
+  std::vector<std::string> metrics_without_figure;  // no value at any point, so not drawn
   int exit_code = 0;  // 0 every point's expectations held, 1 one failed, 130 interrupted
 };
 

@@ -1,5 +1,6 @@
 #include "sweep_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -31,11 +32,12 @@ std::string gnuplotQuoted(const std::string& text) {
 
 }  // namespace
 
-void drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& axes,
-                      const std::vector<SweepPoint>& points, const std::vector<std::string>& metrics) {
-  if (axes.empty() || points.size() < 2 || metrics.empty()) return;
+std::vector<std::string> drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& axes,
+                                          const std::vector<SweepPoint>& points,
+                                          const std::vector<std::string>& metrics) {
+  if (axes.empty() || points.size() < 2 || metrics.empty()) return {};
   for (const SweepPoint& p : points)
-    if (!numberOf(p.values[0])) return;
+    if (!numberOf(p.values[0])) return {};
 
   // Curves: the points that share the other axes' values, in grid order
   // (the first axis varies slowest, so each curve is in its order).
@@ -58,7 +60,17 @@ void drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& a
   const fs::path figures = directory / "figures";
   fs::create_directories(figures);
   std::string script = "set terminal pngcairo size 900,600 noenhanced\nset grid\nset key outside right\n";
+  std::vector<std::string> without_data;
   for (const std::string& metric : metrics) {
+    // gnuplot stops the whole script at a plot without a single point.
+    const bool has_data = std::any_of(points.begin(), points.end(), [&](const SweepPoint& p) {
+      const double* v = p.run.metrics.find(metric);
+      return v && std::isfinite(*v);
+    });
+    if (!has_data) {
+      without_data.push_back(metric);
+      continue;
+    }
     const fs::path data = figures / (metric + ".dat");
     std::ofstream out(data);
     out << "# " << axes[0].label() << " " << metric << ", one block per curve\n";
@@ -78,7 +90,8 @@ void drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& a
                 (curve_labels[c].empty() ? std::string("notitle") : "title " + gnuplotQuoted(curve_labels[c]));
     script += "\n";
   }
-  runGnuplot(script);
+  if (without_data.size() < metrics.size()) runGnuplot(script);
+  return without_data;
 }
 
 }  // namespace pab::runner

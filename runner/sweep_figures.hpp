@@ -12,8 +12,10 @@
 namespace pab::runner {
 
 // figures/<metric>.png and .dat in `directory`, when the first axis' values
-// are all numbers and at least two points ran; nothing otherwise.
-void drawSweepFigures(const std::filesystem::path& directory, const std::vector<SweepAxis>& axes,
+// are all numbers and at least two points ran; nothing otherwise. A metric
+// with no value at any point (e.g. landing errors of runs that fell before
+// any planned step) gets no figure: its name is returned instead.
+std::vector<std::string> drawSweepFigures(const std::filesystem::path& directory, const std::vector<SweepAxis>& axes,
                       const std::vector<SweepPoint>& points, const std::vector<std::string>& metrics);
 
 }  // namespace pab::runner

@@ -69,6 +69,11 @@ void addSweepCommand(CLI::App& app) {
     for (const auto& o : args->overrides) options.command_line += " --set '" + o + "'";
     const auto result = pab::runner::runSweep(options);
     std::printf("%s", result.table.c_str());
+    if (!args->quiet && !result.metrics_without_figure.empty()) {
+      std::string names;
+      for (const auto& m : result.metrics_without_figure) names += (names.empty() ? "" : ", ") + m;
+      std::printf("no figure for %s: no point has a value\n", names.c_str());
+    }
     if (!args->quiet) std::printf("written: %s\n", result.directory.c_str());
     pab::cli::exitCode() = result.exit_code;
   });

@@ -176,6 +176,20 @@ TEST_F(PabSweep, FiguresPlotEachMetricOverTheFirstAxisOneCurvePerOtherValue) {
   EXPECT_FALSE(fs::exists(dir_ / "names" / "figures"));
 }
 
+TEST_F(PabSweep, AMetricWithoutAValueAtAnyPointGetsNoFigureAndIsNamed) {
+  // Case 1 falls at step 4, statistics from step 5 or 6: no landing error
+  // anywhere. gnuplot would stop at that plot and lose the figures after it.
+  const auto r = pab("sweep case1 --vary 'sim.skip_steps=[4, 5]' --set steps=6 "
+                     "--metrics median_landing_error,min_steps_completed --out sw");
+  ASSERT_LE(r.code, 1) << r.err;
+  const fs::path figures = dir_ / "sw" / "figures";
+  EXPECT_TRUE(fs::exists(figures / "min_steps_completed.png"));
+  EXPECT_FALSE(fs::exists(figures / "median_landing_error.png"));
+  EXPECT_FALSE(fs::exists(figures / "median_landing_error.dat"));
+  EXPECT_NE(r.out.find("no figure for median_landing_error: no point has a value"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("gnuplot failed"), std::string::npos) << r.err;
+}
+
 TEST_F(PabSweep, NamedSweepRunsFromAnywhereAsItsCommandLineWould) {
   const auto list = pab("list");
   const auto sweeps = list.out.find("Sweeps (pab sweep NAME):\n");
