@@ -23,7 +23,7 @@ enum class SwingAdjustmentMode : std::uint8_t {
   // An ablation, not the paper's: every joint of the swing leg re-solved
   // (LegIk::holdFootUnderTilt) so the foot stays where the joint trajectory
   // puts it relative to an upright base, its height included, which Eq. 31's
-  // two gains leave to the tilt (README "Pushed at the release").
+  // two gains leave to the tilt (docs/pushed-seeds.md).
   LegIk,
 };
 

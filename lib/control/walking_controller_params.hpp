@@ -68,7 +68,7 @@ enum class PlannerState : std::uint8_t {
   // ALIP-style (planner/alip_state.hpp): the angular momentum about the
   // stance foot over m h. Its rate is the gravity moment whatever the limbs
   // do, which the base velocity's is not while a heavy swing leg moves
-  // (README "What bounds case 2's lateral velocity").
+  // (docs/case1-case2.md, "What bounds case 2's lateral velocity").
   Alip,
 };
 
@@ -121,8 +121,8 @@ struct WalkingControllerParams {
   // Swings end early on the contact switch (simulated Mercury: a median
   // 0.038 s; the commanded foot reaches the ground early: the joint-space
   // line dips below it, the base sags under its height target on large
-  // steps, the kinematic ground height ignores the SEA deflection; README
-  // "Results"), but adapting made the run worse (0.3: fell after 25 steps,
+  // steps, the kinematic ground height ignores the SEA deflection;
+  // docs/case1-case2.md), but adapting made the run worse (0.3: fell after 25 steps,
   // max |ydot| 0.95 m/s; 0: 200 steps): the early contact is part of the
   // closed loop the Table I gains were tuned with. Chosen: 0.
   double swing_duration_adaptation = 0.0;

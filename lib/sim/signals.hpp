@@ -35,7 +35,7 @@ struct SensorReadings {
 };
 
 // The simulator's exact state, for logging, tests and the oracle estimator.
-// q and v follow the project convention (see README): q = [p, quat wxyz, joints],
+// q and v follow the project convention (lib/common/signals.hpp): q = [p, quat wxyz, joints],
 // v = [linear velocity of the base origin (world), angular velocity (world), joints].
 struct GroundTruth {
   double time = 0.0;

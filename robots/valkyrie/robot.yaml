@@ -168,7 +168,7 @@ sim:
     mode: damped              # paper Sec. III-D: damping only, URDF values (facts: 0.1 pitch, 0.3 roll)
     joints: [leftAnklePitch, leftAnkleRoll, rightAnklePitch, rightAnkleRoll]
     # [N m/rad] 0: the paper's damping only. (10, a spring-loaded passive ankle
-    # as Mercury's, keeps the swing foot level: README "Valkyrie and Atlas".)
+    # as Mercury's, keeps the swing foot level: docs/humanoids.md.)
     damped_stiffness: 0.0
   actuators:
     mode: joint_torque        # no SEAs in the paper's humanoid simulation; URDF effort limits

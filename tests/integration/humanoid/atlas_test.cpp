@@ -3,8 +3,8 @@
 // run by the controller code Mercury and Valkyrie run. Stage "held", as
 // Valkyrie's: the joint initialisation, the lift-up to the 0.872 m walking
 // height (facts) and standing, the base held in x-y by the virtual spring
-// until the release. Walking after the release does not work yet (README,
-// "Valkyrie and Atlas"). One run to the release, shared by the assertions
+// until the release. Walking after the release does not work yet
+// (docs/humanoids.md). One run to the release, shared by the assertions
 // (CI time); the tick's allocations are counted in it (double support only:
 // the swings' code is Valkyrie's, tested through its first steps).
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // the controller code Mercury runs. Stage "held": the joint initialisation,
 // the lift-up to the 1.05 m walking height and standing, the base held in x-y
 // by the virtual spring until release. Walking after the release does not
-// work yet (README, "Valkyrie and Atlas"); the tick allocating nothing is
+// work yet (docs/humanoids.md); the tick allocating nothing is
 // checked through the first steps it does take. The ablation with
 // torque-controlled ankles (as the authors' release ran it) walks.
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ TEST(Valkyrie, StandsUpWithTheBaseHeldAndItsTickDoesNotAllocate) {
 // The ablation robot (robots/valkyrie-actuated-ankles: the same file with the
 // ankles torque-controlled) on the same controller walks: 20 steps in place
 // without a fall, every WBDC solved, landings near their plans (the full
-// 100-step run falls at step 90; README "Valkyrie and Atlas").
+// 100-step run falls at step 90; docs/humanoids.md).
 TEST(ValkyrieActuatedAnkles, WalksTwentyStepsOnTheSameController) {
   HumanoidLoop loop(resolveExperiment("valkyrie-actuated-ankles"));
   control::FallDetector fall;
