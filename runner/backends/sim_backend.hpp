@@ -146,9 +146,10 @@ class SimStepBackend final : public StepBackend {
   // are the same as one process's.
   Metrics run(LogSink& log, const RunControl& control) override;
 
+  struct SeedOutcome;  // one seed's numbers and rows (sim_seed_outcome.hpp)
+
  private:
   struct Setup;
-  struct SeedOutcome;
   SeedOutcome runSeed(const model::Model& model, int k, const RunControl& control,
                       const std::function<void()>& step_done) const;
   void runSeedsInWorkers(const model::Model& model, int workers, const RunControl& control,

@@ -1,24 +1,20 @@
 // Backend `sim` of `pab run` (SimStepBackend, declared in sim_backend.hpp):
-// the closed-loop tick loop per seed, one log row per completed step.
-#include <poll.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// the closed-loop tick loop per seed, one log row per completed step, and
+// the experiment's metrics over the seeds. With --jobs the seeds run in
+// worker processes (sim_backend_workers.cpp).
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
-#include <type_traits>
 
 #include "backends/closed_loop_setup.hpp"
 #include "backends/phase_path_window.hpp"
 #include "backends/sim_backend.hpp"
 #include "backends/sim_terrain.hpp"
+#include "backends/sim_seed_outcome.hpp"
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 #include "common/no_data.hpp"
@@ -167,23 +163,6 @@ class CommandedFeet {
 
 }  // namespace
 
-// What one seed's run leaves for the experiment's metrics: numbers (all
-// doubles, so a worker process can send them as raw bytes) and the rows of
-// log.csv and trace.csv it produced.
-struct SimStepBackend::SeedOutcome {
-  struct Numbers {
-    double steps = 0, survived = 0, fallen = 0, fall_time = -1, fall_step = -1;
-    double peak_ydot = 0, max_estimation = 0;
-    double observation_nominal = 0, observation_high = 0, observation_max = 0;
-    double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
-    double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_failures = 0, max_y = 0, max_step = 0;
-    double touchdown_height_range = 0, typical_window_ydot = 0;
-  } n;
-  static_assert(std::is_standard_layout_v<Numbers> && sizeof(Numbers) % sizeof(double) == 0,
-                "Numbers travels between processes as raw doubles");
-  std::vector<std::vector<double>> log_rows, trace_rows;
-};
-
 SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, int k, const RunControl& control,
                                                     const std::function<void()>& step_done) const {
   const Setup& s = *setup_;
@@ -291,32 +270,6 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                                       controller.qpCounts().singular_contact);
   return out;
 }
-
-namespace {
-
-// A worker's message for one seed: [seed, numbers, #log rows, rows..., #trace
-// rows, rows...], each row [width, values...], all as doubles.
-void appendRows(std::vector<double>& msg, const std::vector<std::vector<double>>& rows) {
-  msg.push_back(static_cast<double>(rows.size()));
-  for (const auto& r : rows) {
-    msg.push_back(static_cast<double>(r.size()));
-    msg.insert(msg.end(), r.begin(), r.end());
-  }
-}
-
-bool writeAll(int fd, const void* data, std::size_t bytes) {
-  const char* p = static_cast<const char*>(data);
-  while (bytes > 0) {
-    const ssize_t n = ::write(fd, p, bytes);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    bytes -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-}  // namespace
 
 Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   const Setup& s = *setup_;
@@ -455,117 +408,4 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("analysis_max_ball_radius", planner::ballBounds(analysis, {max_observation, max_landing}).radius);
   return m;
 }
-
-
-// Seeds k = j, j + J, ... in worker process j (fork: the simulator is
-// single-threaded, so processes rather than threads). Each sends one message
-// per seed over its pipe; the parent reports progress per finished seed.
-void SimStepBackend::runSeedsInWorkers(const model::Model& model, int workers, const RunControl& control,
-                                       std::vector<SeedOutcome>& outcomes, std::vector<bool>& have,
-                                       std::uint64_t& done, std::uint64_t total) const {
-  const Experiment& e = setup_->experiment;
-  std::fflush(nullptr);  // nothing buffered may be written twice
-  std::vector<pid_t> pids;
-  std::vector<int> fds;
-  for (int j = 0; j < workers; ++j) {
-    int fd[2];
-    if (::pipe(fd) != 0) throw std::runtime_error("sim backend: pipe failed");
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("sim backend: fork failed");
-    if (pid == 0) {
-      // The worker never returns into the parent's code (which owns the run
-      // directory): every way out is _exit, an exception included.
-      ::close(fd[0]);
-      try {
-        for (int k = j; k < e.seeds && !control.stopRequested(); k += workers) {
-          const SeedOutcome o = runSeed(model, k, control, {});
-          std::vector<double> msg{static_cast<double>(k)};
-          const double* numbers = reinterpret_cast<const double*>(&o.n);
-          msg.insert(msg.end(), numbers, numbers + sizeof(o.n) / sizeof(double));
-          appendRows(msg, o.log_rows);
-          appendRows(msg, o.trace_rows);
-          const std::uint64_t count = msg.size();
-          if (!writeAll(fd[1], &count, sizeof count) || !writeAll(fd[1], msg.data(), count * sizeof(double)))
-            ::_exit(3);
-        }
-      } catch (const std::exception& ex) {
-        std::fprintf(stderr, "pab: sim backend worker %d: %s\n", j, ex.what());
-        ::_exit(3);
-      } catch (...) {
-        ::_exit(3);
-      }
-      ::close(fd[1]);
-      ::_exit(0);
-    }
-    ::close(fd[1]);
-    pids.push_back(pid);
-    fds.push_back(fd[0]);
-  }
-  // Read whole messages as they come; a worker's EOF closes its slot.
-  std::vector<std::vector<char>> buffers(fds.size());
-  std::size_t open = fds.size();
-  while (open > 0) {
-    std::vector<pollfd> polled;
-    std::vector<std::size_t> index;
-    for (std::size_t i = 0; i < fds.size(); ++i)
-      if (fds[i] >= 0) {
-        polled.push_back({fds[i], POLLIN, 0});
-        index.push_back(i);
-      }
-    if (::poll(polled.data(), polled.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("sim backend: poll failed");
-    }
-    for (std::size_t p = 0; p < polled.size(); ++p) {
-      if (!(polled[p].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      const std::size_t i = index[p];
-      char chunk[65536];
-      const ssize_t n = ::read(fds[i], chunk, sizeof chunk);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        ::close(fds[i]);
-        fds[i] = -1;
-        --open;
-        continue;
-      }
-      std::vector<char>& b = buffers[i];
-      b.insert(b.end(), chunk, chunk + n);
-      while (b.size() >= sizeof(std::uint64_t)) {
-        std::uint64_t count = 0;
-        std::memcpy(&count, b.data(), sizeof count);
-        const std::size_t bytes = sizeof count + count * sizeof(double);
-        if (b.size() < bytes) break;
-        std::vector<double> msg(count);
-        std::memcpy(msg.data(), b.data() + sizeof count, count * sizeof(double));
-        b.erase(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(bytes));
-        std::size_t at = 0;
-        const auto k = static_cast<std::size_t>(msg[at++]);
-        SeedOutcome& o = outcomes[k];
-        double* numbers = reinterpret_cast<double*>(&o.n);
-        std::copy_n(msg.begin() + static_cast<std::ptrdiff_t>(at), sizeof(o.n) / sizeof(double), numbers);
-        at += sizeof(o.n) / sizeof(double);
-        for (auto* rows : {&o.log_rows, &o.trace_rows}) {
-          const auto count_rows = static_cast<std::size_t>(msg[at++]);
-          for (std::size_t r = 0; r < count_rows; ++r) {
-            const auto width = static_cast<std::ptrdiff_t>(msg[at++]);
-            rows->emplace_back(msg.begin() + static_cast<std::ptrdiff_t>(at), msg.begin() + static_cast<std::ptrdiff_t>(at) + width);
-            at += static_cast<std::size_t>(width);
-          }
-        }
-        have[k] = true;
-        done = std::min(total, done + static_cast<std::uint64_t>(o.n.steps));
-        if (control.progress) control.progress(done, total);
-      }
-    }
-  }
-  bool failed = false;
-  for (const pid_t pid : pids) {
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-  }
-  if (failed && !control.stopRequested()) throw std::runtime_error("sim backend: a seed worker failed");
-}
-
 }  // namespace pab::runner

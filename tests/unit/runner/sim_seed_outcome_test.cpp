@@ -1,0 +1,54 @@
+// The message a `--jobs` worker sends per seed: decoding an encoded outcome
+// gives it back exactly (ragged rows, empty tables, NaN included), and a
+// truncated or padded message is refused rather than misread.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "backends/sim_seed_outcome.hpp"
+
+namespace {
+
+using pab::runner::decodeSeedOutcome;
+using pab::runner::encodeSeedOutcome;
+using Outcome = pab::runner::SimStepBackend::SeedOutcome;
+
+Outcome sample() {
+  Outcome o;
+  o.n.steps = 37;
+  o.n.fall_step = 36;
+  o.n.median_landing = std::numeric_limits<double>::quiet_NaN();  // "no data"
+  o.n.typical_window_ydot = 0.0980237;
+  o.log_rows = {{1, 2, 3.5}, {}, {4, -5e-300}};
+  o.trace_rows = {};
+  return o;
+}
+
+TEST(SeedOutcomeMessage, DecodesToTheEncodedOutcome) {
+  const Outcome in = sample();
+  Outcome out;
+  out.log_rows = {{9, 9}};  // stale content is replaced
+  EXPECT_EQ(decodeSeedOutcome(encodeSeedOutcome(17, in), out), 17u);
+  EXPECT_EQ(out.n.steps, 37);
+  EXPECT_EQ(out.n.fall_step, 36);
+  EXPECT_TRUE(std::isnan(out.n.median_landing));
+  EXPECT_EQ(out.n.typical_window_ydot, 0.0980237);
+  EXPECT_EQ(out.log_rows, in.log_rows);
+  EXPECT_TRUE(out.trace_rows.empty());
+}
+
+TEST(SeedOutcomeMessage, RefusesATruncatedOrPaddedMessage) {
+  const std::vector<double> msg = encodeSeedOutcome(3, sample());
+  Outcome out;
+  for (std::size_t cut = 0; cut < msg.size(); ++cut) {
+    const std::vector<double> truncated(msg.begin(), msg.begin() + static_cast<std::ptrdiff_t>(cut));
+    EXPECT_THROW(decodeSeedOutcome(truncated, out), std::runtime_error) << "cut at " << cut;
+  }
+  std::vector<double> padded = msg;
+  padded.push_back(0.0);
+  EXPECT_THROW(decodeSeedOutcome(padded, out), std::runtime_error);
+}
+
+}  // namespace
