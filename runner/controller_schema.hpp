@@ -120,6 +120,12 @@ void describe(V& v, StartPosture& p) {
 }
 
 template <class V>
+void describe(V& v, FallParams& p) {
+  v.field("min_base_height", p.min_base_height, {.unit = "m", .doc = "base origin height below which the run counts a fall (chosen: well below any crouch)", .min = 0.0, .max = 5.0});
+  v.field("max_tilt", p.max_tilt, {.unit = "rad", .doc = "|roll| or |pitch| of the base beyond which the run counts a fall (issue: 0.5)", .min = 0.0, .max = 3.2, .min_exclusive = true});
+}
+
+template <class V>
 void describe(V& v, SafetyParams& p) {
   v.field("damping", p.damping, {.unit = "N m s/rad", .doc = "damping-mode torque per joint (chosen)", .min = 0.0, .max = 1e5});
   v.field("max_consecutive_qp_failures", p.max_consecutive_qp_failures, {.unit = "", .doc = "QP failures in a row before damping mode (chosen)", .min = 1.0, .max = 1e6});
@@ -181,6 +187,7 @@ struct RobotController {
     v.field("estimator_restart_lead", p.estimator_restart_lead, {.unit = "s", .doc = "estimator restart before the joint initialisation ends (chosen)", .min = 0.0, .max = 60.0});
     v.field("swing_duration_adaptation", p.swing_duration_adaptation, {.unit = "", .doc = "filter of the expected swing time toward measured ones (0: nominal)", .min = 0.0, .max = 1.0});
     v.field("safety", p.safety, {.doc = "safety layer"});
+    v.field("fall", p.fall, {.doc = "when a run counts the robot fallen (base pose, ground truth in sim, the estimate on hardware)"});
   }
 };
 

@@ -13,6 +13,7 @@
 #include "control/biped.hpp"
 #include "control/kinematics_controller.hpp"
 #include "control/leg_ik.hpp"
+#include "control/fall_detector.hpp"
 #include "control/safety.hpp"
 #include "control/swing_adjustment.hpp"
 #include "control/swing_targets.hpp"
@@ -84,6 +85,9 @@ struct WalkingControllerParams {
   WalkingGains gains;
   JointLimits limits;
   SafetyParams safety;
+  // When a run counts the robot fallen (the runner's closed loop reads it;
+  // per robot, as a small biped stands lower than 0.6 m).
+  FallParams fall;
   StartPosture start;
   // Actuated joints that hold their start posture throughout (q_d from
   // `start`, zero velocity and acceleration): facts, Valkyrie and Atlas,

@@ -157,6 +157,9 @@ controller:
   safety:
     damping: 36.0             # [N m s/rad] chosen: Mercury's 5 scaled by the weight (7.2)
     max_consecutive_qp_failures: 10  # [-] chosen: 10 ms at 1000 Hz
+  fall:                       # when a run counts a fall
+    min_base_height: 0.6      # [m] chosen: 0.27 m below the 0.872 m walking height
+    max_tilt: 0.5             # [rad] as Mercury
 estimator:
   alignment_samples: 100      # [-] 0.1 s at 1000 Hz, as Mercury
   initial_yaw: 0.0

@@ -101,6 +101,9 @@ controller:
   safety:
     damping: 5.0              # [N m s/rad] chosen
     max_consecutive_qp_failures: 15  # [-] chosen: 10 ms at 1500 Hz
+  fall:                       # when a run counts a fall
+    min_base_height: 0.6      # [m] chosen: 0.29 m below the 0.89 m walking height, further than any crouch of the start-up (0.81 m)
+    max_tilt: 0.5             # [rad] issue: roll or pitch beyond 0.5 rad
 # State estimation (paper Sec. V-B; lib/estimation/estimator_params.hpp says
 # why each value). Its frames come from the rest of this file: joints from
 # actuated_joints, feet from feet, the IMU and LEDs from sim.imu and sim.mocap.

@@ -97,7 +97,7 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
   const double until = release + kStepTimeBound * e.steps;
 
   SensorData sensors = link.makeSensorData();
-  control::FallDetector fall;
+  control::FallDetector fall(s.setup.controller.fall);
   control::StepMetrics metrics;
   std::vector<double> tick_us;
   tick_us.reserve(static_cast<std::size_t>(until / link.timeStep()) + 16);

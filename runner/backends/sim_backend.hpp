@@ -131,8 +131,9 @@ class SimBackend final : public TickBackend {
 // `steps` steps per seed, at the control rate. It is a StepBackend to the
 // runner (one log row per completed step); inside, it is the tick loop
 //   read(sensors); controller.update(sensors); write(command); advance().
-// A seed ends at `steps` steps or a fall (base below 0.6 m or tilted past
-// 0.5 rad, control::FallDetector on ground truth).
+// A seed ends at `steps` steps or a fall (controller.fall, by default the
+// base below 0.6 m or tilted past 0.5 rad; control::FallDetector on ground
+// truth).
 class SimStepBackend final : public StepBackend {
  public:
   // The controller, estimator and simulator come from the robot file

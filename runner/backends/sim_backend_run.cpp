@@ -182,7 +182,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   if (e.sim.terrain_aware && sp.sim.terrain) controller.setGroundMap(&ground_map.emplace(*sp.sim.terrain));
   backend.place(model, controller.startConfiguration());
   SensorData sensors = backend.makeSensorData();
-  control::FallDetector fall;
+  control::FallDetector fall(s.controller.fall);
   control::StepMetrics metrics;
   const double until = release + kStepTimeBound * e.steps;
   SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);

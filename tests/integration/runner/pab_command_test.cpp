@@ -420,6 +420,25 @@ TEST_F(PabCommand, ARunThatFallsBeforeItsFirstStepHasNoDataAndPassesNoClaim) {
   EXPECT_EQ(compared.code, 0) << compared.err;
 }
 
+// The fall bounds are the robot's: a bound above the start-up's 0.81 m base
+// counts a fall on the first tick, the default none before the release, and
+// the tilt bound likewise.
+TEST_F(PabCommand, FallBoundsComeFromTheRobotFile) {
+  write("high.yaml", "extends: mercury\ncontroller:\n  fall: {min_base_height: 0.95}\n");
+  write("stiff.yaml", "extends: mercury\ncontroller:\n  fall: {max_tilt: 0.001}\n");
+  const std::string run = " --set steps=3 --set sim.skip_steps=0 --no-figures -q --out ";
+  ASSERT_LE(pab("run mercury-oracle" + run + "default").code, 1);
+  ASSERT_LE(pab("run mercury-oracle --set robot=high.yaml" + run + "high").code, 1);
+  ASSERT_LE(pab("run mercury-oracle --set robot=stiff.yaml" + run + "stiff").code, 1);
+  const auto metric = [&](const char* dir, const char* name) {
+    return nlohmann::json::parse(readFile(dir_ / dir / "summary.json"))["metrics"][name];
+  };
+  EXPECT_EQ(metric("default", "min_steps_completed"), 3.0);
+  EXPECT_EQ(metric("high", "first_fall_step"), 0.0);
+  EXPECT_LT(metric("high", "first_fall_time").get<double>(), 0.01);  // s: the first tick
+  EXPECT_EQ(metric("stiff", "first_fall_step"), 0.0);  // a start-up tilt of 1 mrad
+}
+
 // The closed loop's Fig. 7(b) statistic, recomputed from log.csv: the true
 // lateral velocity at the switches after sim.skip_steps, the largest of every
 // four consecutive ones, their lower median; and the maximum beside it.
