@@ -18,9 +18,14 @@ namespace pab::runner {
 
 struct Experiment;
 
-// s, generous upper bound of one step (facts' script: 0.40 s): a run of N
-// steps ends by release_time + N * this at the latest.
-inline constexpr double kStepTimeBound = 0.5;
+// s, the time a run of `steps` steps may take after the release: twice the
+// nominal step period of the walking timing (Mercury: 0.41 s) per step. The
+// state machine is time-scripted, so only a stalled run reaches it.
+inline double runTimeBound(const control::WalkParams& walk, int steps) {
+  const double period = walk.double_support_duration + walk.liftoff_transition_duration + walk.swing_duration +
+                        walk.touchdown_transition_duration;
+  return 2.0 * period * steps;
+}
 
 struct ClosedLoopSetup {
   LoadedRobot robot;

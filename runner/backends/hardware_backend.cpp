@@ -94,7 +94,7 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
   HardwareLink& link = s.link;
   control::WalkingController& controller = s.controller;
   const double release = s.setup.controller.state_machine.startup.release_time;
-  const double until = release + kStepTimeBound * e.steps;
+  const double until = release + runTimeBound(s.setup.controller.state_machine.walk, e.steps);
 
   SensorData sensors = link.makeSensorData();
   control::FallDetector fall(s.setup.controller.fall);

@@ -184,7 +184,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   SensorData sensors = backend.makeSensorData();
   control::FallDetector fall(s.controller.fall);
   control::StepMetrics metrics;
-  const double until = release + kStepTimeBound * e.steps;
+  const double until = release + runTimeBound(s.controller.state_machine.walk, e.steps);
   SeedStats stats(static_cast<std::size_t>((until - release) / s.sim.sim.world.time_step) + 1);
   const bool traced = trace_ != nullptr && k < e.log.seeds;
   CommandedFeet commanded_feet(model, s.controller.biped);
@@ -239,6 +239,9 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.steps = static_cast<double>(controller.phase().steps);
   n.survived = !fall.status().fallen && n.steps >= e.steps ? 1.0 : 0.0;
   n.fallen = fall.status().fallen ? 1.0 : 0.0;
+  if (!fall.status().fallen && n.steps < e.steps && !control.stopRequested())
+    std::fprintf(stderr, "pab: seed %llu stopped at the run's time limit, %.2f s after the release (twice the nominal step period per step), with %.0f of %d steps\n",
+                 static_cast<unsigned long long>(sp.sim.seed), until - release, n.steps, e.steps);
   if (fall.status().fallen) {
     n.fall_time = fall.status().time;
     n.fall_step = static_cast<double>(fall.status().step);
