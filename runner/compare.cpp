@@ -11,6 +11,19 @@ namespace pab::runner {
 
 namespace fs = std::filesystem;
 
+std::vector<std::string> runLabels(const std::vector<RunSummary>& runs) {
+  std::vector<std::string> labels;
+  for (const auto& run : runs) {
+    const bool shared = std::count_if(runs.begin(), runs.end(), [&](const RunSummary& other) {
+                          return other.experiment == run.experiment;
+                        }) > 1;
+    fs::path dir = run.directory;
+    if (dir.filename().empty()) dir = dir.parent_path();  // given as "points/01/"
+    labels.push_back(shared ? run.experiment + " (" + dir.filename().string() + ")" : run.experiment);
+  }
+  return labels;
+}
+
 std::string compareTable(const std::vector<RunSummary>& runs) {
   std::vector<std::string> metrics;
   for (const auto& run : runs)
@@ -19,7 +32,7 @@ std::string compareTable(const std::vector<RunSummary>& runs) {
 
   std::vector<std::vector<std::string>> cells;
   std::vector<std::string> header{"metric"};
-  for (const auto& run : runs) header.push_back(run.experiment);
+  for (const auto& label : runLabels(runs)) header.push_back(label);
   cells.push_back(header);
   for (const auto& name : metrics) {
     std::vector<std::string> row{name};
@@ -45,7 +58,6 @@ CompareResult compareRuns(const CompareOptions& options) {
     if (!run_dir) (void)resolveExperiment(input);
   }
   CompareResult result;
-  std::vector<std::string> labels;
   for (std::size_t i = 0; i < options.inputs.size(); ++i) {
     fs::path dir = options.inputs[i];
     if (!is_run[i]) {
@@ -59,12 +71,12 @@ CompareResult compareRuns(const CompareOptions& options) {
       if (!options.quiet) std::fprintf(stderr, "ran %s: %s\n", options.inputs[i].c_str(), dir.c_str());
     }
     result.runs.push_back(readSummary(dir));
-    labels.push_back(result.runs.back().experiment);
   }
   result.table = compareTable(result.runs);
+  const std::vector<std::string> labels = runLabels(result.runs);
 
   std::string base = "compare";
-  for (const auto& label : labels) base += "-" + label;
+  for (const auto& run : result.runs) base += "-" + run.experiment;
   base += "-" + utcStamp(std::chrono::system_clock::now());
   const RunDirectory out = RunDirectory::createNamed(options.compare_root, base, options.out);
   result.directory = out.path();

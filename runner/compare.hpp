@@ -28,6 +28,10 @@ struct CompareResult {
 // Metric rows x run columns, Markdown, numbers to 6 significant digits.
 std::string compareTable(const std::vector<RunSummary>& runs);
 
+// Each run's column label: its experiment's name, and where two runs share
+// one (two points of a sweep, two seeds), the name with its directory's.
+std::vector<std::string> runLabels(const std::vector<RunSummary>& runs);
+
 CompareResult compareRuns(const CompareOptions& options);
 
 }  // namespace pab::runner

@@ -162,7 +162,20 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
   out.config.planner = out.robot.config.planner;
   out.config.lip.step_period = out.robot.config.timing.swing;
 
-  for (const auto& layer : layers) config::readYaml(layer.node, layer.label, out.config, &out.origins);
+  for (const auto& layer : layers) {
+    try {
+      config::readYaml(layer.node, layer.label, out.config, &out.origins);
+    } catch (const InputError& e) {
+      // The experiment's keys only: say where the robot file's go (unless
+      // the key is a near miss of an experiment key, which the error names).
+      if (!layer.label.starts_with("--set") || !e.reason().starts_with("unknown key") ||
+          e.reason().find("did you mean") != std::string::npos)
+        throw;
+      throw InputError(e.where(), e.reason() + " (an experiment key is expected here, `pab schema`; a robot-file "
+                                               "key, `pab schema robot`, goes in a robot file that `extends` the "
+                                               "robot, run with --set robot=FILE, or in `pab sweep --vary-robot`)");
+    }
+  }
   out.config.robot = robot_in_force;
 
   const SourceLocation top{layers.empty() ? name : layers.back().label, 1, 1};
@@ -224,6 +237,13 @@ std::string showExperiment(const ResolvedExperiment& experiment) {
   for (const auto& source : experiment.chain) out += "\n#   " + source;
   out += "\n# robot defaults: " + experiment.robot.source + "\n";
   return out + config::toYaml(experiment.config);
+}
+
+std::string showRobot(const ResolvedExperiment& experiment) {
+  const LoadedRobot& robot = experiment.robot;
+  return "# robot " + robot.config.name + ", fully resolved from: " + robot.source + "\n# its URDF: " +
+         robot.urdf_path + "\n# (for reading: a robot of your own `extends` it rather than copying this)\n" +
+         config::toYaml(robot.config);
 }
 
 std::string experimentSchemaMarkdown() { return config::schemaMarkdown(config::schemaOf(Experiment{})); }

@@ -46,6 +46,12 @@ std::vector<ExperimentListing> embeddedExperiments();
 // `extends`. Loading it again yields the same configuration.
 std::string showExperiment(const ResolvedExperiment& experiment);
 
+// The experiment's robot file, fully resolved (its `extends` applied): every
+// key with its unit comment. For reading and the run directory's record: its
+// `urdf` is relative to the robot's own file (named in the header), so a
+// robot of your own `extends` the robot instead of copying this.
+std::string showRobot(const ResolvedExperiment& experiment);
+
 // The schema tables of experiments/README.md, generated from the field lists
 // (`pab schema` prints them; a test keeps the README in step).
 std::string experimentSchemaMarkdown();

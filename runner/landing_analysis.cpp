@@ -69,8 +69,10 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, 
     samples.push_back(s);
   }
   if (samples.empty())
-    throw InputError({trace_source, 0, 0}, "no traced swing after the first " + std::to_string(o.skip_steps) +
-                                               " steps (run with log.trace_every > 0 and log.trace_dynamics: true)");
+    throw InputError({trace_source, 0, 0},
+                     "no step to analyse: log.csv has " + std::to_string(log.rows.size()) +
+                         " steps, and a step counts after the first " + std::to_string(o.skip_steps) +
+                         " (--skip) when the step before it gives its stance foot and trace.csv holds its swing");
 
   LandingAnalysis out;
   out.steps = static_cast<int>(samples.size());

@@ -82,11 +82,13 @@ RunDirectory RunDirectory::create(const fs::path& root, std::string_view name, s
 RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& base,
                                        const std::optional<fs::path>& out) {
   if (out) {
-    if (out->has_parent_path()) fs::create_directories(out->parent_path());
-    if (!claim(*out))
+    // "runs/a/" names the directory runs/a: its parent is runs, not runs/a.
+    const fs::path dir = out->filename().empty() ? out->parent_path() : *out;
+    if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
+    if (!claim(dir))
       throw InputError({out->string(), 0, 0},
                        "output directory exists; runs are never overwritten (choose another --out)");
-    return RunDirectory(*out);
+    return RunDirectory(dir);
   }
   fs::create_directories(root);
   for (int suffix = 1;; ++suffix) {

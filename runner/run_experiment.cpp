@@ -115,6 +115,7 @@ RunResult runExperiment(const RunOptions& options) {
   const RunDirectory dir = RunDirectory::create(options.root, experiment.name, experiment.config.seed,
                                                 record.start, options.out);
   dir.writeAtomic("experiment.yaml", showExperiment(experiment));
+  dir.writeAtomic("robot.yaml", showRobot(experiment));  // the record: what the run's robot was
   dir.writeRecord(record);
 
   RunResult result;

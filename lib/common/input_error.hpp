@@ -27,7 +27,8 @@ class InputError : public std::runtime_error {
   std::string reason_;
 };
 
-// "file:line:column: reason", dropping the parts that are unknown.
+// "file:line:column: reason", dropping the parts that are unknown (and the
+// line and column of a command-line option, "--set k=v: reason").
 std::string formatInputError(const SourceLocation& where, const std::string& reason);
 
 }  // namespace pab

@@ -133,12 +133,15 @@ void checkRobotController(const LoadedRobot& robot) {
   for (std::size_t s = 0; s < 2; ++s) {
     const control::LegDefinition& leg = c.biped.legs[s];
     const std::string key = std::string("controller.") + side[s] + "_leg";
-    const SourceLocation leg_at = robot.origins.contains(key + ".joints") ? robot.where(key + ".joints")
-                                                                          : robot.where("actuated_joints");
+    const bool leg_here = robot.origins.contains(key + ".joints");
+    const SourceLocation leg_at = leg_here ? robot.where(key + ".joints") : robot.where("actuated_joints");
+    // Not set in this file: the leg is the parent robot's (or the default),
+    // which a new URDF's joint names need not match.
+    const std::string inherited = leg_here ? "" : " (" + key + ".joints is not set in this file: it comes from the robot it extends, or the default; set it here)";
     for (const std::string& joint : leg.joints)
       if (std::find(joints.begin(), joints.end(), joint) == joints.end())
         throw InputError(leg_at, "the controller's " + std::string(side[s]) + " leg drives joint '" + joint +
-                                     "', which actuated_joints does not list");
+                                     "', which actuated_joints does not list" + inherited);
     for (const std::string* named : {&leg.abduction_joint, &leg.hip_joint})
       if (std::find(leg.joints.begin(), leg.joints.end(), *named) == leg.joints.end())
         throw InputError(robot.where(key + (named == &leg.abduction_joint ? ".abduction" : ".hip")),

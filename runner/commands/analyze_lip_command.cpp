@@ -34,6 +34,9 @@ void runLip(const LipOptions& o) {
   const fs::path given(o.run);
   if (!fs::exists(given)) throw InputError({o.run, 0, 0}, "no such run directory or trace file");
   const fs::path trace_path = fs::is_directory(given) ? given / "trace.csv" : given;
+  if (!fs::exists(trace_path))
+    throw InputError({trace_path.string(), 0, 0},
+                     "not found: run the experiment with log.trace_every > 0 and log.trace_dynamics: true");
   const fs::path experiment_path = trace_path.parent_path() / "experiment.yaml";
   pab::runner::LipResidualOptions options;
   options.axis = o.axis[0];

@@ -1,5 +1,6 @@
-// `pab show NAME|FILE [--set key=value]...`: the fully resolved experiment,
-// which `pab run` accepts as a file and resolves to the same configuration.
+// `pab show NAME|FILE [--set key=value]... [--robot]`: the fully resolved
+// experiment, which `pab run` accepts as a file and resolves to the same
+// configuration; with --robot, its robot file resolved likewise.
 #include <iostream>
 
 #include "command_registry.hpp"
@@ -10,6 +11,7 @@ namespace {
 struct ShowArgs {
   std::string experiment;
   std::vector<std::string> overrides;
+  bool robot = false;
 };
 
 void addShowCommand(CLI::App& app) {
@@ -18,9 +20,12 @@ void addShowCommand(CLI::App& app) {
   cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
   cmd->add_option("--set", args->overrides, "override a key, e.g. --set planner.kappa=[0.1,0.1]")
       ->type_name("KEY=VALUE")->allow_extra_args(false);
+  cmd->add_flag("--robot", args->robot,
+                "print the experiment's robot file instead, fully resolved (extends applied; --set robot=NAME|FILE "
+                "picks another)");
   cmd->callback([args] {
     const auto resolved = pab::runner::resolveExperiment(args->experiment, args->overrides);
-    std::cout << pab::runner::showExperiment(resolved);
+    std::cout << (args->robot ? pab::runner::showRobot(resolved) : pab::runner::showExperiment(resolved));
   });
 }
 

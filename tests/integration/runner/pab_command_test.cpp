@@ -75,6 +75,18 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("planner.kappa: expected a sequence of 2 numbers"), std::string::npos) << r.err;
   EXPECT_TRUE(nothingWritten());
+  // A --set is located at the option itself, without a file's line and column.
+  const auto short_run = pab("run mercury-oracle --set steps=2 --out out");
+  EXPECT_EQ(short_run.code, 2);
+  EXPECT_NE(short_run.err.find("pab: --set steps=2: sim.skip_steps = 10 leaves none"), std::string::npos)
+      << short_run.err;
+  // A robot-file key given to --set says where robot keys go.
+  const auto robot_key = pab("run mercury-oracle --set timing.swing=0.3 --out out");
+  EXPECT_EQ(robot_key.code, 2);
+  EXPECT_NE(robot_key.err.find("unknown key 'timing'"), std::string::npos) << robot_key.err;
+  EXPECT_NE(robot_key.err.find("`pab schema robot`, goes in a robot file that `extends` the robot"),
+            std::string::npos) << robot_key.err;
+  EXPECT_TRUE(nothingWritten());
 }
 
 TEST_F(PabCommand, ShowOutputRunsAsAFileAndShowsTheSame) {
@@ -108,6 +120,22 @@ TEST_F(PabCommand, RunFromAnEmptyDirectoryWritesTheRunDirectory) {
   const std::string log = readFile(run / "log.csv");
   EXPECT_TRUE(log.starts_with("seed,step,time [s],x [m],xdot [m/s],y [m]"));
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1 + 1000);  // header + seed 1's steps
+  // The robot is recorded beside the experiment: `pab show --robot`'s text.
+  const auto robot = pab("show lip-case2 --robot");
+  ASSERT_EQ(robot.code, 0) << robot.err;
+  EXPECT_EQ(readFile(run / "robot.yaml"), robot.out);
+}
+
+// `pab show --robot`: a variant's robot file with its `extends` applied, its
+// own keys and the parent's.
+TEST_F(PabCommand, ShowRobotResolvesTheRobotFilesExtends) {
+  const auto r = pab("show mercury-oracle --set robot=mercury-alip --robot");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("# robot mercury-alip, fully resolved from: robots/mercury-alip/robot.yaml"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("planner_state: alip"), std::string::npos);   // the variant's key
+  EXPECT_NE(r.out.find("landing_offset_y: 0.13"), std::string::npos);  // mercury's
+  EXPECT_EQ(r.out.find("\nextends:"), std::string::npos);  // applied, not named
 }
 
 TEST_F(PabCommand, SameSeedGivesIdenticalBytesAndNoOverwrite) {
@@ -301,6 +329,12 @@ TEST_F(PabCommand, AnalyzeLandingSplitsTheLandingsOfATracedRun) {
   const auto untraced = pab("analyze landing untraced");
   EXPECT_EQ(untraced.code, 2);
   EXPECT_NE(untraced.err.find("log.trace_dynamics"), std::string::npos) << untraced.err;
+  const auto lip_untraced = pab("analyze lip untraced");  // no trace.csv: the same hint
+  EXPECT_EQ(lip_untraced.code, 2);
+  EXPECT_NE(lip_untraced.err.find("log.trace_every > 0"), std::string::npos) << lip_untraced.err;
+  const auto skipped_all = pab("analyze landing traced --skip 25");  // traced, but no step left
+  EXPECT_EQ(skipped_all.code, 2);
+  EXPECT_NE(skipped_all.err.find("log.csv has 20 steps"), std::string::npos) << skipped_all.err;
   EXPECT_EQ(pab("analyze landing traced --edges 0.2,0.1").code, 2);
   EXPECT_EQ(pab("analyze landing nowhere").code, 2);
 }
@@ -375,6 +409,13 @@ TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
   for (const auto& e : fs::directory_iterator(dir_ / "results" / "runs")) run = e.path();
   const auto again = pab("compare '" + run.string() + "' --quiet --no-figures");
   EXPECT_EQ(again.code, 0) << again.err;
+  // Two runs of one experiment: each column names its directory too (an
+  // --out with a trailing slash names the directory itself).
+  ASSERT_EQ(pab("run lip-case2 --seed 3 --quiet --no-figures --out s3").code, 0);
+  ASSERT_EQ(pab("run lip-case2 --seed 4 --quiet --no-figures --out s4/").code, 0);
+  const auto same = pab("compare s3 s4/ --quiet --no-figures");
+  EXPECT_EQ(same.code, 0) << same.err;
+  EXPECT_NE(same.out.find("| lip-case2 (s3) | lip-case2 (s4) |"), std::string::npos) << same.out;
 }
 
 }  // namespace

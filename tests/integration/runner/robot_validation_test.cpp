@@ -267,6 +267,15 @@ TEST_F(RobotValidation, ControllerLegJointNotActuated) {
   expectRefused(r, "bot/robot.yaml:7:13", {"right leg drives joint 'r_kne'", "actuated_joints does not list"});
 }
 
+// A URDF with other joint names under the default legs: the message says the
+// leg is not this file's.
+TEST_F(RobotValidation, ControllerLegNotSetHereSaysItIsInherited) {
+  const std::string robot = replaced(kRobot, "r_knee,", "r_knee_pitch,");
+  const auto r = run(robot, replaced(urdf_, "\"r_knee\"", "\"r_knee_pitch\""));
+  expectRefused(r, "bot/robot.yaml:3:18", {"right leg drives joint 'r_knee'",
+                                         "controller.right_leg.joints is not set in this file"});
+}
+
 TEST_F(RobotValidation, ControllerEq31JointOutsideItsLeg) {
   const auto r = run(std::string(kRobot) + "controller:\n  left_leg:\n    hip: r_hip\n", urdf_);
   expectRefused(r, "bot/robot.yaml:7:10", {"Eq. 31 joint 'r_hip'", "left leg"});

@@ -22,6 +22,11 @@ TEST(RunDirectory, NamesAreUniqueAndNeverReused) {
   // --out onto an existing directory is refused, and leaves it untouched.
   EXPECT_THROW(RunDirectory::create(tmp.path(), "x", 1, t, a.path()), pab::InputError);
   EXPECT_EQ(pab::test::readFile(a.path() / "summary.json"), "{}\n");
+  // A trailing separator names the same directory (not a directory inside it).
+  const auto c = RunDirectory::create(tmp.path(), "x", 1, t, tmp.path() / "deep" / "c" / "");
+  EXPECT_EQ(c.path(), tmp.path() / "deep" / "c");
+  EXPECT_TRUE(fs::is_directory(tmp.path() / "deep" / "c"));
+  EXPECT_THROW(RunDirectory::create(tmp.path(), "x", 1, t, tmp.path() / "deep" / "c" / ""), pab::InputError);
 }
 
 TEST(RunDirectory, AtomicWriteLeavesNoTemporaryAndReplacesWhole) {
