@@ -1,5 +1,6 @@
 #include "run_experiment.hpp"
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "config/value_codec.hpp"
 #include "experiment_loader.hpp"
 #include "figures.hpp"
+#include "markdown_table.hpp"
 #include "progress.hpp"
 
 namespace pab::runner {
@@ -95,6 +97,25 @@ nlohmann::ordered_json summaryJson(const ResolvedExperiment& e, const Metrics& m
 }
 
 }  // namespace
+
+std::string outcomeLine(const Metrics& metrics) {
+  const double* seeds = metrics.find("seeds_run");
+  const double* rate = metrics.find("survival_rate");
+  if (!seeds || !rate || !(*seeds > 0.0) || std::isnan(*rate)) return {};
+  const long total = std::lround(*seeds), completed = std::lround(*rate * *seeds);
+  if (completed == total) return "outcome: every seed (" + std::to_string(total) + ") completed its steps";
+  std::string line = "outcome: " + std::to_string(total - completed) + " of " + std::to_string(total) +
+                     " seeds did not complete their steps";
+  const double* low = metrics.find("min_fall_step");
+  const double* high = metrics.find("max_fall_step");
+  if (low && high && *low >= 0.0) {
+    line += *low == *high ? ", falling at step " + metricText(*low)
+                          : ", falling at steps " + metricText(*low) + "-" + metricText(*high);
+    const double* time = metrics.find("first_fall_time");
+    if (total == 1 && time && *time >= 0.0) line += " (t = " + metricText(*time) + " s)";
+  }
+  return line;
+}
 
 RunResult runExperiment(const RunOptions& options) {
   // Everything that can be wrong with the input fails here, before any file exists.

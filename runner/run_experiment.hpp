@@ -48,6 +48,12 @@ struct RunResult {
 
 RunResult runExperiment(const RunOptions& options);
 
+// One line for the terminal on how the seeds ended, from the metrics
+// (seeds_run, survival_rate and, backend sim, the fall steps): "outcome: 1 of
+// 1 seeds did not complete their steps, falling at step 4 (t = 5.41 s)".
+// Empty when the metrics do not say.
+std::string outcomeLine(const Metrics& metrics);
+
 // Set by the SIGINT handler that runExperiment installs while it runs.
 std::atomic<bool>& interruptFlag();
 

@@ -52,6 +52,9 @@ void addRunCommand(CLI::App& app) {
       for (const auto& v : result.verdicts)
         std::printf("  %-4s %s: %s %s %.6g (is %s)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
                     v.metric.c_str(), v.relation.c_str(), v.limit, metricText(v.value).c_str());
+      // The outcome in words: a run without expectations exits 0 however it ends.
+      if (const std::string outcome = pab::runner::outcomeLine(result.metrics); !outcome.empty())
+        std::printf("%s\n", outcome.c_str());
       std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),
                   result.directory.c_str());
     }
