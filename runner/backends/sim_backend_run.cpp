@@ -210,8 +210,13 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
     backend.advance();
     const sim::GroundTruth& truth = backend.simTruth();
     if (controller.stepCompleted()) {
-      stats.stepCompleted();
       const control::StepRecord& r = controller.lastStep();
+      // As StepSummary's within-reach landing errors: the first planned step
+      // past the outer limits after sim.skip_steps ends the walking within reach.
+      if (static_cast<int>(metrics.samples().size()) >= e.sim.skip_steps && r.planned &&
+          (r.beyond_reach[0] || r.beyond_reach[1]))
+        stats.reachLost();
+      stats.stepCompleted();
       metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
                   truth.v.head<2>());
       const control::StepSample& m = metrics.samples().back();
@@ -248,7 +253,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   }
   n.peak_ydot = stats.peakLateralVelocity();
   n.max_estimation = stats.maxLateralEstimationError();
-  n.observation_nominal = stats.observationErrorQuantile(kNominalQuantile);
+  n.observation_nominal = stats.observationErrorQuantileWithinReach(kNominalQuantile);
   n.observation_high = stats.observationErrorQuantile(kHighQuantile);
   n.observation_max = stats.maxObservationError();
   n.median_landing = summary.median_landing_error;
@@ -395,16 +400,20 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // The paper's analysis fed with what this run measured (Sec. VI: "with a
   // state observation error of 2 mm and nominal foot landing locations of
   // 0.015 m, our uncertainty analysis predicts a stable walking behavior"):
-  // nominal = median over the walking ticks / steps (sim_seed_stats.hpp; the
-  // landing median is StepMetrics' own), worst seed; the ball fed with the
-  // 90th percentiles is reported beside it.
+  // nominal = median over the walking ticks / steps within reach, i.e. before
+  // the first step planned beyond the leg's reach (sim_seed_stats.hpp; the
+  // landing median is StepMetrics' within-reach one), worst seed. A run that
+  // falls is judged by how it walked, not by its fall: fed with the fall's
+  // errors the ball would leave the feasible set whatever the walking was.
+  // The ball fed with the 90th percentiles (over the whole run) is reported
+  // beside it.
   m.set("nominal_observation_error", nominal_observation);
   m.set("p90_observation_error", high_observation);
   m.set("max_observation_error", max_observation);
-  m.set("nominal_landing_error", worst_median);  // the worst seed's median
+  m.set("nominal_landing_error", worst_median_within_reach);  // the worst seed's median
   m.set("p90_landing_error", high_landing);
   const planner::UncertaintyAnalysis analysis = planner::analyzeUncertainty(uncertaintyParams(e));
-  setBallMetrics(m, analysis, {nominal_observation, worst_median});
+  setBallMetrics(m, analysis, {nominal_observation, worst_median_within_reach});
   m.set("analysis_p90_ball_radius", planner::ballBounds(analysis, {high_observation, high_landing}).radius);
   // And with the largest errors of the run (max over the walking ticks and
   // the steps after sim.skip_steps): the worst case Eq. 30 is a bound for.

@@ -7,9 +7,13 @@
 //    delta of Eq. 19, as nominal (median), 90th percentile and maximum.
 // A tick counts only once the step it belongs to completes: the motion of a
 // fall (after the last touch-down) is not the walking the claims describe.
+// The nominal observation error is also kept over the ticks before the first
+// step planned beyond the leg's reach (reachLost()): from there on the robot
+// chases a foothold it cannot reach, which is its fall, not its walking.
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "common/no_data.hpp"
@@ -48,6 +52,11 @@ class SeedStats {
     pending_estimation_error_ = std::max(pending_estimation_error_, std::abs(est_y - y));
     pending_observation_.push_back(std::hypot(est_y - y, est_ydot - ydot));
   }
+  // The step completing now was planned beyond reach: the ticks counted so
+  // far are the walking within reach. Only the first call counts.
+  void reachLost() {
+    if (!within_reach_ticks_) within_reach_ticks_ = observation_.size();
+  }
   // A step completed: the ticks since the last one count.
   void stepCompleted() {
     peak_velocity_ = std::max(peak_velocity_, pending_peak_velocity_);
@@ -61,6 +70,12 @@ class SeedStats {
   double peakLateralVelocity() const { return observation_.empty() ? kNoData : peak_velocity_; }  // [m/s]
   double maxLateralEstimationError() const { return observation_.empty() ? kNoData : estimation_error_; }  // [m]
   double observationErrorQuantile(double q) const { return quantile(observation_, q); }
+  // The same over the ticks before the first step beyond reach (all of them
+  // when none was).
+  double observationErrorQuantileWithinReach(double q) const {
+    if (!within_reach_ticks_) return quantile(observation_, q);
+    return quantile({observation_.begin(), observation_.begin() + static_cast<std::ptrdiff_t>(*within_reach_ticks_)}, q);
+  }
   double maxObservationError() const {
     return observation_.empty() ? kNoData : *std::max_element(observation_.begin(), observation_.end());
   }
@@ -69,6 +84,7 @@ class SeedStats {
   double peak_velocity_ = 0.0, estimation_error_ = 0.0;
   double pending_peak_velocity_ = 0.0, pending_estimation_error_ = 0.0;
   std::vector<double> pending_observation_, observation_;
+  std::optional<std::size_t> within_reach_ticks_;
 };
 
 }  // namespace pab::runner

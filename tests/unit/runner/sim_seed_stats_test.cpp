@@ -45,6 +45,24 @@ TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
   EXPECT_NEAR(s.observationErrorQuantile(0.5), 0.01, 1e-15);
 }
 
+TEST(SimSeedStats, WithinReachKeepsTheTicksBeforeTheFirstStepBeyondReach) {
+  SeedStats s(16);
+  s.tick(0.0, 0.0, 0.01, 0.0);  // step 1: error 0.01
+  s.stepCompleted();
+  s.tick(0.0, 0.0, 0.03, 0.0);  // step 2: error 0.03
+  s.stepCompleted();
+  EXPECT_NEAR(s.observationErrorQuantileWithinReach(1.0), 0.03, 1e-15);  // none beyond reach yet: all
+  s.tick(0.0, 0.0, 0.5, 0.0);   // step 3, planned beyond reach: chasing
+  s.reachLost();
+  s.stepCompleted();
+  s.tick(0.0, 0.0, 0.9, 0.0);   // step 4, beyond reach again: the first call counts
+  s.reachLost();
+  s.stepCompleted();
+  EXPECT_NEAR(s.observationErrorQuantileWithinReach(1.0), 0.03, 1e-15);
+  EXPECT_NEAR(s.observationErrorQuantileWithinReach(0.0), 0.01, 1e-15);
+  EXPECT_NEAR(s.observationErrorQuantile(1.0), 0.9, 1e-15);  // the whole run still has them
+}
+
 TEST(SimSeedStats, BeforeTheFirstCompletedStepEverythingIsNoData) {
   SeedStats s(16);
   s.tick(0.0, 2.0, 0.5, 0.0);  // fell before the first touch-down
