@@ -55,6 +55,19 @@ TEST(PaperReproduction, ClaimsHoldAndMatchTheCommittedReference) {
   for (const Json& c : fresh["claims"]) {
     if (c.contains("limit") || c.contains("band")) {  // asserted claims; "deviation" rows have neither
       EXPECT_EQ(c["verdict"], "pass") << c["claim"] << ": " << c["value"];
+      // The verdict again, from the value and its bound, not from pab's grading.
+      ASSERT_TRUE(c["value"].is_number()) << c["claim"] << ": an asserted claim without a value";
+      const double v = c["value"].get<double>();
+      if (c.contains("band")) {
+        EXPECT_GE(v, c["band"][0].get<double>()) << c["claim"];
+        EXPECT_LE(v, c["band"][1].get<double>()) << c["claim"];
+      } else {
+        const std::string relation = c["relation"].get<std::string>();
+        const double limit = c["limit"].get<double>();
+        ASSERT_TRUE(relation == "<=" || relation == ">=" || relation == "==") << relation;
+        EXPECT_TRUE(relation == "<=" ? v <= limit : relation == ">=" ? v >= limit : v == limit)
+            << c["claim"] << ": " << v << " " << relation << " " << limit;
+      }
     }
   }
 
@@ -72,6 +85,12 @@ TEST(PaperReproduction, ClaimsHoldAndMatchTheCommittedReference) {
     const Json& r = reference["claims"][i];
     ASSERT_EQ(f["claim"], r["claim"]);
     const std::string key = f["run"].get<std::string>() + ":" + f["key"].get<std::string>();
+    // The bounds are part of the claim: loosening one, or turning an asserted
+    // claim into a reported deviation, must show here too.
+    for (const char* field : {"run", "key", "paper", "relation", "limit", "band"})
+      EXPECT_EQ(f.contains(field) ? f[field] : Json(), r.contains(field) ? r[field] : Json())
+          << key << " (" << f["claim"] << "): " << field;
+    EXPECT_EQ(f["verdict"] == "deviation", r["verdict"] == "deviation") << key << " (" << f["claim"] << ")";
     if (f["value"].is_null() || r["value"].is_null()) {  // no data (summary.json writes NaN as null)
       EXPECT_EQ(f["value"], r["value"]) << key << " (" << f["claim"] << ")";
       continue;
