@@ -20,7 +20,9 @@ long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* ste
   ClosedLoop loop(params, mercurySimParams(), mode);
   long allocations = 0;
   const double until = params.state_machine.startup.release_time + 10 * 0.4;
-  while (loop.backend().simulator().time() < until && loop.controller().phase().steps < 10) {
+  control::FallDetector fall;  // steps are time-scripted: a fallen robot would still count them
+  while (loop.backend().simulator().time() < until && loop.controller().phase().steps < 10 &&
+         !fall.check(loop.backend().simTruth().q, loop.backend().simulator().time(), loop.controller().phase().steps)) {
     loop.backend().read(loop.sensors());
     const long before = allocationCount();
     const JointCommand& command = loop.controller().update(loop.sensors());
@@ -41,7 +43,8 @@ TEST(ClosedLoopAllocation, ControlTickDoesNotAllocate) {
     const long allocations = countTickAllocations(mode, &ticks, &steps, &plans);
     EXPECT_EQ(allocations, 0) << estimation::toString(mode);
     EXPECT_GT(ticks, 6000) << "the loop must cover the start-up and walking";
-    EXPECT_GE(plans, 2) << "at least two mid-swing plans were counted";
+    EXPECT_EQ(steps, 10) << estimation::toString(mode) << ": ten steps walked";
+    EXPECT_GE(plans, 9) << "a mid-swing plan per step (the release step's too)";
   }
 }
 
@@ -49,7 +52,8 @@ TEST(ClosedLoopAllocation, ControlTickDoesNotAllocate) {
 TEST(ClosedLoopAllocation, ControlTickWithTheAlipPlannerStateDoesNotAllocate) {
   long ticks = 0, steps = 0, plans = 0;
   EXPECT_EQ(countTickAllocations(estimation::EstimatorMode::Mocap, &ticks, &steps, &plans, control::PlannerState::Alip), 0);
-  EXPECT_GE(plans, 2);
+  EXPECT_EQ(steps, 10);
+  EXPECT_GE(plans, 9);
 }
 
 // The ablation's swing leg, re-solved under the body's tilt every swing tick.
@@ -58,7 +62,8 @@ TEST(ClosedLoopAllocation, ControlTickWithTheLegIkSwingAdjustmentDoesNotAllocate
   EXPECT_EQ(countTickAllocations(estimation::EstimatorMode::Mocap, &ticks, &steps, &plans, control::PlannerState::Base,
                                  control::SwingAdjustmentMode::LegIk),
             0);
-  EXPECT_GE(plans, 2);
+  EXPECT_EQ(steps, 10);
+  EXPECT_GE(plans, 9);
 }
 
 // The counter itself sees allocations (so a zero above means something).

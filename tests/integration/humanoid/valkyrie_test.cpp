@@ -57,6 +57,8 @@ TEST(ValkyrieActuatedAnkles, WalksTwentyStepsOnTheSameController) {
   control::FallDetector fall;
   std::vector<double> landing_errors;
   while (loop.controller.phase().steps < 20) {
+    // s: 20 steps take about 7 s after the release; a stall fails, not hangs.
+    ASSERT_LT(loop.time(), 30.0) << "stepping stalled at step " << loop.controller.phase().steps;
     loop.tick();
     const sim::GroundTruth& truth = loop.backend.simTruth();
     ASSERT_FALSE(fall.check(truth.q, loop.time(), loop.controller.phase().steps))

@@ -21,6 +21,10 @@ run(${WORK_DIR}/consumer-build/pab_consumer ${urdf})
 if(NOT last_output MATCHES "mass 20.2752 kg")
   message(FATAL_ERROR "consumer printed an unexpected mass: ${last_output}")
 endif()
+# min 1/2 x^2 - x subject to x >= 2: the bound is active, x = 2.
+if(NOT last_output MATCHES "qp x 2.000")
+  message(FATAL_ERROR "consumer's QP printed: ${last_output}")
+endif()
 
 run(${prefix}/bin/pab model ${urdf})
 if(NOT last_output MATCHES "20.2752")

@@ -88,6 +88,7 @@ TEST(WalkingStateMachine, WalkingPhaseDurationsAndAlternation) {
   WalkingStateMachine sm;
   const auto log = run(sm, 4.5 + 3 * 0.4 + 0.001, noContact);
   // From the release: DS 0.01, lift-off 0.03, swing 0.33, touch-down 0.03.
+  ASSERT_GE(log.size(), 3u + 12u) << "three start-up phases, then four per step";
   std::vector<Transition> walk(log.begin() + 3, log.end());
   const double durations[4] = {0.01, 0.03, 0.33, 0.03};
   const WalkPhase phases[4] = {WalkPhase::DoubleSupport, WalkPhase::LiftOffTransition, WalkPhase::Swing,
@@ -195,6 +196,8 @@ double cadence(const StateMachineParams& params, double contact_after) {
   }
   // Steady state: average over the last 20 steps.
   const std::size_t n = touchdowns.size();
+  EXPECT_GE(n, 21u) << "12 s of walking hold more than 20 steps";
+  if (n < 21) return 0.0;
   return 20.0 / (touchdowns[n - 1] - touchdowns[n - 21]);
 }
 

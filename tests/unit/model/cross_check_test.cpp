@@ -110,12 +110,15 @@ TEST_P(CrossCheck, JacobiansMatchFiniteDifferencesOfPositions) {
         const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv, i);
         forwardKinematics(model, data, moved(s.q, e, eps));
         const Eigen::Vector3d plus = pointPosition(data, f, offset);
+        const Eigen::Vector3d origin_plus = framePosition(data, f);
         const Eigen::Matrix3d Rplus = frameRotation(data, f);
         forwardKinematics(model, data, moved(s.q, e, -eps));
         const Eigen::Vector3d minus = pointPosition(data, f, offset);
+        const Eigen::Vector3d origin_minus = framePosition(data, f);
         const Eigen::Matrix3d Rminus = frameRotation(data, f);
         EXPECT_LE(((plus - minus) / (2 * eps) - J.col(i)).cwiseAbs().maxCoeff(), 1e-7);
-        EXPECT_LE(((plus - minus) / (2 * eps) - J.col(i)).cwiseAbs().maxCoeff(), 1e-7);
+        // Linear rows of the frame Jacobian: the frame origin's velocity.
+        EXPECT_LE(((origin_plus - origin_minus) / (2 * eps) - Jframe.col(i).head<3>()).cwiseAbs().maxCoeff(), 1e-7);
         // Angular rows: the world angular velocity is vee(dR/dt R^T).
         const Eigen::Matrix3d W = (Rplus - Rminus) / (2 * eps) * R0.transpose();
         const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));

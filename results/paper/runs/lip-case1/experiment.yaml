@@ -64,7 +64,7 @@ hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emu
 expect:  # what the run must show; `pab run` exits 1 if any fails
   min_steps: ~  # every seed completes at least this many steps
   min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
-  max_survival_rate: 0.5  # fraction of seeds that survive, at most (a case that must fail)
+  max_survival_rate: 0.05  # fraction of seeds that survive, at most (a case that must fail)
   max_lateral_velocity: ~  # [m/s] max |y velocity| at the switches of surviving steps, at most
   max_typical_window_lateral_velocity: ~  # [m/s] sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)
   max_lateral_position: ~  # [m] max |y| at the switches of surviving steps, at most
