@@ -217,11 +217,11 @@ TEST(GoldfarbIdnani, SparseProblemsWithStructuralZerosMeetKkt) {
     const int mi = gen.uniform_int(1, 40);
     const test::RandomQp qp = gen.feasible(n, me, mi, 0.3);
     const Result r = solve(solver, qp);
+    // Every problem is feasible by construction (x* meets every constraint)
+    // with a positive diagonal G, so it has a unique optimum: anything else
+    // fails, dependent equalities from the zeroed rows included.
     if (!r.optimal()) {
-      // Rows zeroed by the sparsity can make the equalities dependent and
-      // the constructed multipliers meaningless; those are skipped only if
-      // the enumeration agrees there is no optimum.
-      if (mi <= 10 && brute_force_optimum(qp)) ++failures;
+      if (++failures <= 10) ADD_FAILURE() << "trial " << trial << ": not optimal (status " << static_cast<int>(r.status) << ")";
       continue;
     }
     const double kkt = kkt_error(qp, *r.solution).worst();
