@@ -30,8 +30,12 @@ enum class SwingAdjustmentMode : std::uint8_t {
 struct SwingAdjustmentParams {
   bool enabled = true;        // the paper's case 2 uses it, case 1 does not
   SwingAdjustmentMode mode = SwingAdjustmentMode::Eq31;  // the paper's
-  double k_roll = -2.0;       // K_phi, rad of abduction per rad of roll [facts]
-  double k_pitch = -3.0;      // K_psi, rad of hip per rad of pitch [facts]
+  // Per radian of tilt. The facts' release gains, -2.0 and -3.0, acted on
+  // quaternion components (sin(angle / 2), half the angle for small tilts),
+  // so they are -1.0 and -1.5 per radian. (Robot files set their own;
+  // Mercury's pitch gain is -1.0: walking_controller_params.cpp.)
+  double k_roll = -1.0;       // K_phi, rad of abduction per rad of roll [facts: -2.0 per quaternion x]
+  double k_pitch = -1.5;      // K_psi, rad of hip per rad of pitch [facts: -3.0 per quaternion y]
 };
 
 // Roll (about world x) and pitch (about world y) of the body relative to its

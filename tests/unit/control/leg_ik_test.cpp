@@ -156,7 +156,8 @@ TEST(LegIk, HoldFootUnderTiltKeepsTheUprightFootPosition) {
 }
 
 // For a small roll the abduction change is -roll to first order, Eq. 31's
-// K_phi = -1 (swing_adjustment.hpp); the rest of the change is the height
+// K_phi = -1 per radian (the release's -2.0 on sin(roll / 2); robots/mercury);
+// the rest of the change is the height
 // the swing hip lost, which Eq. 31 leaves uncorrected.
 TEST(LegIk, HoldFootUnderTiltMatchesEq31ToFirstOrderInTheAbduction) {
   const model::Model& m = mercury();

@@ -7,9 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "control/swing_trajectory.hpp"
+#include "control/walking_controller_params.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace pab::control {
@@ -36,15 +39,30 @@ TEST(SwingAdjustment, TiltOfKnownRotations) {
   EXPECT_NEAR(roll.roll / q.x(), 2.0, 1e-3);
 }
 
+// The gains per radian: the facts' -2.0 / -3.0 on the release's quaternion
+// components (sin(angle / 2)) are, to first order, -1.0 / -1.5 on the angle;
+// Mercury runs -1.0 / -1.0 (its pitch gain the pure kinematic compensation,
+// walking_controller_params.cpp).
+TEST(SwingAdjustment, GainsPerRadianAreTheReleasesQuaternionGainsHalved) {
+  const double tilt = 0.03;  // rad
+  const double quaternion_part = std::sin(tilt / 2);
+  const SwingAdjustmentParams defaults;
+  EXPECT_NEAR(defaults.k_roll * tilt, -2.0 * quaternion_part, 1e-5);
+  EXPECT_NEAR(defaults.k_pitch * tilt, -3.0 * quaternion_part, 1e-5);
+  const SwingAdjustmentParams mercury = mercuryWalkingControllerParams().swing_adjustment;
+  EXPECT_EQ(mercury.k_roll, -1.0);
+  EXPECT_EQ(mercury.k_pitch, -1.0);
+}
+
 TEST(SwingAdjustment, MovesAbductionAndHipByExactlyTheGainTimesTheTilt) {
   SwingJointTrajectory traj(3);
   traj.plan(Eigen::Vector3d(0.05, -0.4, 0.6), Eigen::Vector3d(0.02, -0.75, 1.4), Eigen::Vector3d(-0.04, -0.1, 0.45),
             0.33);
   Eigen::VectorXd s(3), sd(3), sdd(3);
   traj.evaluate(0.25, s, sd, sdd);
-  const SwingAdjustmentParams params;  // K_phi = -2.0, K_psi = -3.0 [facts]
-  EXPECT_EQ(params.k_roll, -2.0);
-  EXPECT_EQ(params.k_pitch, -3.0);
+  SwingAdjustmentParams params;
+  params.k_roll = -2.0;
+  params.k_pitch = -3.0;
   const BodyTilt tilt{0.021, -0.013};
   Eigen::VectorXd q = s;
   applySwingAdjustment(params, tilt, /*abduction=*/0, /*hip=*/1, q);
