@@ -204,6 +204,83 @@ TEST_F(WbdcTest, SingleStanceAndTransitionMeetDynamicsContactsAndCone) {
 // by O(W/R): the normal forces sum to m g within 1e-6 N with R = 1e8 and
 // within 0.1 % with the facts' R = 100. Elsewhere, and in single stance on a
 // point foot, the robot must fall and only Newton's law holds.
+// Eq. 9's QP is solved to its optimum, not just to a feasible point: the
+// same QP rebuilt here from a second algorithm (A and b + g from RNEA, the
+// dynamically consistent inverse by explicit inverses, the PD law written
+// out) and solved as an equality-constrained least-norm problem by its KKT
+// system. Where that optimum lies strictly inside every friction pyramid and
+// force bound it is the optimum of the full QP, and the WBDC must return it.
+TEST_F(WbdcTest, ReturnsTheOptimumOfEq9AsTheKktSystemGivesIt) {
+  const WbdcParams params = mercury_params();
+  Wbdc wbdc(model_, params, 2);
+  model::Data data(model_);
+  const int nv = model_.nv;
+  int compared = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const Scenario s = moving(model_, seed % 3 == 0 ? right_stance() : double_stance(), seed);
+    const WbdcResult r = wbdc.step(input_of(s));
+    ASSERT_TRUE(r.ok()) << to_string(r.status);
+    const int nf = 3 * static_cast<int>(s.contacts.size());
+
+    const VectorXd h = model::rnea(model_, data, s.q, s.v, VectorXd::Zero(nv));
+    const VectorXd g0 = model::rnea(model_, data, s.q, VectorXd::Zero(nv), VectorXd::Zero(nv));
+    MatrixXd A(nv, nv);
+    for (int i = 0; i < nv; ++i)
+      A.col(i) = model::rnea(model_, data, s.q, VectorXd::Zero(nv), VectorXd::Unit(nv, i)) - g0;
+    model::forwardKinematics(model_, data, s.q, s.v);
+    MatrixXd Jc(nf, nv);
+    VectorXd Jcdot_v(nf);
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      MatrixXd J(3, nv);
+      model::pointJacobian(model_, data, s.contacts[c].frame, Eigen::Vector3d::Zero(), J);
+      Jc.middleRows(3 * static_cast<int>(c), 3) = J;
+      Jcdot_v.segment<3>(3 * static_cast<int>(c)) =
+          model::pointJdotV(model_, data, s.contacts[c].frame, Eigen::Vector3d::Zero());
+    }
+    VectorXd qdd_cmd = s.a_d;
+    for (int j = 0; j < model_.nj; ++j)
+      qdd_cmd[6 + j] += params.kd[j] * (s.v_d[6 + j] - s.v[6 + j]) + params.kp[j] * (s.q_d[7 + j] - s.q[7 + j]);
+    const MatrixXd Ainv = A.inverse();
+    const MatrixXd Jc_bar = Ainv * Jc.transpose() * (Jc * Ainv * Jc.transpose()).inverse();
+    const MatrixXd Nc = MatrixXd::Identity(nv, nv) - Jc_bar * Jc;
+    const VectorXd qdd0 = -Jc_bar * Jcdot_v + Nc * (qdd_cmd + Jc_bar * Jcdot_v);
+
+    // x = [F; rho]: minimise F' W F + rho' R rho subject to the floating
+    // base's rows of A (qdd0 + Nc rho) + b + g - Jc' F = 0.
+    const int n = nf + nv;
+    VectorXd weights(n);
+    for (int k = 0; k < nf; ++k) weights[k] = k % 3 == 2 ? params.normal_force_weight : params.tangential_force_weight;
+    weights.tail(nv).setConstant(params.relaxation_weight);
+    MatrixXd CE(6, n);
+    CE << -Jc.leftCols(6).transpose(), (A * Nc).topRows(6);
+    const VectorXd ce = -(A * qdd0 + h).head(6);
+    MatrixXd kkt = MatrixXd::Zero(n + 6, n + 6);
+    kkt.topLeftCorner(n, n) = (2.0 * weights).asDiagonal();
+    kkt.topRightCorner(n, 6) = CE.transpose();
+    kkt.bottomLeftCorner(6, n) = CE;
+    VectorXd rhs = VectorXd::Zero(n + 6);
+    rhs.tail(6) = ce;
+    const VectorXd x = kkt.fullPivLu().solve(rhs).head(n);
+    ASSERT_LT((CE * x - ce).lpNorm<Eigen::Infinity>(), 1e-8) << "seed " << seed;
+
+    // Strictly inside every pyramid face and bound: no inequality is active.
+    bool interior = true;
+    const double mu = params.friction_coefficient;
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      const Eigen::Vector3d f = x.segment<3>(3 * static_cast<int>(c));
+      interior = interior && f.z() > 1e-6 && std::abs(f.x()) < mu * f.z() - 1e-6 &&
+                 std::abs(f.y()) < mu * f.z() - 1e-6 && f.z() < s.contacts[c].max_normal_force - 1e-6;
+    }
+    if (!interior) continue;
+    ++compared;
+    const WbdcSolution& sol = *r.solution;
+    EXPECT_LT((sol.forces() - x.head(nf)).lpNorm<Eigen::Infinity>(), 1e-6) << "seed " << seed;  // N
+    EXPECT_LT((sol.rho() - x.tail(nv)).lpNorm<Eigen::Infinity>(), 1e-8) << "seed " << seed;
+    EXPECT_LT((sol.qdd() - (qdd0 + Nc * x.tail(nv))).lpNorm<Eigen::Infinity>(), 1e-8) << "seed " << seed;
+  }
+  EXPECT_GE(compared, 6) << "too few scenarios with the optimum inside the cone to compare";
+}
+
 TEST_F(WbdcTest, ForcesAtRestCarryTheWeight) {
   model::Data data(model_);
   const double mg = model_.mass * 9.81;
