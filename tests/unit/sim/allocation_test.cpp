@@ -1,45 +1,21 @@
-// Simulator::step allocates nothing after construction: neither C++ (global
-// operator new replaced here) nor ODE (its allocator hooks counted). The runs
+// Simulator::step allocates nothing after construction: neither C++ nor
+// Eigen nor ODE (support/allocation_counter.hpp counts operator new and the
+// whole malloc family, which Eigen's dynamic matrices and ODE's default
+// allocator go through). The runs
 // make and break contacts: Mercury with passive ankles and SEAs drops onto
 // the ground and tips over; so does Valkyrie (28 hinges, damped ankles, joint
 // torques, 8 contact points on its soles), whose larger world must fit the
 // step memory ODE reserves once (sim/ode_robot.cpp).
 
 #include <gtest/gtest.h>
+
 #include <ode/ode.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <functional>
-#include <new>
+#include <vector>
 
 #include "sim_test_support.hpp"
-
-namespace {
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_ode_calls{0};
-std::atomic<bool> g_counting{false};
-
-void* odeAlloc(dsizeint size) {
-  if (g_counting) ++g_ode_calls;
-  return std::malloc(size);
-}
-void* odeRealloc(void* ptr, dsizeint, dsizeint size) {
-  if (g_counting) ++g_ode_calls;
-  return std::realloc(ptr, size);
-}
-void odeFree(void* ptr, dsizeint) { std::free(ptr); }
-}  // namespace
-
-// Not inlined: GCC would otherwise see free() on what its builtin operator
-// new returned (-Wmismatched-new-delete) where this file builds vectors.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  if (g_counting) ++g_new_calls;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"  // operator new and the malloc family (Eigen's, ODE's)
 
 namespace pab::sim {
 namespace {
@@ -50,9 +26,6 @@ namespace {
 // come and go.
 void expectNoAllocationWhileLanding(const std::string& urdf, const SimParams& params, double base_height,
                                     const std::function<void(ActuatorCommand&)>& fill, int steps) {
-  dSetAllocHandler(odeAlloc);
-  dSetReallocHandler(odeRealloc);
-  dSetFreeHandler(odeFree);
   Simulator sim(urdf, params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
   q(3) = 1.0;
@@ -67,25 +40,21 @@ void expectNoAllocationWhileLanding(const std::string& urdf, const SimParams& pa
   data.resize(sim.jointCount(), sim.ledNames().size());
   sim.step(command);  // first step sizes ODE's working memory
 
-  g_new_calls = 0;
-  g_ode_calls = 0;
-  g_counting = true;
   int contacts_changed = 0;
+  long allocations = 0;
   bool was_closed = false;
   for (int i = 0; i < steps; ++i) {
+    const long before = pab::test::allocationCount();
     sim.step(command);
     sim.groundTruth(truth);
     sim.read(data);
+    allocations += pab::test::allocationCount() - before;
     const bool closed = sim.sensors().contact_switch.any();
     contacts_changed += closed != was_closed;
     was_closed = closed;
   }
-  g_counting = false;
   EXPECT_GT(contacts_changed, 0);  // the run did land
-  EXPECT_EQ(g_new_calls.load(), 0);
-  EXPECT_EQ(g_ode_calls.load(), 0);
-  std::printf("operator new: %ld, ODE allocations: %ld, switch changes %d\n", g_new_calls.load(),
-              g_ode_calls.load(), contacts_changed);
+  EXPECT_EQ(allocations, 0) << "over " << steps << " steps, " << contacts_changed << " contact switch changes";
 }
 
 // Mercury: soles 6 cm above the floor, some current on every motor.
@@ -128,6 +97,23 @@ TEST(Allocation, ValkyrieStepAllocatesNothingWhileLanding) {
   expectNoAllocationWhileLanding(
       PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf", valkyrieParams(), 1.171429 + 0.03,
       [](ActuatorCommand& c) { c.joint_torque.setConstant(5.0); }, 1000);
+}
+
+// The counter sees what the tests above count (so their zero means something):
+// an Eigen vector (malloc), a C++ allocation (operator new) and ODE's.
+TEST(Allocation, CounterSeesEigenOperatorNewAndOde) {
+  long before = pab::test::allocationCount();
+  Eigen::VectorXd v(64);
+  v.setZero();
+  EXPECT_GT(pab::test::allocationCount() - before, 0) << "Eigen";
+  before = pab::test::allocationCount();
+  auto* p = new std::vector<double>(64);
+  delete p;
+  EXPECT_GT(pab::test::allocationCount() - before, 0) << "operator new";
+  before = pab::test::allocationCount();
+  dWorldID world = dWorldCreate();
+  dWorldDestroy(world);
+  EXPECT_GT(pab::test::allocationCount() - before, 0) << "ODE";
 }
 
 }  // namespace
