@@ -208,7 +208,7 @@ TEST(Uncertainty, LipSteppingStaysBoundedWithSmallErrors) {
 TEST(Uncertainty, LipSteppingWithLargeErrors) {
   // Eq. 23 still bounds the unconstrained loop (the ball is just bigger), but
   // the adversarial errors then ask for steps beyond the 0.4 m limit; with the
-  // limit enforced, report what happens.
+  // limit enforced, the state leaves the feasible set.
   const UncertaintyAnalysis an = analyzeUncertainty(tableI(0.09));
   const LipRun free = runLip(an, kPaperErrorsBefore, ErrorPolicy::Adversarial, 1000,
                              std::nullopt, 11);
@@ -226,6 +226,15 @@ TEST(Uncertainty, LipSteppingWithLargeErrors) {
             << "0.03/0.045 random, 0.4 m limit: diverged " << random.diverged << ", max |x| "
             << random.max_state_norm << ", max step " << random.max_step << " m\n";
   EXPECT_GT(free.steps_over_limit, 0);  // the ball is not inside the feasible set
+  // With the steps clipped at the limit, the planner still asks for steps
+  // beyond it, and the state, adversarial or random, leaves the feasible set
+  // (the states from which every step is within reach): on the LIP, what
+  // case 1's fall is.
+  const double feasible = an.feasible.recursive_inscribed_radius;
+  EXPECT_GT(clipped.steps_over_limit, 0);
+  EXPECT_GT(random.steps_over_limit, 0);
+  EXPECT_GT(clipped.max_state_norm, feasible);
+  EXPECT_GT(random.max_state_norm, feasible);
 }
 
 }  // namespace
