@@ -70,22 +70,28 @@ TEST(ClosedLoopStepping, OracleWithoutSwingAdjustmentFalls) {
   const LoopResult r = runStepping(estimation::EstimatorMode::Oracle, 30, "oracle_no_adjustment.csv", false);
   report("oracle, no Eq. 31", r);
   EXPECT_TRUE(r.fall.fallen);
-  EXPECT_LT(r.steps, 30);
+  EXPECT_LE(r.fall.step, 15);  // within a few steps: case 1's band (3-15, paper: 6)
 }
 
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
 // robot fell after six steps this way (case 1, kinematic errors of 0.05-0.1 m
 // on the real robot). The simulated kinematics is cleaner (rigid links, no
-// backlash): measured 50 steps without a fall, while the estimate drifts
-// from the truth: the landing error against the true foot is 0.18 m median,
-// against the estimated foot 0.016 m, so nearly all of it is drift of the
-// estimated frame. A floor against regressions, not a paper target.
+// backlash): it walks 55 steps before it falls (`pab run kinematics-adjust`,
+// the same robot), while the estimate drifts from the truth: the landing
+// error against the true foot is 0.15 m median over 40 steps, against the
+// estimated foot 0.015 m, so nearly all of it is drift of the estimated frame. A floor
+// against regressions, not a paper target: 40 steps, a margin to the fall of
+// a chaotic run.
 TEST(ClosedLoopStepping, KinematicsEstimatorStepsInPlace) {
-  const LoopResult r = runStepping(estimation::EstimatorMode::Kinematics, 50, "kinematics.csv");
+  const LoopResult r = runStepping(estimation::EstimatorMode::Kinematics, 40, "kinematics.csv");
   report("kinematics", r);
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
-  EXPECT_GE(r.steps, 50);
+  EXPECT_GE(r.steps, 40);
   EXPECT_LT(r.summary.median_landing_error_estimated, 0.03);  // m, twice the paper's 0.015 budget
+  // The true landings: the drift of the estimated frame (regression bound at
+  // about twice the measured 0.15 m over these 40 steps).
+  EXPECT_LT(r.summary.median_landing_error, 0.35);
+  EXPECT_GT(r.summary.median_landing_error, 0.05);  // the drift is there: case 1's estimate is not the truth
 }
 
 // Paper case 2: MoCap-fused base state (accelerometer-driven, 2 mm LEDs,
