@@ -139,8 +139,17 @@ TEST(LipBackend, MetricsReportTheWorstSeedAndTheAnalysis) {
   // log.seeds = 1: the first seed's rows only; compare with a direct run.
   const auto first = simulateLipSeed(lipSimulation(e), e.seed, [](const LipStepRecord&) { return true; });
   EXPECT_EQ(rows.n, first.steps_completed + (first.survived ? 0 : 1));
-  EXPECT_LE(*m.find("min_steps_completed"), first.steps_completed);
-  EXPECT_GE(*m.find("max_abs_ydot"), first.max_abs_velocity.y());
+  // The worst seed: every seed run directly, the min and max taken here.
+  long min_steps = first.steps_completed;
+  double max_ydot = first.max_abs_velocity.y();
+  for (int k = 1; k < 20; ++k) {
+    const auto seed = simulateLipSeed(lipSimulation(e), e.seed + static_cast<std::uint64_t>(k),
+                                      [](const LipStepRecord&) { return true; });
+    min_steps = std::min<long>(min_steps, seed.steps_completed);
+    max_ydot = std::max(max_ydot, seed.max_abs_velocity.y());
+  }
+  EXPECT_EQ(*m.find("min_steps_completed"), static_cast<double>(min_steps));
+  EXPECT_EQ(*m.find("max_abs_ydot"), max_ydot);
   EXPECT_LE(*m.find("max_step"), e.lip.step_limit);
   EXPECT_EQ(*m.find("seeds_run"), 20.0);
   EXPECT_EQ(*m.find("analysis_ball_inside_feasible"), 0.0);
