@@ -539,12 +539,14 @@ TEST_F(PabCommand, BadTerrainIsRefusedAtItsLineBeforeAnyRun) {
 // no map and the run is the blind one to the byte.
 TEST_F(PabCommand, TerrainAwareControllerPlansOnTheMapAndIsBlindWithoutOne) {
   const std::string run = "run mercury-rough --set seeds=1 --set steps=20 --set sim.terrain.max_height=0.03 --quiet --no-figures";
-  pab(run + " --out blind");
-  pab(run + " --set sim.terrain_aware=true --out aware");
+  // Runs are deterministic (the flat pair below is byte-identical), so a
+  // difference on the bumps is the map reaching the plans.
+  ASSERT_LE(pab(run + " --out blind").code, 1);
+  ASSERT_LE(pab(run + " --set sim.terrain_aware=true --out aware").code, 1);
   EXPECT_FALSE(readFile(dir_ / "blind" / "log.csv").empty());
   EXPECT_NE(readFile(dir_ / "aware" / "log.csv"), readFile(dir_ / "blind" / "log.csv"));
   const std::string flat = run + " --set sim.terrain.kind=flat";
-  pab(flat + " --out flat-blind");
-  pab(flat + " --set sim.terrain_aware=true --out flat-aware");
+  ASSERT_LE(pab(flat + " --out flat-blind").code, 1);
+  ASSERT_LE(pab(flat + " --set sim.terrain_aware=true --out flat-aware").code, 1);
   EXPECT_EQ(readFile(dir_ / "flat-aware" / "log.csv"), readFile(dir_ / "flat-blind" / "log.csv"));
 }
