@@ -99,7 +99,17 @@ MonteCarloResult monteCarlo(const UncertaintyAnalysis& an, const ErrorBounds& e,
     const Eigen::Vector2d d1 = sampleDisc(rng, e.delta_max, 0.3);
     const double e0 = sampleInterval(rng, e.eta_max, 0.3);
     const double e1 = sampleInterval(rng, e.eta_max, 0.3);
-    const double dv = lyapunovDifference(an, x, d0, d1, e0, e1);
+    // Two steps of the continuous LIP about the planned foot (propagateLip,
+    // not the library's step map), then V = x' P x before and after.
+    const double omega = std::sqrt(an.params.gravity / an.params.height);
+    const auto step = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& delta, double eta) {
+      const double p = an.map.K.dot(from + delta) + eta;
+      const LipState next = propagateLip({{from(0), 0.0}, {from(1), 0.0}}, {p, 0.0}, omega, an.params.step_period);
+      return Eigen::Vector2d(next.position.x(), next.velocity.x());
+    };
+    const Eigen::Vector2d x2 = step(step(x, d0, e0), d1, e1);
+    const double dv = x2.dot(an.P * x2) - x.dot(an.P * x);
+    EXPECT_NEAR(dv, lyapunovDifference(an, x, d0, d1, e0, e1), 1e-9 * (1.0 + x.squaredNorm()));
     const double bound = lyapunovDifferenceBound(claimed, x.norm());
     if (dv > bound + 1e-12 * (1.0 + std::abs(bound))) ++r.bound_violations;
     if (bound > 0.0) r.max_ratio = std::max(r.max_ratio, dv / bound);
