@@ -69,6 +69,12 @@ struct SimRunConfig {
   SimTerrainConfig terrain;
   bool terrain_aware = false;  // the controller gets the terrain map (perception); false: blind, as the paper
   SimReleasePush release_push;
+  // A bring-up stage between the start-up and walking free: the start-up's
+  // virtual spring (robot file sim.base_spring) keeps holding the base in x-y
+  // after the release, so the robot steps with its balance taken care of, as
+  // a robot held by its experimenter (the facts' start-up holds it this way
+  // until 4.5 s). The fall bounds still apply.
+  bool hold_base = false;
 
   template <class V>
   void describe(V& v) {
@@ -77,6 +83,7 @@ struct SimRunConfig {
     v.field("skip_steps", skip_steps, {.unit = "", .doc = "first steps left out of the landing and velocity statistics", .min = 0.0, .max = 1e6});
     v.field("terrain", terrain, {.doc = "the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file"});
     v.field("release_push", release_push, {.doc = "a seeded random push on the base at the release (the initial perturbation of each seed)"});
+    v.field("hold_base", hold_base, {.unit = "-", .doc = "the start-up's virtual spring keeps holding the base in x-y after the release: the robot steps held (a bring-up stage); false: released, as the paper"});
     v.field("terrain_aware", terrain_aware, {.unit = "-", .doc = "the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot"});
   }
 };

@@ -172,6 +172,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   SimBackendParams sp = s.sim;
   sp.sim.seed = e.seed + static_cast<std::uint64_t>(k);
   sp.push = releasePush(e.sim.release_push.impulse, e.sim.release_push.duration, release, sp.sim.seed);
+  if (e.sim.hold_base) sp.spring.release_time = std::numeric_limits<double>::infinity();
   SimBackend backend(sim::parseRobotDescription(s.robot.urdf_text, s.robot.urdf_path, sp.sim.ankles,
                                                 sp.sim.model_mismatch),
                      sp);

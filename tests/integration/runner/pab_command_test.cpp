@@ -480,6 +480,17 @@ TEST_F(PabCommand, FallBoundsComeFromTheRobotFile) {
   EXPECT_EQ(metric("stiff", "first_fall_step"), 0.0);  // a start-up tilt of 1 mrad
 }
 
+// sim.hold_base: the start-up's spring keeps the base in x-y after the
+// release. Case 1, which falls at step 4 released, steps 20 times held, its
+// base within a few cm of where the spring holds it.
+TEST_F(PabCommand, HeldBaseStepsWhereTheReleasedRobotFalls) {
+  ASSERT_LE(pab("run case1 --set steps=20 --set sim.hold_base=true --no-figures -q --out held").code, 1);
+  const auto m = nlohmann::json::parse(readFile(dir_ / "held" / "summary.json"))["metrics"];
+  EXPECT_EQ(m["min_steps_completed"], 20.0);
+  EXPECT_EQ(m["first_fall_step"], -1.0);
+  EXPECT_LT(m["max_abs_y"].get<double>(), 0.03);  // m (measured 0.014; released: 0.73 by the fall)
+}
+
 // The closed loop's Fig. 7(b) statistic, recomputed from log.csv: the true
 // lateral velocity at the switches after sim.skip_steps, the largest of every
 // four consecutive ones, their lower median; and the maximum beside it.

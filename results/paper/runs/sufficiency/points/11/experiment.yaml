@@ -53,6 +53,7 @@ sim:  # closed loop on the ODE simulator (backend sim)
   release_push:  # a seeded random push on the base at the release (the initial perturbation of each seed)
     impulse: 0  # [N s] largest horizontal impulse on the base at the release; each seed draws its direction and a magnitude in [0, impulse] (0: no push)
     duration: 0.1  # [s] the push is a constant force over this time from the release
+  hold_base: false  # the start-up's virtual spring keeps holding the base in x-y after the release: the robot steps held (a bring-up stage); false: released, as the paper
   terrain_aware: false  # the controller knows the terrain map: each landing at the map's height (control/ground_map.hpp); false: blind, as the paper's robot
 hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emulates one)
   estimator: mocap  # state estimator: kinematics (case 1) or mocap (case 2); oracle needs a simulator
