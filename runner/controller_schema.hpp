@@ -80,6 +80,7 @@ void describe(V& v, WbdcParams& w) {
   v.field("friction_coefficient", w.friction_coefficient, {.unit = "", .doc = "friction pyramid (facts: 0.3)", .min = 0.0, .max = 10.0, .min_exclusive = true});
   v.field("sole_half_length", w.sole_half_length, {.unit = "m", .doc = "surface contacts (facts: 0.08)", .min = 0.0, .max = 1.0, .min_exclusive = true});
   v.field("sole_half_width", w.sole_half_width, {.unit = "m", .doc = "surface contacts (facts: 0.05)", .min = 0.0, .max = 1.0, .min_exclusive = true});
+  v.field("torque_limits", w.torque_limits, {.unit = "-", .doc = "ablation: controller.joint_limits' torques as QP rows (the paper's Eq. 9-10 has none; false: clipped after the QP)"});
 }
 
 template <class V>

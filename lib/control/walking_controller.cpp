@@ -40,6 +40,10 @@ WbdcParams wbdcParams(const WalkingControllerParams& params, const model::Model&
   wbdc.kp = Eigen::VectorXd::Constant(model.nj, params.gains.stance.kp);
   wbdc.kd = Eigen::VectorXd::Constant(model.nj, params.gains.stance.kd);
   for (const std::string& name : params.passive_joints) wbdc.passive_joints.push_back(model.jointIndex(name));
+  if (wbdc.torque_limits) {  // the safety layer's limits, actuated_joints order
+    wbdc.torque_min = params.limits.torque_min;
+    wbdc.torque_max = params.limits.torque_max;
+  }
   return wbdc;
 }
 

@@ -1,5 +1,6 @@
 #include "control/wbdc.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,9 @@ namespace {
 constexpr int kBaseDofs = 6;  // S_f selects these rows of the dynamics, and the passive joints'
 const Eigen::Matrix3d kWorldAxes = Eigen::Matrix3d::Identity();
 int equalityRows(const WbdcParams& params) { return kBaseDofs + static_cast<int>(params.passive_joints.size()); }
+int torqueLimitRows(const WbdcParams& params, int nj) {
+  return params.torque_limits ? 2 * (nj - static_cast<int>(params.passive_joints.size())) : 0;
+}
 }
 
 Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
@@ -36,14 +40,25 @@ Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
       nv_(model.nv),
       nj_(model.nj),
       me_(equalityRows(params_)),
-      solver_({6 * max_contacts + model.nv, equalityRows(params_), kSurfaceContactRows * max_contacts}) {
+      solver_({6 * max_contacts + model.nv, equalityRows(params_),
+               kSurfaceContactRows * max_contacts + torqueLimitRows(params_, model.nj)}) {
   if (params_.kp.size() != nj_ || params_.kd.size() != nj_) {
     throw std::invalid_argument("WbdcParams: kp and kd need " + std::to_string(nj_) +
                                 " entries (one per actuated joint)");
   }
   const int max_rows = 6 * max_contacts;
   const int n = max_rows + nv_;
-  const int mi = kSurfaceContactRows * max_contacts;
+  const int mi = kSurfaceContactRows * max_contacts + torqueLimitRows(params_, nj_);
+  if (params_.torque_limits) {
+    if (params_.torque_min.size() != nj_ || params_.torque_max.size() != nj_ ||
+        !(params_.torque_min.array() <= params_.torque_max.array()).all())
+      throw std::invalid_argument("WbdcParams: torque limits need " + std::to_string(nj_) + " entries, min <= max");
+    for (int j = 0; j < nj_; ++j)
+      if (std::find(params_.passive_joints.begin(), params_.passive_joints.end(), j) == params_.passive_joints.end())
+        limited_.push_back(j);
+  }
+  tau_rho_.setZero(nj_, nv_);
+  tau0_.setZero(nj_);
   A_.setZero(nv_, nv_);
   h_.setZero(nv_);
   A_llt_ = Eigen::LLT<Eigen::MatrixXd>(nv_);
@@ -219,6 +234,24 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
     ce_(i) = -h_(row) - A_.row(row).dot(qdd0_);
   }
   CE_.block(0, nf, me_, nv) = ANc_;
+
+  // Torque limits (an ablation): tau = tau0 - Jc' F + (A N_c) rho on the
+  // actuated rows; rows max - tau >= 0 and tau - min >= 0 (CI x >= ci).
+  if (params_.torque_limits) {
+    tau_rho_.noalias() = A_.bottomRows(nj_) * Nc_;
+    tau0_ = h_.tail(nj_);
+    tau0_.noalias() += A_.bottomRows(nj_) * qdd0_;
+    for (const int j : limited_) {
+      const int row = kBaseDofs + j;
+      CI_.row(ni_).head(nf) = Jc.col(row).transpose();
+      CI_.row(ni_).segment(nf, nv) = -tau_rho_.row(j);
+      ci_(ni_) = tau0_(j) - params_.torque_max(j);
+      CI_.row(ni_ + 1).head(nf) = -Jc.col(row).transpose();
+      CI_.row(ni_ + 1).segment(nf, nv) = tau_rho_.row(j);
+      ci_(ni_ + 1) = params_.torque_min(j) - tau0_(j);
+      ni_ += 2;
+    }
+  }
 
   const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
                                       CI_.topLeftCorner(ni_, n), ci_.head(ni_));

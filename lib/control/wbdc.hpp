@@ -120,6 +120,9 @@ class Wbdc {
   Eigen::MatrixXd Nc_;         // nv x nv
   int me_ = 6;                 // equality rows: the floating base, then the passive joints
   Eigen::MatrixXd ANc_;        // me x nv: S_f A N_c
+  Eigen::MatrixXd tau_rho_;    // nj x nv: the actuated rows of A N_c (torque per rho)
+  Eigen::VectorXd tau0_;       // nj: the actuated rows of A qdd0 + b + g
+  std::vector<int> limited_;   // actuated joints with torque-limit rows (not passive)
   Eigen::VectorXd qdd_cmd_, qdd0_, tmp_nv_, tmp_c_;
   Eigen::MatrixXd G_, CE_, CI_, U_;
   Eigen::VectorXd g_, ce_, ci_, u_;

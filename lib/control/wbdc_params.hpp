@@ -54,6 +54,14 @@ struct WbdcParams {
   // joints need no torque, and Eq. 10 gives them none. Empty on Mercury,
   // whose passive ankles are not in the controller's model.
   std::vector<int> passive_joints;
+  // An ablation, not the paper's Eq. 9-10 (its only inequalities are the
+  // friction pyramids and force bounds): the actuated joints' torque limits
+  // as QP rows, torque_min <= tau(F, rho) <= torque_max (size nj, N m), so a
+  // demand beyond them is met by relaxing the task rather than clipped after
+  // the QP, inconsistently with its contact forces. Passive joints are left
+  // out (their torque is zero by the equality).
+  bool torque_limits = false;
+  Eigen::VectorXd torque_min, torque_max;
 };
 
 }  // namespace pab::control

@@ -116,6 +116,7 @@ controller:
     friction_coefficient: 0.3
     sole_half_length: 0.08
     sole_half_width: 0.05
+    torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)
   # Mercury's (facts) scaled by the weight, 1438 N / 199 N = 7.2; chosen
   force_bounds:
     lift_up_start: 72.0       # [N]

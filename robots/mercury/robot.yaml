@@ -81,6 +81,7 @@ controller:
     friction_coefficient: 0.3      # [-] facts
     sole_half_length: 0.08         # [m] facts (surface contacts only)
     sole_half_width: 0.05          # [m] facts (surface contacts only)
+    torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)
   force_bounds:
     lift_up_start: 10.0       # [N] facts
     lift_up_end: 200.0        # [N] facts

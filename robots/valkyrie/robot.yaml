@@ -104,6 +104,7 @@ controller:
     friction_coefficient: 0.3
     sole_half_length: 0.08
     sole_half_width: 0.05
+    torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)
   force_bounds:               # Mercury's (facts) scaled by the weight, 1333 N / 199 N = 6.7; chosen
     lift_up_start: 67.0       # [N]
     lift_up_end: 1340.0       # [N] the weight on both feet

@@ -389,6 +389,48 @@ TEST_F(WbdcTest, RejectsBadInputWithoutSolution) {
   EXPECT_THROW(Wbdc(model_, WbdcParams{}, 2), std::invalid_argument);
 }
 
+// The torque-limit ablation (WbdcParams::torque_limits): limits that no
+// solution reaches change nothing; tight ones hold the torques inside them
+// with Eq. 9-10 still met (the task relaxed instead), and their step does not
+// allocate.
+TEST_F(WbdcTest, TorqueLimitsHoldTheTorquesAndLeaveLooseProblemsAlone) {
+  Wbdc free(model_, mercury_params(), 2);
+  WbdcParams loose = mercury_params();
+  loose.torque_limits = true;
+  loose.torque_min = VectorXd::Constant(6, -1e6);
+  loose.torque_max = VectorXd::Constant(6, 1e6);
+  Wbdc wide(model_, loose, 2);
+  WbdcParams tight = mercury_params();
+  tight.torque_limits = true;
+  tight.torque_min = VectorXd::Constant(6, -8.0);  // N m: below what these states ask
+  tight.torque_max = VectorXd::Constant(6, 8.0);
+  Wbdc limited(model_, tight, 2);
+  int bound = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Scenario s = moving(model_, seed % 2 ? double_stance() : right_stance(), seed);
+    const WbdcResult a = free.step(input_of(s));
+    const WbdcResult b = wide.step(input_of(s));
+    ASSERT_TRUE(a.ok() && b.ok()) << seed;
+    EXPECT_LT((a.solution->tau() - b.solution->tau()).lpNorm<Eigen::Infinity>(), 1e-9) << seed;
+    const double demand = a.solution->tau().lpNorm<Eigen::Infinity>();
+    const WbdcResult c = limited.step(input_of(s));
+    ASSERT_TRUE(c.ok()) << seed << ": " << qp::to_string(c.qp_status);
+    EXPECT_LE(c.solution->tau().lpNorm<Eigen::Infinity>(), 8.0 + 1e-8) << seed;
+    expect_consistent(s, *c.solution, tight);
+    if (demand > 8.0) {
+      ++bound;
+      EXPECT_GT(c.solution->rho().norm(), a.solution->rho().norm()) << seed << ": the task gave way";
+    }
+  }
+  EXPECT_GE(bound, 3) << "the tight limits must bind in most of these states";
+  const Scenario s = moving(model_, double_stance(), 2);
+  const WbdcInput input = input_of(s);
+  (void)limited.step(input);
+  test::AllocationCounter counter;
+  (void)limited.step(input);
+  EXPECT_EQ(counter.count(), 0);
+}
+
 TEST_F(WbdcTest, StepDoesNotAllocate) {
   Wbdc wbdc(model_, mercury_params(), 2);
   const std::vector<Scenario> scenarios = {moving(model_, double_stance(), 3),

@@ -87,6 +87,7 @@ controller:  # the walking controller (defaults: Mercury, control/walking_contro
     friction_coefficient: 0.3  # friction pyramid (facts: 0.3)
     sole_half_length: 0.08  # [m] surface contacts (facts: 0.08)
     sole_half_width: 0.05  # [m] surface contacts (facts: 0.05)
+    torque_limits: false  # ablation: controller.joint_limits' torques as QP rows (the paper's Eq. 9-10 has none; false: clipped after the QP)
   force_bounds:  # normal-force bounds of the contact transitions
     lift_up_start: 10  # [N] both feet at the start of the lift-up (facts: 10)
     lift_up_end: 200  # [N] and at its end (facts: 200)
