@@ -366,9 +366,10 @@ TEST_F(PabCommand, InterruptLeavesAMarkedDirectoryWithAFlushedLog) {
           "--set", "log.seeds=100000", "--out", "out", "--quiet", static_cast<char*>(nullptr));
     _exit(98);
   }
-  // Wait until rows are being written, then Ctrl-C.
+  // Wait until rows are being written (an event, not a time: up to 2 min on
+  // a loaded host, the run being far longer), then Ctrl-C.
   const auto log = dir_ / "out" / "log.csv";
-  for (int i = 0; i < 200 && !(fs::exists(log) && fs::file_size(log) > 100000); ++i)
+  for (int i = 0; i < 4800 && !(fs::exists(log) && fs::file_size(log) > 100000); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   kill(child, SIGINT);
   int status = 0;
