@@ -16,7 +16,7 @@ struct ShowArgs {
 
 void addShowCommand(CLI::App& app) {
   auto args = std::make_shared<ShowArgs>();
-  auto* cmd = app.add_subcommand("show", "Print the fully resolved experiment as YAML");
+  auto* cmd = app.add_subcommand("show", "Print the fully resolved experiment (or, with --robot, its robot file) as YAML");
   cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
   cmd->add_option("--set", args->overrides, "override a key, e.g. --set planner.kappa=[0.1,0.1]")
       ->type_name("KEY=VALUE")->allow_extra_args(false);

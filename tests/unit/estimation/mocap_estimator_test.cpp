@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
+#include <string>
 
 #include "estimation/mocap_estimator.hpp"
+#include "support/mujoco_reference.hpp"
 #include "synthetic_mocap.hpp"
 #include "synthetic_robot.hpp"
 
@@ -40,10 +43,18 @@ void corruptKinematics(SensorData& sensors, std::mt19937& rng) {
   for (Eigen::Index j = 0; j < sensors.motor_velocity.size(); ++j) sensors.motor_velocity[j] += normal(rng);
 }
 
-TEST(MocapEstimator, BasePositionErrorBelowMocapAccuracy) {
+struct FusionErrors {
+  Eigen::Vector3d rms, rms_kinematic, rms_velocity, rms_kinematic_velocity;
+  int dropped = 0, fused = 0;
+};
+
+// 3 s of the sway with the corrupted kinematics and 2 mm LEDs (2 ms packets,
+// 4 ms latency); the LEDs from `source` when given.
+FusionErrors fuse(const SyntheticMocap::LedSource& source = {}) {
   SyntheticRobot robot(testing::swayPose, {0});
   MocapEstimator estimator(robot.model(), mercuryParams(robot));
-  SyntheticMocap mocap(robot.model(), kBodyLeds, 0.002, 3, 6, 5);  // 2 mm, 2 ms packets, 4 ms latency
+  SyntheticMocap mocap(robot.model(), kBodyLeds, 0.002, 3, 6, 5);
+  if (source) mocap.setLedSource(source);
   std::mt19937 rng(9);
   SensorData sensors;
   GroundTruth truth;
@@ -57,7 +68,7 @@ TEST(MocapEstimator, BasePositionErrorBelowMocapAccuracy) {
     mocap.step(k, t, truth.q, sensors);
     const RobotState& state = k == 0 ? (estimator.reset(sensors, StanceSide::Right), estimator.state())
                                      : estimator.update(sensors, StanceSide::Right);
-    ASSERT_EQ(state.com_position, state.q.head<3>());
+    EXPECT_EQ(state.com_position, state.q.head<3>());
     if (t < 0.5) continue;  // convergence from the 1 m prior
     squared_error += (state.q.head<3>() - truth.q.head<3>()).cwiseAbs2();
     squared_kinematic += (state.kinematic_base_position - truth.q.head<3>()).cwiseAbs2();
@@ -65,15 +76,42 @@ TEST(MocapEstimator, BasePositionErrorBelowMocapAccuracy) {
     squared_kinematic_velocity += (state.kinematic_base_velocity - truth.v.head<3>()).cwiseAbs2();
     ++samples;
   }
-  const Eigen::Vector3d rms = (squared_error / samples).cwiseSqrt();
-  const Eigen::Vector3d rms_kinematic = (squared_kinematic / samples).cwiseSqrt();
-  EXPECT_LT(rms.maxCoeff(), 0.002) << rms.transpose();                // paper Sec. VI: down to the MoCap's 2 mm
-  EXPECT_GT(rms_kinematic.maxCoeff(), 0.01) << rms_kinematic.transpose();  // the kinematics alone is off by cm
+  return {(squared_error / samples).cwiseSqrt(), (squared_kinematic / samples).cwiseSqrt(),
+          (squared_velocity / samples).cwiseSqrt(), (squared_kinematic_velocity / samples).cwiseSqrt(),
+          estimator.droppedPackets(), estimator.state().mocap_leds_fused};
+}
+
+void expectMocapAccuracy(const FusionErrors& e) {
+  EXPECT_LT(e.rms.maxCoeff(), 0.002) << e.rms.transpose();                      // paper Sec. VI: down to the MoCap's 2 mm
+  EXPECT_GT(e.rms_kinematic.maxCoeff(), 0.01) << e.rms_kinematic.transpose();  // the kinematics alone is off by cm
   // The fused velocity halves the kinematic one's error (0.044 vs 0.089 m/s measured).
-  EXPECT_LT((squared_velocity / samples).cwiseSqrt().maxCoeff(),
-            0.6 * (squared_kinematic_velocity / samples).cwiseSqrt().maxCoeff());
-  EXPECT_EQ(estimator.droppedPackets(), 0);
-  EXPECT_EQ(estimator.state().mocap_leds_fused, 3);
+  EXPECT_LT(e.rms_velocity.maxCoeff(), 0.6 * e.rms_kinematic_velocity.maxCoeff());
+  EXPECT_EQ(e.dropped, 0);
+  EXPECT_EQ(e.fused, 3);
+}
+
+TEST(MocapEstimator, BasePositionErrorBelowMocapAccuracy) { expectMocapAccuracy(fuse()); }
+
+// The same with the LEDs placed by MuJoCo's kinematics of the URDF, not the
+// lib/model kinematics the estimator predicts them with: an error there
+// would no longer cancel.
+TEST(MocapEstimator, LedsFromMujocosKinematicsGiveTheSameAccuracy) {
+  SyntheticRobot robot(testing::swayPose, {0});
+  const std::string urdf = pab::test::readFile(PAB_SOURCE_DIR "/robots/mercury/mercury.urdf");
+  auto mujoco = std::make_shared<pab::test::MujocoReference>(robot.model(), urdf);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.model().nv);
+  int compared = 0;
+  expectMocapAccuracy(fuse([&, mujoco](const Eigen::VectorXd& q, std::size_t i) {
+    mujoco->setState(q, zero);
+    const Eigen::Vector3d led = mujoco->framePosition(kBodyLeds[i]);
+    if (compared++ == 0) {  // once: the two kinematics agree where the test starts
+      model::Data data(robot.model());
+      model::forwardKinematics(robot.model(), data, q);
+      EXPECT_LT((model::framePosition(data, robot.model().frameIndex(kBodyLeds[i])) - led).norm(), 1e-12);
+    }
+    return led;
+  }));
+  EXPECT_GT(compared, 1000);  // every packet's LEDs came from MuJoCo
 }
 
 // One run of the estimator; `hide(k, leds)` edits the delivered LEDs.

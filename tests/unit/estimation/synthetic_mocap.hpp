@@ -4,6 +4,7 @@
 // and delivered `latency_ticks` later, as SensorData::leds + mocap_time.
 
 #include <deque>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,15 +24,22 @@ class SyntheticMocap {
     for (const std::string& led : leds) frames_.push_back(model.frameIndex(led));
   }
 
+  // Where LED `index` is for the true q; default: lib/model's forward
+  // kinematics (the estimator's own), or another library's (MuJoCo in a test
+  // whose reference must not share the estimator's kinematics).
+  using LedSource = std::function<Eigen::Vector3d(const Eigen::VectorXd& q, std::size_t index)>;
+  void setLedSource(LedSource source) { source_ = std::move(source); }
+
   // Captures at tick k (if due) from the true q, then writes the newest
   // delivered packet into `sensors` (unchanged stamp when nothing new).
   void step(int tick, double time, const Eigen::VectorXd& q_true, SensorData& sensors) {
     if (tick % packet_ticks_ == 0) {
       model::forwardKinematics(model_, data_, q_true);
       Packet packet{tick + latency_ticks_, time, {}};
-      for (int frame : frames_) {
+      for (std::size_t i = 0; i < frames_.size(); ++i) {
         const Eigen::Vector3d noise(sigma_ * normal_(rng_), sigma_ * normal_(rng_), sigma_ * normal_(rng_));
-        packet.leds.push_back({model::framePosition(data_, frame) + noise, true});
+        const Eigen::Vector3d led = source_ ? source_(q_true, i) : Eigen::Vector3d(model::framePosition(data_, frames_[i]));
+        packet.leds.push_back({led + noise, true});
       }
       in_flight_.push_back(packet);
     }
@@ -55,6 +63,7 @@ class SyntheticMocap {
   const model::Model& model_;
   model::Data data_;
   std::vector<int> frames_;
+  LedSource source_;
   double sigma_;
   int packet_ticks_, latency_ticks_;
   std::mt19937 rng_;
