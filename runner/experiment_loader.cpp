@@ -125,6 +125,13 @@ std::vector<Layer> layersOf(Source leaf) {
 // A robot file named in an experiment file is relative to that file (as
 // `extends` is); named on the command line (--set) or in an embedded
 // experiment, relative to the working directory. Robot names stay names.
+// Whether `key` (dotted) is one of the schema's keys or sections.
+bool hasKey(const std::vector<config::SchemaRow>& rows, const std::string& key) {
+  return std::any_of(rows.begin(), rows.end(), [&](const config::SchemaRow& row) {
+    return row.key == key || row.key.starts_with(key + ".");
+  });
+}
+
 std::string robotRelativeTo(const std::string& layer_label, const std::string& robot) {
   if (!isRobotPath(robot) || fs::path(robot).is_absolute()) return robot;
   const bool from_file = !layer_label.starts_with("<embedded:") && !layer_label.starts_with("--set");
@@ -166,14 +173,15 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     try {
       config::readYaml(layer.node, layer.label, out.config, &out.origins);
     } catch (const InputError& e) {
-      // The experiment's keys only: say where the robot file's go (unless
-      // the key is a near miss of an experiment key, which the error names).
-      if (!layer.label.starts_with("--set") || !e.reason().starts_with("unknown key") ||
-          e.reason().find("did you mean") != std::string::npos)
+      // --set takes the experiment's keys: a robot file's key says where it goes.
+      const std::string prefix = "--set ";
+      const std::string key = layer.label.substr(prefix.size(), layer.label.find('=') - prefix.size());
+      if (!layer.label.starts_with(prefix) || hasKey(config::schemaOf(Experiment{}), key) ||
+          !hasKey(config::schemaOf(RobotConfig{}), key))
         throw;
-      throw InputError(e.where(), e.reason() + " (an experiment key is expected here, `pab schema`; a robot-file "
-                                               "key, `pab schema robot`, goes in a robot file that `extends` the "
-                                               "robot, run with --set robot=FILE, or in `pab sweep --vary-robot`)");
+      throw InputError(e.where(), e.reason() + " (" + key + " is a robot-file key, `pab schema robot`: it goes in a "
+                                               "robot file that `extends` the robot, run with --set robot=FILE, "
+                                               "or in `pab sweep --vary-robot`)");
     }
   }
   out.config.robot = robot_in_force;

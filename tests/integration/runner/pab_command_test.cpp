@@ -84,7 +84,8 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
   const auto robot_key = pab("run mercury-oracle --set timing.swing=0.3 --out out");
   EXPECT_EQ(robot_key.code, 2);
   EXPECT_NE(robot_key.err.find("unknown key 'timing'"), std::string::npos) << robot_key.err;
-  EXPECT_NE(robot_key.err.find("`pab schema robot`, goes in a robot file that `extends` the robot"),
+  EXPECT_NE(robot_key.err.find("(timing.swing is a robot-file key, `pab schema robot`: it goes in a robot file that "
+                                "`extends` the robot"),
             std::string::npos) << robot_key.err;
   EXPECT_TRUE(nothingWritten());
 }
