@@ -11,10 +11,8 @@ Override parseOverride(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw InputError({source, 0, 0}, "expected --set key.path=value");
   const std::string key = assignment.substr(0, eq);
-  // An empty value means null; parseYaml would make it an empty mapping.
-  const YAML::Node value = eq + 1 == assignment.size()
-                               ? YAML::Node(YAML::NodeType::Null)
-                               : parseYaml(assignment.substr(eq + 1), source);
+  // An empty value, ~ or null: unset (null).
+  const YAML::Node value = parseYamlValue(assignment.substr(eq + 1), source);
 
   std::vector<std::string> parts;
   std::size_t start = 0;

@@ -4,15 +4,71 @@
 
 namespace pab::config {
 
-YAML::Node parseYaml(const std::string& text, const std::string& file) {
+namespace {
+
+// yaml-cpp (0.7) accepts a quoted scalar whose closing quote never comes and
+// swallows the rest of the file into it; a YAML parser must reject it. The
+// scalar's text starts at its mark: look for the closing quote from there.
+bool quoteIsClosed(const std::string& text, std::size_t open) {
+  const char quote = text[open];
+  for (std::size_t i = open + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escape: the next character is not the end
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+        continue;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+void rejectUnclosedQuotes(const YAML::Node& node, const std::string& text, const std::string& file) {
+  if (node.IsScalar()) {
+    const YAML::Mark mark = node.Mark();
+    const auto pos = static_cast<std::size_t>(mark.pos);
+    if (mark.pos >= 0 && pos < text.size() && (text[pos] == '"' || text[pos] == '\'') && !quoteIsClosed(text, pos))
+      throw InputError({file, mark.line + 1, mark.column + 1},
+                       std::string("YAML syntax error: the ") + (text[pos] == '"' ? "double" : "single") +
+                           "-quoted string starting here is never closed");
+    return;
+  }
+  if (node.IsSequence())
+    for (const YAML::Node& child : node) rejectUnclosedQuotes(child, text, file);
+  if (node.IsMap())
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      rejectUnclosedQuotes(it->first, text, file);
+      rejectUnclosedQuotes(it->second, text, file);
+    }
+}
+
+}  // namespace
+
+YAML::Node parseYamlValue(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> documents;
   try {
-    YAML::Node node = YAML::Load(text);
-    if (!node.IsDefined() || node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    return node;
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     // yaml-cpp marks are 0-based; what() already says "yaml-cpp: error at line..."
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
+  if (documents.size() > 1) {
+    // Every key is read or rejected: a second document would be neither.
+    const YAML::Mark mark = documents[1].Mark();
+    throw InputError({file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0},
+                     "a second YAML document ('---'): pab reads one document per file");
+  }
+  if (documents.empty()) return YAML::Node(YAML::NodeType::Null);
+  rejectUnclosedQuotes(documents[0], text, file);
+  return documents[0];
+}
+
+YAML::Node parseYaml(const std::string& text, const std::string& file) {
+  YAML::Node node = parseYamlValue(text, file);
+  if (!node.IsDefined() || node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  return node;
 }
 
 void YamlReader::rejectUnknownKeys() const {

@@ -25,9 +25,12 @@ namespace pab::config {
 // at the right line.
 using KeyOrigins = std::map<std::string, SourceLocation>;
 
-// Parses YAML text; a syntax error becomes an InputError at its line:column.
-// An empty document is an empty mapping.
+// Parses YAML text; a syntax error (also an unclosed quote, which yaml-cpp
+// lets through, or a second document) becomes an InputError at its
+// line:column. An empty document is an empty mapping.
 YAML::Node parseYaml(const std::string& text, const std::string& file);
+// The same for one value (a --set right-hand side): empty or ~ stays null.
+YAML::Node parseYamlValue(const std::string& text, const std::string& file);
 
 class YamlReader {
  public:

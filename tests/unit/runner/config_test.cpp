@@ -86,6 +86,30 @@ TEST(ConfigReader, SyntaxErrorHasLineAndColumn) {
   EXPECT_NE(e.reason().find("YAML syntax error"), std::string::npos);
 }
 
+TEST(ConfigReader, UnclosedQuoteIsASyntaxErrorWhereItOpens) {
+  // yaml-cpp by itself takes the rest of the file into the string (and the
+  // keys after it with it); a YAML parser must reject the file.
+  const auto e = errorOf([] { load("name: \"forgot to close\ncount: 3\n"); });
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 7);
+  EXPECT_EQ(e.reason(), "YAML syntax error: the double-quoted string starting here is never closed");
+  const auto single = errorOf([] { load("count: 3\nname: 'x\n"); });
+  EXPECT_EQ(single.where().line, 2);
+  EXPECT_NE(single.reason().find("single-quoted string starting here is never closed"), std::string::npos);
+  // Escaped quotes inside closed strings are not their end.
+  EXPECT_EQ(load("name: 'it''s'\ncount: 3\n").name, "it's");
+  const Params escaped = load("name: \"a \\\" b\"\ncount: 2\n");
+  EXPECT_EQ(escaped.name, "a \" b");
+  EXPECT_EQ(escaped.count, 2);
+}
+
+TEST(ConfigReader, ASecondDocumentIsRejectedNotIgnored) {
+  const auto e = errorOf([] { load("name: x\n---\ncount: 5\n"); });
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_EQ(e.reason(), "a second YAML document ('---'): pab reads one document per file");
+  EXPECT_EQ(load("---\nname: x\n").name, "x");  // one document, marked, is fine
+}
+
 TEST(ConfigReader, UnknownKeySuggestsTheClosest) {
   const auto e = errorOf([] { load("name: x\ninner:\n  gian: 1\n"); });
   EXPECT_EQ(e.where().line, 3);
@@ -187,6 +211,14 @@ TEST(ConfigOverride, SetBecomesANestedLayerValidatedLikeAFile) {
   });
   EXPECT_EQ(e.reason(), "unknown key 'gian' in 'inner' (did you mean 'gain'?)");
   EXPECT_EQ(e.where().file, "--set inner.gian=1");
+  // ~, null and nothing unset a key (the experiments README's "~ for unset").
+  for (const char* unset : {"limit=~", "limit=null", "limit="}) {
+    Params q = load("name: x\nlimit: 0.5\n");
+    const auto layer = config::parseOverride(unset);
+    config::readYaml(layer.layer, std::string("--set ") + unset, q);
+    EXPECT_FALSE(q.limit.has_value()) << unset;
+  }
+  EXPECT_THROW(config::parseOverride("name=\"open"), InputError);
   EXPECT_THROW(config::parseOverride("novalue"), InputError);
   EXPECT_THROW(config::parseOverride("a..b=1"), InputError);
   EXPECT_THROW(config::parseOverride("a=[1,"), InputError);
