@@ -37,4 +37,18 @@ struct CommandRegistration {
 // expectations failed, 2 bad input (see common/input_error.hpp).
 int& exitCode();
 
+// The command line as typed ("pab run case2 --set 'a=[1, 2]'"), each argument
+// quoted for a POSIX shell where it needs it: what run.json records, so that
+// pasting it runs the same thing again.
+std::string& invocation();
+
+// A --seed: digits only (CLI11 would wrap "-3" round to 2^64 - 3).
+inline const CLI::Validator kWholeNumber(
+    [](std::string& text) {
+      const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string() : "'" + text + "' is not a whole number >= 0";
+    },
+    "N");
+std::string shellQuoted(const std::string& argument);
+
 }  // namespace pab::cli

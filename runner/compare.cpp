@@ -55,8 +55,19 @@ CompareResult compareRuns(const CompareOptions& options) {
   for (const auto& input : options.inputs) {
     const bool run_dir = fs::is_directory(input) && fs::exists(fs::path(input) / "summary.json");
     is_run.push_back(run_dir);
-    if (!run_dir) (void)resolveExperiment(input);
+    if (run_dir) continue;
+    if (fs::is_directory(input))
+      throw InputError({input, 0, 0}, fs::exists(fs::path(input) / "sweep.csv")
+                                          ? "a sweep directory: compare its run directories, points/NN"
+                                          : "not a run directory (no summary.json)");
+    if (input.find('/') != std::string::npos && !fs::exists(input))
+      throw InputError({input, 0, 0}, "no such run directory or experiment file");
+    (void)resolveExperiment(input);
   }
+  // Nor may the output directory stand in the way after the runs.
+  if (options.out && fs::exists(options.out->filename().empty() ? options.out->parent_path() : *options.out))
+    throw InputError({options.out->string(), 0, 0},
+                     "output directory exists; runs are never overwritten (choose another --out)");
   CompareResult result;
   for (std::size_t i = 0; i < options.inputs.size(); ++i) {
     fs::path dir = options.inputs[i];
@@ -67,7 +78,12 @@ CompareResult compareRuns(const CompareOptions& options) {
       run.quiet = options.quiet;
       run.figures = options.figures;
       run.command_line = "pab compare (run " + options.inputs[i] + ")";
-      dir = runExperiment(run).directory;
+      const RunResult ran = runExperiment(run);
+      if (ran.status == RunStatus::interrupted) {
+        result.interrupted = true;
+        return result;
+      }
+      dir = ran.directory;
       if (!options.quiet) std::fprintf(stderr, "ran %s: %s\n", options.inputs[i].c_str(), dir.c_str());
     }
     result.runs.push_back(readSummary(dir));

@@ -23,6 +23,7 @@ struct CompareResult {
   std::vector<RunSummary> runs;
   std::string table;  // Markdown, also written to <dir>/compare.md
   std::filesystem::path directory;
+  bool interrupted = false;  // Ctrl-C in a run it ran first: nothing compared, nothing written
 };
 
 // Metric rows x run columns, Markdown, numbers to 6 significant digits.

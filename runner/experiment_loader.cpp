@@ -132,11 +132,33 @@ bool hasKey(const std::vector<config::SchemaRow>& rows, const std::string& key) 
   });
 }
 
-std::string robotRelativeTo(const std::string& layer_label, const std::string& robot) {
-  if (!isRobotPath(robot) || fs::path(robot).is_absolute()) return robot;
+std::string pathRelativeTo(const std::string& layer_label, const std::string& path) {
+  if (fs::path(path).is_absolute()) return path;
   const bool from_file = !layer_label.starts_with("<embedded:") && !layer_label.starts_with("--set");
-  if (!from_file) return robot;
-  return (fs::path(layer_label).parent_path() / robot).lexically_normal().string();
+  if (!from_file) return path;
+  return (fs::path(layer_label).parent_path() / path).lexically_normal().string();
+}
+
+std::string robotRelativeTo(const std::string& layer_label, const std::string& robot) {
+  return isRobotPath(robot) ? pathRelativeTo(layer_label, robot) : robot;
+}
+
+// The terrain map (sim.terrain.file) the last layer naming it gives, found as
+// a robot file is and kept absolute; empty when no layer names one.
+std::string terrainFileInForce(const std::vector<Layer>& layers) {
+  std::string file;
+  for (const auto& layer : layers) {
+    const YAML::Node root = layer.node;  // const: looking up does not insert
+    if (!root.IsDefined() || !root.IsMap()) continue;
+    const YAML::Node sim = root["sim"];  // an absent key is an invalid node: ask IsDefined first
+    if (!sim.IsDefined() || !sim.IsMap()) continue;
+    const YAML::Node terrain = sim["terrain"];
+    if (!terrain.IsDefined() || !terrain.IsMap()) continue;
+    const YAML::Node node = terrain["file"];
+    if (node.IsDefined() && node.IsScalar() && !node.Scalar().empty())
+      file = fs::absolute(pathRelativeTo(layer.label, node.Scalar())).lexically_normal().string();
+  }
+  return file;
 }
 
 ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> layers,
@@ -185,6 +207,7 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     }
   }
   out.config.robot = robot_in_force;
+  if (const std::string terrain = terrainFileInForce(layers); !terrain.empty()) out.config.sim.terrain.file = terrain;
 
   const SourceLocation top{layers.empty() ? name : layers.back().label, 1, 1};
   // The experiment file (not a --set) is the natural place to report a missing key.

@@ -1,5 +1,6 @@
 // pab: the experiment runner. Subcommands live in runner/commands/.
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -21,9 +22,27 @@ int& exitCode() {
   return code;
 }
 
+std::string& invocation() {
+  static std::string line;
+  return line;
+}
+
+std::string shellQuoted(const std::string& argument) {
+  const bool plain = !argument.empty() && std::all_of(argument.begin(), argument.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./:=,@%+-", c) != nullptr;
+  });
+  if (plain) return argument;
+  std::string quoted = "'";
+  for (char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 }  // namespace pab::cli
 
 int main(int argc, char** argv) {
+  std::string& line = pab::cli::invocation();
+  line = "pab";
+  for (int i = 1; i < argc; ++i) line += " " + pab::cli::shellQuoted(argv[i]);
   CLI::App app{"pab: whole-body control of passive-ankled bipeds (Kim et al. 2018)"};
   app.require_subcommand(1);
   auto& entries = pab::cli::commandRegistry();
@@ -38,6 +57,17 @@ int main(int argc, char** argv) {
       std::cerr << "pab: unknown command '" << argv[1] << "'"
                 << pab::config::suggestionSuffix(argv[1], names) << "\n"
                 << "Run 'pab --help' for the commands.\n";
+      return 2;
+    }
+    // The same one level down (`pab analyze foo`), where CLI11 would only say
+    // that a subcommand is required.
+    const CLI::App* command = app.get_subcommand(argv[1]);
+    std::vector<std::string> subs;
+    for (const auto* sub : command->get_subcommands({})) subs.push_back(sub->get_name());
+    if (!subs.empty() && argc > 2 && argv[2][0] != '-' &&
+        std::find(subs.begin(), subs.end(), argv[2]) == subs.end()) {
+      std::cerr << "pab: unknown " << argv[1] << " subcommand '" << argv[2] << "'"
+                << pab::config::suggestionSuffix(argv[2], subs) << "\nRun 'pab " << argv[1] << " --help' for them.\n";
       return 2;
     }
   }

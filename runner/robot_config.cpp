@@ -41,6 +41,11 @@ struct RobotFile {
 RobotFile findRobotFile(const std::string& name_or_path, const SourceLocation& where) {
   if (isRobotPath(name_or_path)) {
     if (auto text = readDiskFile(name_or_path)) return {name_or_path, name_or_path, true, std::move(*text)};
+    // A robot's directory (robots/<name>/, as the embedded ones are laid out) means its robot.yaml.
+    const fs::path in_directory = fs::path(name_or_path) / "robot.yaml";
+    if (fs::is_directory(name_or_path))
+      if (auto text = readDiskFile(in_directory.string()))
+        return {in_directory.string(), in_directory.string(), true, std::move(*text)};
     throw InputError(where, "no such robot file '" + name_or_path + "'");
   }
   const std::string source = "robots/" + name_or_path + "/robot.yaml";
@@ -147,7 +152,7 @@ void checkActuatedJoints(const LoadedRobot& robot, const model::Model& model) {
     }
     if (const std::size_t k = earlierDuplicate(listed, i); k != std::string::npos)
       throw InputError(at, "joint '" + name + "' is listed twice in actuated_joints (first as entry " +
-                               std::to_string(k) + lineOf(robot.where(entry("actuated_joints", k))) + ")");
+                               std::to_string(k + 1) + lineOf(robot.where(entry("actuated_joints", k))) + ")");
   }
   for (const std::string& name : movable)
     if (std::find(listed.begin(), listed.end(), name) == listed.end())

@@ -84,8 +84,15 @@ RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& 
   if (out) {
     // "runs/a/" names the directory runs/a: its parent is runs, not runs/a.
     const fs::path dir = out->filename().empty() ? out->parent_path() : *out;
-    if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
-    if (!claim(dir))
+    if (dir.empty()) throw InputError({"--out", 0, 0}, "the output directory's name is empty");
+    bool claimed = false;
+    try {
+      if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
+      claimed = claim(dir);
+    } catch (const std::exception& e) {  // a bad --out is bad input, not a failed run
+      throw InputError({out->string(), 0, 0}, std::string("cannot create the output directory: ") + e.what());
+    }
+    if (!claimed)
       throw InputError({out->string(), 0, 0},
                        "output directory exists; runs are never overwritten (choose another --out)");
     return RunDirectory(dir);

@@ -30,7 +30,12 @@ extern "C" void onInterrupt(int) { interruptFlag().store(true); }
 
 }  // namespace
 
-InterruptScope::InterruptScope() {
+namespace {
+int interrupt_scope_depth = 0;  // the commands are single-threaded; a fork inherits it
+}  // namespace
+
+InterruptScope::InterruptScope() : outermost_(interrupt_scope_depth++ == 0) {
+  if (!outermost_) return;
   interruptFlag().store(false);
   struct sigaction action {};
   action.sa_handler = &onInterrupt;
@@ -38,7 +43,10 @@ InterruptScope::InterruptScope() {
   sigaction(SIGINT, &action, &previous_);
 }
 
-InterruptScope::~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
+InterruptScope::~InterruptScope() {
+  --interrupt_scope_depth;
+  if (outermost_) sigaction(SIGINT, &previous_, nullptr);
+}
 
 namespace {
 
@@ -128,6 +136,9 @@ RunResult runExperiment(const RunOptions& options) {
                      "backend '" + experiment.config.backend + "' cannot run experiments yet");
   std::unique_ptr<StepBackend> backend = info->make_step(experiment.config);
 
+  // From here to the last record a Ctrl-C is taken, not fatal: the figures
+  // and the records after the run end as an interrupted run does.
+  InterruptScope interrupt;
   RunRecord record;
   record.experiment = options.experiment;
   record.seed = experiment.config.seed;
@@ -148,29 +159,32 @@ RunResult runExperiment(const RunOptions& options) {
     backend->setTrace(&*trace);
   }
   Progress progress(experiment.name, Progress::detect(options.quiet));
-  {
-    InterruptScope interrupt;
-    RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
-                         progress.update(done, total);
-                       }};
-    control.jobs = options.jobs;
-    result.metrics = backend->run(log, control);
-    progress.finish();
-    log.close();
-    if (trace) trace->close();
-    const bool interrupted = interruptFlag().load();
-    result.status = interrupted ? RunStatus::interrupted : RunStatus::completed;
-  }
+  RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
+                       progress.update(done, total);
+                     }};
+  control.jobs = options.jobs;
+  result.metrics = backend->run(log, control);
+  progress.finish();
+  log.close();
+  if (trace) trace->close();
+  result.status = interruptFlag().load() ? RunStatus::interrupted : RunStatus::completed;
   const bool complete = result.status == RunStatus::completed;
   result.verdicts = evaluate(experiment.config.expect, result.metrics);
   dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete));
   if (complete && options.figures) drawRunFigures(dir.path(), log.rows() > 0);
-  if (complete && !allPassed(result.verdicts)) result.status = RunStatus::expectations_failed;
+  // Ctrl-C while the figures were drawn (gnuplot, in the same process group,
+  // stops too): the log and summary are whole, the figures may not be.
+  const bool interrupted_after_run = complete && interruptFlag().load();
+  if (interrupted_after_run) result.status = RunStatus::interrupted;
+  if (complete && !interrupted_after_run && !allPassed(result.verdicts)) result.status = RunStatus::expectations_failed;
   result.exit_code = result.status == RunStatus::completed ? 0
                      : result.status == RunStatus::interrupted ? 130 : 1;
   record.status = result.status;
   record.end = std::chrono::system_clock::now();
-  if (result.status == RunStatus::interrupted) record.message = "interrupted (SIGINT); log.csv holds the steps done";
+  if (interrupted_after_run)
+    record.message = "interrupted (SIGINT) after the run: log.csv and summary.json are whole, figures may be missing";
+  else if (result.status == RunStatus::interrupted)
+    record.message = "interrupted (SIGINT); log.csv holds the steps done";
   dir.writeRecord(record);
   return result;
 }

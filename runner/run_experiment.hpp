@@ -58,7 +58,9 @@ std::string outcomeLine(const Metrics& metrics);
 std::atomic<bool>& interruptFlag();
 
 // Installs that handler (and clears the flag) for its scope, then restores
-// the previous one.
+// the previous one. Scopes nest: only the outermost installs and clears, so a
+// sweep's Ctrl-C between two points is not lost when the next point's run
+// opens its own scope.
 class InterruptScope {
  public:
   InterruptScope();
@@ -67,6 +69,7 @@ class InterruptScope {
   InterruptScope& operator=(const InterruptScope&) = delete;
 
  private:
+  bool outermost_ = false;
   struct sigaction previous_ {};
 };
 

@@ -265,15 +265,20 @@ SweepPlan planSweep(const SweepOptions& options) {
   if (metric_names)
     for (const std::string& name : options.metrics)
       if (std::find(metric_names->begin(), metric_names->end(), name) == metric_names->end())
-        throw InputError({"--metrics", 0, 0}, "unknown metric '" + name + "'" +
-                                                  config::suggestionSuffix(name, *metric_names) +
-                                                  "; this experiment reports: " + config::joinNames(*metric_names));
+        throw InputError({"--metrics", 0, 0},
+                         "unknown metric '" + name + "'" +
+                             (config::closestMatch(name, *metric_names)
+                                  ? " (did you mean '" + *config::closestMatch(name, *metric_names) + "'?)"
+                                  : std::string()) +
+                             "; this experiment reports: " + config::joinNames(*metric_names));
   return plan;
 }
 
 // sweep.md above its table: the command, the axes, where the points are.
 std::string sweepMarkdown(const SweepOptions& options, const SweepPlan& plan, std::size_t points_run) {
-  std::string md = "# pab sweep " + plan.experiment_name + "\n\n`" + options.command_line + "`\n\n";
+  const std::string title = options.name.empty() ? plan.experiment_name
+                                                 : options.name + " (experiment " + plan.experiment_name + ")";
+  std::string md = "# pab sweep " + title + "\n\n`" + options.command_line + "`\n\n";
   for (const SweepAxis& axis : options.axes) {
     md += "- " + axis.label() + ":";
     for (const std::string& v : axis.values) md += " " + v;
@@ -297,6 +302,9 @@ SweepResult runSweep(const SweepOptions& options) {
   const std::uint64_t first_seeds = plan.first_seeds;
   const std::string& experiment_name = plan.experiment_name;
 
+  // A Ctrl-C from here on stops the sweep after (or inside) the point it
+  // lands in; the tables are written for the points done.
+  InterruptScope interrupt;
   const RunDirectory dir = RunDirectory::createNamed(
       options.root, experiment_name + "-sweep-" + utcStamp(std::chrono::system_clock::now()), options.out);
   SweepResult result;
@@ -344,9 +352,10 @@ SweepResult runSweep(const SweepOptions& options) {
       const auto start = std::chrono::steady_clock::now();
       done[i] = runExperiment(runs[i]);
       report(i, *done[i], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      if (done[i]->status == RunStatus::interrupted) break;
+      if (done[i]->status == RunStatus::interrupted || interruptFlag().load()) break;
     }
   }
+  const bool interrupted = interruptFlag().load();
   std::vector<std::string> point_dirs;
   for (std::size_t i = 0; i < done.size(); ++i) {
     if (!done[i]) continue;
@@ -358,10 +367,11 @@ SweepResult runSweep(const SweepOptions& options) {
   result.table = sweepTable(options.axes, result.points, metrics);
   const std::string md = sweepMarkdown(options, plan, result.points.size());
   dir.writeAtomic("sweep.md", md + result.table);
-  if (options.figures) result.metrics_without_figure = drawSweepFigures(dir.path(), options.axes, result.points, metrics);
   dir.writeAtomic("sweep.csv", sweepCsv(options.axes, result.points, point_dirs));
+  if (options.figures && !interrupted && !interruptFlag().load())
+    result.metrics_without_figure = drawSweepFigures(dir.path(), options.axes, result.points, metrics);
 
-  result.exit_code = 0;
+  result.exit_code = interrupted || interruptFlag().load() ? 130 : 0;
   for (const SweepPoint& p : result.points) {
     if (p.run.status == RunStatus::interrupted) result.exit_code = 130;
     if ((p.run.exit_code == 1 || p.run.status == RunStatus::failed) && result.exit_code == 0) result.exit_code = 1;

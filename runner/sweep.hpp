@@ -26,6 +26,7 @@
 namespace pab::runner {
 
 struct SweepOptions {
+  std::string name;                     // a named sweep's (sweeps/<name>.yaml); empty for --vary on the command line
   std::string experiment;               // name or path
   std::vector<std::string> overrides;   // --set, applied to every point before its axes
   std::map<std::string, SourceLocation> override_origins;  // of the overrides a sweep file sets

@@ -12,4 +12,10 @@ vary:
 set:
   noise.distribution: extreme
   log.seeds: 0               # the metrics are over every seed; no per-step rows
+  # lip-case2's expectations are case 2's: most points here are not meant to
+  # meet them (the table says which balance), so they are unset.
+  expect.min_steps: ~
+  expect.min_survival_rate: ~
+  expect.max_lateral_velocity: ~
+  expect.ball_inside_feasible: ~
 metrics: [survival_rate, analysis_ball_inside_feasible, analysis_ball_radius, max_abs_ydot]

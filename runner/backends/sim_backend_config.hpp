@@ -30,13 +30,13 @@ constexpr std::span<const config::EnumEntry<TerrainKind>> enumEntries(TerrainKin
 
 struct SimTerrainConfig {
   TerrainKind kind = TerrainKind::flat;
-  std::string file;                 // kind file: an OctoMap binary (.bt), relative to the working directory
+  std::string file;                 // kind file: an OctoMap binary (.bt); absolute once resolved
   terrain::BumpTerrainParams bumps;  // kind bumps, written flat in the section (defaults: terrain/bump_terrain.hpp)
 
   template <class V>
   void describe(V& v) {
     v.field("kind", kind, {.unit = "-", .doc = "flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)"});
-    v.field("file", file, {.unit = "-", .doc = "kind file: OctoMap binary map (.bt), relative to the working directory"});
+    v.field("file", file, {.unit = "-", .doc = "kind file: OctoMap binary map (.bt), relative to the experiment file naming it (to the working directory in --set)"});
     v.field("resolution", bumps.resolution, {.unit = "m", .doc = "kind bumps: voxel edge", .min = 0.001, .max = 1.0});
     v.field("tile", bumps.tile, {.unit = "m", .doc = "kind bumps: tile edge, whole voxels", .min = 0.001, .max = 10.0});
     v.field("max_height", bumps.max_height, {.unit = "m", .doc = "kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)", .min = 0.0, .max = 1.0});

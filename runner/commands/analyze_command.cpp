@@ -70,6 +70,13 @@ UncertaintyOptions fromExperiments(const UncertaintyOptions& flags) {
   std::optional<planner::UncertaintyParams> first;
   for (const std::string& name : flags.experiments) {
     const auto resolved = pab::runner::resolveExperiment(name);
+    // Only a lip experiment states error bounds (its noise section); a closed
+    // loop measures its errors, and its run's summary feeds them to Eq. 30.
+    if (resolved.config.backend != "lip")
+      throw InputError({name, 0, 0}, "runs backend " + resolved.config.backend +
+                                         ", which has no error bounds to analyse (its noise section is unused); "
+                                         "its run's summary.json holds Eq. 30 fed with its measured errors "
+                                         "(analysis_ball_radius)");
     const planner::UncertaintyParams p = pab::runner::uncertaintyParams(resolved.config);
     if (first && !sameParams(*first, p))
       throw InputError({name, 0, 0}, "planner parameters differ from those of '" +
@@ -228,7 +235,9 @@ void runUncertainty(const UncertaintyOptions& flags) {
   run.writeJson("uncertainty.json", j);
   pab::runner::RunRecord record;
   record.experiment = "analyze uncertainty";
-  record.command_line = canonicalCommandLine(o, p);
+  // With --experiment the parameters come from the experiments: what was typed
+  // runs again; with flags, every resolved parameter written out does.
+  record.command_line = flags.experiments.empty() ? canonicalCommandLine(o, p) : pab::cli::invocation();
   record.start = start;
   record.end = std::chrono::system_clock::now();
   record.status = pab::runner::RunStatus::completed;

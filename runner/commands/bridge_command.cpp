@@ -42,12 +42,14 @@ void addBridgeCommand(CLI::App& app) {
   cmd->add_option("--idle-timeout", args->idle_timeout,
                   "seconds without a command that end the session (default 5)")
       ->check(CLI::PositiveNumber);
-  auto* seed = cmd->add_option("--seed", args->seed, "simulator seed (overrides the experiment's `seed`)");
+  auto* seed = cmd->add_option("--seed", args->seed, "simulator seed (overrides the experiment's `seed`)")
+                   ->check(pab::cli::kWholeNumber);
   cmd->add_option("--set", args->overrides, "override a key of the experiment, e.g. --set sim.terrain.kind=bumps")
       ->type_name("KEY=VALUE")->allow_extra_args(false);
   cmd->footer(
       "Serves one controller (`pab run` of a backend-hardware experiment) in lockstep: one simulated tick per "
-      "command, so the run equals the same one on backend sim. Prints the port on the first line of stdout.\n"
+      "command, so the run equals the same one on backend sim. Its first line of stdout ends with the UDP port it listens on\n"
+      "('... on UDP port N'; with --port 0, the free one it took).\n"
       "Exit status: 0 the controller said goodbye, 1 it went silent or the port could not be bound, "
       "2 bad input, 130 interrupted.");
   cmd->callback([args, seed] {

@@ -20,6 +20,11 @@ void addCompareCommand(CLI::App& app) {
   auto* out = cmd->add_option("--out", args->out, "directory for compare.md and figures (default results/compare/...)");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
+  cmd->footer(
+      "An experiment named here runs first, as `pab run NAME` would, into results/runs/ (--out names the directory of "
+      "compare.md and its figures only).\n"
+      "Exit status: 0 the comparison is written (the runs' own verdicts are its table's last row), 2 bad input, "
+      "130 interrupted.");
   cmd->callback([args, out] {
     pab::runner::CompareOptions options;
     options.inputs = args->inputs;
@@ -27,6 +32,11 @@ void addCompareCommand(CLI::App& app) {
     options.quiet = args->quiet;
     options.figures = !args->no_figures;
     const auto result = pab::runner::compareRuns(options);
+    if (result.interrupted) {
+      std::fprintf(stderr, "pab compare: interrupted\n");
+      pab::cli::exitCode() = 130;
+      return;
+    }
     std::printf("%s", result.table.c_str());
     if (!args->quiet) std::printf("written: %s\n", result.directory.c_str());
   });

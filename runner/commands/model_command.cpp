@@ -1,13 +1,16 @@
-// `pab model FILE.urdf`: what PAB's dynamics model makes of a URDF — bodies
+// `pab model FILE.urdf|ROBOT`: what PAB's dynamics model makes of a URDF — bodies
 // (links after merging fixed joints), movable joints, named frames, sizes,
 // total mass and the CoM in the neutral configuration.
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "command_registry.hpp"
 #include "model/dynamics.hpp"
+#include "model/urdf_loader.hpp"
+#include "robot_config.hpp"
 
 namespace {
 
@@ -73,13 +76,23 @@ std::string describe(const pab::model::Model& model) {
   return out.str();
 }
 
+// A URDF file, or the URDF of a robot (an embedded name such as `mercury`, or
+// a robot file): so `pab model mercury` works from any directory.
+pab::model::Model loadModel(const std::string& argument) {
+  const bool urdf_file = argument.ends_with(".urdf") || argument.ends_with(".xml");
+  if (urdf_file || (std::filesystem::is_regular_file(argument) && !pab::runner::isRobotPath(argument)))
+    return pab::model::loadUrdf(argument);
+  const pab::runner::LoadedRobot robot = pab::runner::loadRobot(argument, {"model", 0, 0});
+  return pab::model::buildModel(robot.urdf_text, robot.urdf_label);
+}
+
 void addModelCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("model", "Load a URDF into PAB's dynamics model and describe it");
+  auto* cmd = app.add_subcommand("model", "Load a URDF (or a robot's) into PAB's dynamics model and describe it");
   auto file = std::make_shared<std::string>();
-  cmd->add_option("file", *file, "URDF file")->required();
+  cmd->add_option("file", *file, "URDF file, or a robot: an embedded name (pab list) or a robot file")->required();
   cmd->callback([file] {
     // Describe fully before printing, so a bad file writes nothing to stdout.
-    const std::string text = describe(pab::model::loadUrdf(*file));
+    const std::string text = describe(loadModel(*file));
     std::cout << text;
   });
 }

@@ -39,7 +39,7 @@ void addReproduceCommand(CLI::App& app) {
   cmd->add_option("--jobs,-j", args->jobs, "runs at a time, and processes per run for the seeds (default: the number of cores)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress on stderr");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
-  cmd->footer("Exit status: 0 every asserted claim holds, 1 a claim failed, 2 bad input.");
+  cmd->footer("Exit status: 0 every asserted claim holds, 1 a claim failed, 2 bad input, 130 interrupted.");
   cmd->callback([args, out] {
     pab::runner::ReproduceOptions options;
     if (*out) options.out = args->out;

@@ -23,7 +23,8 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
   cmd->add_option("--set", args->overrides, "override a key, e.g. --set planner.kappa=[0.1,0.1]")
       ->type_name("KEY=VALUE")->allow_extra_args(false);
-  auto* seed = cmd->add_option("--seed", args->seed, "first random seed (overrides `seed`)");
+  auto* seed = cmd->add_option("--seed", args->seed, "first random seed (overrides `seed`)")
+                   ->check(pab::cli::kWholeNumber);
   auto* out = cmd->add_option("--out", args->out, "run directory to create (default results/runs/<name>-<UTC>-s<seed>)");
   cmd->add_option("--jobs,-j", args->jobs,
                   "backend sim: run the seeds in this many processes (same results as 1; default 1)")
@@ -40,10 +41,7 @@ void addRunCommand(CLI::App& app) {
     options.quiet = args->quiet;
     options.figures = !args->no_figures;
     options.jobs = args->jobs;
-    options.command_line = "pab run " + args->experiment;
-    for (const auto& o : args->overrides) options.command_line += " --set " + o;
-    if (*seed) options.command_line += " --seed " + std::to_string(args->seed);
-    if (*out) options.command_line += " --out " + args->out;
+    options.command_line = pab::cli::invocation();
     const auto result = pab::runner::runExperiment(options);
     if (!args->quiet) {
       using pab::runner::metricText;

@@ -11,6 +11,7 @@ namespace {
 struct ShowArgs {
   std::string experiment;
   std::vector<std::string> overrides;
+  std::string seed;
   bool robot = false;
 };
 
@@ -20,11 +21,15 @@ void addShowCommand(CLI::App& app) {
   cmd->add_option("experiment", args->experiment, "embedded experiment name or path to a .yaml file")->required();
   cmd->add_option("--set", args->overrides, "override a key, e.g. --set planner.kappa=[0.1,0.1]")
       ->type_name("KEY=VALUE")->allow_extra_args(false);
+  cmd->add_option("--seed", args->seed, "first random seed, as pab run --seed (overrides `seed`)")
+      ->check(pab::cli::kWholeNumber);
   cmd->add_flag("--robot", args->robot,
                 "print the experiment's robot file instead, fully resolved (extends applied; --set robot=NAME|FILE "
                 "picks another)");
   cmd->callback([args] {
-    const auto resolved = pab::runner::resolveExperiment(args->experiment, args->overrides);
+    std::vector<std::string> overrides = args->overrides;
+    if (!args->seed.empty()) overrides.push_back("seed=" + args->seed);  // after --set, as pab run applies it
+    const auto resolved = pab::runner::resolveExperiment(args->experiment, overrides);
     std::cout << (args->robot ? pab::runner::showRobot(resolved) : pab::runner::showExperiment(resolved));
   });
 }

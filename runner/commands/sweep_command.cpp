@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "command_registry.hpp"
+#include "common/input_error.hpp"
+#include "config/did_you_mean.hpp"
 #include "sweep.hpp"
 #include "sweep_file.hpp"
 
@@ -51,7 +53,18 @@ void addSweepCommand(CLI::App& app) {
     // A named sweep (or sweep file) gives the base; the command line adds to it.
     pab::runner::SweepOptions options;
     options.experiment = args->experiment;
-    if (auto file = pab::runner::findSweepFile(args->experiment)) options = std::move(file->options);
+    if (auto file = pab::runner::findSweepFile(args->experiment)) {
+      options = std::move(file->options);
+      options.name = file->name;
+    } else if (args->vary.empty() && args->vary_robot.empty()) {
+      // Nothing to vary and no sweep of that name: a sweep's name mistyped
+      // reads better as that than as "nothing to sweep".
+      std::vector<std::string> names;
+      for (const auto& sweep : pab::runner::embeddedSweeps()) names.push_back(sweep.name);
+      if (const auto match = pab::config::closestMatch(args->experiment, names))
+        throw pab::InputError({args->experiment, 0, 0},
+                              "no sweep named '" + args->experiment + "' (did you mean '" + *match + "'?)");
+    }
     options.overrides.insert(options.overrides.end(), args->overrides.begin(), args->overrides.end());
     std::size_t group = 0;
     for (const auto& axis : options.axes) group = std::max(group, axis.group + 1);
@@ -63,10 +76,7 @@ void addSweepCommand(CLI::App& app) {
     options.quiet = args->quiet;
     options.figures = !args->no_figures;
     options.jobs = args->jobs;
-    options.command_line = "pab sweep " + args->experiment;
-    for (const auto& v : args->vary) options.command_line += " --vary '" + v + "'";
-    for (const auto& v : args->vary_robot) options.command_line += " --vary-robot '" + v + "'";
-    for (const auto& o : args->overrides) options.command_line += " --set '" + o + "'";
+    options.command_line = pab::cli::invocation();
     const auto result = pab::runner::runSweep(options);
     std::printf("%s", result.table.c_str());
     if (!args->quiet && !result.metrics_without_figure.empty()) {

@@ -62,6 +62,10 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
       {"cycle.yaml", "extends: cycle\n", "cyclic extends"},
       {"backend.yaml", "description: d\nbackend: ode\n", "backend.yaml:2:10: unknown backend 'ode'"},
       {"robot.yaml", "description: d\nrobot: talos\n", "robot.yaml:2:8: unknown robot 'talos'"},
+      // yaml-cpp would swallow the keys after an unclosed quote, and read only
+      // the first of several documents.
+      {"quote.yaml", "description: \"d\nsteps: 3\n", "quote.yaml:1:14: YAML syntax error: the double-quoted"},
+      {"documents.yaml", "description: d\n---\nsteps: 3\n", "documents.yaml:3:1: a second YAML document"},
   };
   for (const auto& c : cases) {
     write(c.name, c.text);
@@ -88,6 +92,56 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
                                 "`extends` the robot"),
             std::string::npos) << robot_key.err;
   EXPECT_TRUE(nothingWritten());
+  // Mistyped names one level down are named, with the closest.
+  const std::vector<std::pair<std::string, std::string>> names{
+      {"sweep eq30-sufficency", "no sweep named 'eq30-sufficency' (did you mean 'eq30-sufficiency'?)"},
+      {"analyze uncertanty", "unknown analyze subcommand 'uncertanty' (did you mean 'uncertainty'?)"},
+      {"run lip-case2 --seed -3", "--seed: '-3' is not a whole number >= 0"},
+      {"analyze uncertainty --experiment case2", "case2: runs backend sim, which has no error bounds to analyse"},
+      {"run lip-case2 --out ''", "--out: the output directory's name is empty"},
+  };
+  for (const auto& [args, message] : names) {
+    const auto e = pab(args);
+    EXPECT_EQ(e.code, 2) << args << ": " << e.err;
+    EXPECT_NE(e.err.find(message), std::string::npos) << args << ": " << e.err;
+  }
+  EXPECT_TRUE(nothingWritten());
+}
+
+// `--set KEY=~` unsets a key (experiments/README.md: "~ for unset").
+TEST_F(PabCommand, TildeUnsetsAKeyAsTheDocsSay) {
+  for (const char* unset : {"'expect.min_steps=~'", "expect.min_steps=null", "expect.min_steps="}) {
+    const auto r = pab(std::string("show lip-case2 --set ") + unset);
+    ASSERT_EQ(r.code, 0) << unset << ": " << r.err;
+    EXPECT_NE(r.out.find("\n  min_steps: ~"), std::string::npos) << unset;
+  }
+}
+
+// run.json's command line is the one typed, quoted for a shell: pasted, it
+// runs the same experiment again.
+TEST_F(PabCommand, RecordedCommandLineRunsAgain) {
+  // (exit 1: 20 steps fail lip-case2's 1000-step expectation; the run is whole)
+  ASSERT_EQ(pab("run lip-case2 --set steps=20 --set 'description=a b' -q --no-figures --out first").code, 1);
+  const auto record = nlohmann::json::parse(readFile(dir_ / "first" / "run.json"));
+  const std::string line = record["command_line"];
+  EXPECT_EQ(line, "pab run lip-case2 --set steps=20 --set 'description=a b' -q --no-figures --out first");
+  std::string again = line.substr(std::string("pab ").size());
+  again.replace(again.find("--out first"), std::string("--out first").size(), "--out second");
+  ASSERT_EQ(pab(again).code, 1);
+  EXPECT_EQ(readFile(dir_ / "second" / "log.csv"), readFile(dir_ / "first" / "log.csv"));
+  // The analysis from experiments records what was typed, not flags it refuses.
+  ASSERT_EQ(pab("analyze uncertainty --experiment lip-case1 lip-case2 --no-figures --out unc").code, 0);
+  const std::string analysis = nlohmann::json::parse(readFile(dir_ / "unc" / "run.json"))["command_line"];
+  EXPECT_EQ(analysis, "pab analyze uncertainty --experiment lip-case1 lip-case2 --no-figures --out unc");
+}
+
+// `pab model` takes a robot's name, so it runs from any directory.
+TEST_F(PabCommand, ModelDescribesAnEmbeddedRobotsUrdf) {
+  const auto r = pab("model mercury");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("total mass 20.2752 kg"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(6 floating base + 6 joints"), std::string::npos) << r.out;
+  EXPECT_EQ(pab("model nosuchrobot").code, 2);
 }
 
 TEST_F(PabCommand, ShowOutputRunsAsAFileAndShowsTheSame) {
@@ -418,6 +472,17 @@ TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
   const auto same = pab("compare s3 s4/ --quiet --no-figures");
   EXPECT_EQ(same.code, 0) << same.err;
   EXPECT_NE(same.out.find("| lip-case2 (s3) | lip-case2 (s4) |"), std::string::npos) << same.out;
+  // An --out in the way is bad input before anything runs.
+  fs::remove_all(dir_ / "results" / "runs");
+  const auto taken = pab("compare lip-case1 --quiet --no-figures --out s3");
+  EXPECT_EQ(taken.code, 2) << taken.err;
+  EXPECT_NE(taken.err.find("output directory exists"), std::string::npos) << taken.err;
+  EXPECT_FALSE(fs::exists(dir_ / "results" / "runs"));
+  // What is not a run directory is said to be that.
+  EXPECT_NE(pab("compare results --quiet").err.find("results: not a run directory (no summary.json)"),
+            std::string::npos);
+  EXPECT_NE(pab("compare nowhere/run --quiet").err.find("no such run directory or experiment file"),
+            std::string::npos);
 }
 
 }  // namespace
@@ -532,6 +597,19 @@ TEST_F(PabCommand, TerrainCommandWritesTheMapThatARunReadsBack) {
   const std::string log = readFile(dir_ / "generated" / "log.csv");
   EXPECT_FALSE(log.empty());
   EXPECT_EQ(readFile(dir_ / "from-file" / "log.csv"), log);
+  // A map named in an experiment file is found beside it, from any directory,
+  // and shown as an absolute path (so the shown experiment runs anywhere).
+  fs::create_directories(dir_ / "maps");
+  fs::rename(dir_ / "map.bt", dir_ / "maps" / "map.bt");
+  write("maps/on-map.yaml", "extends: mercury-rough\nsim:\n  terrain: {kind: file, file: map.bt}\n");
+  fs::create_directories(dir_ / "elsewhere");
+  const auto shown = pab("show maps/on-map.yaml");
+  ASSERT_EQ(shown.code, 0) << shown.err;
+  EXPECT_NE(shown.out.find("file: " + (dir_ / "maps" / "map.bt").string()), std::string::npos) << shown.out;
+  write("elsewhere/shown.yaml", shown.out);
+  const auto from_elsewhere = pab("run elsewhere/shown.yaml --set seeds=1 --set steps=20 --quiet --no-figures --out shown-run");
+  EXPECT_LE(from_elsewhere.code, 1) << from_elsewhere.err;
+  EXPECT_EQ(readFile(dir_ / "shown-run" / "log.csv"), log);
 }
 
 TEST_F(PabCommand, BadTerrainIsRefusedAtItsLineBeforeAnyRun) {

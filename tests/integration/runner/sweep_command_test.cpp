@@ -197,9 +197,11 @@ TEST_F(PabSweep, NamedSweepRunsFromAnywhereAsItsCommandLineWould) {
   EXPECT_LT(sweeps, list.out.find("\n  eq30-sufficiency ")) << list.out;
   EXPECT_GT(list.out.find("Robots:"), list.out.find("\n  eq30-sufficiency ")) << list.out;
   const std::string less = " --set seeds=5 --set steps=100 --no-figures -q";
-  ASSERT_LE(pab("sweep eq30-sufficiency --out named" + less).code, 1);
+  ASSERT_EQ(pab("sweep eq30-sufficiency --out named" + less).code, 0);  // its expectations unset (~)
   ASSERT_LE(pab("sweep lip-case2 --vary noise.delta_max=0:0.03:4 --vary noise.eta_max=0:0.06:5 "
-                "--set noise.distribution=extreme --set log.seeds=0 --metrics survival_rate,"
+                "--set noise.distribution=extreme --set log.seeds=0 --set expect.min_steps=~ "
+                "--set expect.min_survival_rate=~ --set expect.max_lateral_velocity=~ "
+                "--set expect.ball_inside_feasible=null --metrics survival_rate,"
                 "analysis_ball_inside_feasible,analysis_ball_radius,max_abs_ydot --out typed" + less).code, 1);
   EXPECT_EQ(readFile(dir_ / "named" / "sweep.csv"), readFile(dir_ / "typed" / "sweep.csv"));
   EXPECT_EQ(readCsv(dir_ / "named" / "sweep.csv").size(), 21u);
