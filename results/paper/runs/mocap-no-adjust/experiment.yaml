@@ -40,7 +40,7 @@ sim:  # closed loop on the ODE simulator (backend sim)
   skip_steps: 1  # first steps left out of the landing and velocity statistics
   terrain:  # the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file
     kind: flat  # flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)
-    file: ""  # kind file: OctoMap binary map (.bt), relative to the working directory
+    file: ""  # kind file: OctoMap binary map (.bt), relative to the experiment file naming it (to the working directory in --set)
     resolution: 0.01  # [m] kind bumps: voxel edge
     tile: 0.1  # [m] kind bumps: tile edge, whole voxels
     max_height: 0.01  # [m] kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)

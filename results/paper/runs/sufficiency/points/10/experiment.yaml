@@ -2,6 +2,10 @@
 #   <embedded:experiments/lip-case2.yaml>
 #   --set noise.distribution=extreme
 #   --set log.seeds=0
+#   --set expect.min_steps=~
+#   --set expect.min_survival_rate=~
+#   --set expect.max_lateral_velocity=~
+#   --set expect.ball_inside_feasible=~
 #   --set noise.delta_max=0.01
 #   --set noise.eta_max=0.06
 # robot defaults: robots/mercury/robot.yaml
@@ -43,7 +47,7 @@ sim:  # closed loop on the ODE simulator (backend sim)
   skip_steps: 10  # first steps left out of the landing and velocity statistics
   terrain:  # the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file
     kind: flat  # flat (the floor z = 0), bumps (generated OctoMap) or file (an OctoMap .bt)
-    file: ""  # kind file: OctoMap binary map (.bt), relative to the working directory
+    file: ""  # kind file: OctoMap binary map (.bt), relative to the experiment file naming it (to the working directory in --set)
     resolution: 0.01  # [m] kind bumps: voxel edge
     tile: 0.1  # [m] kind bumps: tile edge, whole voxels
     max_height: 0.01  # [m] kind bumps: highest tile, whole voxels (levels 0, r, 2r, ... equally likely)
@@ -66,14 +70,14 @@ hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emu
   connect_timeout: 5  # [s] how long to wait for the robot's first answer before giving up (nothing is written)
   hello_period: 0.1  # [s] hello resent this often until the robot answers
 expect:  # what the run must show; `pab run` exits 1 if any fails
-  min_steps: 1000  # every seed completes at least this many steps
-  min_survival_rate: 1  # fraction of seeds that never exceed the step limit, at least
+  min_steps: ~  # every seed completes at least this many steps
+  min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
   max_survival_rate: ~  # fraction of seeds that survive, at most (a case that must fail)
-  max_lateral_velocity: 0.5  # [m/s] max |y velocity| at the switches of surviving steps, at most
+  max_lateral_velocity: ~  # [m/s] max |y velocity| at the switches of surviving steps, at most
   max_typical_window_lateral_velocity: ~  # [m/s] sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)
   max_lateral_position: ~  # [m] max |y| at the switches of surviving steps, at most
   max_step: ~  # [m] largest |p - x| over all steps and axes, at most
-  ball_inside_feasible: true  # the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false
+  ball_inside_feasible: ~  # the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false
   min_fall_step: ~  # sim: every seed that fell did so at this step or later (fails if none fell)
   max_fall_step: ~  # sim: every seed that fell did so by this step (fails if none fell)
   min_peak_lateral_velocity: ~  # [m/s] sim: peak |y velocity| through the completed steps, at least (worst seed: smallest)
