@@ -3,8 +3,8 @@
 description: "Atlas sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"
 robot: atlas
 backend: sim
-steps: 20
+steps: 20                 # [-] chosen: room to show walking; the run falls by step 3 (docs/humanoids.md)
 sim:
   estimator: oracle
   swing_adjustment: true
-  skip_steps: 5
+  skip_steps: 5           # [-] chosen: the release transient left out of the statistics, fewer than the default 10 in 20 steps

@@ -1,12 +1,12 @@
 # Case 1 over 20 seeds: the failure is not one unlucky realisation.
 extends: case1
 description: "Mercury sim, case 1 over 20 seeds: at least 19 fall"
-seeds: 20
+seeds: 20                 # [-] as case2-seeds; at least 19 must fall (below)
 log:
   seeds: 1
   trace_every: 0
 expect:
-  max_survival_rate: 0.05   # at most 1 of 20 survives
+  max_survival_rate: 0.05   # [-] at most 1 of 20 survives
   min_fall_step: ~
   max_fall_step: ~
   min_peak_lateral_velocity: ~

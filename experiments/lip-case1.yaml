@@ -10,5 +10,5 @@ expect:
   min_steps: ~
   min_survival_rate: ~
   max_lateral_velocity: ~
-  max_survival_rate: 0.05      # at least 95 of the 100 seeds exceed the step limit within 1000 steps (as case 1's 19 of 20); measured: all 100
+  max_survival_rate: 0.05      # [-] at least 95 of the 100 seeds exceed the step limit within 1000 steps (as case 1's 19 of 20); measured: all 100
   ball_inside_feasible: false  # paper Fig. 5(b): the orange ball leaves the feasible set

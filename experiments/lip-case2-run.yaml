@@ -7,7 +7,7 @@
 # case 2's measured cadence (0.363 s) is unstable for Table I's t' and kappa.
 extends: lip-case2
 description: "LIP, case 2 errors, 1000 seeds of 100 steps: one run's largest lateral velocity"
-seeds: 1000
+seeds: 1000    # [-] enough for the distribution to show its median and tails; cheap on the LIP
 steps: 100
 lip:
   skip_steps: 10   # as case2's sim.skip_steps

@@ -3,8 +3,8 @@
 # the blue circle of Fig. 5(b).
 description: "LIP, paper case 2 errors (delta 0.002, eta 0.015): balances"
 backend: lip
-seeds: 100
-steps: 1000
+seeds: 100     # [-] survival rates to 1 %; 100 seeds x 1000 steps run in 13 ms (README)
+steps: 1000    # [-] a long run: 330 s of stepping at the 0.33 s step
 lip:
   initial_position: [0, 0.05]   # [m] a lateral offset to recover from (Fig. 5(a) style)
 noise:
@@ -15,6 +15,6 @@ log:
   seeds: 1
 expect:
   min_steps: 1000              # every seed balances for all 1000 steps
-  min_survival_rate: 1.0
+  min_survival_rate: 1.0       # [-] every seed
   max_lateral_velocity: 0.5    # [m/s] paper Fig. 7: case 1 goes over 0.5 m/s, case 2 stays well below
   ball_inside_feasible: true   # paper Fig. 5(b): the blue ball is inside the feasible set

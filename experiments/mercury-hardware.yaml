@@ -11,6 +11,6 @@ hardware:
   estimator: mocap
   swing_adjustment: true
   host: 127.0.0.1
-  port: 7700
+  port: 7700          # [-] chosen: pab bridge's default port
 expect:
   min_steps: 100      # paper: a 50-step run; case2 asks 100

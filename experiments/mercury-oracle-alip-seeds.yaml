@@ -8,10 +8,10 @@
 extends: mercury-oracle-seeds
 description: "Mercury sim, oracle, ALIP planner state (ablation), 20 seeds pushed up to 0.5 N s: 200 steps each"
 robot: mercury-alip
-steps: 200
+steps: 200                # [-] the full length, as mercury-oracle
 sim:
   release_push:
     impulse: 0.5     # N s, chosen: see above
 expect:
-  min_survival_rate: 0.95   # 19 of 20
+  min_survival_rate: 0.95   # [-] 19 of 20
   max_lateral_velocity: 0.18  # [m/s] measured 0.131 (worst seed); regression bound

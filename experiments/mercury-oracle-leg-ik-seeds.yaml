@@ -6,9 +6,9 @@
 extends: mercury-oracle-seeds
 description: "Mercury sim, oracle, swing leg re-solved under the tilt (ablation), 20 seeds pushed up to 0.5 N s: 200 steps each"
 robot: mercury-leg-ik
-steps: 200
+steps: 200                # [-] the full length, as mercury-oracle
 sim:
   release_push:
     impulse: 0.5     # N s, chosen: see above
 expect:
-  min_survival_rate: 0.95   # 19 of 20
+  min_survival_rate: 0.95   # [-] 19 of 20

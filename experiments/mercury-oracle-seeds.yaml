@@ -6,8 +6,8 @@
 # `--set steps=200` runs the full length.
 extends: mercury-oracle
 description: "Mercury sim, oracle, 20 seeds pushed at the release: the goal is 19 balancing 50 steps; 13 do"
-seeds: 20
-steps: 50
+seeds: 20                 # [-] the issue's 19 of 20 seeds
+steps: 50                 # [-] CI time (header)
 sim:
   release_push:
     impulse: 2.0     # N s, chosen: see above
@@ -18,4 +18,4 @@ log:
 expect:
   min_steps: ~
   max_median_landing_error: ~
-  min_survival_rate: 0.95   # 19 of 20
+  min_survival_rate: 0.95   # [-] 19 of 20

@@ -6,13 +6,13 @@
 description: "Mercury sim, oracle estimator, swing adjustment on: 200 steps in place"
 robot: mercury
 backend: sim
-steps: 200
+steps: 200                  # [-] the issue's 200 steps
 sim:
   estimator: oracle
   swing_adjustment: true
 expect:
-  min_steps: 200              # no fall over the whole run
-  min_survival_rate: 1.0
+  min_steps: 200              # [-] no fall over the whole run
+  min_survival_rate: 1.0      # [-] every seed balances
   # [m/s] measured 0.19-0.22 after step 10 (the paper's 0.1 is not reached,
   # see tests/integration/closed_loop); bound at the measured level.
   max_lateral_velocity: 0.3

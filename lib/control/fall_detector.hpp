@@ -12,7 +12,9 @@ struct FallParams {
   // 0.29 m below Mercury's 0.89 m walking height, further than any crouch of
   // the start-up (0.81 m) or of stepping.
   double min_base_height = 0.6;
-  double max_tilt = 0.5;  // rad, |roll| or |pitch| of the base [task: 0.5 rad]
+  // rad, |roll| or |pitch| of the base: the project's fall definition (roll
+  // or pitch beyond 0.5 rad).
+  double max_tilt = 0.5;
 };
 
 struct FallStatus {

@@ -26,7 +26,8 @@ struct ActuatorParams {
 // Joint-side PD gains of the servo. Not in the facts file (its Kp/Kd ranges
 // are the WBDC task gains, in 1/s^2 and 1/s). Chosen: with about 1 kg m^2 of
 // leg inertia about the hip, Kp 300 N m/rad and Kd 10 N m s/rad give the same
-// closed-loop numbers as the release's stance task gains (Kp 300, Kd 10).
+// closed-loop numbers as the task gains Kp 300 (the facts' stance-config gain)
+// and Kd 10 (chosen, within the facts' swing/transition Kd range 5-15).
 struct ServoGains {
   double kp = 300.0;  // N m / rad (joint angle)
   double kd = 10.0;   // N m s / rad (joint velocity)

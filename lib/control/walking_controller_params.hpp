@@ -32,8 +32,8 @@ struct TaskGains {
 
 struct WalkingGains {
   TaskGains stance{300.0, 10.0};     // facts: stance-config Kp 300; Kd 10 (swing/transition range overlap)
-  TaskGains swing{300.0, 12.0};      // facts: swing Kp 250-400, Kd 10-15 (middle of the range)
-  TaskGains transition{250.0, 8.0};  // facts: transition Kp 200-300, Kd 5-10 (middle of the range)
+  TaskGains swing{300.0, 12.0};      // Kp within the facts' range 250-400, Kd within 10-15
+  TaskGains transition{250.0, 8.0};  // facts: transition Kp 200-300 (250: its middle), Kd 5-10 (8: chosen within)
 };
 
 // One joint's angle, by URDF name.

@@ -21,7 +21,9 @@ class BaseKalmanFilter {
  public:
   using State = Eigen::Matrix<double, 2, 3>;  // rows (position, velocity), columns (x, y, z)
 
-  // q: spectral density of the acceleration error [m^2/s^3].
+  // q: spectral density of the acceleration error [m^2/s^3]. Default 0: no
+  // process noise; the estimator passes the robot file's
+  // estimator.mocap.acceleration_psd (MocapFusionParams).
   explicit BaseKalmanFilter(double acceleration_psd = 0.0) : acceleration_psd_(acceleration_psd) {}
 
   void reset(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,

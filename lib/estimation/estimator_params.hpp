@@ -42,7 +42,7 @@ struct MocapFusionParams {
   std::string led_name_pattern = "_led";
   double led_sigma = 0.002;  // [m] per axis; paper Sec. VI / facts: MoCap accuracy 2 mm
   // [rad] tilt error of the gyro-integrated orientation that maps an LED to the
-  // base (adds (sigma * |offset|)^2 to the LED variance). Chosen: an order above
+  // base (adds (sigma * |offset|)^2 to the LED variance). Chosen: four times
   // the sim's gyro drift over a 10 s run (10 deg/h bias: 0.5 mrad), to cover
   // the alignment error (0.4 mrad) and flexibility.
   double orientation_sigma = 0.002;

@@ -37,7 +37,7 @@ struct StepLimits {
 };
 
 struct LipPlannerParams {
-  double gravity = 9.81;  // [m/s^2]
+  double gravity = 9.81;  // [m/s^2] standard gravity
   double height = 0.89;   // [m] constant CoM height h (facts: Mercury body height)
   // [s] time after the switch at which the CoM velocity reaches zero, (x, y).
   // Source: paper Table I.

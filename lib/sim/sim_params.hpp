@@ -17,7 +17,7 @@ namespace pab::sim {
 // ODE world and solver.
 struct WorldParams {
   double time_step = 1.0 / 1500.0;  // s; facts: controller and simulator at 1500 Hz
-  double gravity = 9.81;            // m/s^2, along -z
+  double gravity = 9.81;            // m/s^2, along -z; standard gravity
   enum class Solver { Quick, Direct };
   // Direct: dWorldStep (exact LCP, O(n^3)); Quick: dWorldQuickStep (iterative
   // SOR, O(n) per iteration). For Mercury's 9 bodies the direct solver is both
@@ -29,8 +29,8 @@ struct WorldParams {
   double quick_sor = 1.3;
   // Joint constraint softness. ERP 0.2 is ODE's recommended value (removes 20 %
   // of a joint error per step); CFM 1e-9 keeps the LCP regular in double.
-  double joint_erp = 0.2;
-  double joint_cfm = 1e-9;
+  double joint_erp = 0.2;    // [-]
+  double joint_cfm = 1e-9;   // m/(N s) or rad/(N m s), ODE's CFM
   // Weld the base to the world (test benches, a robot hanging in its frame).
   bool fixed_base = false;
 };
@@ -51,7 +51,7 @@ struct ContactParams {
   // landings do not bounce (facts: restitution 0). Both chosen, not from the release.
   double stiffness = 2.0e5;   // N/m per contact point
   double damping = 2.0e3;     // N s/m per contact point
-  int max_points_per_geom = 4;  // ODE box-plane gives at most 4
+  int max_points_per_geom = 4;  // [-] ODE box-plane gives at most 4
   // Contact switch (the real robot's foot limit switch): closes when the foot's
   // normal force exceeds close_force, opens below open_force (hysteresis keeps a
   // grazing foot from chattering). 20 N is about 10 % of the robot weight.
@@ -125,7 +125,7 @@ struct ActuatorParams {
   Mode mode = Mode::SeriesElastic;
   double gear_ratio = 102.92;      // motor rad per joint rad, facts
   double torque_constant = 0.217;  // N m/A, facts
-  double efficiency = 0.85;        // facts (applied to the motor torque both ways)
+  double efficiency = 0.85;        // [-] facts (applied to the motor torque both ways)
   double current_limit = 3.0;      // A, facts
   double servo_rate = 1000.0;      // Hz, facts: current commands are held for 1 ms
   // Rotor inertia, not in the release: 5e-6 kg m^2 is a 100-200 W brushless
@@ -134,7 +134,8 @@ struct ActuatorParams {
   // > 0 for SeriesElastic; the torque modes have no rotor (0 allowed, so a
   // robot file can say so and the controller's model adds none).
   double rotor_inertia = 5.0e-6;   // kg m^2, motor side
-  double rotor_damping = 0.0;      // N m s/rad, motor side viscous friction, chosen
+  double rotor_damping = 0.0;      // N m s/rad, motor side viscous friction, chosen: no source gives
+                                   // it; the SEA spring damping and the servo's Kd carry the damping
   // Spring, not in the release: Meka's SEA springs are a few hundred to a few
   // thousand N m/rad at the joint; 1500 N m/rad deflects 0.04 rad at the 57 N m
   // the 3 A current limit allows, and puts the locked-joint rotor resonance at
@@ -190,7 +191,7 @@ struct MocapParams {
   double noise_sigma = 0.002;     // m per axis; facts: "MoCap accuracy 2 mm"
   double packet_period = 0.002;   // s; facts: packets every 2 ms
   // Latency from capture to delivery: not in the release; 4 ms is two packets,
-  // typical of a 480 Hz active-marker system over the network. Chosen.
+  // typical of a 500 Hz active-marker system over the network. Chosen.
   double latency = 0.004;         // s
   // Facts: the authors' simulator hid two leg markers in three 0.5 s windows.
   // Chosen: one foot LED per leg, windows after the 4.5 s release.
@@ -204,7 +205,8 @@ struct MocapParams {
 struct LinkMismatch {
   std::string link;
   Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();  // m, added to the URDF CoM (link frame)
-  double mass_scale = 1.0;  // scales mass and inertia (same shape, other density)
+  double mass_scale = 1.0;  // [-] scales mass and inertia (same shape, other density); facts: the
+                            // authors' simulator changed only the body CoM, not the masses
 };
 
 struct ModelMismatch {

@@ -49,7 +49,7 @@ controller:
     joints: [l_leg_hpz, l_leg_hpx, l_leg_hpy, l_leg_kny, l_leg_aky, l_leg_akx]
     foot: l_foot
     contact: surface
-    contact_point: [0.0, 0.0, 0.0]
+    contact_point: [0.0, 0.0, 0.0]  # [m] as the right leg
     abduction: l_leg_hpx
     hip: l_leg_hpy
   # facts: "Stance IK also controls pelvis and torso roll/pitch": back_bky
@@ -63,6 +63,7 @@ controller:
                 l_arm_shy, l_arm_shx, l_arm_ely, l_arm_elx, l_arm_wry, l_arm_wrx,
                 r_arm_shy, r_arm_shx, r_arm_ely, r_arm_elx, r_arm_wry, r_arm_wrx]
   joint_limits:               # actuated_joints order, the URDF's <limit> lower/upper and effort
+    # [rad] position_min/max, [N m] torque_min/max (URDF)
     position_min: [-0.663225, -0.610691, -0.698132,
                    -1.5708, -1.5708, 0.0, 0.0, 0.0, -1.1781,
                    -1.5708, -1.5708, 0.0, -2.35619, 0.0, -1.1781,
@@ -103,19 +104,19 @@ controller:
   swing_adjustment:
     mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-]
-    k_pitch: -1.0             # [-]
+    k_pitch: -1.0             # [-] chosen (above): the pure kinematic compensation
   gains:                      # WBDC joint tasks, facts: Atlas Kp 700, Kd 40
-    stance: {kp: 700.0, kd: 40.0}
-    swing: {kp: 700.0, kd: 40.0}
-    transition: {kp: 700.0, kd: 40.0}
+    stance: {kp: 700.0, kd: 40.0}      # [1/s^2, 1/s]
+    swing: {kp: 700.0, kd: 40.0}       # [1/s^2, 1/s]
+    transition: {kp: 700.0, kd: 40.0}  # [1/s^2, 1/s]
   wbdc:                       # facts: weights 1000 task, 1 wrench, 0.001 Fz; mu 0.3; half-sizes
-    relaxation_weight: 1000.0
-    tangential_force_weight: 1.0
-    normal_force_weight: 0.001
-    moment_weight: 1.0
-    friction_coefficient: 0.3
-    sole_half_length: 0.08
-    sole_half_width: 0.05
+    relaxation_weight: 1000.0      # [1/(m/s^2 or rad/s^2)^2] facts
+    tangential_force_weight: 1.0   # [1/N^2] facts
+    normal_force_weight: 0.001     # [1/N^2] facts
+    moment_weight: 1.0             # [1/(N m)^2] facts
+    friction_coefficient: 0.3      # [-] facts
+    sole_half_length: 0.08         # [m] facts
+    sole_half_width: 0.05          # [m] facts
     torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)
   # Mercury's (facts) scaled by the weight, 1438 N / 199 N = 7.2; chosen
   force_bounds:
@@ -134,7 +135,7 @@ controller:
     leg_height: 0.7345
     foot_x: 0.015             # [m] chosen: under the model's CoM, 0.015 m ahead of the pelvis when standing (as Valkyrie's)
     foot_y: 0.13              # [m] the default landing offset
-    joints:                   # chosen: arms hanging beside the body, elbows bent
+    joints:                   # [rad] chosen: arms hanging beside the body, elbows bent
       - {joint: back_bkz, position: 0.0}
       - {joint: back_bky, position: 0.0}
       - {joint: back_bkx, position: 0.0}
@@ -154,7 +155,7 @@ controller:
   foot_frame_height: 0.0975   # [m] the ankle above the sole: box at -0.06, 0.075 thick (URDF)
   landing_ik_at_predicted_base: true
   estimator_restart_lead: 0.2  # [s] as Mercury
-  swing_duration_adaptation: 0.0
+  swing_duration_adaptation: 0.0  # [-] chosen: 0, as Mercury
   safety:
     damping: 36.0             # [N m s/rad] chosen: Mercury's 5 scaled by the weight (7.2)
     max_consecutive_qp_failures: 10  # [-] chosen: 10 ms at 1000 Hz
@@ -163,29 +164,29 @@ controller:
     max_tilt: 0.5             # [rad] as Mercury
 estimator:
   alignment_samples: 100      # [-] 0.1 s at 1000 Hz, as Mercury
-  initial_yaw: 0.0
+  initial_yaw: 0.0            # [rad] the start heading is world x, as Mercury
 sim:
   world:
-    gravity: 9.81
-    solver: direct
-    quick_iterations: 20
-    quick_sor: 1.3
-    joint_erp: 0.2
-    joint_cfm: 1.0e-9
+    gravity: 9.81             # [m/s^2] along -z
+    solver: direct            # dWorldStep, as Mercury
+    quick_iterations: 20      # [-] QuickStep only: ODE's default
+    quick_sor: 1.3            # [-] QuickStep only: ODE's default
+    joint_erp: 0.2            # [-] ODE's recommended joint error reduction
+    joint_cfm: 1.0e-9         # [m/(N s) or rad/(N m s), ODE's CFM] as Mercury: keeps the LCP regular
   contact:
     friction: 1.0             # [-] chosen: rubber sole on a floor
-    restitution: 0.0
+    restitution: 0.0          # [-] as Mercury (facts)
     # [N/m], [N s/m] per point, chosen as Valkyrie's: the 146.6 kg robot on 8
     # points sinks 0.18 mm; about critical damping (2 sqrt(8 k m) / 8 = 8.6e3)
     stiffness: 1.0e6
     damping: 1.0e4
-    max_points_per_geom: 4
+    max_points_per_geom: 4    # [-] box-plane gives at most 4
     switch_close_force: 100.0  # [N] chosen: 7 % of the weight, as Mercury's 10 %
     switch_open_force: 50.0    # [N] chosen
     extra_boxes:               # chosen: the upper torso with the backpack (CoM -0.09, 0, 0.3), so a fall lands on it
       - link: utorso
-        size: [0.4, 0.5, 0.6]
-        center: [-0.05, 0.0, 0.3]
+        size: [0.4, 0.5, 0.6]      # [m] full edges
+        center: [-0.05, 0.0, 0.3]  # [m] in the utorso frame
   ankles:
     mode: damped              # paper Sec. III-D: damping only, URDF values (facts: 0.1)
     joints: [l_leg_aky, l_leg_akx, r_leg_aky, r_leg_akx]
@@ -207,9 +208,9 @@ sim:
     # waist 2000/40; shoulders 1000/20, ely 300/3, elx 300/5, wry 100/1, wrx
     # 50/0.5 (arm damping ratios 0.45-0.7).
     kp_joint: [2000, 2000, 2000, 1000, 1000, 300, 300, 100, 50, 1000, 1000, 300, 300, 100, 50,
-               2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000]
+               2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000]  # [N m/rad]
     kd_joint: [40, 40, 40, 20, 20, 3, 5, 1, 0.5, 20, 20, 3, 5, 1, 0.5,
-               40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40]
+               40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40]  # [N m s/rad]
   imu:
     frame: pelvis             # the URDF has no IMU frame: the base link stands in (the oracle estimator reads ground truth)
   mocap:

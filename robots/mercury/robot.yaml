@@ -42,7 +42,7 @@ controller:
     joints: [l_abduction, l_hip, l_knee]
     foot: l_foot
     contact: point
-    contact_point: [0.0, 0.0, 0.0]
+    contact_point: [0.0, 0.0, 0.0]  # [m] at the foot (ankle) frame
     abduction: l_abduction
     hip: l_hip
   joint_limits:               # actuated_joints order (facts)
@@ -71,10 +71,10 @@ controller:
     k_pitch: -1.0             # [-] pure kinematic compensation (walking_controller_params.cpp)
   gains:                      # WBDC joint tasks
     stance: {kp: 300.0, kd: 10.0}      # [1/s^2, 1/s] facts: stance Kp 300
-    swing: {kp: 300.0, kd: 12.0}       # facts: Kp 250-400, Kd 10-15
-    transition: {kp: 250.0, kd: 8.0}   # facts: Kp 200-300, Kd 5-10
+    swing: {kp: 300.0, kd: 12.0}       # [1/s^2, 1/s] facts: Kp 250-400, Kd 10-15
+    transition: {kp: 250.0, kd: 8.0}   # [1/s^2, 1/s] facts: Kp 200-300, Kd 5-10
   wbdc:
-    relaxation_weight: 100.0       # [-] facts
+    relaxation_weight: 100.0       # [1/(m/s^2 or rad/s^2)^2] facts
     tangential_force_weight: 1.0   # [1/N^2] facts
     normal_force_weight: 0.001     # [1/N^2] facts
     moment_weight: 1.0             # [1/(N m)^2] facts (surface contacts only)
@@ -104,7 +104,7 @@ controller:
     max_consecutive_qp_failures: 15  # [-] chosen: 10 ms at 1500 Hz
   fall:                       # when a run counts a fall
     min_base_height: 0.6      # [m] chosen: 0.29 m below the 0.89 m walking height, further than any crouch of the start-up (0.81 m)
-    max_tilt: 0.5             # [rad] issue: roll or pitch beyond 0.5 rad
+    max_tilt: 0.5             # [rad] the project's fall definition (roll or pitch beyond 0.5 rad)
 # State estimation (paper Sec. V-B; lib/estimation/estimator_params.hpp says
 # why each value). Its frames come from the rest of this file: joints from
 # actuated_joints, feet from feet, the IMU and LEDs from sim.imu and sim.mocap.
@@ -130,7 +130,7 @@ sim:
     quick_iterations: 20      # [-] QuickStep only: ODE's default
     quick_sor: 1.3            # [-] QuickStep only: ODE's default
     joint_erp: 0.2            # [-] ODE's recommended joint error reduction
-    joint_cfm: 1.0e-9         # [-] keeps the LCP regular in double precision
+    joint_cfm: 1.0e-9         # [m/(N s) or rad/(N m s), ODE's CFM] keeps the LCP regular in double precision
   contact:
     friction: 1.8             # [-] facts
     restitution: 0.0          # [-] facts
@@ -160,7 +160,7 @@ sim:
     current_limit: 3.0        # [A] facts
     servo_rate: 1000.0        # [Hz] facts: current commands held for 1 ms
     rotor_inertia: 5.0e-6     # [kg m^2] motor side, chosen (EC-4pole 30 class plus screw)
-    rotor_damping: 0.0        # [N m s/rad] motor side, chosen
+    rotor_damping: 0.0        # [N m s/rad] motor side, chosen: no source gives the motors' viscous friction; the SEA spring damping and the servo's Kd carry the damping
     spring_stiffness: 1500.0  # [N m/rad] chosen: 0.04 rad at the 57 N m current limit
     spring_damping: 2.0       # [N m s/rad] chosen: about 0.1 of critical
   servo:                      # the paper's low-level PD on the motor encoder
@@ -184,7 +184,7 @@ sim:
     noise_sigma: 0.002        # [m] facts: MoCap accuracy 2 mm
     packet_period: 0.002      # [s] facts: packets every 2 ms
     latency: 0.004            # [s] chosen: two packets
-    occlusions:               # facts: the release hid leg markers in 0.5 s windows
+    occlusions:               # [s] start, duration; facts: the release hid leg markers in 0.5 s windows
       - {led: r_led3, start: 6.0, duration: 0.5}
       - {led: l_led3, start: 6.0, duration: 0.5}
       - {led: r_led3, start: 7.5, duration: 0.5}
@@ -195,7 +195,7 @@ sim:
     links:                    # facts: the authors' simulator had the body CoM at x = -0.02 m
       - link: body
         com_offset: [-0.02347, 0.0, 0.0]  # [m] from the URDF's 0.00347
-        mass_scale: 1.0
+        mass_scale: 1.0                   # [-] facts: the authors' simulator changed only the body CoM, not the masses
   base_spring:                # holds the base in x-y until timing.release_time
     stiffness: 2000.0         # [N/m] facts
     damping: 300.0            # [N s/m] facts

@@ -47,7 +47,7 @@ controller:
     joints: [leftHipYaw, leftHipRoll, leftHipPitch, leftKneePitch, leftAnklePitch, leftAnkleRoll]
     foot: leftFoot
     contact: surface
-    contact_point: [0.0, 0.0, 0.0]
+    contact_point: [0.0, 0.0, 0.0]  # [m] as the right leg
     abduction: leftHipRoll
     hip: leftHipPitch
   # facts: "Stance IK also controls pelvis and torso roll/pitch"; torso yaw has
@@ -60,6 +60,7 @@ controller:
                 lowerNeckPitch, neckYaw, upperNeckPitch,
                 rightShoulderPitch, rightShoulderRoll, rightShoulderYaw, rightElbowPitch, rightForearmYaw]
   joint_limits:               # actuated_joints order, the URDF's <limit> lower/upper and effort
+    # [rad] position_min/max, [N m] torque_min/max (URDF)
     position_min: [-0.4141, -0.467, -2.42, -0.083, -0.8644, -0.349, -1.1, -0.5515, -2.42, -0.083, -0.8644, -0.349,
                    -1.329, -0.13, -0.23, -2.85, -1.519, -3.1, -2.174, -2.019, 0.0, -1.04719755, -0.872,
                    -2.85, -1.266, -3.1, -0.12, -2.019]
@@ -91,19 +92,19 @@ controller:
   swing_adjustment:           # Eq. 31 per radian (facts: -3.0 / -4.0 on quaternion parts)
     mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-] pure kinematic compensation, as Mercury (walking_controller_params.cpp)
-    k_pitch: -1.0             # [-]
+    k_pitch: -1.0             # [-] pure kinematic compensation, as Mercury
   gains:                      # WBDC joint tasks, facts: Valkyrie Kp 700, Kd 40
-    stance: {kp: 700.0, kd: 40.0}
-    swing: {kp: 700.0, kd: 40.0}
-    transition: {kp: 700.0, kd: 40.0}
+    stance: {kp: 700.0, kd: 40.0}      # [1/s^2, 1/s]
+    swing: {kp: 700.0, kd: 40.0}       # [1/s^2, 1/s]
+    transition: {kp: 700.0, kd: 40.0}  # [1/s^2, 1/s]
   wbdc:                       # facts: weights 1000 task, 1 wrench, 0.001 Fz; mu 0.3; half-sizes
-    relaxation_weight: 1000.0
-    tangential_force_weight: 1.0
-    normal_force_weight: 0.001
-    moment_weight: 1.0
-    friction_coefficient: 0.3
-    sole_half_length: 0.08
-    sole_half_width: 0.05
+    relaxation_weight: 1000.0      # [1/(m/s^2 or rad/s^2)^2] facts
+    tangential_force_weight: 1.0   # [1/N^2] facts
+    normal_force_weight: 0.001     # [1/N^2] facts
+    moment_weight: 1.0             # [1/(N m)^2] facts
+    friction_coefficient: 0.3      # [-] facts
+    sole_half_length: 0.08         # [m] facts
+    sole_half_width: 0.05          # [m] facts
     torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)
   force_bounds:               # Mercury's (facts) scaled by the weight, 1333 N / 199 N = 6.7; chosen
     lift_up_start: 67.0       # [N]
@@ -117,7 +118,7 @@ controller:
     leg_height: 0.882         # [m] chosen: 0.08 m below the walking height (1.05 - 0.088 - 0.08)
     foot_x: 0.033             # [m] chosen: under the model's CoM, 0.033 m ahead of the pelvis when standing (as Mercury's)
     foot_y: 0.14              # [m] the default landing offset
-    joints:                   # chosen: arms hanging beside the body, elbows bent
+    joints:                   # [rad] chosen: arms hanging beside the body, elbows bent
       - {joint: leftShoulderRoll, position: -1.2}
       - {joint: rightShoulderRoll, position: 1.2}
       - {joint: leftElbowPitch, position: -0.8}
@@ -136,38 +137,38 @@ controller:
   foot_frame_height: 0.088    # [m] the ankle above the sole: box at -0.056, 0.064 thick (URDF)
   landing_ik_at_predicted_base: true
   estimator_restart_lead: 0.2  # [s] as Mercury
-  swing_duration_adaptation: 0.0
+  swing_duration_adaptation: 0.0  # [-] chosen: 0, as Mercury
   safety:
-    damping: 50.0             # [N m s/rad] chosen: Mercury's 5 scaled by the weight
+    damping: 33.5             # [N m s/rad] chosen: Mercury's 5 scaled by the weight
     max_consecutive_qp_failures: 10  # [-] chosen: 10 ms at 1000 Hz
   fall:                       # when a run counts a fall
     min_base_height: 0.6      # [m] chosen: 0.45 m below the 1.05 m walking height
     max_tilt: 0.5             # [rad] as Mercury
 estimator:
   alignment_samples: 100      # [-] 0.1 s at 1000 Hz, as Mercury
-  initial_yaw: 0.0
+  initial_yaw: 0.0            # [rad] the start heading is world x, as Mercury
 sim:
   world:
-    gravity: 9.81
-    solver: direct
-    quick_iterations: 20
-    quick_sor: 1.3
-    joint_erp: 0.2
-    joint_cfm: 1.0e-9
+    gravity: 9.81             # [m/s^2] along -z
+    solver: direct            # dWorldStep, as Mercury
+    quick_iterations: 20      # [-] QuickStep only: ODE's default
+    quick_sor: 1.3            # [-] QuickStep only: ODE's default
+    joint_erp: 0.2            # [-] ODE's recommended joint error reduction
+    joint_cfm: 1.0e-9         # [m/(N s) or rad/(N m s), ODE's CFM] as Mercury: keeps the LCP regular
   contact:
     friction: 1.0             # [-] chosen: rubber sole on a floor
-    restitution: 0.0
-    # [N/m], [N s/m] per point, chosen: the 136 kg robot on 8 points sinks 1.3 mm;
+    restitution: 0.0          # [-] as Mercury (facts)
+    # [N/m], [N s/m] per point, chosen: the 136 kg robot on 8 points sinks 0.17 mm;
     # about critical damping (2 sqrt(8 k m) / 8 = 8.2e3)
     stiffness: 1.0e6
     damping: 1.0e4
-    max_points_per_geom: 4
+    max_points_per_geom: 4    # [-] box-plane gives at most 4
     switch_close_force: 100.0  # [N] chosen: 7.5 % of the weight, as Mercury's 10 %
     switch_open_force: 50.0    # [N] chosen
     extra_boxes:               # chosen: the torso's extent, so a fall lands on it
       - link: torso
-        size: [0.3, 0.45, 0.5]
-        center: [0.0, 0.0, 0.25]
+        size: [0.3, 0.45, 0.5]     # [m] full edges
+        center: [0.0, 0.0, 0.25]   # [m] in the torso frame
   ankles:
     mode: damped              # paper Sec. III-D: damping only, URDF values (facts: 0.1 pitch, 0.3 roll)
     joints: [leftAnklePitch, leftAnkleRoll, rightAnklePitch, rightAnkleRoll]
@@ -186,9 +187,9 @@ sim:
     # (forearm yaw about 0.006 kg m^2, lib/sim's Valkyrie benchmark); legs and waist as above,
     # shoulders pitch/roll 1000/20, shoulder yaw and elbow 300/5, forearm yaw and neck 100/1.
     kp_joint: [2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000, 2000,
-               2000, 2000, 2000, 1000, 1000, 300, 300, 100, 100, 100, 100, 1000, 1000, 300, 300, 100]
+               2000, 2000, 2000, 1000, 1000, 300, 300, 100, 100, 100, 100, 1000, 1000, 300, 300, 100]  # [N m/rad]
     kd_joint: [40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40, 40,
-               40, 40, 40, 20, 20, 5, 5, 1, 1, 1, 1, 20, 20, 5, 5, 1]
+               40, 40, 40, 20, 20, 5, 5, 1, 1, 1, 1, 20, 20, 5, 5, 1]  # [N m s/rad]
   imu:
     frame: pelvisMiddleImu_Frame  # URDF
   mocap:
