@@ -348,6 +348,18 @@ TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
   }
 }
 
+// The "19 of 20 seeds (noise and initial perturbation seeds)" over
+// mercury-oracle's 200 steps, with case 2's estimator: each seed its own
+// sensor noise and release push (up to 0.5 N s). Measured 2026-12-20: 20 of 20.
+TEST_F(PabCommand, Case2NoiseSeedsPushedAtTheReleaseBalance200Steps) {
+  const auto r = pab("run case2-pushed-seeds -j2 --quiet --no-figures --out pushed");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "pushed" / "summary.json"));
+  EXPECT_EQ(summary["metrics"]["seeds_run"], 20);
+  EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.95);  // survival: all 200 steps
+  EXPECT_EQ(summary["steps"], 200);
+}
+
 // The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations.
 TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
   const auto r = pab("run case2-leg-ik --quiet --no-figures --out leg-ik");
