@@ -1,6 +1,10 @@
 #include "figures.hpp"
 
 #include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
 
 namespace pab::runner {
 
@@ -29,7 +33,6 @@ std::string gnuplotString(const fs::path& p) {
   return out + "'";
 }
 
-// log.csv columns (1-based for gnuplot): 1 seed, 2 step, 3 time, 6 y, 7 ydot.
 const char* kHeader =
     "set terminal pngcairo size 900,600 noenhanced\n"
     "set datafile separator ','\n"
@@ -37,40 +40,75 @@ const char* kHeader =
 
 }  // namespace
 
-void drawRunFigures(const fs::path& dir, bool has_rows) {
+std::optional<LateralColumns> lateralColumns(const fs::path& log) {
+  std::ifstream in(log);
+  std::string header;
+  if (!std::getline(in, header)) return std::nullopt;
+  std::map<std::string, int> index;
+  std::istringstream names(header);
+  int column = 0;
+  for (std::string name; std::getline(names, name, ',');) index[name.substr(0, name.find(" ["))] = ++column;
+  const auto find = [&](std::initializer_list<const char*> candidates) -> std::string {
+    for (const char* c : candidates)
+      if (const auto it = index.find(c); it != index.end()) return std::to_string(it->second);
+    return {};
+  };
+  LateralColumns c{find({"time", "t"}), find({"com_y", "y"}), find({"com_vy", "ydot"})};
+  if (c.time.empty() || c.y.empty() || c.ydot.empty()) return std::nullopt;
+  return c;
+}
+
+void drawRunFigures(const fs::path& dir, bool has_rows, const std::string& note) {
   if (!has_rows) return;
+  const fs::path log = dir / "log.csv";
+  const auto c = lateralColumns(log);
+  if (!c) {
+    std::fprintf(stderr, "pab: %s has no lateral state columns, figures skipped\n", log.c_str());
+    return;
+  }
   const fs::path figures = dir / "figures";
   fs::create_directories(figures);
-  const fs::path log = dir / "log.csv";
   std::string s = kHeader;
   s += "set output " + gnuplotString(figures / "lateral_phase.png") + "\n";
-  s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title 'lateral phase at the foot switches'\n";
-  s += "plot " + gnuplotString(log) + " every ::1 using 6:7 with linespoints pt 7 ps 0.4 notitle\n";
+  s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title " +
+       gnuplotString("lateral phase at the foot switches" + note) + "\n";
+  s += "plot " + gnuplotString(log) + " every ::1 using " + c->y + ":" + c->ydot +
+       " with linespoints pt 7 ps 0.4 notitle\n";
   s += "set output " + gnuplotString(figures / "lateral_position.png") + "\n";
-  s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title 'lateral CoM position at the foot switches'\n";
-  s += "plot " + gnuplotString(log) + " every ::1 using 3:6 with lines notitle\n";
+  s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title " +
+       gnuplotString("lateral CoM position at the foot switches" + note) + "\n";
+  s += "plot " + gnuplotString(log) + " every ::1 using " + c->time + ":" + c->y + " with lines notitle\n";
   runGnuplot(s);
 }
 
 void drawCompareFigures(const std::vector<fs::path>& runs, const std::vector<std::string>& labels,
                         const fs::path& out_dir) {
+  // Each run's own columns (a lip run beside a sim run); a log without them is left out.
+  std::vector<std::size_t> drawn;
+  std::vector<LateralColumns> columns;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (const auto c = lateralColumns(runs[i] / "log.csv")) {
+      drawn.push_back(i);
+      columns.push_back(*c);
+    }
+  if (drawn.empty()) return;
   fs::create_directories(out_dir);
   std::string s = kHeader;
-  const auto overlay = [&](const char* columns) {
+  const auto overlay = [&](auto using_columns) {
     std::string plot = "plot ";
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (i) plot += ", ";
-      plot += gnuplotString(runs[i] / "log.csv") + " every ::1 using " + columns +
-              " with linespoints pt 7 ps 0.3 title " + gnuplotString(fs::path(labels[i]));
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+      if (k) plot += ", ";
+      plot += gnuplotString(runs[drawn[k]] / "log.csv") + " every ::1 using " + using_columns(columns[k]) +
+              " with linespoints pt 7 ps 0.3 title " + gnuplotString(fs::path(labels[drawn[k]]));
     }
     return plot + "\n";
   };
   s += "set output " + gnuplotString(out_dir / "lateral_phase.png") + "\n";
   s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title 'lateral phase at the foot switches'\n";
-  s += overlay("6:7");
+  s += overlay([](const LateralColumns& c) { return c.y + ":" + c.ydot; });
   s += "set output " + gnuplotString(out_dir / "lateral_position.png") + "\n";
   s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title 'lateral CoM position'\n";
-  s += overlay("3:6");
+  s += overlay([](const LateralColumns& c) { return c.time + ":" + c.y; });
   runGnuplot(s);
 }
 

@@ -4,14 +4,25 @@
 // gnuplot is reported on stderr and leaves figures/ empty; it never fails a run.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace pab::runner {
 
+// gnuplot's "using" columns (1-based, as text) of the lateral state in a
+// log.csv, found by the header's names: the backends lay their logs out
+// differently (lip: time, y, ydot; sim and hardware: t, com_y, com_vy).
+// nullopt when the file or one of them is missing.
+struct LateralColumns {
+  std::string time, y, ydot;
+};
+std::optional<LateralColumns> lateralColumns(const std::filesystem::path& log);
+
 // figures/lateral_phase.png (y velocity over y at the switches) and
-// figures/lateral_position.png (y over time) from log.csv.
-void drawRunFigures(const std::filesystem::path& run_directory, bool has_rows);
+// figures/lateral_position.png (y over time) from log.csv, its columns found
+// by name; `note` is appended to the titles (an oracle run says so).
+void drawRunFigures(const std::filesystem::path& run_directory, bool has_rows, const std::string& note = "");
 
 // Overlays: the same two figures with one curve per run, into `out_dir`.
 void drawCompareFigures(const std::vector<std::filesystem::path>& runs,

@@ -81,6 +81,13 @@ class CsvLog final : public LogSink {
   std::size_t rows_ = 0;
 };
 
+// The estimator a closed loop's planner and controller see; empty for lip.
+std::string estimatorOf(const Experiment& e) {
+  if (e.backend == "sim") return std::string(config::enumName(e.sim.estimator).value_or("?"));
+  if (e.backend == "hardware") return std::string(config::enumName(e.hardware.estimator).value_or("?"));
+  return {};
+}
+
 nlohmann::ordered_json summaryJson(const ResolvedExperiment& e, const Metrics& metrics,
                                    const std::vector<Verdict>& verdicts, bool complete) {
   nlohmann::ordered_json j;
@@ -88,6 +95,8 @@ nlohmann::ordered_json summaryJson(const ResolvedExperiment& e, const Metrics& m
   j["description"] = e.config.description;
   j["backend"] = e.config.backend;
   j["robot"] = e.config.robot;
+  if (const std::string estimator = estimatorOf(e.config); !estimator.empty()) j["estimator"] = estimator;
+  if (estimatorOf(e.config) == "oracle") j["note"] = kOracleNote;
   j["seed"] = e.config.seed;
   j["seeds"] = e.config.seeds;
   j["steps"] = e.config.steps;
@@ -171,7 +180,9 @@ RunResult runExperiment(const RunOptions& options) {
   const bool complete = result.status == RunStatus::completed;
   result.verdicts = evaluate(experiment.config.expect, result.metrics);
   dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete));
-  if (complete && options.figures) drawRunFigures(dir.path(), log.rows() > 0);
+  if (estimatorOf(experiment.config) == "oracle") result.note = kOracleNote;
+  if (complete && options.figures)
+    drawRunFigures(dir.path(), log.rows() > 0, result.note.empty() ? "" : " (" + result.note + ")");
   // Ctrl-C while the figures were drawn (gnuplot, in the same process group,
   // stops too): the log and summary are whole, the figures may not be.
   const bool interrupted_after_run = complete && interruptFlag().load();

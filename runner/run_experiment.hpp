@@ -44,7 +44,12 @@ struct RunResult {
   int exit_code = 0;  // 0 passed, 1 an expectation failed, 130 interrupted
   Metrics metrics;
   std::vector<Verdict> verdicts;
+  std::string note;  // non-empty for an oracle run: kOracleNote
 };
+
+// Every output of a run on the oracle estimator (ground truth) says so:
+// summary.json's "note", the figures' titles, the terminal.
+inline constexpr const char* kOracleNote = "oracle estimator: ground truth, for tests and ablations only";
 
 RunResult runExperiment(const RunOptions& options);
 

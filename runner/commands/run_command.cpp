@@ -53,6 +53,7 @@ void addRunCommand(CLI::App& app) {
       // The outcome in words: a run without expectations exits 0 however it ends.
       if (const std::string outcome = pab::runner::outcomeLine(result.metrics); !outcome.empty())
         std::printf("%s\n", outcome.c_str());
+      if (!result.note.empty()) std::printf("note: %s\n", result.note.c_str());
       std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),
                   result.directory.c_str());
     }

@@ -135,6 +135,23 @@ TEST_F(PabCommand, RecordedCommandLineRunsAgain) {
   EXPECT_EQ(analysis, "pab analyze uncertainty --experiment lip-case1 lip-case2 --no-figures --out unc");
 }
 
+// The oracle (ground truth) is for tests and ablations: its runs say so in
+// the summary, the figures' titles and on the terminal.
+TEST_F(PabCommand, OracleRunsSayTheyAreOracle) {
+  const auto r = pab("run mercury-oracle --set steps=12 --out oracle");
+  EXPECT_EQ(r.code, 1) << r.err;  // 12 of the 200 steps its expectations ask for
+  EXPECT_NE(r.out.find("note: oracle estimator: ground truth, for tests and ablations only"), std::string::npos)
+      << r.out;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "oracle" / "summary.json"));
+  EXPECT_EQ(summary["estimator"], "oracle");
+  EXPECT_EQ(summary["note"], "oracle estimator: ground truth, for tests and ablations only");
+  EXPECT_TRUE(fs::exists(dir_ / "oracle" / "figures" / "lateral_phase.png"));
+  ASSERT_EQ(pab("run case2 --set steps=12 --no-figures --out mocap").code, 1);
+  const auto mocap = nlohmann::json::parse(readFile(dir_ / "mocap" / "summary.json"));
+  EXPECT_EQ(mocap["estimator"], "mocap");
+  EXPECT_FALSE(mocap.contains("note"));
+}
+
 // `pab model` takes a robot's name, so it runs from any directory.
 TEST_F(PabCommand, ModelDescribesAnEmbeddedRobotsUrdf) {
   const auto r = pab("model mercury");
