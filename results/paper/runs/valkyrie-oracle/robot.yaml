@@ -143,7 +143,7 @@ controller:  # the walking controller (defaults: Mercury, control/walking_contro
   estimator_restart_lead: 0.2  # [s] estimator restart before the joint initialisation ends (chosen)
   swing_duration_adaptation: 0  # filter of the expected swing time toward measured ones (0: nominal)
   safety:  # safety layer
-    damping: 50  # [N m s/rad] damping-mode torque per joint (chosen)
+    damping: 33.5  # [N m s/rad] damping-mode torque per joint (chosen)
     max_consecutive_qp_failures: 10  # QP failures in a row before damping mode (chosen)
   fall:  # when a run counts the robot fallen (base pose, ground truth in sim, the estimate on hardware)
     min_base_height: 0.6  # [m] base origin height below which the run counts a fall (chosen: well below any crouch)
