@@ -1,6 +1,7 @@
 #include "config/yaml_reader.hpp"
 
 #include <set>
+#include <string_view>
 
 namespace pab::config {
 
@@ -44,6 +45,29 @@ void rejectUnclosedQuotes(const YAML::Node& node, const std::string& text, const
     }
 }
 
+// The 0-based line `n` of `text` (empty past its end).
+std::string_view lineOf(std::string_view text, int n) {
+  std::size_t start = 0;
+  for (int l = 0; l < n; ++l) {
+    start = text.find('\n', start);
+    if (start == std::string_view::npos) return {};
+    ++start;
+  }
+  return text.substr(start, text.find('\n', start) - start);
+}
+
+// yaml-cpp reports a tab in the indentation as "illegal map value" at or
+// after it; YAML indents with spaces only, which is worth saying.
+std::string tabHint(const std::string& text, int error_line) {
+  for (int l = error_line; l >= 0 && l >= error_line - 1; --l) {
+    const std::string_view line = lineOf(text, l);
+    const std::size_t indent = line.find_first_not_of(" \t");
+    if (line.substr(0, indent).find('\t') != std::string_view::npos)
+      return " (a tab in the indentation of line " + std::to_string(l + 1) + ": YAML indents with spaces only)";
+  }
+  return {};
+}
+
 }  // namespace
 
 YAML::Node parseYamlValue(const std::string& text, const std::string& file) {
@@ -52,7 +76,8 @@ YAML::Node parseYamlValue(const std::string& text, const std::string& file) {
     documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     // yaml-cpp marks are 0-based; what() already says "yaml-cpp: error at line..."
-    throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+    throw InputError({file, e.mark.line + 1, e.mark.column + 1},
+                     "YAML syntax error: " + e.msg + tabHint(text, e.mark.line));
   }
   if (documents.size() > 1) {
     // Every key is read or rejected: a second document would be neither.

@@ -103,6 +103,14 @@ TEST(ConfigReader, UnclosedQuoteIsASyntaxErrorWhereItOpens) {
   EXPECT_EQ(escaped.count, 2);
 }
 
+TEST(ConfigReader, ATabInTheIndentationIsNamed) {
+  const auto e = errorOf([] { load("name: x\ninner:\n\tgain: 1\n"); });
+  EXPECT_EQ(e.where().line, 3);
+  EXPECT_NE(e.reason().find("(a tab in the indentation of line 3: YAML indents with spaces only)"), std::string::npos)
+      << e.reason();
+  EXPECT_EQ(errorOf([] { load("name: x\ncount: [1, 2\n"); }).reason().find("tab"), std::string::npos);
+}
+
 TEST(ConfigReader, ASecondDocumentIsRejectedNotIgnored) {
   const auto e = errorOf([] { load("name: x\n---\ncount: 5\n"); });
   EXPECT_EQ(e.where().line, 3);
