@@ -64,19 +64,24 @@ const std::map<std::string, ClaimText>& claimTexts() {
       {"case1:expect.min_peak_lateral_velocity", {"case 1 peak lateral velocity before the fall [m/s]", "over 0.5"}},
       {"case1:expect.min_lateral_estimation_error", {"case 1 lateral estimation error [m]", "over 0.05, up to 0.1"}},
       {"case1:expect.min_median_landing_error_within_reach",
-       {"case 1 median landing error before the fall, at least [m]", "0.045 without Eq. 31"}},
+       {"case 1 median landing error of the steps within reach (before the first step planned beyond it), at "
+        "least [m]",
+        "0.045 without Eq. 31"}},
       {"case1:expect.max_median_landing_error_within_reach",
-       {"case 1 median landing error before the fall, at most [m]", "0.045 without Eq. 31"}},
+       {"case 1 median landing error of the steps within reach (before the first step planned beyond it), at "
+        "most [m]",
+        "0.045 without Eq. 31"}},
       {"case1:expect.ball_inside_feasible", {"analysis fed with case 1's errors: ball inside the feasible set", "no"}},
       {"case2:expect.min_steps", {"case 2 steps without a fall (MoCap fusion, Eq. 31)", "50-step run"}},
       {"case2:expect.max_median_landing_error", {"case 2 median landing error [m]", "nominally < 0.015"}},
       {"case2:expect.max_lateral_estimation_error", {"case 2 lateral estimation error [m]", "2 mm (MoCap)"}},
       {"case2:expect.ball_inside_feasible", {"analysis fed with case 2's errors: ball inside the feasible set", "yes"}},
       {"case2:expect.max_lateral_velocity",
-       {"case 2 max lateral velocity after step 10 [m/s] (regression bound 0.25)", "within 0.1"}},
+       {"case 2 max lateral velocity at the foot switches after step 10 [m/s] (regression bound 0.25)",
+        "within 0.1"}},
       {"case2:expect.max_typical_window_lateral_velocity",
-       {"case 2 typical four-step phase path: median over the four-step windows after step 10 of their max lateral "
-        "velocity [m/s]",
+       {"case 2 typical four-step phase path sampled at the foot switches: median over the windows of four "
+        "consecutive switches after step 10 of their max lateral velocity [m/s]",
         "within 0.1 (Fig. 7b: four steps)"}},
       {"case1-seeds:expect.max_survival_rate", {"case 1 over 20 seeds: fraction that survives", "fails"}},
       {"case2-seeds:expect.min_survival_rate", {"case 2 over 20 seeds: fraction that balances 50 steps", "balances"}},
@@ -104,7 +109,16 @@ struct Deviation {
 };
 constexpr Deviation kDeviations[] = {
     {"case2", "max_abs_ydot", "case 2 max lateral velocity at the switches after step 10 [m/s]", "within 0.1", 0.0, 0.1},
-    {"case2-seeds", "typical_window_abs_ydot", "case 2 over 20 seeds: worst seed's typical four-step phase path [m/s]",
+    // Fig. 7(b) draws the continuous phase path: the true base at every tick,
+    // whose velocity between the switches their samples above miss.
+    {"case2", "typical_window_abs_ydot_ticks",
+     "case 2 typical four-step phase path, the true base at every tick: median over the windows of four steps "
+     "after step 10 of their max lateral velocity [m/s]",
+     "within 0.1 (Fig. 7b: four steps)", 0.0, 0.1},
+    {"case2", "max_abs_ydot_ticks", "case 2 max lateral velocity after step 10, the true base at every tick [m/s]",
+     "within 0.1", 0.0, 0.1},
+    {"case2-seeds", "typical_window_abs_ydot",
+     "case 2 over 20 seeds: worst seed's typical four-step phase path, sampled at the switches [m/s]",
      "within 0.1 (Fig. 7b)", 0.0, 0.1},
     // The paper's planner and errors alone, without the robot: the strict
     // maximum over a run is not 0.1 even on the model it plans with.
@@ -112,8 +126,8 @@ constexpr Deviation kDeviations[] = {
      "LIP with case 2's errors, 100-step runs: median over 1000 seeds of the max lateral velocity after step 10 [m/s]",
      "within 0.1", 0.0, 0.1},
     {"case1-seeds", "median_landing_error_within_reach",
-     "case 1 over 20 seeds: worst seed's median landing error before the fall [m]", "0.01 to 0.05", 0.01, 0.05},
-    {"case1", "median_landing_error", "case 1 median landing error over every step after the release, the fall included [m]",
+     "case 1 over 20 seeds: worst seed's median landing error of the steps within reach [m]", "0.01 to 0.05", 0.01, 0.05},
+    {"case1", "median_landing_error", "case 1 median landing error over every step after sim.skip_steps (1), to the fall [m]",
      "0.01 to 0.05", 0.01, 0.05},
     {"case2", "analysis_max_ball_radius",
      "analysis fed with case 2's largest errors: ball radius, inside if <= the feasible radius (0.70)", "inside (yes)", 0.0,
@@ -140,7 +154,7 @@ struct Consistency {
 };
 constexpr Consistency kConsistencies[] = {
     {"case2", "max_abs_ydot",
-     "case 2 max lateral velocity after step 10 within the 10-90 % range the LIP gives for the same errors and run "
+     "case 2 max lateral velocity at the switches after step 10 within the 10-90 % range the LIP gives for the same errors and run "
      "length (lip-case2-run) [m/s]",
      "the planner analysed on the LIP (Sec. IV-B)", "lip-case2-run", "p10_seed_max_abs_ydot", "p90_seed_max_abs_ydot"},
 };
@@ -399,15 +413,16 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   // The 2 x 2 and the oracle row, as measured (no claims).
   std::ostringstream ablation;
-  ablation << "| experiment | steps | fell at step | median landing error [m] | the same, steps before the fall [m] | max lateral velocity at the switches after sim.skip_steps [m/s] | typical four steps [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|---|---|\n";
+  ablation << "| experiment | steps | fell at step | median landing error [m] | the same, steps within reach [m] | max lateral velocity after sim.skip_steps, at the switches / every tick [m/s] | typical four steps, at the switches / every tick [m/s] | max lateral estimation error [m] |\n|---|---|---|---|---|---|---|---|\n";
   Json rows = Json::object();
   for (const char* run : {"case1", "mocap-no-adjust", "kinematics-adjust", "case2", "mercury-oracle"}) {
     const Json& m = summaries[run]["metrics"];
     ablation << "| " << run << " | " << format(number(m, "min_steps_completed", kAbsent)) << " | "
              << format(number(m, "first_fall_step", kAbsent)) << " | " << format(number(m, "median_landing_error", kAbsent))
              << " | " << format(number(m, "median_landing_error_within_reach", kAbsent)) << " | "
-             << format(number(m, "max_abs_ydot", kAbsent)) << " | "
-             << format(number(m, "typical_window_abs_ydot", kAbsent)) << " | "
+             << format(number(m, "max_abs_ydot", kAbsent)) << " / " << format(number(m, "max_abs_ydot_ticks", kAbsent))
+             << " | " << format(number(m, "typical_window_abs_ydot", kAbsent)) << " / "
+             << format(number(m, "typical_window_abs_ydot_ticks", kAbsent)) << " | "
              << format(number(m, "max_lateral_estimation_error", kAbsent)) << " |\n";
     rows[run] = m;
   }

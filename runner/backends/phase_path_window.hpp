@@ -17,8 +17,10 @@ namespace pab::runner {
 
 inline constexpr int kPaperPhasePathSteps = 4;  // [steps] Fig. 7(a) and 7(b) each show four steps
 
-// abs_velocity: |velocity| at consecutive switches. NaN (no data) when fewer
-// than `window` switches.
+// abs_velocity: |velocity| at consecutive switches (a window of four spans
+// three steps), or each step's peak over its ticks (a window of four spans
+// four whole steps: the continuous phase path). NaN (no data) when fewer
+// than `window` values.
 inline double typicalWindowPeak(const std::vector<double>& abs_velocity, int window = kPaperPhasePathSteps) {
   const auto w = static_cast<std::size_t>(window);
   if (window < 1 || abs_velocity.size() < w) return kNoData;

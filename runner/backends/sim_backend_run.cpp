@@ -272,6 +272,12 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.high_landing = quantile(landing, kHighQuantile);
   n.max_ydot = summary.max_lateral_velocity;
   n.typical_window_ydot = typicalWindowPeak(abs_ydot);
+  // The same over every tick: a window of four steps' peaks spans four whole steps.
+  const std::vector<double>& step_peaks = stats.stepPeakLateralVelocities();
+  const std::vector<double> walking_peaks(
+      step_peaks.begin() + std::min(step_peaks.size(), static_cast<std::size_t>(e.sim.skip_steps)), step_peaks.end());
+  n.max_ydot_ticks = walking_peaks.empty() ? kNoData : *std::max_element(walking_peaks.begin(), walking_peaks.end());
+  n.typical_window_ydot_ticks = typicalWindowPeak(walking_peaks);
   n.max_landing = summary.max_landing_error;
   n.cadence = summary.cadence;
   n.qp_solved = static_cast<double>(controller.qpCounts().solved);
@@ -307,6 +313,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // without data for one (it fell before the step it needs) makes it no data.
   const bool none = have.empty() || !have[0];
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
+  double max_ydot_ticks = 0.0, typical_window_ydot_ticks = 0.0;
   double max_ydot = 0.0, typical_window_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0, touchdown_height_range = 0.0;
   double worst_median_estimated = 0.0;
   double worst_median_within_reach = 0.0, min_median_within_reach = std::numeric_limits<double>::infinity();
@@ -349,6 +356,8 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(high_landing, n.high_landing);
     worst(max_ydot, n.max_ydot);
     worst(typical_window_ydot, n.typical_window_ydot);
+    worst(max_ydot_ticks, n.max_ydot_ticks);
+    worst(typical_window_ydot_ticks, n.typical_window_ydot_ticks);
     worst(max_y, n.max_y);
     worst(max_step, n.max_step);
     worst(worst_median, n.median_landing);
@@ -360,7 +369,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     qp_failures += n.qp_failures;
   }
   if (none) {
-    for (double* v : {&max_ydot, &typical_window_ydot, &max_y, &max_step, &worst_median, &max_landing, &cadence, &touchdown_height_range,
+    for (double* v : {&max_ydot, &typical_window_ydot, &max_ydot_ticks, &typical_window_ydot_ticks, &max_y, &max_step, &worst_median, &max_landing, &cadence, &touchdown_height_range,
                       &worst_median_estimated, &worst_median_within_reach, &min_median_within_reach, &min_peak_ydot,
                       &max_estimation, &min_estimation, &min_median, &nominal_observation, &high_observation,
                       &max_observation, &high_landing})
@@ -374,6 +383,11 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // Fig. 7(b)'s four-step phase path, typical rather than chosen
   // (phase_path_window.hpp): worst seed.
   m.set("typical_window_abs_ydot", typical_window_ydot);
+  // Both from the true base at every tick after sim.skip_steps rather than at
+  // the switches: the continuous phase path (Fig. 7(b) draws it), whose
+  // velocity between the switches the samples miss; worst seed.
+  m.set("max_abs_ydot_ticks", max_ydot_ticks);
+  m.set("typical_window_abs_ydot_ticks", typical_window_ydot_ticks);
   m.set("max_abs_y", max_y);
   m.set("max_step", max_step);
   m.set("median_landing_error", worst_median);

@@ -1,7 +1,8 @@
 #pragma once
 // Per-seed statistics of a closed-loop run that the paper's claims are about
 // (Sec. VI, Fig. 7), from ground truth and the estimate, tick by tick:
-//  - the peak lateral base velocity (Fig. 7(a): case 1 over 0.5 m/s);
+//  - the peak lateral base velocity (Fig. 7(a): case 1 over 0.5 m/s), over
+//    the run and per step;
 //  - the lateral estimation error (Fig. 7(c): case 1 over 0.05 m);
 //  - the planner's observation error |(y, ydot)_est - (y, ydot)_true|, the
 //    delta of Eq. 19, as nominal (median), 90th percentile and maximum.
@@ -44,6 +45,7 @@ class SeedStats {
   explicit SeedStats(std::size_t expected_ticks) {
     pending_observation_.reserve(1024);  // one step is ~560 ticks at 1500 Hz
     observation_.reserve(expected_ticks);
+    step_peak_velocity_.reserve(1024);
   }
 
   // One tick of walking (after release): true and estimated base y, ydot.
@@ -60,6 +62,7 @@ class SeedStats {
   // A step completed: the ticks since the last one count.
   void stepCompleted() {
     peak_velocity_ = std::max(peak_velocity_, pending_peak_velocity_);
+    step_peak_velocity_.push_back(pending_peak_velocity_);
     estimation_error_ = std::max(estimation_error_, pending_estimation_error_);
     observation_.insert(observation_.end(), pending_observation_.begin(), pending_observation_.end());
     pending_observation_.clear();
@@ -76,6 +79,10 @@ class SeedStats {
     if (!within_reach_ticks_) return quantile(observation_, q);
     return quantile({observation_.begin(), observation_.begin() + static_cast<std::ptrdiff_t>(*within_reach_ticks_)}, q);
   }
+  // The largest |ydot| of the true base over each completed step's ticks (from
+  // the previous touch-down, or the release, to its own), in step order: the
+  // continuous phase path that Fig. 7(b) draws, not its samples at the switches.
+  const std::vector<double>& stepPeakLateralVelocities() const { return step_peak_velocity_; }
   double maxObservationError() const {
     return observation_.empty() ? kNoData : *std::max_element(observation_.begin(), observation_.end());
   }
@@ -83,7 +90,7 @@ class SeedStats {
  private:
   double peak_velocity_ = 0.0, estimation_error_ = 0.0;
   double pending_peak_velocity_ = 0.0, pending_estimation_error_ = 0.0;
-  std::vector<double> pending_observation_, observation_;
+  std::vector<double> pending_observation_, observation_, step_peak_velocity_;
   std::optional<std::size_t> within_reach_ticks_;
 };
 

@@ -615,6 +615,36 @@ TEST_F(PabCommand, TypicalFourStepWindowFollowsFromTheLog) {
                    *std::max_element(abs_vy.begin(), abs_vy.end()));
 }
 
+// The same statistics of the continuous phase path (Fig. 7(b)): the true base
+// at every tick, from a trace of every tick, each step from the touch-down
+// before it to its own (log.csv's touch-down times).
+TEST_F(PabCommand, PhasePathAtEveryTickFollowsFromTheTrace) {
+  const auto r = pab("run case2 --set steps=30 --set log.trace_every=1 --quiet --no-figures --out c2");
+  ASSERT_LE(r.code, 1) << r.err;
+  std::vector<double> touchdowns;  // log.csv: t [s] of steps 1, 2, ...
+  for (const auto& row : readCsv(dir_ / "c2" / "log.csv"))
+    if (row[0] != "seed") touchdowns.push_back(std::stod(row[2]));
+  ASSERT_EQ(touchdowns.size(), 30u);
+  std::vector<double> step_peaks(touchdowns.size(), 0.0);
+  for (const auto& row : readCsv(dir_ / "c2" / "trace.csv")) {
+    if (row[0] == "seed") continue;
+    const double t = std::stod(row[1]), vy = std::abs(std::stod(row[6]));  // t, vy (true base)
+    const auto step = std::lower_bound(touchdowns.begin(), touchdowns.end(), t) - touchdowns.begin();
+    if (t >= 4.5 && step < static_cast<long>(touchdowns.size())) step_peaks[static_cast<std::size_t>(step)] =
+        std::max(step_peaks[static_cast<std::size_t>(step)], vy);  // 4.5 s: the release (facts)
+  }
+  const std::vector<double> walking(step_peaks.begin() + 10, step_peaks.end());  // after sim.skip_steps
+  std::vector<double> windows;
+  for (std::size_t i = 0; i + 4 <= walking.size(); ++i)
+    windows.push_back(*std::max_element(walking.begin() + i, walking.begin() + i + 4));
+  std::sort(windows.begin(), windows.end());
+  const auto m = nlohmann::json::parse(readFile(dir_ / "c2" / "summary.json"))["metrics"];
+  EXPECT_NEAR(m["max_abs_ydot_ticks"].get<double>(), *std::max_element(walking.begin(), walking.end()), 1e-12);
+  EXPECT_NEAR(m["typical_window_abs_ydot_ticks"].get<double>(), windows[(windows.size() + 1) / 2 - 1], 1e-12);
+  // Between the switches the base moves faster than at them.
+  EXPECT_GE(m["max_abs_ydot_ticks"].get<double>(), m["max_abs_ydot"].get<double>());
+}
+
 TEST_F(PabCommand, TerrainCommandWritesTheMapThatARunReadsBack) {
   ASSERT_EQ(pab("terrain mercury-rough --out map.bt").code, 0);
   EXPECT_EQ(pab("terrain mercury-rough --out map.bt").code, 2);  // never overwritten

@@ -72,3 +72,22 @@ TEST(SimSeedStats, BeforeTheFirstCompletedStepEverythingIsNoData) {
 }
 
 }  // namespace
+
+namespace {
+
+// Each completed step's largest |ydot| over its own ticks, in order; the ticks
+// of a step not completed (the fall) are in none.
+TEST(SimSeedStats, StepPeaksAreEachStepsLargestVelocityOverItsTicks) {
+  SeedStats s(16);
+  for (double v : {0.05, -0.12, 0.08}) s.tick(0.0, v, 0.0, v);
+  s.stepCompleted();
+  for (double v : {0.02, 0.03}) s.tick(0.0, v, 0.0, v);
+  s.stepCompleted();
+  s.tick(0.0, -0.9, 0.0, -0.9);  // the fall: no step completes
+  ASSERT_EQ(s.stepPeakLateralVelocities().size(), 2u);
+  EXPECT_EQ(s.stepPeakLateralVelocities()[0], 0.12);
+  EXPECT_EQ(s.stepPeakLateralVelocities()[1], 0.03);
+  EXPECT_EQ(s.peakLateralVelocity(), 0.12);  // the same ticks, over the run
+}
+
+}  // namespace
