@@ -53,10 +53,32 @@ std::optional<LateralColumns> lateralColumns(const fs::path& log) {
       if (const auto it = index.find(c); it != index.end()) return std::to_string(it->second);
     return {};
   };
-  LateralColumns c{find({"time", "t"}), find({"com_y", "y"}), find({"com_vy", "ydot"})};
+  LateralColumns c{find({"time", "t"}), find({"com_y", "y"}), find({"com_vy", "ydot"}), find({"seed"}), "", ""};
   if (c.time.empty() || c.y.empty() || c.ydot.empty()) return std::nullopt;
+  c.y_name = index.contains("com_y") ? "com_y" : "y";
+  // A log of several seeds (log.seeds > 1) runs them one after another: the
+  // figures draw the first, since a line from one seed's end to the next
+  // one's start is no motion of the robot.
+  std::string first_row;
+  if (!c.seed.empty() && std::getline(in, first_row)) {
+    std::istringstream cells(first_row);
+    std::string cell;
+    for (int k = 0; k < std::stoi(c.seed) && std::getline(cells, cell, ','); ++k) c.first_seed = cell;
+  }
   return c;
 }
+
+namespace {
+
+// gnuplot's column expression `column` of the first seed's rows only.
+std::string ofFirstSeed(const LateralColumns& c, const std::string& column) {
+  if (c.first_seed.empty()) return column;
+  return "($" + c.seed + "==" + c.first_seed + " ? $" + column + " : NaN)";
+}
+
+std::string seedNote(const LateralColumns& c) { return c.first_seed.empty() ? "" : ", seed " + c.first_seed; }
+
+}  // namespace
 
 void drawRunFigures(const fs::path& dir, bool has_rows, const std::string& note) {
   if (!has_rows) return;
@@ -70,14 +92,17 @@ void drawRunFigures(const fs::path& dir, bool has_rows, const std::string& note)
   fs::create_directories(figures);
   std::string s = kHeader;
   s += "set output " + gnuplotString(figures / "lateral_phase.png") + "\n";
+  // backend lip's CoM is the pendulum's; the closed loops' is the base (the planner's CoM, paper Sec. V-A).
+  const std::string what = c->y_name == "com_y" ? "base" : "CoM";
   s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title " +
-       gnuplotString("lateral phase at the foot switches" + note) + "\n";
-  s += "plot " + gnuplotString(log) + " every ::1 using " + c->y + ":" + c->ydot +
+       gnuplotString("lateral phase of the " + what + " at the foot switches" + seedNote(*c) + note) + "\n";
+  s += "plot " + gnuplotString(log) + " every ::1 using " + ofFirstSeed(*c, c->y) + ":" + ofFirstSeed(*c, c->ydot) +
        " with linespoints pt 7 ps 0.4 notitle\n";
   s += "set output " + gnuplotString(figures / "lateral_position.png") + "\n";
   s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title " +
-       gnuplotString("lateral CoM position at the foot switches" + note) + "\n";
-  s += "plot " + gnuplotString(log) + " every ::1 using " + c->time + ":" + c->y + " with lines notitle\n";
+       gnuplotString("lateral " + what + " position at the foot switches" + seedNote(*c) + note) + "\n";
+  s += "plot " + gnuplotString(log) + " every ::1 using " + c->time + ":" + ofFirstSeed(*c, c->y) +
+       " with lines notitle\n";
   runGnuplot(s);
 }
 
@@ -105,10 +130,10 @@ void drawCompareFigures(const std::vector<fs::path>& runs, const std::vector<std
   };
   s += "set output " + gnuplotString(out_dir / "lateral_phase.png") + "\n";
   s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title 'lateral phase at the foot switches'\n";
-  s += overlay([](const LateralColumns& c) { return c.y + ":" + c.ydot; });
+  s += overlay([](const LateralColumns& c) { return ofFirstSeed(c, c.y) + ":" + ofFirstSeed(c, c.ydot); });
   s += "set output " + gnuplotString(out_dir / "lateral_position.png") + "\n";
   s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title 'lateral CoM position'\n";
-  s += overlay([](const LateralColumns& c) { return c.time + ":" + c.y; });
+  s += overlay([](const LateralColumns& c) { return c.time + ":" + ofFirstSeed(c, c.y); });
   runGnuplot(s);
 }
 

@@ -13,9 +13,13 @@ namespace pab::runner {
 // gnuplot's "using" columns (1-based, as text) of the lateral state in a
 // log.csv, found by the header's names: the backends lay their logs out
 // differently (lip: time, y, ydot; sim and hardware: t, com_y, com_vy).
-// nullopt when the file or one of them is missing.
+// nullopt when the file or one of them is missing. A log of several seeds
+// is drawn for its first seed only.
 struct LateralColumns {
   std::string time, y, ydot;
+  std::string seed;        // its column, empty without one
+  std::string first_seed;  // the first row's seed: what the run figures draw
+  std::string y_name;      // "y" (backend lip's CoM) or "com_y" (the closed loops' base)
 };
 std::optional<LateralColumns> lateralColumns(const std::filesystem::path& log);
 

@@ -1,3 +1,5 @@
+#include <cstdio>
+
 #include "sweep_figures.hpp"
 
 #include <algorithm>
@@ -37,7 +39,16 @@ std::vector<std::string> drawSweepFigures(const fs::path& directory, const std::
                                           const std::vector<std::string>& metrics) {
   if (axes.empty() || points.size() < 2 || metrics.empty()) return {};
   for (const SweepPoint& p : points)
-    if (!numberOf(p.values[0])) return {};
+    if (!numberOf(p.values[0])) {
+      std::fprintf(stderr, "pab sweep: no figures: the first axis (%s) takes values that are not numbers (%s); "
+                           "sweep.md and sweep.csv have the table\n",
+                   axes[0].label().c_str(), p.values[0].c_str());
+      return {};
+    }
+  // The x axis names every key that moves with the first (--vary 'a,b=[[..],[..]]').
+  std::string x_label = axes[0].label();
+  for (std::size_t a = 1; a < axes.size(); ++a)
+    if (axes[a].group == axes[0].group) x_label += ", " + axes[a].label() + " with it";
 
   // Curves: the points that share the other axes' values, in grid order
   // (the first axis varies slowest, so each curve is in its order).
@@ -82,7 +93,7 @@ std::vector<std::string> drawSweepFigures(const fs::path& directory, const std::
       out << "\n\n";
     }
     script += "set output " + gnuplotQuoted((figures / (metric + ".png")).string()) + "\n";
-    script += "set xlabel " + gnuplotQuoted(axes[0].label()) + "\nset ylabel " + gnuplotQuoted(metric) + "\n";
+    script += "set xlabel " + gnuplotQuoted(x_label) + "\nset ylabel " + gnuplotQuoted(metric) + "\n";
     script += "set title " + gnuplotQuoted(metric + " over the sweep") + "\nplot ";
     for (std::size_t c = 0; c < curves.size(); ++c)
       script += (c ? ", " : "") + gnuplotQuoted(data.string()) + " index " + std::to_string(c) +

@@ -44,6 +44,16 @@ TEST(RunFigures, PlotTheLateralStateOfEachBackendsLog) {
     EXPECT_EQ(nameAt(columns, c->ydot), ydot) << name;
     fs::remove(log);
   }
+  // Several seeds in one log: the figures draw the first row's seed.
+  const SimStepBackend sim_columns(resolveExperiment("case2").config);
+  const fs::path seeds = headerOnlyLog(sim_columns.columns(), "seeds");
+  std::ofstream(seeds, std::ios::app) << "7,1,4.8\n8,1,4.8\n";
+  const auto multi = lateralColumns(seeds);
+  ASSERT_TRUE(multi.has_value());
+  EXPECT_EQ(nameAt(sim_columns.columns(), multi->seed), "seed");
+  EXPECT_EQ(multi->first_seed, "7");
+  EXPECT_EQ(multi->y_name, "com_y");
+  fs::remove(seeds);
   EXPECT_FALSE(lateralColumns(fs::temp_directory_path() / "pab-figures-no-such.csv").has_value());
   const fs::path other = headerOnlyLog({{"seed", "", ""}, {"step", "", ""}}, "other");
   EXPECT_FALSE(lateralColumns(other).has_value());
