@@ -91,11 +91,11 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, 
       height.push_back(s.command_height);
     }
     bin.steps = static_cast<int>(swing.size());
-    bin.swing_time = quantile(std::move(swing), kNominalQuantile);
-    bin.landed = quantile(std::move(landed), kNominalQuantile);
-    bin.command = quantile(std::move(command), kNominalQuantile);
-    bin.tracking = quantile(std::move(tracking), kNominalQuantile);
-    bin.command_height = quantile(std::move(height), kNominalQuantile);
+    bin.swing_time = median(std::move(swing));
+    bin.landed = median(std::move(landed));
+    bin.command = median(std::move(command));
+    bin.tracking = median(std::move(tracking));
+    bin.command_height = median(std::move(height));
     out.bins.push_back(bin);
   }
   return out;

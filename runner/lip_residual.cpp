@@ -83,7 +83,7 @@ LipResidual lipResidual(const TraceTable& trace, const LipResidualOptions& o, co
     const double dt = r[t] - p[t], denominator = r[com_vz] - p[com_vz] + o.gravity * dt;
     if (dt > 0.0 && std::abs(denominator) > 1e-9) masses.push_back((r[force_z[0]] + r[force_z[1]]) * dt / denominator);
   }
-  out.mass = quantile(std::move(masses), 0.5);
+  out.mass = median(std::move(masses));
 
   struct Sample {
     double swing_time, offset, stiffness, intercept, normal;
@@ -144,7 +144,7 @@ LipResidual lipResidual(const TraceTable& trace, const LipResidualOptions& o, co
     bin.offset /= bin.samples;
     bin.intercept /= bin.samples;
     bin.normal_force /= bin.samples;
-    bin.stiffness = quantile(std::move(stiffness), 0.5);
+    bin.stiffness = median(std::move(stiffness));
     out.bins.push_back(bin);
   }
   return out;

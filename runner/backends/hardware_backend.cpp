@@ -155,7 +155,7 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
                                              controller.qpCounts().singular_contact));
   // The control tick (estimator + controller) on this machine: on a robot it
   // must stay inside the control period.
-  m.set("tick_median_us", quantile(tick_us, 0.5));
+  m.set("tick_median_us", median(tick_us));
   m.set("tick_p99_us", quantile(tick_us, 0.99));
   const LinkStats& ls = link.stats();
   m.set("link_lost", link_lost ? 1.0 : 0.0);

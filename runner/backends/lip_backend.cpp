@@ -128,9 +128,9 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
   m.set("max_abs_ydot", over_counted(worst.max_abs_velocity.y()));
   m.set("max_step", over_counted(worst.max_step));
   m.set("p10_seed_max_abs_ydot", quantile(seed_max_ydot, kLowQuantile));
-  m.set("median_seed_max_abs_ydot", quantile(seed_max_ydot, kNominalQuantile));
+  m.set("median_seed_max_abs_ydot", median(seed_max_ydot));
   m.set("p90_seed_max_abs_ydot", quantile(seed_max_ydot, kHighQuantile));
-  m.set("median_seed_typical_window_abs_ydot", quantile(seed_window_ydot, kNominalQuantile));
+  m.set("median_seed_typical_window_abs_ydot", median(seed_window_ydot));
 
   // The paper's analysis for the same parameters (lateral axis), beside the
   // simulation: the Eq. 30 ball and the feasible set it must fit in.

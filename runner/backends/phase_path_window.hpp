@@ -29,7 +29,7 @@ inline double typicalWindowPeak(const std::vector<double>& abs_velocity, int win
   for (std::size_t i = 0; i + w <= abs_velocity.size(); ++i)
     peaks.push_back(*std::max_element(abs_velocity.begin() + static_cast<std::ptrdiff_t>(i),
                                       abs_velocity.begin() + static_cast<std::ptrdiff_t>(i + w)));
-  return quantile(std::move(peaks), kNominalQuantile);
+  return median(std::move(peaks));
 }
 
 }  // namespace pab::runner

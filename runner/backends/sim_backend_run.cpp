@@ -254,7 +254,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   }
   n.peak_ydot = stats.peakLateralVelocity();
   n.max_estimation = stats.maxLateralEstimationError();
-  n.observation_nominal = stats.observationErrorQuantileWithinReach(kNominalQuantile);
+  n.observation_nominal = stats.observationErrorMedianWithinReach();
   n.observation_high = stats.observationErrorQuantile(kHighQuantile);
   n.observation_max = stats.maxObservationError();
   n.median_landing = summary.median_landing_error;

@@ -31,11 +31,23 @@ inline double quantile(std::vector<double> values, double q) {
   return values[k];
 }
 
+// The median: the middle value, or the mean of the two middle ones for an
+// even count (as control::StepSummary's landing medians); NaN entries
+// ignored; NaN (no data) when nothing is left. The quantiles above are by
+// nearest rank (the 10th and 90th percentiles, bands).
+inline double median(std::vector<double> values) {
+  std::erase_if(values, [](double v) { return std::isnan(v); });
+  if (values.empty()) return kNoData;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  if (values.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
+}
+
 // The paper's "nominal" error is a typical value (Sec. VI: landing errors
 // "typically less than 0.015 m", "nominal foot landing locations of 0.015 m"
 // fed to the analysis): the median. The 90th percentile is reported beside it.
 // (The landing median is control::StepSummary's.)
-inline constexpr double kNominalQuantile = 0.5;
 inline constexpr double kHighQuantile = 0.9;
 inline constexpr double kLowQuantile = 0.1;  // the other end of a 10-90 % spread
 
@@ -73,11 +85,11 @@ class SeedStats {
   double peakLateralVelocity() const { return observation_.empty() ? kNoData : peak_velocity_; }  // [m/s]
   double maxLateralEstimationError() const { return observation_.empty() ? kNoData : estimation_error_; }  // [m]
   double observationErrorQuantile(double q) const { return quantile(observation_, q); }
-  // The same over the ticks before the first step beyond reach (all of them
-  // when none was).
-  double observationErrorQuantileWithinReach(double q) const {
-    if (!within_reach_ticks_) return quantile(observation_, q);
-    return quantile({observation_.begin(), observation_.begin() + static_cast<std::ptrdiff_t>(*within_reach_ticks_)}, q);
+  // The median over the ticks before the first step beyond reach (all of
+  // them when none was).
+  double observationErrorMedianWithinReach() const {
+    if (!within_reach_ticks_) return median(observation_);
+    return median({observation_.begin(), observation_.begin() + static_cast<std::ptrdiff_t>(*within_reach_ticks_)});
   }
   // The largest |ydot| of the true base over each completed step's ticks (from
   // the previous touch-down, or the release, to its own), in step order: the

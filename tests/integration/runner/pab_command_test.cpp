@@ -609,8 +609,9 @@ TEST_F(PabCommand, TypicalFourStepWindowFollowsFromTheLog) {
   for (std::size_t i = 0; i + 4 <= abs_vy.size(); ++i)
     peaks.push_back(*std::max_element(abs_vy.begin() + i, abs_vy.begin() + i + 4));
   std::sort(peaks.begin(), peaks.end());
+  ASSERT_EQ(peaks.size() % 2, 1u);  // 17 windows: the middle one is the median
   const auto summary = nlohmann::json::parse(readFile(dir_ / "c2" / "summary.json"));
-  EXPECT_DOUBLE_EQ(summary["metrics"]["typical_window_abs_ydot"].get<double>(), peaks[(peaks.size() + 1) / 2 - 1]);
+  EXPECT_DOUBLE_EQ(summary["metrics"]["typical_window_abs_ydot"].get<double>(), peaks[peaks.size() / 2]);
   EXPECT_DOUBLE_EQ(summary["metrics"]["max_abs_ydot"].get<double>(),
                    *std::max_element(abs_vy.begin(), abs_vy.end()));
 }
@@ -640,7 +641,8 @@ TEST_F(PabCommand, PhasePathAtEveryTickFollowsFromTheTrace) {
   std::sort(windows.begin(), windows.end());
   const auto m = nlohmann::json::parse(readFile(dir_ / "c2" / "summary.json"))["metrics"];
   EXPECT_NEAR(m["max_abs_ydot_ticks"].get<double>(), *std::max_element(walking.begin(), walking.end()), 1e-12);
-  EXPECT_NEAR(m["typical_window_abs_ydot_ticks"].get<double>(), windows[(windows.size() + 1) / 2 - 1], 1e-12);
+  ASSERT_EQ(windows.size() % 2, 1u);  // 17 windows: the middle one is the median
+  EXPECT_NEAR(m["typical_window_abs_ydot_ticks"].get<double>(), windows[windows.size() / 2], 1e-12);
   // Between the switches the base moves faster than at them.
   EXPECT_GE(m["max_abs_ydot_ticks"].get<double>(), m["max_abs_ydot"].get<double>());
 }

@@ -180,15 +180,16 @@ TEST(LipBackend, PerSeedStatisticsFollowFromTheLog) {
     std::vector<double> peaks;
     for (std::size_t i = 0; i + 4 <= v.size(); ++i) peaks.push_back(std::max({v[i], v[i + 1], v[i + 2], v[i + 3]}));
     std::sort(peaks.begin(), peaks.end());
-    windows.push_back(peaks[(peaks.size() + 1) / 2 - 1]);
+    const std::size_t h = peaks.size() / 2;
+    windows.push_back(peaks.size() % 2 ? peaks[h] : 0.5 * (peaks[h - 1] + peaks[h]));
   }
   std::sort(maxima.begin(), maxima.end());
   std::sort(windows.begin(), windows.end());
   EXPECT_DOUBLE_EQ(*m.find("max_abs_ydot"), worst);
   EXPECT_DOUBLE_EQ(*m.find("p10_seed_max_abs_ydot"), maxima[3]);   // rank ceil(0.1 * 40) = 4
-  EXPECT_DOUBLE_EQ(*m.find("median_seed_max_abs_ydot"), maxima[19]);
+  EXPECT_DOUBLE_EQ(*m.find("median_seed_max_abs_ydot"), 0.5 * (maxima[19] + maxima[20]));  // 40 seeds
   EXPECT_DOUBLE_EQ(*m.find("p90_seed_max_abs_ydot"), maxima[35]);
-  EXPECT_DOUBLE_EQ(*m.find("median_seed_typical_window_abs_ydot"), windows[19]);
+  EXPECT_DOUBLE_EQ(*m.find("median_seed_typical_window_abs_ydot"), 0.5 * (windows[19] + windows[20]));
   // Leaving out the start changes what the maxima are over.
   auto from_start = e;
   from_start.lip.skip_steps = 0;

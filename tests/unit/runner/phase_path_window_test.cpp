@@ -1,5 +1,6 @@
 // The typical four-step window (Fig. 7b) against windows counted by hand and
-// a brute-force median over every window.
+// a brute-force median over every window (the mean of the two middle
+// ones for an even count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +21,7 @@ TEST(PhasePathWindow, MedianOfTheWindowsLargestValues) {
   std::vector<double> calm(40, 0.05);
   calm[20] = 0.5;
   EXPECT_DOUBLE_EQ(typicalWindowPeak(calm), 0.05);
-  EXPECT_DOUBLE_EQ(typicalWindowPeak({0.3, 0.1}, 1), 0.1);  // window 1: the lower median of the values
+  EXPECT_DOUBLE_EQ(typicalWindowPeak({0.3, 0.1}, 1), 0.2);  // window 1: the median of the values
 }
 
 TEST(PhasePathWindow, FewerSwitchesThanAWindowIsNoData) {
@@ -28,7 +29,7 @@ TEST(PhasePathWindow, FewerSwitchesThanAWindowIsNoData) {
   EXPECT_TRUE(std::isnan(typicalWindowPeak({})));
 }
 
-TEST(PhasePathWindow, EqualsTheBruteForceLowerMedian) {
+TEST(PhasePathWindow, EqualsTheBruteForceMedian) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.0, 0.3);
   for (int trial = 0; trial < 50; ++trial) {
@@ -37,7 +38,9 @@ TEST(PhasePathWindow, EqualsTheBruteForceLowerMedian) {
     std::vector<double> peaks;
     for (std::size_t i = 0; i + 4 <= v.size(); ++i) peaks.push_back(std::max({v[i], v[i + 1], v[i + 2], v[i + 3]}));
     std::sort(peaks.begin(), peaks.end());
-    EXPECT_DOUBLE_EQ(typicalWindowPeak(v), peaks[(peaks.size() + 1) / 2 - 1]) << "trial " << trial;
+    const std::size_t h = peaks.size() / 2;
+    const double median = peaks.size() % 2 ? peaks[h] : 0.5 * (peaks[h - 1] + peaks[h]);
+    EXPECT_DOUBLE_EQ(typicalWindowPeak(v), median) << "trial " << trial;
   }
 }
 

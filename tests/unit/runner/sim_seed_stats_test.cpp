@@ -33,6 +33,24 @@ TEST(SimSeedStats, QuantileIsTheNearestRank) {
   EXPECT_TRUE(std::isnan(quantile({NAN, NAN}, 0.5)));
 }
 
+// The median is the middle value, or the mean of the two middle ones (as
+// StepSummary's), against a sort; NaN ignored.
+TEST(SimSeedStats, MedianIsTheMiddleOrTheMeanOfTheTwoMiddleValues) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n : {1, 2, 3, 4, 10, 101}) {
+    std::vector<double> v(static_cast<std::size_t>(n));
+    for (double& x : v) x = u(rng);
+    std::vector<double> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t h = sorted.size() / 2;
+    const double expected = n % 2 ? sorted[h] : 0.5 * (sorted[h - 1] + sorted[h]);
+    EXPECT_DOUBLE_EQ(pab::runner::median(v), expected) << n;
+  }
+  EXPECT_EQ(pab::runner::median({1.0, NAN, 3.0}), 2.0);
+  EXPECT_TRUE(std::isnan(pab::runner::median({})));
+}
+
 TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
   SeedStats s(16);
   s.tick(0.0, 0.2, 0.01, 0.2);   // error (0.01, 0)
@@ -51,15 +69,14 @@ TEST(SimSeedStats, WithinReachKeepsTheTicksBeforeTheFirstStepBeyondReach) {
   s.stepCompleted();
   s.tick(0.0, 0.0, 0.03, 0.0);  // step 2: error 0.03
   s.stepCompleted();
-  EXPECT_NEAR(s.observationErrorQuantileWithinReach(1.0), 0.03, 1e-15);  // none beyond reach yet: all
+  EXPECT_NEAR(s.observationErrorMedianWithinReach(), 0.02, 1e-15);  // none beyond reach yet: all, (0.01 + 0.03) / 2
   s.tick(0.0, 0.0, 0.5, 0.0);   // step 3, planned beyond reach: chasing
   s.reachLost();
   s.stepCompleted();
   s.tick(0.0, 0.0, 0.9, 0.0);   // step 4, beyond reach again: the first call counts
   s.reachLost();
   s.stepCompleted();
-  EXPECT_NEAR(s.observationErrorQuantileWithinReach(1.0), 0.03, 1e-15);
-  EXPECT_NEAR(s.observationErrorQuantileWithinReach(0.0), 0.01, 1e-15);
+  EXPECT_NEAR(s.observationErrorMedianWithinReach(), 0.02, 1e-15);  // steps 1-2 only
   EXPECT_NEAR(s.observationErrorQuantile(1.0), 0.9, 1e-15);  // the whole run still has them
 }
 
