@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/no_data.hpp"
+#include "control/walking_state_machine.hpp"
 #include "figures.hpp"
 #include "run_directory.hpp"
 
@@ -284,14 +285,38 @@ double stepTime(const fs::path& log, int step) {
   return std::nan("");
 }
 
+// Times in [t0, t1] at which a traced run enters single support (trace.csv
+// column 3, the walking phase, becomes Swing): Fig. 6's black lines.
+std::vector<double> singleSupportStarts(const fs::path& trace, double t0, double t1) {
+  std::ifstream in(trace);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<double> starts;
+  int previous = -1;
+  const int swing = static_cast<int>(control::WalkPhase::Swing);
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string seed, t, phase;
+    std::getline(row, seed, ',');
+    std::getline(row, t, ',');
+    std::getline(row, phase, ',');
+    const int now = static_cast<int>(std::lround(std::stod(phase)));
+    const double time = std::stod(t);
+    if (now == swing && previous != swing && time >= t0 && time <= t1) starts.push_back(time);
+    previous = now;
+  }
+  return starts;
+}
+
 std::string quoted(const fs::path& p) {
   std::string out = "'";
   for (char c : p.string()) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
 
-// Fig. 6 and 7 from the traces (trace.csv columns, 1-based: 2 t, 4 x, 5 y,
-// 7 vy, 9 est_y, 11 est_vy, 13 kin_y, 15 kin_vy).
+// Fig. 6 and 7 from the traces (trace.csv columns, 1-based: 2 t, 3 phase,
+// 4 x, 5 y, 6 vx, 7 vy, 8 est_x, 9 est_y, 10 est_vx, 11 est_vy, 12 kin_x,
+// 13 kin_y, 14 kin_vx, 15 kin_vy).
 void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, double release) {
   const fs::path fig = out / "figures";
   fs::create_directories(fig);
@@ -301,15 +326,31 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
   const double b0 = stepTime(runs / "case2" / "log.csv", 20), b1 = stepTime(runs / "case2" / "log.csv", 24);
   std::ostringstream s;
   s << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset grid\nset key top right\n";
-  s << "set output " << quoted(fig / "fig6a_base_position.png") << "\n"
-    << "set title 'Fig. 6(a) case 2: lateral base position, kinematics vs truth'\n"
-    << "set xlabel 'time [s]'\nset ylabel 'y [m]'\n"
-    << "plot " << quoted(t2) << " every ::1 using 2:5 with lines lw 2 title 'true', '' every ::1 using 2:13 with lines title 'kinematics only', '' every ::1 using 2:9 with lines dt 2 title 'fused (MoCap)'\n";
-  s << "set output " << quoted(fig / "fig6b_base_velocity.png") << "\n"
-    << "set title 'Fig. 6(b) case 2: lateral base velocity, kinematics vs truth'\n"
-    << "set xlabel 'time [s]'\nset ylabel 'ydot [m/s]'\nset xrange [" << release + 5.0 << ":" << release + 8.0 << "]\n"
-    << "plot " << quoted(t2) << " every ::1 using 2:7 with lines lw 2 title 'true', '' every ::1 using 2:15 with lines title 'kinematics only', '' every ::1 using 2:11 with lines dt 2 title 'fused (MoCap)'\n"
-    << "unset xrange\n";
+  // Fig. 6 as the paper draws it: x and y, the black lines where double
+  // support gives way to single support, over three seconds of case 2.
+  const double w0 = release + 5.0, w1 = release + 8.0;
+  std::string phase_lines;
+  for (double t : singleSupportStarts(t2, w0, w1))
+    phase_lines += "set arrow from " + std::to_string(t) + ", graph 0 to " + std::to_string(t) +
+                   ", graph 1 nohead lc rgb 'black' lw 0.5\n";
+  const auto fig6 = [&](const char* file, const char* title, const char* unit, int x_true, int y_true) {
+    // columns: true, then +8 kinematics only, +4 fused, for x (x_true) and y (y_true)
+    const auto curves = [&](int c) {
+      return quoted(t2) + " every ::1 using 2:" + std::to_string(c) + " with lines lw 2 title 'true', '' every ::1 using 2:" +
+             std::to_string(c + 8) + " with lines title 'kinematics only', '' every ::1 using 2:" + std::to_string(c + 4) +
+             " with lines dt 2 title 'fused (MoCap)'";
+    };
+    s << "set terminal pngcairo size 900,800 noenhanced\nset output " << quoted(fig / file) << "\n"
+      << "set multiplot layout 2,1 title " << quoted(fs::path(title)) << "\n"
+      << "set xrange [" << w0 << ":" << w1 << "]\n" << phase_lines << "unset xlabel\nset ylabel 'x" << unit << "'\n"
+      << "plot " << curves(x_true) << "\nset xlabel 'time [s]'\nset ylabel 'y" << unit << "'\nplot " << curves(y_true)
+      << "\nunset multiplot\nunset arrow\nunset xrange\nset terminal pngcairo size 900,600 noenhanced\n";
+  };
+  fig6("fig6a_base_position.png",
+       "Fig. 6(a) case 2: base position, kinematics vs truth (black lines: double to single support)", " [m]", 4, 5);
+  fig6("fig6b_base_velocity.png",
+       "Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)", "dot [m/s]", 6,
+       7);
   s << "set output " << quoted(fig / "fig7a_case1_phase.png") << "\n"
     << "set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'\n"
     << "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\n"

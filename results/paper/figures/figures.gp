@@ -2,18 +2,52 @@ set terminal pngcairo size 900,600 noenhanced
 set datafile separator ','
 set grid
 set key top right
+set terminal pngcairo size 900,800 noenhanced
 set output 'results/paper/figures/fig6a_base_position.png'
-set title 'Fig. 6(a) case 2: lateral base position, kinematics vs truth'
+set multiplot layout 2,1 title 'Fig. 6(a) case 2: base position, kinematics vs truth (black lines: double to single support)'
+set xrange [9.5:12.5]
+set arrow from 9.612000, graph 0 to 9.612000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.980000, graph 0 to 9.980000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.684000, graph 0 to 10.684000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.044000, graph 0 to 11.044000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.416000, graph 0 to 11.416000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.772000, graph 0 to 11.772000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.132000, graph 0 to 12.132000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.500000, graph 0 to 12.500000, graph 1 nohead lc rgb 'black' lw 0.5
+unset xlabel
+set ylabel 'x [m]'
+plot 'results/paper/runs/case2/trace.csv' every ::1 using 2:4 with lines lw 2 title 'true', '' every ::1 using 2:12 with lines title 'kinematics only', '' every ::1 using 2:8 with lines dt 2 title 'fused (MoCap)'
 set xlabel 'time [s]'
 set ylabel 'y [m]'
 plot 'results/paper/runs/case2/trace.csv' every ::1 using 2:5 with lines lw 2 title 'true', '' every ::1 using 2:13 with lines title 'kinematics only', '' every ::1 using 2:9 with lines dt 2 title 'fused (MoCap)'
+unset multiplot
+unset arrow
+unset xrange
+set terminal pngcairo size 900,600 noenhanced
+set terminal pngcairo size 900,800 noenhanced
 set output 'results/paper/figures/fig6b_base_velocity.png'
-set title 'Fig. 6(b) case 2: lateral base velocity, kinematics vs truth'
+set multiplot layout 2,1 title 'Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)'
+set xrange [9.5:12.5]
+set arrow from 9.612000, graph 0 to 9.612000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.980000, graph 0 to 9.980000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.684000, graph 0 to 10.684000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.044000, graph 0 to 11.044000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.416000, graph 0 to 11.416000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.772000, graph 0 to 11.772000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.132000, graph 0 to 12.132000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.500000, graph 0 to 12.500000, graph 1 nohead lc rgb 'black' lw 0.5
+unset xlabel
+set ylabel 'xdot [m/s]'
+plot 'results/paper/runs/case2/trace.csv' every ::1 using 2:6 with lines lw 2 title 'true', '' every ::1 using 2:14 with lines title 'kinematics only', '' every ::1 using 2:10 with lines dt 2 title 'fused (MoCap)'
 set xlabel 'time [s]'
 set ylabel 'ydot [m/s]'
-set xrange [9.5:12.5]
 plot 'results/paper/runs/case2/trace.csv' every ::1 using 2:7 with lines lw 2 title 'true', '' every ::1 using 2:15 with lines title 'kinematics only', '' every ::1 using 2:11 with lines dt 2 title 'fused (MoCap)'
+unset multiplot
+unset arrow
 unset xrange
+set terminal pngcairo size 900,600 noenhanced
 set output 'results/paper/figures/fig7a_case1_phase.png'
 set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'
 set xlabel 'y [m]'
