@@ -6,7 +6,7 @@ set xzeroaxis lt -1 lc rgb '#808080'
 set yzeroaxis lt -1 lc rgb '#808080'
 
 set output 'fig5a_phase.png'
-set title "Fig. 5(a): phase trajectories of 8 steps\ny axis; h 0.89 m, t' 0.18 s, {/Symbol k} 0.09, T 0.33 s"
+set title "Fig. 5(a): phase trajectories of 8 steps\ny axis; h 0.89 m, t' 0.18 s, {/Symbol k} 0.09, T 0.33 s: |{/Symbol l}| 0.93 (paper: 0.8)"
 set xlabel 'CoM position y [m]'
 set ylabel 'CoM velocity dy/dt [m/s]'
 set xrange [-0.33:0.33]
@@ -26,7 +26,7 @@ plot 'phase_flow.dat' index 0 using 1:2 with lines lw 2 lc rgb '#1a3fb0' title '
      '+' using (0):(0) every ::0::0 with points pt 3 ps 2.5 lw 2 lc rgb 'black' title 'origin (target)'
 
 set output 'fig5b_uncertainty.png'
-set title "Fig. 5(b): feasible states and uncertainty balls (Eq. 30)\ny axis; h 0.89 m, t' 0.18 s, {/Symbol k} 0.09, T 0.33 s"
+set title "Fig. 5(b): feasible states and uncertainty balls (Eq. 30)\ny axis; h 0.89 m, t' 0.18 s, {/Symbol k} 0.09, T 0.33 s: |{/Symbol l}| 0.93 (paper: 0.8)"
 set terminal pngcairo size 1000,1000 enhanced font 'Sans,13' linewidth 1.5
 set size ratio -1
 set bmargin at screen 0.2
