@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -269,39 +270,38 @@ Sufficiency certifiedFalls(const fs::path& csv) {
   return s;
 }
 
-// Touch-down time of `step` in a sim run's log.csv (column 3), or NaN.
-double stepTime(const fs::path& log, int step) {
-  std::ifstream in(log);
+// The first three cells of each data row of a CSV file (log.csv: seed,
+// step, t; trace.csv: seed, t, phase), as numbers.
+std::vector<std::array<double, 3>> firstThreeColumns(const fs::path& csv) {
+  std::ifstream in(csv);
   std::string line;
   std::getline(in, line);  // header
+  std::vector<std::array<double, 3>> rows;
   while (std::getline(in, line)) {
     std::istringstream row(line);
-    std::string seed, s, t;
-    std::getline(row, seed, ',');
-    std::getline(row, s, ',');
-    std::getline(row, t, ',');
-    if (std::stoi(s) == step) return std::stod(t);
+    std::array<double, 3> cells{};
+    std::string cell;
+    for (double& c : cells) c = std::getline(row, cell, ',') ? std::stod(cell) : std::nan("");
+    rows.push_back(cells);
   }
+  return rows;
+}
+
+// Touch-down time of `step` in a sim run's log.csv, or NaN.
+double stepTime(const fs::path& log, int step) {
+  for (const auto& [seed, s, t] : firstThreeColumns(log))
+    if (std::lround(s) == step) return t;
   return std::nan("");
 }
 
 // Times in [t0, t1] at which a traced run enters single support (trace.csv
 // column 3, the walking phase, becomes Swing): Fig. 6's black lines.
 std::vector<double> singleSupportStarts(const fs::path& trace, double t0, double t1) {
-  std::ifstream in(trace);
-  std::string line;
-  std::getline(in, line);  // header
   std::vector<double> starts;
-  int previous = -1;
-  const int swing = static_cast<int>(control::WalkPhase::Swing);
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::string seed, t, phase;
-    std::getline(row, seed, ',');
-    std::getline(row, t, ',');
-    std::getline(row, phase, ',');
-    const int now = static_cast<int>(std::lround(std::stod(phase)));
-    const double time = std::stod(t);
+  long previous = -1;
+  const long swing = static_cast<long>(control::WalkPhase::Swing);
+  for (const auto& [seed, time, phase] : firstThreeColumns(trace)) {
+    const long now = std::lround(phase);
     if (now == swing && previous != swing && time >= t0 && time <= t1) starts.push_back(time);
     previous = now;
   }
