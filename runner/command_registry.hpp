@@ -41,6 +41,7 @@ int& exitCode();
 // quoted for a POSIX shell where it needs it: what run.json records, so that
 // pasting it runs the same thing again.
 std::string& invocation();
+std::string shellQuoted(const std::string& argument);
 
 // A --seed: digits only (CLI11 would wrap "-3" round to 2^64 - 3).
 inline const CLI::Validator kWholeNumber(
@@ -49,6 +50,5 @@ inline const CLI::Validator kWholeNumber(
       return digits ? std::string() : "'" + text + "' is not a whole number >= 0";
     },
     "N");
-std::string shellQuoted(const std::string& argument);
 
 }  // namespace pab::cli

@@ -6,6 +6,7 @@
 #include "experiment_loader.hpp"
 #include "figures.hpp"
 #include "markdown_table.hpp"
+#include "run_directory.hpp"
 
 namespace pab::runner {
 
@@ -65,9 +66,7 @@ CompareResult compareRuns(const CompareOptions& options) {
     (void)resolveExperiment(input);
   }
   // Nor may the output directory stand in the way after the runs.
-  if (options.out && fs::exists(options.out->filename().empty() ? options.out->parent_path() : *options.out))
-    throw InputError({options.out->string(), 0, 0},
-                     "output directory exists; runs are never overwritten (choose another --out)");
+  RunDirectory::requireFree(options.out);
   CompareResult result;
   for (std::size_t i = 0; i < options.inputs.size(); ++i) {
     fs::path dir = options.inputs[i];

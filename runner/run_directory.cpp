@@ -79,12 +79,29 @@ RunDirectory RunDirectory::create(const fs::path& root, std::string_view name, s
   return createNamed(root, std::string(name) + "-" + utcStamp(start) + "-s" + std::to_string(seed), out);
 }
 
+namespace {
+
+// "runs/a/" names the directory runs/a: its parent is runs, not runs/a.
+fs::path outDirectory(const fs::path& out) {
+  const fs::path dir = out.filename().empty() ? out.parent_path() : out;
+  if (dir.empty()) throw InputError({"--out", 0, 0}, "the output directory's name is empty");
+  return dir;
+}
+
+InputError outTaken(const fs::path& out) {
+  return InputError({out.string(), 0, 0}, "output directory exists; runs are never overwritten (choose another --out)");
+}
+
+}  // namespace
+
+void RunDirectory::requireFree(const std::optional<fs::path>& out) {
+  if (out && fs::exists(outDirectory(*out))) throw outTaken(*out);
+}
+
 RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& base,
                                        const std::optional<fs::path>& out) {
   if (out) {
-    // "runs/a/" names the directory runs/a: its parent is runs, not runs/a.
-    const fs::path dir = out->filename().empty() ? out->parent_path() : *out;
-    if (dir.empty()) throw InputError({"--out", 0, 0}, "the output directory's name is empty");
+    const fs::path dir = outDirectory(*out);
     bool claimed = false;
     try {
       if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
@@ -92,9 +109,7 @@ RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& 
     } catch (const std::exception& e) {  // a bad --out is bad input, not a failed run
       throw InputError({out->string(), 0, 0}, std::string("cannot create the output directory: ") + e.what());
     }
-    if (!claimed)
-      throw InputError({out->string(), 0, 0},
-                       "output directory exists; runs are never overwritten (choose another --out)");
+    if (!claimed) throw outTaken(*out);
     return RunDirectory(dir);
   }
   fs::create_directories(root);

@@ -49,7 +49,8 @@ class RunDirectory {
   // Creates `out` if given (an error if it exists), otherwise a fresh
   // <root>/<name>-<stamp>-s<seed>, adding -2, -3, ... if two runs start in the
   // same second. Parents are created as needed. Throws InputError when `out`
-  // exists, std::runtime_error for other filesystem failures.
+  // exists or cannot be made (bad input), std::runtime_error for other
+  // filesystem failures.
   static RunDirectory create(const std::filesystem::path& root, std::string_view name,
                              std::uint64_t seed, std::chrono::system_clock::time_point start,
                              const std::optional<std::filesystem::path>& out = std::nullopt);
@@ -57,6 +58,11 @@ class RunDirectory {
   // Same, for any base name: <root>/<base>[-2, -3, ...], or exactly `out`.
   static RunDirectory createNamed(const std::filesystem::path& root, const std::string& base,
                                   const std::optional<std::filesystem::path>& out = std::nullopt);
+
+  // Throws the InputError createNamed would when `out` is given and taken:
+  // for a command that must know before it starts work (pab compare runs
+  // experiments first).
+  static void requireFree(const std::optional<std::filesystem::path>& out);
 
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path figures() const;  // created on first call

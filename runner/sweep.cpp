@@ -263,14 +263,13 @@ SweepPlan planSweep(const SweepOptions& options) {
     }
   }
   if (metric_names)
-    for (const std::string& name : options.metrics)
-      if (std::find(metric_names->begin(), metric_names->end(), name) == metric_names->end())
-        throw InputError({"--metrics", 0, 0},
-                         "unknown metric '" + name + "'" +
-                             (config::closestMatch(name, *metric_names)
-                                  ? " (did you mean '" + *config::closestMatch(name, *metric_names) + "'?)"
-                                  : std::string()) +
-                             "; this experiment reports: " + config::joinNames(*metric_names));
+    for (const std::string& name : options.metrics) {
+      if (std::find(metric_names->begin(), metric_names->end(), name) != metric_names->end()) continue;
+      const auto match = config::closestMatch(name, *metric_names);
+      throw InputError({"--metrics", 0, 0},
+                       "unknown metric '" + name + "'" + (match ? " (did you mean '" + *match + "'?)" : "") +
+                           "; this experiment reports: " + config::joinNames(*metric_names));
+    }
   return plan;
 }
 

@@ -1,5 +1,7 @@
 #include "control/step_metrics.hpp"
 
+#include "common/median.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,18 +16,6 @@ void StepMetrics::add(const StepRecord& record, const Eigen::Vector3d& actual_fo
   }
   samples_.push_back(s);
 }
-
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return kNoData;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
-
-}  // namespace
 
 StepSummary StepMetrics::summarize(int skip) const {
   StepSummary out;

@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/median.hpp"
 #include "common/no_data.hpp"
 
 namespace pab::runner {
@@ -31,18 +32,8 @@ inline double quantile(std::vector<double> values, double q) {
   return values[k];
 }
 
-// The median: the middle value, or the mean of the two middle ones for an
-// even count (as control::StepSummary's landing medians); NaN entries
-// ignored; NaN (no data) when nothing is left. The quantiles above are by
-// nearest rank (the 10th and 90th percentiles, bands).
-inline double median(std::vector<double> values) {
-  std::erase_if(values, [](double v) { return std::isnan(v); });
-  if (values.empty()) return kNoData;
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
-}
+// Medians are pab::median (common/median.hpp): the mean of the two middle
+// values for an even count, as every reported median.
 
 // The paper's "nominal" error is a typical value (Sec. VI: landing errors
 // "typically less than 0.015 m", "nominal foot landing locations of 0.015 m"

@@ -33,8 +33,8 @@ TEST(SimSeedStats, QuantileIsTheNearestRank) {
   EXPECT_TRUE(std::isnan(quantile({NAN, NAN}, 0.5)));
 }
 
-// The median is the middle value, or the mean of the two middle ones (as
-// StepSummary's), against a sort; NaN ignored.
+// pab::median (common/median.hpp, also StepSummary's): the middle value, or the
+// mean of the two middle ones, against a sort; NaN ignored.
 TEST(SimSeedStats, MedianIsTheMiddleOrTheMeanOfTheTwoMiddleValues) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -45,10 +45,10 @@ TEST(SimSeedStats, MedianIsTheMiddleOrTheMeanOfTheTwoMiddleValues) {
     std::sort(sorted.begin(), sorted.end());
     const std::size_t h = sorted.size() / 2;
     const double expected = n % 2 ? sorted[h] : 0.5 * (sorted[h - 1] + sorted[h]);
-    EXPECT_DOUBLE_EQ(pab::runner::median(v), expected) << n;
+    EXPECT_DOUBLE_EQ(pab::median(v), expected) << n;
   }
-  EXPECT_EQ(pab::runner::median({1.0, NAN, 3.0}), 2.0);
-  EXPECT_TRUE(std::isnan(pab::runner::median({})));
+  EXPECT_EQ(pab::median({1.0, NAN, 3.0}), 2.0);
+  EXPECT_TRUE(std::isnan(pab::median({})));
 }
 
 TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
