@@ -40,14 +40,23 @@ const char* kHeader =
 
 }  // namespace
 
-std::optional<LateralColumns> lateralColumns(const fs::path& log) {
-  std::ifstream in(log);
+std::map<std::string, int> csvColumnNumbers(const fs::path& csv) {
+  std::ifstream in(csv);
   std::string header;
-  if (!std::getline(in, header)) return std::nullopt;
   std::map<std::string, int> index;
+  if (!std::getline(in, header)) return index;
   std::istringstream names(header);
   int column = 0;
   for (std::string name; std::getline(names, name, ',');) index[name.substr(0, name.find(" ["))] = ++column;
+  return index;
+}
+
+std::optional<LateralColumns> lateralColumns(const fs::path& log) {
+  const std::map<std::string, int> index = csvColumnNumbers(log);
+  if (index.empty()) return std::nullopt;
+  std::ifstream in(log);
+  std::string header;
+  std::getline(in, header);
   const auto find = [&](std::initializer_list<const char*> candidates) -> std::string {
     for (const char* c : candidates)
       if (const auto it = index.find(c); it != index.end()) return std::to_string(it->second);

@@ -4,11 +4,17 @@
 // gnuplot is reported on stderr and leaves figures/ empty; it never fails a run.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace pab::runner {
+
+// Each column of a CSV file's header by its name without the unit ("t" for
+// "t [s]"), numbered from 1 as gnuplot's "using" counts; empty when the file
+// is missing or empty.
+std::map<std::string, int> csvColumnNumbers(const std::filesystem::path& csv);
 
 // gnuplot's "using" columns (1-based, as text) of the lateral state in a
 // log.csv, found by the header's names: the backends lay their logs out

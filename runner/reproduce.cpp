@@ -314,60 +314,83 @@ std::string quoted(const fs::path& p) {
   return out + "'";
 }
 
-// Fig. 6 and 7 from the traces (trace.csv columns, 1-based: 2 t, 3 phase,
-// 4 x, 5 y, 6 vx, 7 vy, 8 est_x, 9 est_y, 10 est_vx, 11 est_vy, 12 kin_x,
-// 13 kin_y, 14 kin_vx, 15 kin_vy).
+// Fig. 6 and 7 from the traces, their columns found by name (trace.csv's
+// header, SimStepBackend::traceColumns).
 void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, double release) {
   const fs::path fig = out / "figures";
   fs::create_directories(fig);
   const fs::path t1 = runs / "case1" / "trace.csv", t2 = runs / "case2" / "trace.csv";
+  const std::map<std::string, int> c1 = csvColumnNumbers(t1), c2 = csvColumnNumbers(t2);
+  // "$N" of a column; a missing column draws nothing (gnuplot reads NaN).
+  const auto col = [](const std::map<std::string, int>& c, const std::string& name) {
+    const auto it = c.find(name);
+    return it == c.end() ? std::string("(NaN)") : "($" + std::to_string(it->second) + ")";
+  };
   const double fall = number(case1["metrics"], "first_fall_time", -1.0);
   const double a0 = release, a1 = fall > 0.0 ? fall : release + 2.0;
   const double b0 = stepTime(runs / "case2" / "log.csv", 20), b1 = stepTime(runs / "case2" / "log.csv", 24);
   std::ostringstream s;
   s << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset grid\nset key top right\n";
-  // Fig. 6 as the paper draws it: x and y, the black lines where double
+  // Fig. 6 as the paper draws it: x, y and z, the black lines where double
   // support gives way to single support, over three seconds of case 2.
   const double w0 = release + 5.0, w1 = release + 8.0;
   std::string phase_lines;
   for (double t : singleSupportStarts(t2, w0, w1))
     phase_lines += "set arrow from " + std::to_string(t) + ", graph 0 to " + std::to_string(t) +
                    ", graph 1 nohead lc rgb 'black' lw 0.5\n";
-  const auto fig6 = [&](const char* file, const char* title, const char* unit, int x_true, int y_true) {
-    // columns: true, then +8 kinematics only, +4 fused, for x (x_true) and y (y_true)
-    const auto curves = [&](int c) {
-      return quoted(t2) + " every ::1 using 2:" + std::to_string(c) + " with lines lw 2 title 'true', '' every ::1 using 2:" +
-             std::to_string(c + 8) + " with lines title 'kinematics only', '' every ::1 using 2:" + std::to_string(c + 4) +
-             " with lines dt 2 title 'fused (MoCap)'";
-    };
-    s << "set terminal pngcairo size 900,800 noenhanced\nset output " << quoted(fig / file) << "\n"
-      << "set multiplot layout 2,1 title " << quoted(fs::path(title)) << "\n"
-      << "set xrange [" << w0 << ":" << w1 << "]\n" << phase_lines << "unset xlabel\nset ylabel 'x" << unit << "'\n"
-      << "plot " << curves(x_true) << "\nset xlabel 'time [s]'\nset ylabel 'y" << unit << "'\nplot " << curves(y_true)
-      << "\nunset multiplot\nunset arrow\nunset xrange\nset terminal pngcairo size 900,600 noenhanced\n";
+  // One panel per axis; `curves` are (column prefix, gnuplot style) pairs.
+  const auto fig6 = [&](const char* file, const char* title, const char* quantity, const char* unit,
+                        const std::vector<std::pair<std::string, std::string>>& curves) {
+    s << "set terminal pngcairo size 900,1000 noenhanced\nset output " << quoted(fig / file) << "\n"
+      << "set multiplot layout 3,1 title " << quoted(fs::path(title)) << "\nset xrange [" << w0 << ":" << w1 << "]\n"
+      << phase_lines << "set key outside top center horizontal\n";
+    for (const char* axis : {"x", "y", "z"}) {
+      s << (std::string(axis) == "z" ? "set xlabel 'time [s]'\n" : "unset xlabel\n") << "set ylabel '" << quantity
+        << axis << " " << unit << "'\nplot ";
+      for (std::size_t k = 0; k < curves.size(); ++k)
+        s << (k ? ", " : "") << (k ? "''" : quoted(t2)) << " every ::1 using " << col(c2, "t") << ":"
+          << col(c2, curves[k].first + axis) << " " << curves[k].second;
+      s << "\n";
+    }
+    s << "unset multiplot\nunset arrow\nunset xrange\nunset xlabel\nset key inside top right vertical\n"
+      << "set terminal pngcairo size 900,600 noenhanced\n";
   };
   fig6("fig6a_base_position.png",
-       "Fig. 6(a) case 2: base position, kinematics vs truth (black lines: double to single support)", " [m]", 4, 5);
+       "Fig. 6(a) case 2: base and CoM position, kinematics vs truth (black lines: double to single support)", "",
+       "[m]",
+       {{"", "with lines lw 2 title 'true base'"},
+        {"kin_", "with lines title 'kinematics-only base'"},
+        {"kin_com_", "with lines lw 2 dt 3 title 'kinematics-only CoM'"},
+        {"est_", "with lines dt 2 title 'fused base (MoCap)'"}});
   fig6("fig6b_base_velocity.png",
-       "Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)", "dot [m/s]", 6,
-       7);
+       "Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)", "v", "[m/s]",
+       {{"v", "with lines lw 2 title 'true'"},
+        {"kin_v", "with lines title 'kinematics only'"},
+        {"est_v", "with lines dt 2 title 'fused (MoCap)'"}});
+  const std::string t = col(c1, "t"), y = col(c1, "y"), vy = col(c1, "vy");
   s << "set output " << quoted(fig / "fig7a_case1_phase.png") << "\n"
     << "set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'\n"
     << "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\n"
-    << "plot " << quoted(t1) << " every ::1 using ($2>=" << a0 << " && $2<=" << a1 << " ? $5 : NaN):7 with lines title 'true base'\n";
+    << "plot " << quoted(t1) << " every ::1 using (" << t << ">=" << a0 << " && " << t << "<=" << a1 << " ? " << y
+    << " : NaN):" << vy << " with lines title 'true base'\n";
+  const std::string t_2 = col(c2, "t"), y_2 = col(c2, "y");
   s << "set output " << quoted(fig / "fig7b_case2_phase.png") << "\n"
     << "set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'\n"
-    << "plot " << quoted(t2) << " every ::1 using ($2>=" << b0 << " && $2<=" << b1 << " ? $5 : NaN):7 with lines title 'true base'\n";
+    << "plot " << quoted(t2) << " every ::1 using (" << t_2 << ">=" << b0 << " && " << t_2 << "<=" << b1 << " ? "
+    << y_2 << " : NaN):" << col(c2, "vy") << " with lines title 'true base'\n";
   s << "set output " << quoted(fig / "fig7c_estimation_error.png") << "\n"
     << "set title 'Fig. 7(c): lateral base estimation error'\n"
     << "set xlabel 'time [s]'\nset ylabel 'estimate - true y [m]'\n"
-    << "plot " << quoted(t1) << " every ::1 using 2:($13-$5) with lines title 'case 1: kinematics (used)', "
-    << quoted(t2) << " every ::1 using 2:($13-$5) with lines title 'case 2: kinematics (not used)', "
-    << quoted(t2) << " every ::1 using 2:($9-$5) with lines lw 2 title 'case 2: fused (used)'\n";
+    << "plot " << quoted(t1) << " every ::1 using " << t << ":(" << col(c1, "kin_y") << "-" << y
+    << ") with lines title 'case 1: kinematics (used)', " << quoted(t2) << " every ::1 using " << t_2 << ":("
+    << col(c2, "kin_y") << "-" << y_2 << ") with lines title 'case 2: kinematics (not used)', " << quoted(t2)
+    << " every ::1 using " << t_2 << ":(" << col(c2, "est_y") << "-" << y_2
+    << ") with lines lw 2 title 'case 2: fused (used)'\n";
   s << "set output " << quoted(fig / "fig7d_case2_position.png") << "\n"
     << "set title 'Fig. 7(d) case 2: base position'\n"
     << "set xlabel 'time [s]'\nset ylabel 'position [m]'\n"
-    << "plot " << quoted(t2) << " every ::1 using 2:4 with lines title 'x', '' every ::1 using 2:5 with lines title 'y'\n";
+    << "plot " << quoted(t2) << " every ::1 using " << t_2 << ":" << col(c2, "x") << " with lines title 'x', '' every ::1 using "
+    << t_2 << ":" << y_2 << " with lines title 'y'\n";
   fs::path gp = fig / "figures.gp";
   std::ofstream(gp) << s.str();
   runGnuplot(s.str());

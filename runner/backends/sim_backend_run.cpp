@@ -73,20 +73,20 @@ std::vector<LogColumn> SimStepBackend::columns() const {
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
   if (setup_->experiment.log.trace_every <= 0) return {};
   std::vector<LogColumn> columns = {{"seed", "", "seed of this row"},
-          {"t", "s", "time since start"},
-          {"phase", "", "walking phase (control::WalkPhase)"},
-          {"x", "m", "true base x"},
-          {"y", "m", "true base y"},
-          {"vx", "m/s", "true base x velocity"},
-          {"vy", "m/s", "true base y velocity"},
-          {"est_x", "m", "estimated base x (what the planner sees)"},
-          {"est_y", "m", "estimated base y"},
-          {"est_vx", "m/s", "estimated base x velocity"},
-          {"est_vy", "m/s", "estimated base y velocity"},
-          {"kin_x", "m", "kinematics-only base x (Fig. 6)"},
-          {"kin_y", "m", "kinematics-only base y"},
-          {"kin_vx", "m/s", "kinematics-only base x velocity"},
-          {"kin_vy", "m/s", "kinematics-only base y velocity"}};
+                                    {"t", "s", "time since start"},
+                                    {"phase", "", "walking phase (control::WalkPhase)"}};
+  // Fig. 6's quantities, each as x, y, z: the true base, what the planner
+  // sees, the kinematics-only base and the CoM the kinematics computes.
+  const auto xyz = [&](const std::string& prefix, const char* unit, const std::string& what) {
+    for (const char* axis : {"x", "y", "z"}) columns.push_back({prefix + axis, unit, what + " " + axis});
+  };
+  xyz("", "m", "true base");
+  xyz("v", "m/s", "true base velocity");
+  xyz("est_", "m", "estimated base (what the planner sees)");
+  xyz("est_v", "m/s", "estimated base velocity");
+  xyz("kin_", "m", "kinematics-only base (Fig. 6)");
+  xyz("kin_v", "m/s", "kinematics-only base velocity");
+  xyz("kin_com_", "m", "whole-body CoM of the model at the kinematics-only state (Fig. 6(a))");
   if (!setup_->experiment.log.trace_dynamics) return columns;
   const std::vector<LogColumn> dynamics = {
       {"roll", "rad", "true base roll (Z-Y-X Euler angles)"},
@@ -198,14 +198,19 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
     const sim::GroundTruth& before = backend.simTruth();  // the state the estimate is for
     if (sensors.time >= release) stats.tick(before.q[1], before.v[1], est.q[1], est.v[1]);
     if (traced && tick++ % e.log.trace_every == 0) {
-      out.trace_rows.push_back({static_cast<double>(e.seed) + k, sensors.time,
-                                static_cast<double>(controller.phase().phase), before.q[0], before.q[1], before.v[0],
-                                before.v[1], est.q[0], est.q[1], est.v[0], est.v[1], est.kinematic_base_position.x(),
-                                est.kinematic_base_position.y(), est.kinematic_base_velocity.x(),
-                                est.kinematic_base_velocity.y()});
+      std::vector<double>& row = out.trace_rows.emplace_back(
+          std::initializer_list<double>{static_cast<double>(e.seed) + k, sensors.time,
+                                        static_cast<double>(controller.phase().phase)});
+      // The model CoM sits at the same offset from the kinematics-only base
+      // as from the estimate: every estimator computes it on its joints.
+      const Eigen::Vector3d kinematic_com = est.model_com - est.q.head<3>() + est.kinematic_base_position;
+      for (const Eigen::Vector3d& v :
+           {Eigen::Vector3d(before.q.head<3>()), Eigen::Vector3d(before.v.head<3>()), Eigen::Vector3d(est.q.head<3>()),
+            Eigen::Vector3d(est.v.head<3>()), est.kinematic_base_position, est.kinematic_base_velocity, kinematic_com})
+        row.insert(row.end(), v.data(), v.data() + 3);
       if (e.log.trace_dynamics) {
-        appendDynamics(before, backend, out.trace_rows.back());
-        commanded_feet.append(before, command, out.trace_rows.back());
+        appendDynamics(before, backend, row);
+        commanded_feet.append(before, command, row);
       }
     }
     backend.advance();

@@ -253,7 +253,7 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
   ASSERT_EQ(pab(run + " --out plain").code, 1);  // 2 of the 200 steps the experiment expects
   ASSERT_EQ(pab(run + " --set log.trace_dynamics=true --out dynamics").code, 1);
   const std::string plain = readFile(dir_ / "plain" / "trace.csv");
-  EXPECT_EQ(std::count(plain.begin(), plain.begin() + static_cast<long>(plain.find('\n')), ','), 14);
+  EXPECT_EQ(std::count(plain.begin(), plain.begin() + static_cast<long>(plain.find('\n')), ','), 23);
 
   std::ifstream in(dir_ / "dynamics" / "trace.csv");
   std::string line;
@@ -263,7 +263,7 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
     end = std::min(line.find(',', start), line.size());
     header.push_back(line.substr(start, end - start));
   }
-  ASSERT_EQ(header.size(), 15u + 30u);
+  ASSERT_EQ(header.size(), 24u + 30u);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     EXPECT_NE(it, header.end()) << name;
@@ -627,9 +627,12 @@ TEST_F(PabCommand, PhasePathAtEveryTickFollowsFromTheTrace) {
     if (row[0] != "seed") touchdowns.push_back(std::stod(row[2]));
   ASSERT_EQ(touchdowns.size(), 30u);
   std::vector<double> step_peaks(touchdowns.size(), 0.0);
-  for (const auto& row : readCsv(dir_ / "c2" / "trace.csv")) {
+  const auto trace = readCsv(dir_ / "c2" / "trace.csv");
+  const auto vy_column = std::find(trace[0].begin(), trace[0].end(), "vy [m/s]") - trace[0].begin();  // true base
+  ASSERT_LT(vy_column, static_cast<long>(trace[0].size()));
+  for (const auto& row : trace) {
     if (row[0] == "seed") continue;
-    const double t = std::stod(row[1]), vy = std::abs(std::stod(row[6]));  // t, vy (true base)
+    const double t = std::stod(row[1]), vy = std::abs(std::stod(row[static_cast<std::size_t>(vy_column)]));
     const auto step = std::lower_bound(touchdowns.begin(), touchdowns.end(), t) - touchdowns.begin();
     if (t >= 4.5 && step < static_cast<long>(touchdowns.size())) step_peaks[static_cast<std::size_t>(step)] =
         std::max(step_peaks[static_cast<std::size_t>(step)], vy);  // 4.5 s: the release (facts)
@@ -645,6 +648,38 @@ TEST_F(PabCommand, PhasePathAtEveryTickFollowsFromTheTrace) {
   EXPECT_NEAR(m["typical_window_abs_ydot_ticks"].get<double>(), windows[windows.size() / 2], 1e-12);
   // Between the switches the base moves faster than at them.
   EXPECT_GE(m["max_abs_ydot_ticks"].get<double>(), m["max_abs_ydot"].get<double>());
+}
+
+// Fig. 6(a)'s kinematics-only CoM: the controller's model on the encoders'
+// joints puts the CoM where the simulator's bodies put it, relative to the
+// base, up to the model mismatch: the simulated body's CoM sits 0.02347 m
+// further back (robots/mercury), which moves the whole-body CoM by
+// 8 kg / 20.2752 kg of it. The base itself differs by the estimation error.
+TEST_F(PabCommand, KinematicCoMKeepsTheSimulatedCoMsOffsetFromTheBase) {
+  const auto r = pab("run case2 --set steps=4 --set sim.skip_steps=0 --set log.trace_dynamics=true --quiet --no-figures --out c2");
+  ASSERT_EQ(r.code, 1) << r.err;  // 4 of the 100 steps the experiment expects
+  const auto trace = readCsv(dir_ / "c2" / "trace.csv");
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(trace[0].begin(), trace[0].end(), name + " [m]");
+    EXPECT_NE(it, trace[0].end()) << name;
+    return static_cast<std::size_t>(it - trace[0].begin());
+  };
+  const double expected[3] = {8.0 * 0.02347 / 20.2752, 0.0, 0.0};  // [m] model CoM minus simulated CoM
+  double worst[3] = {0.0, 0.0, 0.0};
+  int rows = 0;
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    if (std::stod(trace[i][1]) < 4.5) continue;  // the release (facts): walking from here
+    ++rows;
+    for (int a = 0; a < 3; ++a) {
+      const std::string axis(1, "xyz"[a]);
+      const auto value = [&](const std::string& name) { return std::stod(trace[i][column(name)]); };
+      const double model_offset = value("kin_com_" + axis) - value("kin_" + axis);
+      const double simulated_offset = value("com_" + axis) - value(axis);
+      worst[a] = std::max(worst[a], std::abs(model_offset - simulated_offset - expected[a]));
+    }
+  }
+  EXPECT_GT(rows, 200);  // four steps at 250 Hz
+  for (double w : worst) EXPECT_LT(w, 2e-3);  // m: body pitch and the SEA springs' deflection; 1.3 mm measured
 }
 
 TEST_F(PabCommand, TerrainCommandWritesTheMapThatARunReadsBack) {
