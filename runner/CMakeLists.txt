@@ -21,19 +21,21 @@ add_custom_command(
 
 find_package(nlohmann_json REQUIRED)
 
-# The binary's identity for run.json (configure time; rerun cmake to refresh).
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE pab_git_describe OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE git_result)
-if(NOT git_result EQUAL 0 OR NOT pab_git_describe)
-  set(pab_git_describe unknown)
-endif()
+# The binary's identity for run.json: `git describe` at every build, into a
+# generated file that changes only when the identity does.
+set(git_identity_cpp ${CMAKE_CURRENT_BINARY_DIR}/git_identity.cpp)
+add_custom_target(pab_git_identity
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${git_identity_cpp} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_identity.cmake
+  BYPRODUCTS ${git_identity_cpp}
+  COMMENT "Reading the source tree's git identity"
+  VERBATIM)
 
 file(GLOB runner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
 list(REMOVE_ITEM runner_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(pab_runner STATIC ${runner_sources} ${embedded_cpp})
+add_library(pab_runner STATIC ${runner_sources} ${embedded_cpp} ${git_identity_cpp})
+add_dependencies(pab_runner pab_git_identity)
 target_include_directories(pab_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pab_runner PUBLIC pab::common pab::config nlohmann_json::nlohmann_json
                       CLI11::CLI11)
@@ -42,12 +44,11 @@ foreach(component IN ITEMS model qp planner control estimation terrain sim hardw
     target_link_libraries(pab_runner PUBLIC pab::${component})
   endif()
 endforeach()
-# Only run_directory.cpp (run.json) reads the identity, and it changes with
-# every commit: on that one file, outside the unity batches, so a reconfigure
-# after a commit recompiles it alone.
+# The generated identity changes with every commit: outside the unity
+# batches, so a build after a commit recompiles it alone.
+set_source_files_properties(${git_identity_cpp} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/run_directory.cpp PROPERTIES
-  SKIP_UNITY_BUILD_INCLUSION ON
-  COMPILE_DEFINITIONS "PAB_VERSION=\"${PROJECT_VERSION}\";PAB_GIT_DESCRIBE=\"${pab_git_describe}\";PAB_BUILD_TYPE=\"$<IF:$<CONFIG:>,none,$<CONFIG>>\"")
+  COMPILE_DEFINITIONS "PAB_VERSION=\"${PROJECT_VERSION}\";PAB_BUILD_TYPE=\"$<IF:$<CONFIG:>,none,$<CONFIG>>\"")
 pab_target_defaults(pab_runner)
 
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)

@@ -11,12 +11,10 @@
 #include <stdexcept>
 
 #include "common/input_error.hpp"
+#include "git_identity.hpp"
 
 #ifndef PAB_VERSION
 #define PAB_VERSION "unknown"
-#endif
-#ifndef PAB_GIT_DESCRIBE
-#define PAB_GIT_DESCRIBE "unknown"
 #endif
 #ifndef PAB_BUILD_TYPE
 #define PAB_BUILD_TYPE "unknown"
@@ -62,7 +60,7 @@ std::string utcIso(std::chrono::system_clock::time_point t) {
 }
 
 const BuildInfo& buildInfo() {
-  static const BuildInfo info{PAB_VERSION, PAB_GIT_DESCRIBE, PAB_BUILD_TYPE};
+  static const BuildInfo info{PAB_VERSION, gitDescribe(), PAB_BUILD_TYPE};
   return info;
 }
 
