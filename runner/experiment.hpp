@@ -125,6 +125,7 @@ struct Expectations {
 };
 
 struct Experiment {
+  std::string name;  // empty in a file: the file's name (loader); resolved, always set
   std::string description;
   std::string robot = "mercury";
   std::string backend = "lip";
@@ -141,6 +142,7 @@ struct Experiment {
 
   template <class V>
   void describe(V& v) {
+    v.field("name", name, {.unit = "-", .doc = "name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`"});
     v.field("description", description, {.unit = "-", .doc = "one line for `pab list`", .required = true});
     v.field("robot", robot, {.unit = "-", .doc = "robot name (robots/<name>/robot.yaml)"});
     v.field("backend", backend, {.unit = "-", .doc = "what runs the experiment (`pab list` shows the backends)"});

@@ -2,6 +2,7 @@
 #include "file_name.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -231,6 +232,21 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     throw InputError(where("backend"), why + "; this pab has: " + config::joinNames(names));
   }
   planner::validate(out.config.planner, where("planner"));
+  // A name is the file's own, not inherited: a file that extends a run
+  // directory's experiment.yaml is another experiment.
+  if (const SourceLocation at = where("name"); at.file != file_top.file && !at.file.starts_with("--set"))
+    out.config.name.clear();
+  if (!out.config.name.empty()) {
+    // It names the run directory: one path component of plain characters.
+    const bool plain = std::all_of(out.config.name.begin(), out.config.name.end(), [](unsigned char c) {
+      return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+    });
+    if (!plain || out.config.name.front() == '.')
+      throw InputError(where("name"), "name '" + out.config.name +
+                                          "' names the run directory: letters, digits, '-', '_' and '.', not first");
+    out.name = out.config.name;
+  }
+  out.config.name = out.name;  // what `pab show` and the run directory's experiment.yaml record
   // What the backend needs of the experiment (and the robot as backend `sim`
   // will simulate it), before anything runs.
   if (out.config.backend == "lip") validateLipExperiment(out.config, out.origins);

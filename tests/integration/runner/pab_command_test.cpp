@@ -135,6 +135,28 @@ TEST_F(PabCommand, RecordedCommandLineRunsAgain) {
   EXPECT_EQ(analysis, "pab analyze uncertainty --experiment lip-case1 lip-case2 --no-figures --out unc");
 }
 
+// A run directory's experiment.yaml keeps its experiment's name: run again,
+// it gives the same log under the same name. A file that extends it is an
+// experiment of its own, named after its file.
+TEST_F(PabCommand, RunDirectorysExperimentFileKeepsItsName) {
+  const auto experiment_name = [&](const char* run) {
+    return nlohmann::json::parse(readFile(dir_ / run / "summary.json"))["experiment"].get<std::string>();
+  };
+  ASSERT_EQ(pab("run lip-case2 --set steps=20 -q --no-figures --out first").code, 1);  // of 1000 steps
+  ASSERT_EQ(pab("run first/experiment.yaml -q --no-figures --out again").code, 1);
+  EXPECT_EQ(experiment_name("again"), "lip-case2");
+  EXPECT_EQ(readFile(dir_ / "again" / "log.csv"), readFile(dir_ / "first" / "log.csv"));
+  std::ofstream(dir_ / "child.yaml") << "extends: first/experiment.yaml\nsteps: 10\n";
+  ASSERT_EQ(pab("run child.yaml -q --no-figures --out child").code, 1);
+  EXPECT_EQ(experiment_name("child"), "child");
+  ASSERT_EQ(pab("run child.yaml --set name=renamed -q --no-figures --out renamed").code, 1);
+  EXPECT_EQ(experiment_name("renamed"), "renamed");
+  const auto bad = pab("run lip-case2 --set name=../elsewhere -q --no-figures --out bad");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("names the run directory"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 // The oracle (ground truth) is for tests and ablations: its runs say so in
 // the summary, the figures' titles and on the terminal.
 TEST_F(PabCommand, OracleRunsSayTheyAreOracle) {
