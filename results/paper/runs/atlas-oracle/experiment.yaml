@@ -1,6 +1,7 @@
 # atlas-oracle, fully resolved from:
 #   <embedded:experiments/atlas-oracle.yaml>
 # robot defaults: robots/atlas/robot.yaml
+name: atlas-oracle  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Atlas sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"  # one line for `pab list`
 robot: atlas  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)

@@ -2,6 +2,7 @@
 #   <embedded:experiments/case2.yaml>
 #   <embedded:experiments/case2-seeds.yaml>
 # robot defaults: robots/mercury/robot.yaml
+name: case2-seeds  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Mercury sim, case 2 over 20 seeds: at least 19 balance 50 steps"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)

@@ -1,6 +1,7 @@
 # case2, fully resolved from:
 #   <embedded:experiments/case2.yaml>
 # robot defaults: robots/mercury/robot.yaml
+name: case2  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Mercury sim, paper case 2 (MoCap fusion, Eq. 31 on): balances"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)

@@ -2,6 +2,7 @@
 #   <embedded:experiments/lip-case2.yaml>
 #   <embedded:experiments/lip-case1.yaml>
 # robot defaults: robots/mercury/robot.yaml
+name: lip-case1  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "LIP, paper case 1 errors (delta 0.03, eta 0.045): the ball leaves the feasible set"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)

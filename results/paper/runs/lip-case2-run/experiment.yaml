@@ -2,6 +2,7 @@
 #   <embedded:experiments/lip-case2.yaml>
 #   <embedded:experiments/lip-case2-run.yaml>
 # robot defaults: robots/mercury/robot.yaml
+name: lip-case2-run  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "LIP, case 2 errors, 1000 seeds of 100 steps: one run's largest lateral velocity"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)

@@ -1,6 +1,7 @@
 # lip-case2, fully resolved from:
 #   <embedded:experiments/lip-case2.yaml>
 # robot defaults: robots/mercury/robot.yaml
+name: lip-case2  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "LIP, paper case 2 errors (delta 0.002, eta 0.015): balances"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)

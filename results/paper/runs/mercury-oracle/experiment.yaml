@@ -1,6 +1,7 @@
 # mercury-oracle, fully resolved from:
 #   <embedded:experiments/mercury-oracle.yaml>
 # robot defaults: robots/mercury/robot.yaml
+name: mercury-oracle  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Mercury sim, oracle estimator, swing adjustment on: 200 steps in place"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)

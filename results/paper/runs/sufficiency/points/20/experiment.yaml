@@ -9,6 +9,7 @@
 #   --set noise.delta_max=0.03
 #   --set noise.eta_max=0.06
 # robot defaults: robots/mercury/robot.yaml
+name: lip-case2  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "LIP, paper case 2 errors (delta 0.002, eta 0.015): balances"  # one line for `pab list`
 robot: mercury  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)
