@@ -3,7 +3,7 @@
 # once at the release (sim.release_push, up to 0.5 N s): the issue's "19 of 20
 # seeds succeed (noise and initial perturbation seeds)" with the estimator the
 # paper's robot walked with. The oracle has no noise to vary; pushed the same
-# way it keeps 14 of 20 (mercury-oracle-seeds, docs/pushed-seeds.md).
+# way it keeps 20 of 20 too (mercury-oracle-seeds, docs/pushed-seeds.md).
 extends: case2-seeds
 description: "Mercury sim, case 2, 20 noise seeds pushed up to 0.5 N s at the release, 200 steps: at least 19 balance"
 steps: 200                # [-] as mercury-oracle (the issue's 200 steps)

@@ -1,12 +1,12 @@
 # Ablation of mercury-oracle, not the paper's claim: the same run with both
-# ablations (robots/mercury-alip-leg-ik). Measured 2026-12-17: max lateral
-# velocity 0.123 m/s after step 10 (mercury-oracle: 0.20; ALIP alone 0.115),
-# typical four steps 0.096 (0.134), max landing error 0.040 m (0.154). With
+# ablations (robots/mercury-alip-leg-ik). Measured 2026-12-21: max lateral
+# velocity 0.108 m/s after step 10 (mercury-oracle: 0.146; ALIP alone 0.113),
+# typical four steps 0.078 (0.093), max landing error 0.021 m (0.041). With
 # case 2's estimator the same robot walks a wide gait (median landing 0.049
-# m), so only the oracle row is kept.
+# m on 2026-12-17), so only the oracle row is kept.
 extends: mercury-oracle
 description: "Mercury sim, oracle, ALIP planner state and swing leg re-solved under the tilt (both ablations): 200 steps"
 robot: mercury-alip-leg-ik
 expect:
-  max_lateral_velocity: 0.15                # [m/s] regression bound (measured 0.123)
-  max_typical_window_lateral_velocity: 0.1  # [m/s] the paper's Fig. 7(b) figure (measured 0.096)
+  max_lateral_velocity: 0.15                # [m/s] regression bound (measured 0.108)
+  max_typical_window_lateral_velocity: 0.1  # [m/s] the paper's Fig. 7(b) figure (measured 0.078)

@@ -4,6 +4,7 @@ pab_add_component(estimation
   SOURCES
     base_kalman_filter.cpp
     delayed_base_filter.cpp
+    encoder_joints.cpp
     estimator.cpp
     kinematics_estimator.cpp
     mocap_estimator.cpp

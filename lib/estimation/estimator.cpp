@@ -31,7 +31,7 @@ std::unique_ptr<Estimator> makeEstimator(EstimatorMode mode, const model::Model&
     case EstimatorMode::Oracle:
       if (truth == nullptr)
         throw std::invalid_argument("estimator: oracle needs ground truth (simulation backend only)");
-      return std::make_unique<OracleEstimator>(model, *truth);
+      return std::make_unique<OracleEstimator>(model, *truth, params.kinematics.actuated_joints);
   }
   throw std::invalid_argument("estimator: unknown mode");
 }

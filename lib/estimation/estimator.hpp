@@ -6,8 +6,9 @@
 //
 //   kinematics  encoders + gyro + stance-leg kinematics (kinematics_estimator.hpp)
 //   mocap       kinematics fused with the body LEDs by a Kalman filter (mocap_estimator.hpp)
-//   oracle      the simulator's ground truth, for tests and ablations ONLY
+//   oracle      the simulator's true base state, for tests and ablations ONLY
 //               (oracle_estimator.hpp); a real robot has no such input.
+// All three take the joint angles from the motor encoders (encoder_joints.hpp).
 
 #include <memory>
 #include <optional>

@@ -25,15 +25,7 @@ KinematicsEstimator::KinematicsEstimator(const model::Model& model,
     : model_(&model), params_(params), data_(model) {
   if (params_.alignment_samples < 1)
     throw std::invalid_argument("estimator: alignment_samples must be >= 1");
-  if (params_.actuated_joints.empty()) {
-    for (int j = 0; j < model.nj; ++j) joint_q_index_.push_back(model.joints[static_cast<std::size_t>(j)].qIndex);
-  } else {
-    for (const std::string& name : params_.actuated_joints) {
-      const std::optional<int> joint = model.findJoint(name);
-      if (!joint) throw std::invalid_argument("estimator: no joint '" + name + "' in model '" + model.name + "'");
-      joint_q_index_.push_back(model.joints[static_cast<std::size_t>(*joint)].qIndex);
-    }
-  }
+  joints_ = encoderJoints(model, params_.actuated_joints);
   for (int side = 0; side < 2; ++side)
     foot_frame_[static_cast<std::size_t>(side)] = requireFrame(model, params_.foot_frames[static_cast<std::size_t>(side)], "foot");
   const model::Frame& imu = model.frames[static_cast<std::size_t>(requireFrame(model, params_.imu_frame, "IMU"))];
@@ -48,11 +40,11 @@ KinematicsEstimator::KinematicsEstimator(const model::Model& model,
 }
 
 void KinematicsEstimator::readJoints(const SensorData& sensors) {
-  assert(sensors.motor_position.size() == static_cast<Eigen::Index>(joint_q_index_.size()));
-  for (std::size_t i = 0; i < joint_q_index_.size(); ++i) {
+  assert(sensors.motor_position.size() == static_cast<Eigen::Index>(joints_.size()));
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
     const Eigen::Index e = static_cast<Eigen::Index>(i);
-    q_origin_[joint_q_index_[i]] = sensors.motor_position[e];
-    qdot_joints_[joint_q_index_[i] - 7] = sensors.motor_velocity[e];
+    q_origin_[joints_[i].q_index] = sensors.motor_position[e];
+    qdot_joints_[joints_[i].v_index - 6] = sensors.motor_velocity[e];
   }
 }
 
@@ -75,10 +67,7 @@ void KinematicsEstimator::computeKinematics() {
 }
 
 void KinematicsEstimator::reset(const SensorData& sensors, StanceSide stance) {
-  if (sensors.motor_position.size() != static_cast<Eigen::Index>(joint_q_index_.size()) ||
-      sensors.motor_velocity.size() != sensors.motor_position.size())
-    throw std::invalid_argument("estimator: SensorData has " + std::to_string(sensors.motor_position.size()) +
-                                " joints, the estimator expects " + std::to_string(joint_q_index_.size()));
+  requireEncoderJoints(sensors, joints_);
   alignment_count_ = 0;
   accel_sum_.setZero();
   previous_time_ = sensors.time;

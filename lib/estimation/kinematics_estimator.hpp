@@ -26,6 +26,7 @@
 #include <array>
 #include <vector>
 
+#include "estimation/encoder_joints.hpp"
 #include "estimation/estimator.hpp"
 #include "model/data.hpp"
 
@@ -56,7 +57,7 @@ class KinematicsEstimator final : public Estimator {
   const model::Model* model_;
   KinematicsEstimatorParams params_;
   model::Data data_;
-  std::vector<int> joint_q_index_;   // SensorData joint i -> q index
+  std::vector<EncoderJoint> joints_;  // SensorData joint i -> model joint
   std::array<int, 2> foot_frame_{};  // right, left
   Eigen::Matrix3d imu_to_body_ = Eigen::Matrix3d::Identity();
 

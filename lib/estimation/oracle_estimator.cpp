@@ -5,7 +5,9 @@
 
 namespace pab::estimation {
 
-OracleEstimator::OracleEstimator(const model::Model& model, const GroundTruth& truth) : truth_(&truth) {
+OracleEstimator::OracleEstimator(const model::Model& model, const GroundTruth& truth,
+                                 const std::vector<std::string>& actuated_joints)
+    : truth_(&truth), joints_(encoderJoints(model, actuated_joints)) {
   state_.resize(model.nq, model.nv);
 }
 
@@ -13,6 +15,7 @@ void OracleEstimator::reset(const SensorData& sensors, StanceSide stance) {
   if (truth_->q.size() != state_.q.size() || truth_->v.size() != state_.v.size())
     throw std::invalid_argument("estimator: ground truth has nq " + std::to_string(truth_->q.size()) +
                                 ", the model " + std::to_string(state_.q.size()));
+  requireEncoderJoints(sensors, joints_);
   update(sensors, stance);
 }
 
@@ -22,6 +25,7 @@ const RobotState& OracleEstimator::update(const SensorData& sensors, StanceSide 
   state_.stance = stance;
   state_.q = truth.q;
   state_.v = truth.v;
+  writeEncoderAngles(sensors, joints_, state_.q);
   state_.com_position = truth.q.head<3>();
   state_.com_velocity = truth.v.head<3>();
   state_.model_com = truth.com;

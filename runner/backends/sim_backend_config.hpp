@@ -78,7 +78,7 @@ struct SimRunConfig {
 
   template <class V>
   void describe(V& v) {
-    v.field("estimator", estimator, {.unit = "-", .doc = "state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)"});
+    v.field("estimator", estimator, {.unit = "-", .doc = "state estimator: kinematics (case 1), mocap (case 2), oracle (the true base state, tests only)"});
     v.field("swing_adjustment", swing_adjustment, {.unit = "-", .doc = "swing-leg trajectory adjustment of paper Eq. 31"});
     v.field("skip_steps", skip_steps, {.unit = "", .doc = "first steps left out of the landing and velocity statistics", .min = 0.0, .max = 1e6});
     v.field("terrain", terrain, {.doc = "the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file"});

@@ -324,9 +324,10 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
       }
       ++checked;
     }
-    // A swing's joint trajectory starts at the measured joints (the oracle's
-    // are true), so on its first tick the commanded swing foot (the model's
-    // kinematics) is ODE's true foot, up to one tick of the trajectory.
+    // A swing's joint trajectory starts at the measured joints, the motor
+    // encoders' (the oracle's too), so on its first tick the commanded swing
+    // foot (the model's kinematics on the true base) is ODE's true foot but
+    // for the swing leg's spring deflection at lift-off.
     if (!previous.empty() && previous[phase] != 5.0 && row[phase] == 5.0) {  // WalkPhase::Swing
       double nearest = 1e9;
       for (int side = 0; side < 2; ++side) {
@@ -342,7 +343,7 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
   EXPECT_GT(checked, 300);  // two steps' worth of ticks
   EXPECT_LT(worst, 1e-9);   // N s; the contact forces carry the weight
   EXPECT_EQ(swings, 2);
-  EXPECT_LT(worst_swing_start, 2e-5);  // m; 4e-6 measured
+  EXPECT_LT(worst_swing_start, 0.015);  // m; 9 mm measured (4 um from the true joints); 0.03 rad over the 0.8 m leg is 24
 }
 
 // `pab analyze lip` reads a run's dynamics trace: Mercury's single support is
@@ -392,6 +393,17 @@ TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
 // sensor noise and release push (up to 0.5 N s). Measured 2026-12-20: 20 of 20.
 TEST_F(PabCommand, Case2NoiseSeedsPushedAtTheReleaseBalance200Steps) {
   const auto r = pab("run case2-pushed-seeds -j2 --quiet --no-figures --out pushed");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "pushed" / "summary.json"));
+  EXPECT_EQ(summary["metrics"]["seeds_run"], 20);
+  EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.95);  // survival: all 200 steps
+  EXPECT_EQ(summary["steps"], 200);
+}
+
+// The same with the oracle (the true base state, the encoders' joints): each
+// seed differs by its release push alone. Measured 2026-12-21: 20 of 20.
+TEST_F(PabCommand, OracleSeedsPushedAtTheReleaseBalance200Steps) {
+  const auto r = pab("run mercury-oracle-seeds -j2 --quiet --no-figures --out pushed");
   EXPECT_EQ(r.code, 0) << r.err;
   const auto summary = nlohmann::json::parse(readFile(dir_ / "pushed" / "summary.json"));
   EXPECT_EQ(summary["metrics"]["seeds_run"], 20);

@@ -32,7 +32,9 @@ TEST(EstimatorInterface, ModeNamesRoundTrip) {
   EXPECT_FALSE(parseEstimatorMode("kalman").has_value());
 }
 
-TEST(EstimatorInterface, OracleEqualsTruthExactly) {
+// The oracle: the true base state and joint rates, the joint angles the
+// encoders read (here 0.01 rad of spring twist away from the true ones).
+TEST(EstimatorInterface, OracleIsTheTrueBaseOnTheEncodersJointAngles) {
   SyntheticRobot robot(testing::swayPose, {0});
   GroundTruth truth;
   SensorData sensors;
@@ -41,11 +43,15 @@ TEST(EstimatorInterface, OracleEqualsTruthExactly) {
   auto oracle = makeEstimator(EstimatorMode::Oracle, robot.model(), mercuryParams(robot), &truth);
   EXPECT_EQ(oracle->mode(), EstimatorMode::Oracle);
   oracle->reset(sensors, StanceSide::Left);
+  const int nj = robot.model().nj;
   for (int k = 1; k <= 300; ++k) {
     robot.sample(k * kDt, sensors, truth);
+    ASSERT_EQ(sensors.motor_position, truth.q.tail(nj));  // the synthetic robot has no springs
+    sensors.motor_position.array() += 0.01;               // [rad] a spring's twist
     truth.com = Eigen::Vector3d(0.01 * k, 0.0, 0.8);
     const RobotState& state = oracle->update(sensors, StanceSide::Left);
-    ASSERT_EQ(state.q, truth.q);
+    ASSERT_EQ(state.q.head<7>(), truth.q.head<7>());
+    ASSERT_EQ(state.q.tail(nj), sensors.motor_position);
     ASSERT_EQ(state.v, truth.v);
     ASSERT_EQ(state.com_position, truth.q.head<3>());  // the planner's CoM is the base (Sec. V-A)
     ASSERT_EQ(state.com_velocity, truth.v.head<3>());
@@ -53,6 +59,8 @@ TEST(EstimatorInterface, OracleEqualsTruthExactly) {
     ASSERT_EQ(state.stance, StanceSide::Left);
     ASSERT_EQ(state.time, k * kDt);
   }
+  sensors.motor_position.resize(nj - 1);  // a SensorData of the wrong robot
+  EXPECT_THROW(oracle->reset(sensors, StanceSide::Left), std::invalid_argument);
 }
 
 // Same sensors into each mode: the joints, orientation and angular velocity
