@@ -35,7 +35,7 @@ log:  # what log.csv holds
   trace_every: 0  # [ticks] backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none
   trace_dynamics: false  # backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP), and where the commanded joints put the feet on the true base
 sim:  # closed loop on the ODE simulator (backend sim)
-  estimator: oracle  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
+  estimator: oracle  # state estimator: kinematics (case 1), mocap (case 2), oracle (the true base state, tests only)
   swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
   skip_steps: 10  # first steps left out of the landing and velocity statistics
   terrain:  # the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file
@@ -66,7 +66,7 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   min_steps: 200  # every seed completes at least this many steps
   min_survival_rate: 1  # fraction of seeds that never exceed the step limit, at least
   max_survival_rate: ~  # fraction of seeds that survive, at most (a case that must fail)
-  max_lateral_velocity: 0.3  # [m/s] max |y velocity| at the switches of surviving steps, at most
+  max_lateral_velocity: 0.25  # [m/s] max |y velocity| at the switches of surviving steps, at most
   max_typical_window_lateral_velocity: ~  # [m/s] sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)
   max_lateral_position: ~  # [m] max |y| at the switches of surviving steps, at most
   max_step: ~  # [m] largest |p - x| over all steps and axes, at most

@@ -43,7 +43,7 @@ log:  # what log.csv holds
   trace_every: 0  # [ticks] backend sim: trace.csv (true, estimated, kinematic base state) every this many ticks for the logged seeds; 0 none
   trace_dynamics: false  # backend sim: trace.csv also has the true base orientation, whole-body CoM, centroidal angular momentum, foot positions and ground forces (what tests the LIP), and where the commanded joints put the feet on the true base
 sim:  # closed loop on the ODE simulator (backend sim)
-  estimator: mocap  # state estimator: kinematics (case 1), mocap (case 2), oracle (ground truth, tests only)
+  estimator: mocap  # state estimator: kinematics (case 1), mocap (case 2), oracle (the true base state, tests only)
   swing_adjustment: true  # swing-leg trajectory adjustment of paper Eq. 31
   skip_steps: 10  # first steps left out of the landing and velocity statistics
   terrain:  # the ground (lib/terrain): flat floor, generated OctoMap bumps or an OctoMap file
