@@ -1,5 +1,5 @@
 # Atlas on passive, damped ankles (paper Sec. III-D, Fig. 4), first stage:
-# the oracle estimator (ground truth), as Mercury and Valkyrie were brought up.
+# the oracle estimator (the true base state), as Mercury and Valkyrie were brought up.
 description: "Atlas sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"
 robot: atlas
 backend: sim

@@ -1,6 +1,7 @@
 # Ablation of mercury-oracle, not the paper's claim: the same run with the
 # planner on the ALIP state (robots/mercury-alip). Set beside mercury-oracle,
-# it measures what the paper's base-as-CoM state costs with perfect state.
+# it measures what the paper's base-as-CoM state costs with a perfect base
+# estimate.
 extends: mercury-oracle
 description: "Mercury sim, oracle, planner on the ALIP state (an ablation, not the paper's): 200 steps"
 robot: mercury-alip

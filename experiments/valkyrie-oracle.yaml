@@ -1,5 +1,5 @@
 # Valkyrie on passive, damped ankles (paper Sec. III-D, Fig. 4), first stage:
-# the oracle estimator (ground truth), as Mercury was brought up.
+# the oracle estimator (the true base state), as Mercury was brought up.
 description: "Valkyrie sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"
 robot: valkyrie
 backend: sim

@@ -28,7 +28,6 @@ add_custom_target(pab_git_identity
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${git_identity_cpp} -DROOT=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_identity.cmake
   BYPRODUCTS ${git_identity_cpp}
-  COMMENT "Reading the source tree's git identity"
   VERBATIM)
 
 file(GLOB runner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp

@@ -2,7 +2,6 @@
 #include "file_name.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -237,13 +236,10 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
   if (const SourceLocation at = where("name"); at.file != file_top.file && !at.file.starts_with("--set"))
     out.config.name.clear();
   if (!out.config.name.empty()) {
-    // It names the run directory: one path component of plain characters.
-    const bool plain = std::all_of(out.config.name.begin(), out.config.name.end(), [](unsigned char c) {
-      return std::isalnum(c) || c == '-' || c == '_' || c == '.';
-    });
-    if (!plain || out.config.name.front() == '.')
-      throw InputError(where("name"), "name '" + out.config.name +
-                                          "' names the run directory: letters, digits, '-', '_' and '.', not first");
+    // It names the run directory, as a file's name would: one path component.
+    const std::string& n = out.config.name;
+    if (n.find('/') != std::string::npos || n == "." || n == "..")
+      throw InputError(where("name"), "name '" + n + "' names the run directory: one path component, no '/'");
     out.name = out.config.name;
   }
   out.config.name = out.name;  // what `pab show` and the run directory's experiment.yaml record

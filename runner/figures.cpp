@@ -54,7 +54,7 @@ std::map<std::string, int> csvColumnNumbers(const fs::path& csv) {
 std::optional<LateralColumns> lateralColumns(const fs::path& log) {
   const std::map<std::string, int> index = csvColumnNumbers(log);
   if (index.empty()) return std::nullopt;
-  std::ifstream in(log);
+  std::ifstream in(log);  // again, past the header, for the first row's seed
   std::string header;
   std::getline(in, header);
   const auto find = [&](std::initializer_list<const char*> candidates) -> std::string {

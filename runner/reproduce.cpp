@@ -321,10 +321,13 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
   fs::create_directories(fig);
   const fs::path t1 = runs / "case1" / "trace.csv", t2 = runs / "case2" / "trace.csv";
   const std::map<std::string, int> c1 = csvColumnNumbers(t1), c2 = csvColumnNumbers(t2);
-  // "$N" of a column; a missing column draws nothing (gnuplot reads NaN).
+  // "($N)" of a column. A trace without it (a renamed column) draws nothing
+  // there and says so, rather than failing the whole reproduction.
   const auto col = [](const std::map<std::string, int>& c, const std::string& name) {
     const auto it = c.find(name);
-    return it == c.end() ? std::string("(NaN)") : "($" + std::to_string(it->second) + ")";
+    if (it != c.end()) return "($" + std::to_string(it->second) + ")";
+    if (!c.empty()) std::fprintf(stderr, "pab: trace.csv has no column '%s': its curve is left out\n", name.c_str());
+    return std::string("(NaN)");
   };
   const double fall = number(case1["metrics"], "first_fall_time", -1.0);
   const double a0 = release, a1 = fall > 0.0 ? fall : release + 2.0;
@@ -367,30 +370,30 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
        {{"v", "with lines lw 2 title 'true'"},
         {"kin_v", "with lines title 'kinematics only'"},
         {"est_v", "with lines dt 2 title 'fused (MoCap)'"}});
-  const std::string t = col(c1, "t"), y = col(c1, "y"), vy = col(c1, "vy");
+  const std::string case1_t = col(c1, "t"), case1_y = col(c1, "y"), case1_vy = col(c1, "vy");
   s << "set output " << quoted(fig / "fig7a_case1_phase.png") << "\n"
     << "set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'\n"
     << "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\n"
-    << "plot " << quoted(t1) << " every ::1 using (" << t << ">=" << a0 << " && " << t << "<=" << a1 << " ? " << y
-    << " : NaN):" << vy << " with lines title 'true base'\n";
-  const std::string t_2 = col(c2, "t"), y_2 = col(c2, "y");
+    << "plot " << quoted(t1) << " every ::1 using (" << case1_t << ">=" << a0 << " && " << case1_t << "<=" << a1
+    << " ? " << case1_y << " : NaN):" << case1_vy << " with lines title 'true base'\n";
+  const std::string case2_t = col(c2, "t"), case2_y = col(c2, "y");
   s << "set output " << quoted(fig / "fig7b_case2_phase.png") << "\n"
     << "set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'\n"
-    << "plot " << quoted(t2) << " every ::1 using (" << t_2 << ">=" << b0 << " && " << t_2 << "<=" << b1 << " ? "
-    << y_2 << " : NaN):" << col(c2, "vy") << " with lines title 'true base'\n";
+    << "plot " << quoted(t2) << " every ::1 using (" << case2_t << ">=" << b0 << " && " << case2_t << "<=" << b1
+    << " ? " << case2_y << " : NaN):" << col(c2, "vy") << " with lines title 'true base'\n";
   s << "set output " << quoted(fig / "fig7c_estimation_error.png") << "\n"
     << "set title 'Fig. 7(c): lateral base estimation error'\n"
     << "set xlabel 'time [s]'\nset ylabel 'estimate - true y [m]'\n"
-    << "plot " << quoted(t1) << " every ::1 using " << t << ":(" << col(c1, "kin_y") << "-" << y
-    << ") with lines title 'case 1: kinematics (used)', " << quoted(t2) << " every ::1 using " << t_2 << ":("
-    << col(c2, "kin_y") << "-" << y_2 << ") with lines title 'case 2: kinematics (not used)', " << quoted(t2)
-    << " every ::1 using " << t_2 << ":(" << col(c2, "est_y") << "-" << y_2
+    << "plot " << quoted(t1) << " every ::1 using " << case1_t << ":(" << col(c1, "kin_y") << "-" << case1_y
+    << ") with lines title 'case 1: kinematics (used)', " << quoted(t2) << " every ::1 using " << case2_t << ":("
+    << col(c2, "kin_y") << "-" << case2_y << ") with lines title 'case 2: kinematics (not used)', " << quoted(t2)
+    << " every ::1 using " << case2_t << ":(" << col(c2, "est_y") << "-" << case2_y
     << ") with lines lw 2 title 'case 2: fused (used)'\n";
   s << "set output " << quoted(fig / "fig7d_case2_position.png") << "\n"
     << "set title 'Fig. 7(d) case 2: base position'\n"
     << "set xlabel 'time [s]'\nset ylabel 'position [m]'\n"
-    << "plot " << quoted(t2) << " every ::1 using " << t_2 << ":" << col(c2, "x") << " with lines title 'x', '' every ::1 using "
-    << t_2 << ":" << y_2 << " with lines title 'y'\n";
+    << "plot " << quoted(t2) << " every ::1 using " << case2_t << ":" << col(c2, "x")
+    << " with lines title 'x', '' every ::1 using " << case2_t << ":" << case2_y << " with lines title 'y'\n";
   fs::path gp = fig / "figures.gp";
   std::ofstream(gp) << s.str();
   runGnuplot(s.str());

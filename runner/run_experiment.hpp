@@ -47,9 +47,10 @@ struct RunResult {
   std::string note;  // non-empty for an oracle run: kOracleNote
 };
 
-// Every output of a run on the oracle estimator (ground truth) says so:
-// summary.json's "note", the figures' titles, the terminal.
-inline constexpr const char* kOracleNote = "oracle estimator: ground truth, for tests and ablations only";
+// Every output of a run on the oracle estimator (the simulator's true base
+// state) says so: summary.json's "note", the figures' titles, the terminal.
+inline constexpr const char* kOracleNote =
+    "oracle estimator: the true base state on the encoders' joint angles, for tests and ablations only";
 
 RunResult runExperiment(const RunOptions& options);
 

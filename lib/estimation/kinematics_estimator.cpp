@@ -44,7 +44,7 @@ void KinematicsEstimator::readJoints(const SensorData& sensors) {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const Eigen::Index e = static_cast<Eigen::Index>(i);
     q_origin_[joints_[i].q_index] = sensors.motor_position[e];
-    qdot_joints_[joints_[i].v_index - 6] = sensors.motor_velocity[e];
+    qdot_joints_[joints_[i].v_index - 6] = sensors.motor_velocity[e];  // v: 6 free-flyer rates, then the joints
   }
 }
 

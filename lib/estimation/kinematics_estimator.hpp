@@ -58,7 +58,7 @@ class KinematicsEstimator final : public Estimator {
   KinematicsEstimatorParams params_;
   model::Data data_;
   std::vector<EncoderJoint> joints_;  // SensorData joint i -> model joint
-  std::array<int, 2> foot_frame_{};  // right, left
+  std::array<int, 2> foot_frame_{};   // right, left
   Eigen::Matrix3d imu_to_body_ = Eigen::Matrix3d::Identity();
 
   Eigen::VectorXd q_origin_;         // estimated q with the base at the world origin

@@ -3,11 +3,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/center_of_mass.hpp"
+
 namespace pab::estimation {
 
 OracleEstimator::OracleEstimator(const model::Model& model, const GroundTruth& truth,
                                  const std::vector<std::string>& actuated_joints)
-    : truth_(&truth), joints_(encoderJoints(model, actuated_joints)) {
+    : model_(&model), data_(model), truth_(&truth), joints_(encoderJoints(model, actuated_joints)) {
   state_.resize(model.nq, model.nv);
 }
 
@@ -28,7 +30,7 @@ const RobotState& OracleEstimator::update(const SensorData& sensors, StanceSide 
   writeEncoderAngles(sensors, joints_, state_.q);
   state_.com_position = truth.q.head<3>();
   state_.com_velocity = truth.v.head<3>();
-  state_.model_com = truth.com;
+  state_.model_com = model::centerOfMass(*model_, data_, state_.q);  // the model at this estimate, as the others
   state_.kinematic_base_position = truth.q.head<3>();
   state_.kinematic_base_velocity = truth.v.head<3>();
   return state_;

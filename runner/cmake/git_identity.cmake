@@ -9,6 +9,8 @@ execute_process(COMMAND git describe --always --dirty --tags
 if(NOT result EQUAL 0 OR NOT describe)
   set(describe unknown)  # not a git checkout (a source tarball), or no git
 endif()
+string(REPLACE "\\" "\\\\" describe "${describe}")  # into a C++ string literal: backslashes and quotes escaped
+string(REPLACE "\"" "\\\"" describe "${describe}")
 set(text "// Generated at build time by runner/cmake/git_identity.cmake.\n#include \"git_identity.hpp\"\n\nconst char* pab::runner::gitDescribe() { return \"${describe}\"; }\n")
 if(EXISTS ${OUTPUT})
   file(READ ${OUTPUT} previous)

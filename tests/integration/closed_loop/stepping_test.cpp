@@ -1,5 +1,5 @@
 // Stage 3: released from the virtual spring at 4.5 s, Mercury steps in place
-// on its passive ankles. Oracle estimator (ground truth) first, then the
+// on its passive ankles. Oracle estimator (the true base state) first, then the
 // kinematics estimator (on-board sensing only).
 #include <gtest/gtest.h>
 
@@ -50,14 +50,14 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
   EXPECT_GE(r.steps, steps);
   // Task targets (paper Sec. VI, Fig. 7(b)): median landing error <= 0.015 m
-  // (measured 0.0079 m). The lateral-velocity target (|ydot| <= 0.1 m/s at
-  // the switches after step 10) is NOT met: max 0.20 m/s (median about 0.04,
-  // 90th percentile about 0.14); the peaks follow touch-downs with the body
-  // rolled by up to 0.08 rad, whose roll correction in double support pushes
-  // the base sideways. Asserted at the measured level, as a regression bound.
+  // (measured 0.0086 m, 2026-12-21). The lateral-velocity target (|ydot| <=
+  // 0.1 m/s at the switches after step 10) is NOT met over the run: max 0.146
+  // m/s (its typical four steps 0.093). Asserted near the measured level, as
+  // a regression bound. (On the true joint angles the oracle peaked at 0.20,
+  // the body rolled by up to 0.08 rad: docs/pushed-seeds.md.)
   EXPECT_LE(r.summary.median_landing_error, 0.015);
   EXPECT_EQ(r.qp.qp_failed + r.qp.bad_input + r.qp.singular_contact, 0) << "every WBDC QP solved";
-  EXPECT_LT(r.summary.max_lateral_velocity, 0.3);
+  EXPECT_LT(r.summary.max_lateral_velocity, 0.2);
   // The paper's cadence is 2.7 steps/s (Table I); swings end early on contact.
   EXPECT_GT(r.summary.cadence, 2.6);
   EXPECT_LT(r.summary.cadence, 3.0);
@@ -65,7 +65,7 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
 
 // Ablation: perfect state but no Eq. 31. The joint-space swing then lands
 // wherever the tilted body carries it, and the robot falls within a few steps
-// (measured: step 3 at 5.8 s), which is the paper's point of Sec. V-C.
+// (measured: step 4 at 6.06 s), which is the paper's point of Sec. V-C.
 TEST(ClosedLoopStepping, OracleWithoutSwingAdjustmentFalls) {
   const LoopResult r = runStepping(estimation::EstimatorMode::Oracle, 30, "oracle_no_adjustment.csv", false);
   report("oracle, no Eq. 31", r);

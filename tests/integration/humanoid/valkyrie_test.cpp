@@ -71,7 +71,7 @@ TEST(ValkyrieActuatedAnkles, WalksTwentyStepsOnTheSameController) {
   }
   ASSERT_GE(landing_errors.size(), 15u);
   std::nth_element(landing_errors.begin(), landing_errors.begin() + landing_errors.size() / 2, landing_errors.end());
-  EXPECT_LT(landing_errors[landing_errors.size() / 2], 0.05);  // m, median (measured 0.035 over 90 steps)
+  EXPECT_LT(landing_errors[landing_errors.size() / 2], 0.05);  // m, median (measured 0.037 over 71 steps)
   const control::QpCounts& qp = loop.controller.qpCounts();
   EXPECT_EQ(qp.qp_failed + qp.bad_input + qp.singular_contact, 0);
 }

@@ -26,9 +26,13 @@ pab_add_test(sweep_command_test SOURCES sweep_command_test.cpp DEPENDS nlohmann_
 target_compile_definitions(sweep_command_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
 add_dependencies(sweep_command_test pab)
 
-# run.json's "git" is read at every build, not at configure time.
-add_test(NAME git_identity
-  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/runner/cmake/git_identity.cmake
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-identity-work
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_identity_check.cmake)
-set_tests_properties(git_identity PROPERTIES LABELS integration TIMEOUT 60)
+# run.json's "git" is read at every build, not at configure time (needs git,
+# as the build's identity does; without it the identity is "unknown").
+find_package(Git QUIET)
+if(GIT_FOUND)
+  add_test(NAME git_identity
+    COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/runner/cmake/git_identity.cmake
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-identity-work
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/git_identity_check.cmake)
+  set_tests_properties(git_identity PROPERTIES LABELS integration TIMEOUT 60)
+endif()

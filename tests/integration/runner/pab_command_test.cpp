@@ -138,7 +138,7 @@ TEST_F(PabCommand, RecordedCommandLineRunsAgain) {
 // A run directory's experiment.yaml keeps its experiment's name: run again,
 // it gives the same log under the same name. A file that extends it is an
 // experiment of its own, named after its file.
-TEST_F(PabCommand, RunDirectorysExperimentFileKeepsItsName) {
+TEST_F(PabCommand, RunDirectoryExperimentFileKeepsItsName) {
   const auto experiment_name = [&](const char* run) {
     return nlohmann::json::parse(readFile(dir_ / run / "summary.json"))["experiment"].get<std::string>();
   };
@@ -151,22 +151,26 @@ TEST_F(PabCommand, RunDirectorysExperimentFileKeepsItsName) {
   EXPECT_EQ(experiment_name("child"), "child");
   ASSERT_EQ(pab("run child.yaml --set name=renamed -q --no-figures --out renamed").code, 1);
   EXPECT_EQ(experiment_name("renamed"), "renamed");
+  std::ofstream(dir_ / "my run.yaml") << "extends: first/experiment.yaml\nsteps: 10\n";  // a name with a space
+  ASSERT_EQ(pab("run 'my run.yaml' -q --no-figures --out spaced").code, 1);
+  ASSERT_EQ(pab("run spaced/experiment.yaml -q --no-figures --out spaced-again").code, 1);
+  EXPECT_EQ(experiment_name("spaced-again"), "my run");
   const auto bad = pab("run lip-case2 --set name=../elsewhere -q --no-figures --out bad");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("names the run directory"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
-// The oracle (ground truth) is for tests and ablations: its runs say so in
+// The oracle (the true base state) is for tests and ablations: its runs say so in
 // the summary, the figures' titles and on the terminal.
 TEST_F(PabCommand, OracleRunsSayTheyAreOracle) {
   const auto r = pab("run mercury-oracle --set steps=12 --out oracle");
   EXPECT_EQ(r.code, 1) << r.err;  // 12 of the 200 steps its expectations ask for
-  EXPECT_NE(r.out.find("note: oracle estimator: ground truth, for tests and ablations only"), std::string::npos)
+  EXPECT_NE(r.out.find("note: oracle estimator: the true base state on the encoders' joint angles, for tests and ablations only"), std::string::npos)
       << r.out;
   const auto summary = nlohmann::json::parse(readFile(dir_ / "oracle" / "summary.json"));
   EXPECT_EQ(summary["estimator"], "oracle");
-  EXPECT_EQ(summary["note"], "oracle estimator: ground truth, for tests and ablations only");
+  EXPECT_EQ(summary["note"], "oracle estimator: the true base state on the encoders' joint angles, for tests and ablations only");
   EXPECT_TRUE(fs::exists(dir_ / "oracle" / "figures" / "lateral_phase.png"));
   ASSERT_EQ(pab("run case2 --set steps=12 --no-figures --out mocap").code, 1);
   const auto mocap = nlohmann::json::parse(readFile(dir_ / "mocap" / "summary.json"));
@@ -343,7 +347,7 @@ TEST_F(PabCommand, TraceDynamicsColumnsObeyNewton) {
   EXPECT_GT(checked, 300);  // two steps' worth of ticks
   EXPECT_LT(worst, 1e-9);   // N s; the contact forces carry the weight
   EXPECT_EQ(swings, 2);
-  EXPECT_LT(worst_swing_start, 0.015);  // m; 9 mm measured (4 um from the true joints); 0.03 rad over the 0.8 m leg is 24
+  EXPECT_LT(worst_swing_start, 0.012);  // [m] 9 mm measured (4 um from the true joints); 0.03 rad over the 0.8 m leg: 24 mm
 }
 
 // `pab analyze lip` reads a run's dynamics trace: Mercury's single support is

@@ -1,4 +1,5 @@
-// The estimator-mode interface: oracle equals truth exactly; kinematics and
+// The estimator-mode interface: the oracle is the true base on the encoders'
+// joint angles; kinematics and
 // mocap differ only in the base translation the planner sees; and no update
 // allocates (malloc and operator new replaced and counted).
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 
 #include "estimation/estimator.hpp"
 #include "estimation/mocap_estimator.hpp"
+#include "model/center_of_mass.hpp"
 #include "support/allocation_counter.hpp"  // replaces malloc and operator new in this binary
 #include "synthetic_mocap.hpp"
 #include "synthetic_robot.hpp"
@@ -48,19 +50,48 @@ TEST(EstimatorInterface, OracleIsTheTrueBaseOnTheEncodersJointAngles) {
     robot.sample(k * kDt, sensors, truth);
     ASSERT_EQ(sensors.motor_position, truth.q.tail(nj));  // the synthetic robot has no springs
     sensors.motor_position.array() += 0.01;               // [rad] a spring's twist
-    truth.com = Eigen::Vector3d(0.01 * k, 0.0, 0.8);
     const RobotState& state = oracle->update(sensors, StanceSide::Left);
     ASSERT_EQ(state.q.head<7>(), truth.q.head<7>());
     ASSERT_EQ(state.q.tail(nj), sensors.motor_position);
     ASSERT_EQ(state.v, truth.v);
     ASSERT_EQ(state.com_position, truth.q.head<3>());  // the planner's CoM is the base (Sec. V-A)
     ASSERT_EQ(state.com_velocity, truth.v.head<3>());
-    ASSERT_EQ(state.model_com, truth.com);
+    model::Data data(robot.model());
+    ASSERT_EQ(state.model_com, model::centerOfMass(robot.model(), data, state.q));  // the model at the estimate
     ASSERT_EQ(state.stance, StanceSide::Left);
     ASSERT_EQ(state.time, k * kDt);
   }
   sensors.motor_position.resize(nj - 1);  // a SensorData of the wrong robot
   EXPECT_THROW(oracle->reset(sensors, StanceSide::Left), std::invalid_argument);
+}
+
+// Each SensorData joint entry lands on the model joint robot.yaml's
+// actuated_joints names for it, in any order; a joint without an encoder
+// keeps its true angle.
+TEST(EstimatorInterface, OracleTakesEachEncoderForTheJointItNames) {
+  SyntheticRobot robot(testing::swayPose, {0});
+  const std::vector<std::string> listed{"l_knee", "l_hip", "l_abduction", "r_knee", "r_hip"};  // no r_abduction
+  EstimatorParams params = mercuryParams(robot);
+  params.kinematics.actuated_joints = listed;
+  GroundTruth truth;
+  SensorData sensors;
+  robot.sample(0.0, sensors, truth);  // in model order: re-laid out below
+  const auto qIndex = [&](const std::string& name) {
+    return robot.model().joints[static_cast<std::size_t>(*robot.model().findJoint(name))].qIndex;
+  };
+  sensors.motor_position.resize(static_cast<Eigen::Index>(listed.size()));
+  sensors.motor_velocity.setZero(static_cast<Eigen::Index>(listed.size()));
+  for (std::size_t i = 0; i < listed.size(); ++i)  // each entry its joint's angle plus its own offset
+    sensors.motor_position[static_cast<Eigen::Index>(i)] = truth.q[qIndex(listed[i])] + 0.01 * static_cast<double>(i + 1);
+  auto oracle = makeEstimator(EstimatorMode::Oracle, robot.model(), params, &truth);
+  oracle->reset(sensors, StanceSide::Right);
+  const RobotState& state = oracle->state();
+  for (std::size_t i = 0; i < listed.size(); ++i)
+    EXPECT_EQ(state.q[qIndex(listed[i])], sensors.motor_position[static_cast<Eigen::Index>(i)]) << listed[i];
+  EXPECT_EQ(state.q[qIndex("r_abduction")], truth.q[qIndex("r_abduction")]);
+  EXPECT_EQ(state.v, truth.v);
+  params.kinematics.actuated_joints.push_back("no_such_joint");
+  EXPECT_THROW(makeEstimator(EstimatorMode::Oracle, robot.model(), params, &truth), std::invalid_argument);
 }
 
 // Same sensors into each mode: the joints, orientation and angular velocity
