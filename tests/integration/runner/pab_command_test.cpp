@@ -393,27 +393,27 @@ TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
 }
 
 // The "19 of 20 seeds (noise and initial perturbation seeds)" over
-// mercury-oracle's 200 steps, with case 2's estimator: each seed its own
-// sensor noise and release push (up to 0.5 N s). Measured 2026-12-20: 20 of 20.
-TEST_F(PabCommand, Case2NoiseSeedsPushedAtTheReleaseBalance200Steps) {
-  const auto r = pab("run case2-pushed-seeds -j2 --quiet --no-figures --out pushed");
-  EXPECT_EQ(r.code, 0) << r.err;
-  const auto summary = nlohmann::json::parse(readFile(dir_ / "pushed" / "summary.json"));
-  EXPECT_EQ(summary["metrics"]["seeds_run"], 20);
-  EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.95);  // survival: all 200 steps
-  EXPECT_EQ(summary["steps"], 200);
-}
+// mercury-oracle's 200 steps: `experiment`'s 20 seeds, each pushed at the
+// release (up to 0.5 N s), at least 19 balance all 200 steps.
+class PushedSeeds : public PabCommand {
+ protected:
+  void expectBalance200Steps(const std::string& experiment) {
+    const auto r = pab("run " + experiment + " -j2 --quiet --no-figures --out " + experiment);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const auto summary = nlohmann::json::parse(readFile(dir_ / experiment / "summary.json"));
+    EXPECT_EQ(summary["metrics"]["seeds_run"], 20);
+    EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.95);  // survival: all 200 steps
+    EXPECT_EQ(summary["steps"], 200);
+  }
+};
 
-// The same with the oracle (the true base state, the encoders' joints): each
+// With case 2's estimator: each seed its own sensor noise and release push.
+// Measured 2026-12-20: 20 of 20.
+TEST_F(PushedSeeds, Case2NoiseSeedsPushedAtTheReleaseBalance200Steps) { expectBalance200Steps("case2-pushed-seeds"); }
+
+// With the oracle (the true base state, the encoders' joint angles): each
 // seed differs by its release push alone. Measured 2026-12-21: 20 of 20.
-TEST_F(PabCommand, OracleSeedsPushedAtTheReleaseBalance200Steps) {
-  const auto r = pab("run mercury-oracle-seeds -j2 --quiet --no-figures --out pushed");
-  EXPECT_EQ(r.code, 0) << r.err;
-  const auto summary = nlohmann::json::parse(readFile(dir_ / "pushed" / "summary.json"));
-  EXPECT_EQ(summary["metrics"]["seeds_run"], 20);
-  EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.95);  // survival: all 200 steps
-  EXPECT_EQ(summary["steps"], 200);
-}
+TEST_F(PushedSeeds, OracleSeedsPushedAtTheReleaseBalance200Steps) { expectBalance200Steps("mercury-oracle-seeds"); }
 
 // The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations.
 TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
