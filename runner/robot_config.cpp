@@ -218,6 +218,12 @@ std::vector<std::string> robotNames() {
 
 bool isRobotPath(const std::string& name_or_path) { return namesAFile(name_or_path); }
 
+std::string robotFileName(const std::string& path) {
+  const fs::path p = fs::path(path).lexically_normal();
+  if (p.filename() == "robot.yaml" && !p.parent_path().filename().empty()) return p.parent_path().filename().string();
+  return p.stem().string();
+}
+
 LoadedRobot loadRobot(const std::string& name_or_path, const SourceLocation& where) {
   LoadedRobot robot;
   const auto chain = robotChain(findRobotFile(name_or_path, where));
@@ -233,6 +239,11 @@ LoadedRobot loadRobot(const std::string& name_or_path, const SourceLocation& whe
     locateEntries(doc, "feet", file.label, origins);
   }
   robot.origins.insert(origins.begin(), origins.end());
+  // A file that extends a robot without naming itself is not that robot: it
+  // goes by its file's name (robots/<dir>/robot.yaml: <dir>), as an
+  // experiment does.
+  if (leaf.on_disk && chain.size() > 1 && !chain.back().second["name"].IsDefined())
+    robot.config.name = robotFileName(leaf.source);
   config::requireKeys(robot.config, origins, {robot.label, 1, 1});
   planner::validate(robot.config.planner, robot.where("planner"));
   if (!leaf.on_disk && robot.config.name != name_or_path)

@@ -56,7 +56,7 @@ struct RobotConfig {
 
   template <class V>
   void describe(V& v) {
-    v.field("name", name, {.unit = "-", .doc = "robot name, as experiments refer to it", .required = true});
+    v.field("name", name, {.unit = "-", .doc = "robot name, as experiments refer to it; a file that extends a robot and sets none goes by its file's (robots/<dir>/robot.yaml: <dir>)", .required = true});
     v.field("urdf", urdf, {.unit = "-", .doc = "URDF file, relative to robot.yaml", .required = true});
     v.field("actuated_joints", actuated_joints, {.unit = "-", .doc = "actuated joint order of every joint vector", .required = true});
     v.field("feet", feet, {.unit = "-", .doc = "foot contact frames (right, left)", .required = true});
@@ -87,6 +87,11 @@ std::vector<std::string> robotNames();  // embedded robots, sorted
 
 // A robot given as a file rather than by name: has a '/' or ends in .yaml/.yml.
 bool isRobotPath(const std::string& name_or_path);
+
+// The name a robot file goes by when it extends a robot and sets no `name`:
+// its directory's for a robot.yaml ("my-biped/robot.yaml": my-biped), else
+// its stem ("stiff.yaml": stiff).
+std::string robotFileName(const std::string& path);
 
 // An embedded robot by name, or a robot file on disk (isRobotPath; its `urdf`
 // is relative to it). Throws InputError at `where` for an unknown robot (with

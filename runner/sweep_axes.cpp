@@ -11,6 +11,7 @@
 #include "common/input_error.hpp"
 #include "config/value_codec.hpp"
 #include "config/yaml_reader.hpp"
+#include "robot_config.hpp"
 
 namespace pab::runner {
 
@@ -151,8 +152,13 @@ std::string robotVariantYaml(const std::string& base_robot,
                              const std::vector<std::pair<std::string, std::string>>& keys) {
   YAML::Emitter extends;
   extends << YAML::DoubleQuoted << base_robot;
+  // Named for what it is, not the base robot it extends.
+  std::string what = (isRobotPath(base_robot) ? robotFileName(base_robot) : base_robot) + " with";
+  for (std::size_t i = 0; i < keys.size(); ++i) what += (i ? ", " : " ") + keys[i].first + "=" + keys[i].second;
+  YAML::Emitter name;
+  name << YAML::DoubleQuoted << what;
   std::string out = "# written by pab sweep: " + base_robot + " with the point's robot keys\nextends: " +
-                    std::string(extends.c_str()) + "\n";
+                    std::string(extends.c_str()) + "\nname: " + std::string(name.c_str()) + "\n";
   KeyTree tree;
   for (const auto& [key, value] : keys) tree.insert(key, value);
   tree.write(out, 0);

@@ -234,6 +234,11 @@ TEST_F(PabCommand, ShowRobotResolvesTheRobotFilesExtends) {
   EXPECT_NE(r.out.find("planner_state: alip"), std::string::npos);   // the variant's key
   EXPECT_NE(r.out.find("landing_offset_y: 0.13"), std::string::npos);  // mercury's
   EXPECT_EQ(r.out.find("\nextends:"), std::string::npos);  // applied, not named
+  // A file that extends a robot without a name of its own goes by its file's.
+  write("stiff.yaml", "extends: mercury\nsim:\n  servo:\n    kp: 400.0\n");
+  const auto unnamed = pab("show mercury-oracle --set robot=stiff.yaml --robot");
+  ASSERT_EQ(unnamed.code, 0) << unnamed.err;
+  EXPECT_NE(unnamed.out.find("\nname: stiff "), std::string::npos) << unnamed.out;
 }
 
 TEST_F(PabCommand, SameSeedGivesIdenticalBytesAndNoOverwrite) {

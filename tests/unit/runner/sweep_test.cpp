@@ -93,11 +93,13 @@ TEST(RobotVariant, NestsTheKeysUnderOneMappingPerSection) {
                                                 {"timing.swing", "0.3"}});
   const YAML::Node doc = YAML::Load(text);
   EXPECT_EQ(doc["extends"].as<std::string>(), "/some dir/robot.yaml");
+  EXPECT_EQ(doc["name"].as<std::string>(),  // named for what it is, not after its base
+            "some dir with sim.mocap.noise_sigma=0.01, sim.mocap.latency=0.008, planner.kappa=[0.2, 0.1], timing.swing=0.3");
   EXPECT_DOUBLE_EQ(doc["sim"]["mocap"]["noise_sigma"].as<double>(), 0.01);
   EXPECT_DOUBLE_EQ(doc["sim"]["mocap"]["latency"].as<double>(), 0.008);
   EXPECT_DOUBLE_EQ(doc["planner"]["kappa"][1].as<double>(), 0.1);
   EXPECT_DOUBLE_EQ(doc["timing"]["swing"].as<double>(), 0.3);
-  EXPECT_EQ(doc.size(), 4u);  // extends, sim, planner, timing
+  EXPECT_EQ(doc.size(), 5u);  // extends, name, sim, planner, timing
   // One `sim:` and one `mocap:` (yaml-cpp would keep a duplicate key's first value silently).
   EXPECT_EQ(text.find("sim:"), text.rfind("sim:")) << text;
   EXPECT_EQ(text.find("mocap:"), text.rfind("mocap:")) << text;
