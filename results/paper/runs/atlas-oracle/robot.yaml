@@ -1,7 +1,7 @@
 # robot atlas, fully resolved from: robots/atlas/robot.yaml
 # its URDF: robots/atlas/atlas.urdf
 # (for reading: a robot of your own `extends` it rather than copying this)
-name: atlas  # robot name, as experiments refer to it
+name: atlas  # robot name, as experiments refer to it; a file that extends a robot and sets none goes by its file's (robots/<dir>/robot.yaml: <dir>)
 urdf: atlas.urdf  # URDF file, relative to robot.yaml
 actuated_joints: [back_bkz, back_bky, back_bkx, l_arm_shy, l_arm_shx, l_arm_ely, l_arm_elx, l_arm_wry, l_arm_wrx, r_arm_shy, r_arm_shx, r_arm_ely, r_arm_elx, r_arm_wry, r_arm_wrx, l_leg_hpz, l_leg_hpx, l_leg_hpy, l_leg_kny, l_leg_aky, l_leg_akx, r_leg_hpz, r_leg_hpx, r_leg_hpy, r_leg_kny, r_leg_aky, r_leg_akx]  # actuated joint order of every joint vector
 feet: [r_foot, l_foot]  # foot contact frames (right, left)

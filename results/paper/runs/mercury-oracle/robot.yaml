@@ -1,7 +1,7 @@
 # robot mercury, fully resolved from: robots/mercury/robot.yaml
 # its URDF: robots/mercury/mercury.urdf
 # (for reading: a robot of your own `extends` it rather than copying this)
-name: mercury  # robot name, as experiments refer to it
+name: mercury  # robot name, as experiments refer to it; a file that extends a robot and sets none goes by its file's (robots/<dir>/robot.yaml: <dir>)
 urdf: mercury.urdf  # URDF file, relative to robot.yaml
 actuated_joints: [r_abduction, r_hip, r_knee, l_abduction, l_hip, l_knee]  # actuated joint order of every joint vector
 feet: [r_foot, l_foot]  # foot contact frames (right, left)

@@ -1,7 +1,7 @@
 # robot valkyrie, fully resolved from: robots/valkyrie/robot.yaml
 # its URDF: robots/valkyrie/valkyrie.urdf
 # (for reading: a robot of your own `extends` it rather than copying this)
-name: valkyrie  # robot name, as experiments refer to it
+name: valkyrie  # robot name, as experiments refer to it; a file that extends a robot and sets none goes by its file's (robots/<dir>/robot.yaml: <dir>)
 urdf: valkyrie.urdf  # URDF file, relative to robot.yaml
 actuated_joints: [leftHipYaw, leftHipRoll, leftHipPitch, leftKneePitch, leftAnklePitch, leftAnkleRoll, rightHipYaw, rightHipRoll, rightHipPitch, rightKneePitch, rightAnklePitch, rightAnkleRoll, torsoYaw, torsoPitch, torsoRoll, leftShoulderPitch, leftShoulderRoll, leftShoulderYaw, leftElbowPitch, leftForearmYaw, lowerNeckPitch, neckYaw, upperNeckPitch, rightShoulderPitch, rightShoulderRoll, rightShoulderYaw, rightElbowPitch, rightForearmYaw]  # actuated joint order of every joint vector
 feet: [rightFoot, leftFoot]  # foot contact frames (right, left)
