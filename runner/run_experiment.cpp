@@ -89,14 +89,14 @@ std::string estimatorOf(const Experiment& e) {
 }
 
 nlohmann::ordered_json summaryJson(const ResolvedExperiment& e, const Metrics& metrics,
-                                   const std::vector<Verdict>& verdicts, bool complete) {
+                                   const std::vector<Verdict>& verdicts, bool complete, const std::string& note) {
   nlohmann::ordered_json j;
   j["experiment"] = e.name;
   j["description"] = e.config.description;
   j["backend"] = e.config.backend;
   j["robot"] = e.config.robot;
   if (const std::string estimator = estimatorOf(e.config); !estimator.empty()) j["estimator"] = estimator;
-  if (estimatorOf(e.config) == "oracle") j["note"] = kOracleNote;
+  if (!note.empty()) j["note"] = note;
   j["seed"] = e.config.seed;
   j["seeds"] = e.config.seeds;
   j["steps"] = e.config.steps;
@@ -179,8 +179,8 @@ RunResult runExperiment(const RunOptions& options) {
   result.status = interruptFlag().load() ? RunStatus::interrupted : RunStatus::completed;
   const bool complete = result.status == RunStatus::completed;
   result.verdicts = evaluate(experiment.config.expect, result.metrics);
-  dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete));
   if (estimatorOf(experiment.config) == "oracle") result.note = kOracleNote;
+  dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete, result.note));
   if (complete && options.figures)
     drawRunFigures(dir.path(), log.rows() > 0, result.note.empty() ? "" : " (" + result.note + ")");
   // Ctrl-C while the figures were drawn (gnuplot, in the same process group,

@@ -1,6 +1,5 @@
 #include "estimation/kinematics_estimator.hpp"
 
-#include <cassert>
 #include <stdexcept>
 #include <string>
 
@@ -40,12 +39,9 @@ KinematicsEstimator::KinematicsEstimator(const model::Model& model,
 }
 
 void KinematicsEstimator::readJoints(const SensorData& sensors) {
-  assert(sensors.motor_position.size() == static_cast<Eigen::Index>(joints_.size()));
-  for (std::size_t i = 0; i < joints_.size(); ++i) {
-    const Eigen::Index e = static_cast<Eigen::Index>(i);
-    q_origin_[joints_[i].q_index] = sensors.motor_position[e];
-    qdot_joints_[joints_[i].v_index - 6] = sensors.motor_velocity[e];  // v: 6 free-flyer rates, then the joints
-  }
+  writeEncoderAngles(sensors, joints_, q_origin_);
+  for (std::size_t i = 0; i < joints_.size(); ++i)  // v: 6 free-flyer rates, then the joints
+    qdot_joints_[joints_[i].v_index - 6] = sensors.motor_velocity[static_cast<Eigen::Index>(i)];
 }
 
 void KinematicsEstimator::updateOrientation(const SensorData& sensors, double dt) {
