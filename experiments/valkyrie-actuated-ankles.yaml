@@ -5,4 +5,4 @@
 extends: valkyrie-oracle
 description: "Valkyrie sim, torque-controlled ankles (the release's, not the paper's), oracle: ablation of valkyrie-oracle"
 robot: valkyrie-actuated-ankles
-steps: 100                # [-] room for the 71 steps it walks before it falls (docs/humanoids.md)
+steps: 100                # [-] room for its longest walks (71 steps seen; the length is chaotic: docs/humanoids.md)

@@ -5,7 +5,8 @@
 // by the virtual spring until release. Walking after the release does not
 // work yet (docs/humanoids.md); the tick allocating nothing is
 // checked through the first steps it does take. The ablation with
-// torque-controlled ankles (as the authors' release ran it) walks.
+// torque-controlled ankles (as the authors' release ran it) walks: that test,
+// over pushed seeds, is PabCommand.ValkyrieWithActuatedAnklesWalksTwentyStepsInPushedSeeds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,34 +47,6 @@ TEST(Valkyrie, StandsUpWithTheBaseHeldAndItsTickDoesNotAllocate) {
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(ticks, 4500);
   EXPECT_GE(plans, 1) << "a mid-swing plan was counted";
-}
-
-// The ablation robot (robots/valkyrie-actuated-ankles: the same file with the
-// ankles torque-controlled) on the same controller walks: 20 steps in place
-// without a fall, every WBDC solved, landings near their plans (the full
-// 100-step run falls at step 90; docs/humanoids.md).
-TEST(ValkyrieActuatedAnkles, WalksTwentyStepsOnTheSameController) {
-  HumanoidLoop loop(resolveExperiment("valkyrie-actuated-ankles"));
-  control::FallDetector fall;
-  std::vector<double> landing_errors;
-  while (loop.controller.phase().steps < 20) {
-    // s: 20 steps take about 7 s after the release; a stall fails, not hangs.
-    ASSERT_LT(loop.time(), 30.0) << "stepping stalled at step " << loop.controller.phase().steps;
-    loop.tick();
-    const sim::GroundTruth& truth = loop.backend.simTruth();
-    ASSERT_FALSE(fall.check(truth.q, loop.time(), loop.controller.phase().steps))
-        << "fell at step " << loop.controller.phase().steps << ", t = " << loop.time() << " s";
-    if (!loop.controller.stepCompleted() || !loop.controller.lastStep().planned) continue;
-    const control::StepRecord& step = loop.controller.lastStep();
-    const Eigen::Vector2d landed =
-        truth.foot_position.col(loop.backend.footColumn(control::index(step.swing))).head<2>();
-    landing_errors.push_back((landed - step.planned_landing).norm());
-  }
-  ASSERT_GE(landing_errors.size(), 15u);
-  std::nth_element(landing_errors.begin(), landing_errors.begin() + landing_errors.size() / 2, landing_errors.end());
-  EXPECT_LT(landing_errors[landing_errors.size() / 2], 0.05);  // m, median (measured 0.037 over 71 steps)
-  const control::QpCounts& qp = loop.controller.qpCounts();
-  EXPECT_EQ(qp.qp_failed + qp.bad_input + qp.singular_contact, 0);
 }
 
 }  // namespace

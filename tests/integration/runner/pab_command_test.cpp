@@ -420,6 +420,21 @@ TEST_F(PushedSeeds, Case2NoiseSeedsPushedAtTheReleaseBalance200Steps) { expectBa
 // seed differs by its release push alone. Measured 2026-12-21: 20 of 20.
 TEST_F(PushedSeeds, OracleSeedsPushedAtTheReleaseBalance200Steps) { expectBalance200Steps("mercury-oracle-seeds"); }
 
+// The humanoid ablation with torque-controlled ankles (robots/valkyrie-
+// actuated-ankles) walks on the same controller: at least 2 of 8 seeds pushed
+// at the release take their 20 steps (measured 2026-12-21: 5 of 8), every
+// WBDC solved. One unpushed run would test the luck of its rounding: its
+// length ranged 6-71 steps under 1e-14 perturbations (docs/humanoids.md).
+TEST_F(PabCommand, ValkyrieWithActuatedAnklesWalksTwentyStepsInPushedSeeds) {
+  const auto r = pab("run valkyrie-actuated-ankles-seeds -j2 --quiet --no-figures --out valkyrie-seeds");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "valkyrie-seeds" / "summary.json"));
+  EXPECT_EQ(summary["robot"], "valkyrie-actuated-ankles");
+  EXPECT_EQ(summary["metrics"]["seeds_run"], 8);
+  EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.25);
+  EXPECT_EQ(summary["metrics"]["wbdc_failures"], 0.0);
+}
+
 // The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations.
 TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
   const auto r = pab("run case2-leg-ik --quiet --no-figures --out leg-ik");
