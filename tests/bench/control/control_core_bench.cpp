@@ -3,6 +3,8 @@
 // guess, the swing spline, the state machine, the safety layer and the
 // low-level servos. No reference implementation of these exists to run beside
 // them; MuJoCo's mass matrix (about 1.1 us, dependencies.md) is the scale.
+// The stance IK's pseudo-inverse runs beside Eigen's JacobiSVD on the same
+// contact Jacobians (the ratio is the figure).
 
 #include <benchmark/benchmark.h>
 
@@ -11,6 +13,7 @@
 #include "control/kinematics_controller.hpp"
 #include "control/leg_ik.hpp"
 #include "control/low_level_controller.hpp"
+#include "control/pseudo_inverse.hpp"
 #include "control/safety.hpp"
 #include "control/swing_trajectory.hpp"
 #include "control/walking_state_machine.hpp"
@@ -52,6 +55,44 @@ void BM_KinematicsController(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_KinematicsController)->Arg(2)->Arg(1)->ArgName("feet");
+
+// Mercury's contact Jacobian at the stance configuration: one foot (3 x nv)
+// or both (6 x nv), as the stance IK inverts it every tick.
+Eigen::MatrixXd contactJacobian(int feet) {
+  const model::Model& m = mercury();
+  control::KinematicsController kc(m, control::mercuryBiped());
+  const std::array<bool, 2> contact = feet == 2 ? std::array<bool, 2>{true, true} : std::array<bool, 2>{false, true};
+  kc.solveStance(stance(), contact, Eigen::Vector3d(0.89, 0.0, 0.0));
+  return kc.contactJacobian();
+}
+
+void BM_PseudoInverse(benchmark::State& state) {
+  const Eigen::MatrixXd J = contactJacobian(static_cast<int>(state.range(0)));
+  control::PseudoInverse pinv(static_cast<int>(J.rows()), static_cast<int>(J.cols()));
+  for (auto _ : state) {
+    pinv.compute(J, 1e-7);
+    benchmark::DoNotOptimize(pinv.result().data());
+  }
+  state.counters["svd_path"] = pinv.lastUsedSvd() ? 1.0 : 0.0;
+}
+BENCHMARK(BM_PseudoInverse)->Arg(2)->Arg(1)->ArgName("feet");
+
+// The reference: Eigen's JacobiSVD, truncated at the same threshold.
+void BM_JacobiSvdPseudoInverse(benchmark::State& state) {
+  const Eigen::MatrixXd J = contactJacobian(static_cast<int>(state.range(0)));
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J.rows(), J.cols(), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  Eigen::MatrixXd copy = J, pinv(J.cols(), J.rows());
+  for (auto _ : state) {
+    copy = J;
+    svd.compute(copy);
+    const Eigen::VectorXd& sigma = svd.singularValues();
+    pinv.noalias() = svd.matrixV() *
+                     (sigma.array() > 1e-7).select(sigma.cwiseInverse(), 0.0).asDiagonal() *
+                     svd.matrixU().transpose();
+    benchmark::DoNotOptimize(pinv.data());
+  }
+}
+BENCHMARK(BM_JacobiSvdPseudoInverse)->Arg(2)->Arg(1)->ArgName("feet");
 
 void BM_LegIk(benchmark::State& state) {
   const model::Model& m = mercury();
