@@ -403,9 +403,7 @@ TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
 class PushedSeeds : public PabCommand {
  protected:
   void expectBalance200Steps(const std::string& experiment) {
-    const auto r = pab("run " + experiment + " -j2 --quiet --no-figures --out " + experiment);
-    EXPECT_EQ(r.code, 0) << r.err;
-    const auto summary = nlohmann::json::parse(readFile(dir_ / experiment / "summary.json"));
+    const nlohmann::json summary = passingRunSummary(experiment, "-j2");
     EXPECT_EQ(summary["metrics"]["seeds_run"], 20);
     EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.95);  // survival: all 200 steps
     EXPECT_EQ(summary["steps"], 200);
@@ -426,9 +424,7 @@ TEST_F(PushedSeeds, OracleSeedsPushedAtTheReleaseBalance200Steps) { expectBalanc
 // WBDC solved. One unpushed run would test the luck of its rounding: its
 // length ranged 6-71 steps under 1e-14 perturbations (docs/humanoids.md).
 TEST_F(PabCommand, ValkyrieWithActuatedAnklesWalksTwentyStepsInPushedSeeds) {
-  const auto r = pab("run valkyrie-actuated-ankles-seeds -j2 --quiet --no-figures --out valkyrie-seeds");
-  EXPECT_EQ(r.code, 0) << r.err;
-  const auto summary = nlohmann::json::parse(readFile(dir_ / "valkyrie-seeds" / "summary.json"));
+  const nlohmann::json summary = passingRunSummary("valkyrie-actuated-ankles-seeds", "-j2");
   EXPECT_EQ(summary["robot"], "valkyrie-actuated-ankles");
   EXPECT_EQ(summary["metrics"]["seeds_run"], 8);
   EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.25);
@@ -437,9 +433,7 @@ TEST_F(PabCommand, ValkyrieWithActuatedAnklesWalksTwentyStepsInPushedSeeds) {
 
 // The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations.
 TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
-  const auto r = pab("run case2-leg-ik --quiet --no-figures --out leg-ik");
-  EXPECT_EQ(r.code, 0) << r.err;
-  const auto summary = nlohmann::json::parse(readFile(dir_ / "leg-ik" / "summary.json"));
+  const nlohmann::json summary = passingRunSummary("case2-leg-ik");
   EXPECT_EQ(summary["robot"], "mercury-leg-ik");
   EXPECT_EQ(summary["metrics"]["min_steps_completed"], 100.0);
 }

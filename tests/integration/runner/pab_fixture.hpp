@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +59,15 @@ class PabCommand : public ::testing::Test {
     fs::remove(dir_ / "stdout.txt");
     fs::remove(dir_ / "stderr.txt");
     return r;
+  }
+  // `pab run experiment options`, quiet and without figures, into a run
+  // directory named after the experiment; expects every expectation met
+  // (exit 0) and returns its summary.json (null if it wrote none).
+  nlohmann::json passingRunSummary(const std::string& experiment, const std::string& options = "") {
+    const Result r = pab("run " + experiment + " " + options + " --quiet --no-figures --out " + experiment);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const fs::path summary = dir_ / experiment / "summary.json";
+    return fs::exists(summary) ? nlohmann::json::parse(readFile(summary)) : nlohmann::json();
   }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
