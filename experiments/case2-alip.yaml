@@ -5,8 +5,8 @@ extends: case2
 description: "Mercury sim, case 2 with the planner on the ALIP state (an ablation, not the paper's)"
 robot: mercury-alip
 expect:
-  # [m] measured 0.020 on 2026-12-17 (case2: 0.011): the landings miss more;
+  # [m] measured 0.020 on 2026-12-21 (case2: 0.013): the landings miss more;
   # not the paper's bound, a regression bound.
   max_median_landing_error: 0.025
-  # [m/s] measured 0.129 after step 10 (case2: 0.16); regression bound.
+  # [m/s] measured 0.116 after step 10 (case2: 0.169); regression bound.
   max_lateral_velocity: 0.18

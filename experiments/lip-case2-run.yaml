@@ -4,7 +4,7 @@
 # distribution over 1000 seeds. `pab reproduce` sets case 2's measured value
 # against it: the closed loop is compared with the model it plans with.
 # The step period is the analysis' (0.33 s, the swing): the step map with
-# case 2's measured cadence (0.363 s) is unstable for Table I's t' and kappa.
+# case 2's measured cadence (0.362 s) is unstable for Table I's t' and kappa.
 extends: lip-case2
 description: "LIP, case 2 errors, 1000 seeds of 100 steps: one run's largest lateral velocity"
 seeds: 1000    # [-] enough for the distribution to show its median and tails; cheap on the LIP

@@ -1,6 +1,7 @@
 # Ablation of mercury-oracle, not the paper's claim: the same run with both
-# ablations (robots/mercury-alip-leg-ik). Measured 2026-12-21: max lateral
-# velocity 0.108 m/s after step 10 (mercury-oracle: 0.146; ALIP alone 0.113),
+# ablations (robots/mercury-alip-leg-ik). Measured 2026-12-21, before the
+# stance IK's Gram pseudo-inverse: max lateral velocity 0.108 m/s after step
+# 10 (mercury-oracle then: 0.146; ALIP alone 0.113),
 # typical four steps 0.078 (0.093), max landing error 0.021 m (0.041). With
 # case 2's estimator the same robot walks a wide gait (median landing 0.049
 # m on 2026-12-17), so only the oracle row is kept.

@@ -6,15 +6,14 @@ set terminal pngcairo size 900,1000 noenhanced
 set output 'results/paper/figures/fig6a_base_position.png'
 set multiplot layout 3,1 title 'Fig. 6(a) case 2: base and CoM position, kinematics vs truth (black lines: double to single support)'
 set xrange [9.5:12.5]
-set arrow from 9.612000, graph 0 to 9.612000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 9.980000, graph 0 to 9.980000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.684000, graph 0 to 10.684000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.044000, graph 0 to 11.044000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.416000, graph 0 to 11.416000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.772000, graph 0 to 11.772000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.132000, graph 0 to 12.132000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.500000, graph 0 to 12.500000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.604000, graph 0 to 9.604000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.972000, graph 0 to 9.972000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.336000, graph 0 to 10.336000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.700000, graph 0 to 10.700000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.064000, graph 0 to 11.064000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.428000, graph 0 to 11.428000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.788000, graph 0 to 11.788000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.152000, graph 0 to 12.152000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'x [m]'
@@ -35,15 +34,14 @@ set terminal pngcairo size 900,1000 noenhanced
 set output 'results/paper/figures/fig6b_base_velocity.png'
 set multiplot layout 3,1 title 'Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)'
 set xrange [9.5:12.5]
-set arrow from 9.612000, graph 0 to 9.612000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 9.980000, graph 0 to 9.980000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.684000, graph 0 to 10.684000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.044000, graph 0 to 11.044000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.416000, graph 0 to 11.416000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.772000, graph 0 to 11.772000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.132000, graph 0 to 12.132000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.500000, graph 0 to 12.500000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.604000, graph 0 to 9.604000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.972000, graph 0 to 9.972000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.336000, graph 0 to 10.336000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.700000, graph 0 to 10.700000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.064000, graph 0 to 11.064000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.428000, graph 0 to 11.428000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.788000, graph 0 to 11.788000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.152000, graph 0 to 12.152000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'vx [m/s]'
@@ -64,10 +62,10 @@ set output 'results/paper/figures/fig7a_case1_phase.png'
 set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'
 set xlabel 'y [m]'
 set ylabel 'ydot [m/s]'
-plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=5.97867 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=5.96667 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7b_case2_phase.png'
 set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'
-plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.7 && ($2)<=13.15 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.716 && ($2)<=13.1653 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7c_estimation_error.png'
 set title 'Fig. 7(c): lateral base estimation error'
 set xlabel 'time [s]'

@@ -50,10 +50,10 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   EXPECT_FALSE(r.fall.fallen) << "fell at step " << r.fall.step << ", t = " << r.fall.time << " s";
   EXPECT_GE(r.steps, steps);
   // Task targets (paper Sec. VI, Fig. 7(b)): median landing error <= 0.015 m
-  // (measured 0.0086 m, 2026-12-21). The lateral-velocity target (|ydot| <=
-  // 0.1 m/s at the switches after step 10) is NOT met over the run: max 0.146
-  // m/s (its typical four steps 0.093). Asserted near the measured level, as
-  // a regression bound. (On the true joint angles the oracle peaked at 0.20,
+  // (measured 0.0079 m, 2026-12-21). The lateral-velocity target (|ydot| <=
+  // 0.1 m/s at the switches after step 10) is NOT met over the run: max 0.125
+  // m/s (its typical four steps 0.090). Asserted at 0.2, above the measured
+  // level, as a regression bound. (On the true joint angles the oracle peaked at 0.20,
   // the body rolled by up to 0.08 rad: docs/pushed-seeds.md.)
   EXPECT_LE(r.summary.median_landing_error, 0.015);
   EXPECT_EQ(r.qp.qp_failed + r.qp.bad_input + r.qp.singular_contact, 0) << "every WBDC QP solved";
@@ -76,7 +76,7 @@ TEST(ClosedLoopStepping, OracleWithoutSwingAdjustmentFalls) {
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
 // robot fell after six steps this way (case 1, kinematic errors of 0.05-0.1 m
 // on the real robot). The simulated kinematics is cleaner (rigid links, no
-// backlash): it walks 55 steps before it falls (`pab run kinematics-adjust`,
+// backlash): it walks 59 steps before it falls (`pab run kinematics-adjust`,
 // the same robot), while the estimate drifts from the truth: the landing
 // error against the true foot is 0.15 m median over 40 steps, against the
 // estimated foot 0.015 m, so nearly all of it is drift of the estimated frame. A floor
