@@ -62,6 +62,8 @@ Source fileSource(const fs::path& path, const SourceLocation& where) {
 }
 
 [[noreturn]] void unknownExperiment(const std::string& name, const SourceLocation& where) {
+  if (embeddedFile("sweeps/" + name + ".yaml"))
+    throw InputError(where, "'" + name + "' is a sweep, not an experiment: run it with `pab sweep " + name + "`");
   const auto names = embeddedNames();
   std::string why = "unknown experiment '" + name + "'";
   if (auto match = config::closestMatch(name, names)) why += " (did you mean '" + *match + "'?)";
@@ -69,13 +71,24 @@ Source fileSource(const fs::path& path, const SourceLocation& where) {
   throw InputError(where, why);
 }
 
+// A directory given where an experiment goes (a run directory, say).
+[[noreturn]] void notAnExperimentFile(const std::string& directory) {
+  const fs::path inside = fs::path(directory) / "experiment.yaml";
+  throw InputError({directory, 0, 0}, fs::is_regular_file(inside)
+                                          ? "a directory, not an experiment file; a run directory's experiment is " +
+                                                inside.string()
+                                          : std::string("a directory, not an experiment file"));
+}
+
 Source findSource(const std::string& name_or_path) {
   if (looksLikePath(name_or_path)) {
+    if (fs::is_directory(name_or_path)) notAnExperimentFile(name_or_path);
     if (!fs::is_regular_file(name_or_path))
       throw InputError({name_or_path, 0, 0}, "no such experiment file");
     return fileSource(name_or_path, {name_or_path, 0, 0});
   }
   if (auto source = embeddedSource(name_or_path)) return *source;
+  if (fs::is_directory(name_or_path)) notAnExperimentFile(name_or_path);
   unknownExperiment(name_or_path, {"<command line>", 0, 0});
 }
 
@@ -282,8 +295,9 @@ std::string showExperiment(const ResolvedExperiment& experiment) {
   return out + config::toYaml(experiment.config);
 }
 
-std::string showRobot(const ResolvedExperiment& experiment) {
-  const LoadedRobot& robot = experiment.robot;
+std::string showRobot(const ResolvedExperiment& experiment) { return showRobot(experiment.robot); }
+
+std::string showRobot(const LoadedRobot& robot) {
   return "# robot " + robot.config.name + ", fully resolved from: " + robot.source + "\n# its URDF: " +
          robot.urdf_path + "\n# (for reading: a robot of your own `extends` it rather than copying this)\n" +
          config::toYaml(robot.config);

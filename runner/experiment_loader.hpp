@@ -51,6 +51,7 @@ std::string showExperiment(const ResolvedExperiment& experiment);
 // `urdf` is relative to the robot's own file (named in the header), so a
 // robot of your own `extends` the robot instead of copying this.
 std::string showRobot(const ResolvedExperiment& experiment);
+std::string showRobot(const LoadedRobot& robot);  // an embedded robot by name, say
 
 // The schema tables of experiments/README.md, generated from the field lists
 // (`pab schema` prints them; a test keeps the README in step).

@@ -87,7 +87,8 @@ fs::path outDirectory(const fs::path& out) {
 }
 
 InputError outTaken(const fs::path& out) {
-  return InputError({out.string(), 0, 0}, "output directory exists; runs are never overwritten (choose another --out)");
+  const char* what = fs::is_directory(out) || !fs::exists(out) ? "output directory exists" : "a file of that name exists";
+  return InputError({out.string(), 0, 0}, std::string(what) + "; runs are never overwritten (choose another --out)");
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 // `pab sweep SWEEP|EXPERIMENT [--vary KEY=LIST]... [--vary-robot KEY=LIST]... [--set KEY=VALUE]...`
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "command_registry.hpp"
 #include "common/input_error.hpp"
 #include "config/did_you_mean.hpp"
+#include "experiment_loader.hpp"
 #include "sweep.hpp"
 #include "sweep_file.hpp"
 
@@ -64,6 +66,12 @@ void addSweepCommand(CLI::App& app) {
       if (const auto match = pab::config::closestMatch(args->experiment, names))
         throw pab::InputError({args->experiment, 0, 0},
                               "no sweep named '" + args->experiment + "' (did you mean '" + *match + "'?)");
+      // Not a sweep either: an experiment needs something to vary; anything else is unknown.
+      const auto experiments = pab::runner::embeddedExperiments();
+      if (!std::filesystem::exists(args->experiment) &&
+          std::none_of(experiments.begin(), experiments.end(), [&](const auto& e) { return e.name == args->experiment; }))
+        throw pab::InputError({args->experiment, 0, 0},
+                              "no sweep or experiment named '" + args->experiment + "'; `pab list` shows them");
     }
     options.overrides.insert(options.overrides.end(), args->overrides.begin(), args->overrides.end());
     std::size_t group = 0;

@@ -1,4 +1,4 @@
-// `pab version`: what this binary is.
+// `pab version` and `pab --version`: what this binary is.
 #include <iostream>
 
 #include "command_registry.hpp"
@@ -6,6 +6,7 @@
 namespace {
 
 void addVersionCommand(CLI::App& app) {
+  app.set_version_flag("--version", "pab " PAB_VERSION);
   auto* cmd = app.add_subcommand("version", "Print the PAB version");
   cmd->callback([] { std::cout << "pab " << PAB_VERSION << "\n"; });
 }

@@ -29,6 +29,13 @@ TEST_F(PabCommand, UnknownCommandIsNamed) {
   EXPECT_NE(r.err.find("unknown command 'bogus'"), std::string::npos) << r.err;
 }
 
+TEST_F(PabCommand, VersionFlagAndCommandAgree) {
+  const auto flag = pab("--version"), command = pab("version");
+  EXPECT_EQ(flag.code, 0) << flag.err;
+  EXPECT_EQ(flag.out, command.out);
+  EXPECT_EQ(flag.out.rfind("pab ", 0), 0u) << flag.out;
+}
+
 TEST_F(PabCommand, EveryCommandHasHelp) {
   for (const char* c : {"list", "show", "run", "compare", "sweep", "schema", "version"}) {
     const auto r = pab(std::string(c) + " --help");
@@ -99,7 +106,17 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
       {"run lip-case2 --seed -3", "--seed: '-3' is not a whole number >= 0"},
       {"analyze uncertainty --experiment case2", "case2: runs backend sim, which has no error bounds to analyse"},
       {"run lip-case2 --out ''", "--out: the output directory's name is empty"},
+      // The wrong kind of thing, said as such.
+      {"run eq30-sufficiency", "'eq30-sufficiency' is a sweep, not an experiment: run it with `pab sweep eq30-sufficiency`"},
+      {"run rundir", "rundir: a directory, not an experiment file; a run directory's experiment is rundir/experiment.yaml"},
+      {"run lip-case2 --out rundir/experiment.yaml", "a file of that name exists"},
+      // A value the backend would not read.
+      {"run lip-case2 --set sim.estimator=oracle", "--set sim.estimator=oracle: backend lip does not read sim.estimator"},
+      // Located at the --set typed, not at the experiment's sim.skip_steps.
+      {"run case2 --set steps=5", "pab: --set steps=5: sim.skip_steps = 10 leaves none of the 5 steps"},
   };
+  fs::create_directories(dir_ / "rundir");
+  write("rundir/experiment.yaml", "description: d\n");
   for (const auto& [args, message] : names) {
     const auto e = pab(args);
     EXPECT_EQ(e.code, 2) << args << ": " << e.err;
@@ -234,6 +251,10 @@ TEST_F(PabCommand, ShowRobotResolvesTheRobotFilesExtends) {
   EXPECT_NE(r.out.find("planner_state: alip"), std::string::npos);   // the variant's key
   EXPECT_NE(r.out.find("landing_offset_y: 0.13"), std::string::npos);  // mercury's
   EXPECT_EQ(r.out.find("\nextends:"), std::string::npos);  // applied, not named
+  // An embedded robot by name prints as the experiment that runs it would.
+  const auto by_name = pab("show mercury-alip --robot");
+  ASSERT_EQ(by_name.code, 0) << by_name.err;
+  EXPECT_EQ(by_name.out, r.out);
   // A file that extends a robot without a name of its own goes by its file's.
   write("stiff.yaml", "extends: mercury\nsim:\n  servo:\n    kp: 400.0\n");
   const auto unnamed = pab("show mercury-oracle --set robot=stiff.yaml --robot");
@@ -492,24 +513,37 @@ TEST_F(PabCommand, FailedExpectationExitsOne) {
   EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / "out" / "run.json"))["status"], "expectations_failed");
 }
 
-TEST_F(PabCommand, InterruptLeavesAMarkedDirectoryWithAFlushedLog) {
-  // Long enough to be interrupted: 1e5 seeds of 1e4 steps, every seed logged.
+// Starts `pab run ARGS --out out --quiet` in the test directory, waits until
+// `file` in its run directory exceeds `bytes` (an event, not a time: up to 2
+// min on a loaded host), then Ctrl-C; returns the exit status.
+int runAndInterrupt(const fs::path& dir, std::vector<std::string> args, const std::string& file, std::uintmax_t bytes) {
+  args.insert(args.begin(), {PAB_BINARY, "run"});
+  for (const char* a : {"--out", "out", "--quiet"}) args.emplace_back(a);
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
+  if (child < 0) return -1;
   if (child == 0) {
-    if (chdir(dir_.c_str()) != 0) _exit(99);
-    execl(PAB_BINARY, PAB_BINARY, "run", "lip-case2", "--set", "seeds=100000", "--set", "steps=10000",
-          "--set", "log.seeds=100000", "--out", "out", "--quiet", static_cast<char*>(nullptr));
+    if (chdir(dir.c_str()) != 0) _exit(99);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(PAB_BINARY, argv.data());
     _exit(98);
   }
-  // Wait until rows are being written (an event, not a time: up to 2 min on
-  // a loaded host, the run being far longer), then Ctrl-C.
-  const auto log = dir_ / "out" / "log.csv";
-  for (int i = 0; i < 4800 && !(fs::exists(log) && fs::file_size(log) > 100000); ++i)
+  const auto watched = dir / "out" / file;
+  for (int i = 0; i < 4800 && !(fs::exists(watched) && fs::file_size(watched) > bytes); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   kill(child, SIGINT);
   int status = 0;
   waitpid(child, &status, 0);
+  return status;
+}
+
+TEST_F(PabCommand, InterruptLeavesAMarkedDirectoryWithAFlushedLog) {
+  // Long enough to be interrupted: 1e5 seeds of 1e4 steps, every seed logged.
+  const int status = runAndInterrupt(
+      dir_, {"lip-case2", "--set", "seeds=100000", "--set", "steps=10000", "--set", "log.seeds=100000"}, "log.csv",
+      100000);
+  const auto log = dir_ / "out" / "log.csv";
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   const auto record = nlohmann::json::parse(readFile(dir_ / "out" / "run.json"));
@@ -525,6 +559,22 @@ TEST_F(PabCommand, InterruptLeavesAMarkedDirectoryWithAFlushedLog) {
   const auto last_start = text.rfind('\n', text.size() - 2) + 1;
   const std::string last = text.substr(last_start);
   EXPECT_EQ(std::count(last.begin(), last.end(), ','), 17) << last;
+}
+
+// The closed loop interrupted within its first seed: that seed neither
+// survived nor fell, so no seed finished and the survival rate is no data
+// (it read 0, "every seed failed", before).
+TEST_F(PabCommand, InterruptedClosedLoopCountsNoUnfinishedSeed) {
+  // A seed's rows reach log.csv when it ends; run.json exists from its start
+  // (300 steps take 110 s of simulated time, seconds on any host).
+  const int status = runAndInterrupt(dir_, {"case2", "--set", "steps=300", "--set", "log.trace_every=0"}, "run.json", 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["metrics"]["seeds_run"], 0.0);
+  EXPECT_TRUE(summary["metrics"]["survival_rate"].is_null());
+  EXPECT_TRUE(summary["metrics"]["median_landing_error"].is_null());
 }
 
 TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
