@@ -13,6 +13,7 @@
 
 #include "common/input_error.hpp"
 #include "config/did_you_mean.hpp"
+#include "config/yaml_writer.hpp"
 #include "experiment_loader.hpp"
 #include "sweep_figures.hpp"
 #include "sweep_tables.hpp"
@@ -198,10 +199,18 @@ void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector
 }
 
 // The grid's points, each resolved as the run it will be.
+// An experiment's values other than its robot's name (a robot variant names
+// its scratch file), as YAML.
+std::string valuesBesidesTheRobot(Experiment experiment) {
+  experiment.robot.clear();
+  return config::toYaml(experiment, false);
+}
+
 struct SweepPlan {
   std::vector<PlannedPoint> points;
   std::string experiment_name;
   std::uint64_t first_seeds = 1;  // seeds of the first point
+  bool lip_backend = false;       // backend lip, with robot axes
 };
 
 // Every point resolved, and so validated, before anything is written. Robot
@@ -218,6 +227,7 @@ SweepPlan planSweep(const SweepOptions& options) {
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   SweepPlan plan;
   std::optional<std::vector<std::string>> metric_names;
+  bool robot_variant_matters = false;  // to backend lip, some point's robot variant changes a value
   {
     ScratchDirectory scratch;
     for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -238,6 +248,7 @@ SweepPlan planSweep(const SweepOptions& options) {
         }
       }
       ResolvedExperiment resolved = resolveSweptExperiment(options, point.overrides, axis_of_override);
+      const std::string without_robot_variant = valuesBesidesTheRobot(resolved.config);
       if (resolved.config.backend == "hardware")
         throw InputError({options.experiment, 0, 0}, "backend hardware runs one experiment at a time (a robot to "
                                                      "reset between points); sweep backends lip and sim");
@@ -255,12 +266,23 @@ SweepPlan planSweep(const SweepOptions& options) {
             throw InputError(first_robot_axis->origin, "vary_robot " + axes + ": " + e.reason());
           throw InputError({"--vary-robot " + axes, 0, 0}, e.reason());
         }
+        // Backend lip reads the robot file only through the experiment's
+        // defaults (planner, lip.step_period).
+        if (resolved.config.backend == "lip" && valuesBesidesTheRobot(resolved.config) != without_robot_variant)
+          robot_variant_matters = true;
       }
       plan.experiment_name = resolved.name;
+      plan.lip_backend = resolved.config.backend == "lip" && !robot_keys.empty();
       if (i == 0) plan.first_seeds = resolved.config.seeds;
       if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
       plan.points.push_back(std::move(point));
     }
+  }
+  if (!robot_variant_matters && !plan.points.empty() && plan.lip_backend) {
+    const SweepAxis& axis = *std::find_if(options.axes.begin(), options.axes.end(), [](const SweepAxis& a) { return a.robot; });
+    throw InputError(axis.origin.file.empty() ? SourceLocation{"--vary-robot " + axis.key, 0, 0} : axis.origin,
+                     "backend lip reads a robot file only for the experiment's planner and lip.step_period defaults, "
+                     "and no point's robot variant changes them: the sweep would run the same LIP at every point");
   }
   if (metric_names)
     for (const std::string& name : options.metrics) {

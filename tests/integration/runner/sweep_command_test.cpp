@@ -58,6 +58,8 @@ TEST_F(PabSweep, RunsEveryGridPointAsPabRunWouldAndTabulatesTheirSummaries) {
   EXPECT_EQ(r.code, all_passed ? 0 : 1) << r.err;
   EXPECT_NE(r.out.find("| point | noise.eta_max | noise.delta_max | status"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(sw / "sweep.md"));
+  // lip-case2 expects 1000 steps of every seed: the table names what failed.
+  EXPECT_NE(r.out.find("| expectations_failed: min_steps"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("sweep [4/4] noise.eta_max=0.045, noise.delta_max=0.03"), std::string::npos) << r.err;
 
   // Point 3 is the run `pab run` makes of the same keys.
@@ -252,6 +254,9 @@ TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
       {"case2 --vary sim.swing_adjustment=[true] --metrics landing", "unknown metric 'landing'"},
       {"mercury-hardware --vary hardware.port=[7700,7701]", "one experiment at a time"},
       {"nosuch --vary noise.eta_max=[0.01]", "nosuch"},
+      {"nosuch", "no sweep or experiment named 'nosuch'"},
+      // Backend lip reads a robot file only for the planner's defaults.
+      {"lip-case2 --vary-robot sim.mocap.noise_sigma=[0.002,0.01]", "backend lip reads a robot file only"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = pab("sweep " + args + " --out out -q");
