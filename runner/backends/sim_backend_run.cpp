@@ -250,6 +250,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.steps = static_cast<double>(controller.phase().steps);
   n.survived = !fall.status().fallen && n.steps >= e.steps ? 1.0 : 0.0;
   n.fallen = fall.status().fallen ? 1.0 : 0.0;
+  n.interrupted = !fall.status().fallen && n.steps < e.steps && control.stopRequested() ? 1.0 : 0.0;
   if (!fall.status().fallen && n.steps < e.steps && !control.stopRequested())
     std::fprintf(stderr, "pab: seed %llu stopped at the run's time limit, %.2f s after the release (twice the nominal step period per step), with %.0f of %d steps\n",
                  static_cast<unsigned long long>(sp.sim.seed), until - release, n.steps, e.steps);
@@ -316,7 +317,6 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // Seeds in order, as one process would have run them: identical logs and
   // metrics. Statistics over seeds take the worst (or best) seed; a seed
   // without data for one (it fell before the step it needs) makes it no data.
-  const bool none = have.empty() || !have[0];
   int survived = 0, min_steps = std::numeric_limits<int>::max(), seeds_run = 0;
   double max_ydot_ticks = 0.0, typical_window_ydot_ticks = 0.0;
   double max_ydot = 0.0, typical_window_ydot = 0.0, max_y = 0.0, max_step = 0.0, worst_median = 0.0, max_landing = 0.0, cadence = 0.0, touchdown_height_range = 0.0;
@@ -338,6 +338,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
       if (trace_) trace_->row(r);
     for (const auto& r : o.log_rows) log.row(r);
     const SeedOutcome::Numbers& n = o.n;
+    // The seed the user interrupted neither survived nor failed: its rows
+    // are in the log, its numbers in no statistic (and the seeds after it
+    // did not run).
+    if (n.interrupted > 0.0) break;
     ++seeds_run;
     min_steps = std::min(min_steps, static_cast<int>(n.steps));
     if (n.survived > 0.0) ++survived;
@@ -373,7 +377,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     qp_solved += n.qp_solved;
     qp_failures += n.qp_failures;
   }
-  if (none) {
+  if (seeds_run == 0) {  // interrupted before the first seed finished
     for (double* v : {&max_ydot, &typical_window_ydot, &max_ydot_ticks, &typical_window_ydot_ticks, &max_y, &max_step, &worst_median, &max_landing, &cadence, &touchdown_height_range,
                       &worst_median_estimated, &worst_median_within_reach, &min_median_within_reach, &min_peak_ydot,
                       &max_estimation, &min_estimation, &min_median, &nominal_observation, &high_observation,
@@ -383,7 +387,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   Metrics m;
   m.set("seeds_run", seeds_run);
   m.set("min_steps_completed", seeds_run > 0 ? min_steps : 0);
-  m.set("survival_rate", seeds_run > 0 ? static_cast<double>(survived) / seeds_run : 0.0);
+  m.set("survival_rate", seeds_run > 0 ? static_cast<double>(survived) / seeds_run : kNoData);
   m.set("max_abs_ydot", max_ydot);
   // Fig. 7(b)'s four-step phase path, typical rather than chosen
   // (phase_path_window.hpp): worst seed.

@@ -16,6 +16,7 @@ namespace pab::runner {
 struct SimStepBackend::SeedOutcome {
   struct Numbers {
     double steps = 0, survived = 0, fallen = 0, fall_time = -1, fall_step = -1;
+    double interrupted = 0;  // stopped by the user before its steps or a fall: neither survived nor failed
     double peak_ydot = 0, max_estimation = 0;
     double observation_nominal = 0, observation_high = 0, observation_max = 0;
     double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
