@@ -194,6 +194,9 @@ void runJobs(const std::vector<Job>& list, const ReproduceOptions& o, const fs::
   std::map<pid_t, std::string> running;
   std::size_t next = 0, done = 0;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  if (!o.quiet)  // the first run to end (the longest starts first) may take half a minute
+    std::fprintf(stderr, "reproduce: %zu runs, %d at a time, each one's output in %s/<name>.log\n", list.size(),
+                 o.jobs, runs.string().c_str());
   while (done < list.size()) {
     while (next < list.size() && static_cast<int>(running.size()) < o.jobs) {
       const Job& job = list[next++];
@@ -516,7 +519,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   std::ostringstream report;
   report << "# PAB reproduction of Kim et al. 2018\n\n"
-         << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << " jobs). "
+         << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << (o.jobs == 1 ? " job). " : " jobs). ")
          << "Every run is in `runs/`; `summary.json` has the numbers.\n\n## Claims\n\n"
          << result.table << "\n## The 2 x 2 and the oracle\n\n" << ablation.str() << "\n## Figures\n\n";
   for (const char* f : {"fig5a_phase", "fig5b_uncertainty", "fig6a_base_position", "fig6b_base_velocity",

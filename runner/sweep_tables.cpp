@@ -40,6 +40,21 @@ std::string sweepCsv(const std::vector<SweepAxis>& axes, const std::vector<Sweep
   return out;
 }
 
+namespace {
+
+// The status, with the expectations a point failed: "expectations_failed:
+// min_steps, max_lateral_velocity".
+std::string statusText(const RunResult& run) {
+  std::string text(statusName(run.status));
+  if (run.status != RunStatus::expectations_failed) return text;
+  std::string failed;
+  for (const Verdict& v : run.verdicts)
+    if (!v.passed) failed += (failed.empty() ? "" : ", ") + v.key.substr(v.key.rfind('.') + 1);
+  return failed.empty() ? text : text + ": " + failed;
+}
+
+}  // namespace
+
 std::string sweepTable(const std::vector<SweepAxis>& axes, const std::vector<SweepPoint>& points,
                        const std::vector<std::string>& metrics) {
   std::vector<std::vector<std::string>> cells;
@@ -51,7 +66,7 @@ std::string sweepTable(const std::vector<SweepAxis>& axes, const std::vector<Swe
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::vector<std::string> row{std::to_string(points[i].number)};
     row.insert(row.end(), points[i].values.begin(), points[i].values.end());
-    row.push_back(std::string(statusName(points[i].run.status)));
+    row.push_back(statusText(points[i].run));
     for (const std::string& name : metrics) {
       const double* v = points[i].run.metrics.find(name);
       row.push_back(v ? metricText(*v) : "-");

@@ -55,9 +55,16 @@ void checkSimSection(const LoadedRobot& robot, const SimBackendParams& params) {
   if (problems.empty()) return;
   const std::string& problem = problems.front();
   if (problem.find("sim.world.time_step") != std::string::npos) {
+    // The simulator's time step is no key of a robot file: say it in the
+    // file's terms.
+    std::string in_file_terms = problem;
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"1/sim.world.time_step", "(timing.control_rate)"},
+                                   {"sim.world.time_step", "the time step (1/timing.control_rate)"}})
+      for (std::size_t at = in_file_terms.find(from); at != std::string::npos; at = in_file_terms.find(from, at + to.size()))
+        in_file_terms.replace(at, from.size(), to);
     std::ostringstream why;
     why << "backend sim steps the simulator at timing.control_rate = " << robot.config.timing.control_rate
-        << " Hz (time step " << params.sim.world.time_step << " s), which its parameters do not allow: " << problem;
+        << " Hz (time step " << params.sim.world.time_step << " s), which its parameters do not allow: " << in_file_terms;
     throw InputError(robot.where("timing.control_rate"), why.str());
   }
   throw InputError(simKeyLocation(robot, problem).value_or(robot.where("sim")), "robot file: " + problem);
@@ -90,7 +97,11 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                         : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
                                                             : nullptr;
   if (!checked) return;
-  throw InputError(originOf(origins, "sim.skip_steps", originOf(origins, "steps", originOf(origins, checked, {}))),
+  // At the --set the user typed, when one of the two came from the command line.
+  const SourceLocation steps_at = originOf(origins, "steps", {});
+  const SourceLocation skip_at = originOf(origins, "sim.skip_steps", steps_at);
+  const bool steps_typed = steps_at.file.rfind("--set", 0) == 0 && skip_at.file.rfind("--set", 0) != 0;
+  throw InputError(steps_typed ? steps_at : originOf(origins, "sim.skip_steps", originOf(origins, "steps", originOf(origins, checked, {}))),
                    "sim.skip_steps = " + std::to_string(e.sim.skip_steps) + " leaves none of the " +
                        std::to_string(e.steps) + " steps for the statistics " + checked +
                        " checks: sim.skip_steps must be < steps");
