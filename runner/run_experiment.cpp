@@ -94,7 +94,7 @@ nlohmann::ordered_json summaryJson(const ResolvedExperiment& e, const Metrics& m
   j["experiment"] = e.name;
   j["description"] = e.config.description;
   j["backend"] = e.config.backend;
-  j["robot"] = e.config.robot;
+  j["robot"] = e.robot.config.name;  // its name, also when the experiment gives its file
   if (const std::string estimator = estimatorOf(e.config); !estimator.empty()) j["estimator"] = estimator;
   if (!note.empty()) j["note"] = note;
   j["seed"] = e.config.seed;
@@ -155,8 +155,15 @@ RunResult runExperiment(const RunOptions& options) {
   record.start = std::chrono::system_clock::now();
   const RunDirectory dir = RunDirectory::create(options.root, experiment.name, experiment.config.seed,
                                                 record.start, options.out);
-  dir.writeAtomic("experiment.yaml", showExperiment(experiment));
-  dir.writeAtomic("robot.yaml", showRobot(experiment));  // the record: what the run's robot was
+  // The directory re-runs as itself (`pab run DIR/experiment.yaml`), not as
+  // whatever the robot's name or file holds later: its experiment names the
+  // robot file beside it, and that file the URDF beside it.
+  ResolvedExperiment recorded = experiment;
+  recorded.config.robot = "robot.yaml";
+  recorded.robot.config.urdf = std::filesystem::path(experiment.robot.config.urdf).filename().string();
+  dir.writeAtomic("experiment.yaml", showExperiment(recorded));
+  dir.writeAtomic("robot.yaml", showRobot(recorded));
+  dir.writeAtomic(recorded.robot.config.urdf, experiment.robot.urdf_text);
   dir.writeRecord(record);
 
   RunResult result;

@@ -178,6 +178,23 @@ TEST_F(PabCommand, RunDirectoryExperimentFileKeepsItsName) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+// A run directory re-runs on the robot recorded in it (robot.yaml and the URDF
+// beside it), not on whatever its robot's file holds by then.
+TEST_F(PabCommand, RunDirectoryRunsOnTheRobotRecordedInIt) {
+  write("stiff.yaml", "extends: mercury\nsim:\n  servo:\n    kp: 400.0\n");
+  const std::string run = " --set steps=12 --set robot=stiff.yaml -q --no-figures";
+  ASSERT_EQ(pab("run mercury-oracle" + run + " --out first").code, 1);  // 12 of the 200 steps it expects
+  EXPECT_TRUE(fs::exists(dir_ / "first" / "mercury.urdf"));
+  EXPECT_NE(readFile(dir_ / "first" / "experiment.yaml").find("\nrobot: robot.yaml "), std::string::npos);
+  write("stiff.yaml", "extends: mercury\nsim:\n  servo:\n    kp: 250.0\n");  // the file changes afterwards
+  ASSERT_EQ(pab("run first/experiment.yaml -q --no-figures --out again").code, 1);
+  EXPECT_EQ(readFile(dir_ / "again" / "log.csv"), readFile(dir_ / "first" / "log.csv"));
+  ASSERT_EQ(pab("run mercury-oracle" + run + " --out edited").code, 1);
+  EXPECT_NE(readFile(dir_ / "edited" / "log.csv"), readFile(dir_ / "first" / "log.csv"));
+  for (const char* dir : {"first", "again"})  // the robot's name, not its file
+    EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / dir / "summary.json"))["robot"], "stiff") << dir;
+}
+
 // The oracle (the true base state) is for tests and ablations: its runs say so in
 // the summary, the figures' titles and on the terminal.
 TEST_F(PabCommand, OracleRunsSayTheyAreOracle) {
