@@ -3,7 +3,7 @@
 # robot defaults: robots/atlas/robot.yaml
 name: atlas-oracle  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Atlas sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"  # one line for `pab list`
-robot: atlas  # robot name (robots/<name>/robot.yaml)
+robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)
 seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
 seeds: 1  # number of seeds M (independent error realisations)

@@ -5,7 +5,7 @@
 # robot defaults: robots/mercury/robot.yaml
 name: case1-seeds  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Mercury sim, case 1 over 20 seeds: at least 19 fall"  # one line for `pab list`
-robot: mercury  # robot name (robots/<name>/robot.yaml)
+robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)
 seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
 seeds: 20  # number of seeds M (independent error realisations)

@@ -3,7 +3,7 @@
 # robot defaults: robots/mercury/robot.yaml
 name: case2  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "Mercury sim, paper case 2 (MoCap fusion, Eq. 31 on): balances"  # one line for `pab list`
-robot: mercury  # robot name (robots/<name>/robot.yaml)
+robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)
 seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
 seeds: 1  # number of seeds M (independent error realisations)

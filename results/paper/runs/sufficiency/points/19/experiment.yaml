@@ -11,7 +11,7 @@
 # robot defaults: robots/mercury/robot.yaml
 name: lip-case2  # name in the outputs (run directory, summary.json); default the file's name, so a run directory's experiment.yaml keeps its experiment's; not inherited by `extends`
 description: "LIP, paper case 2 errors (delta 0.002, eta 0.015): balances"  # one line for `pab list`
-robot: mercury  # robot name (robots/<name>/robot.yaml)
+robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)
 seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
 seeds: 100  # number of seeds M (independent error realisations)
