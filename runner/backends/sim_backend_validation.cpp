@@ -25,13 +25,23 @@ namespace {
 // lib/sim's default: the caller's location, the URDF, says more).
 std::optional<SourceLocation> simKeyLocation(const LoadedRobot& robot, const std::string& message) {
   if (!message.starts_with("sim.")) return std::nullopt;
-  std::string key = message.substr(0, message.find_first_of(" :("));
-  while (!key.empty() && !robot.origins.contains(key)) {
-    const auto dot = key.rfind('.');
-    key = dot == std::string::npos ? std::string() : key.substr(0, dot);
+  // Every key the message names, each at its deepest part the files set; a
+  // check across keys points at the one the robot's own file sets, if any
+  // (not into the parent it extends).
+  std::optional<SourceLocation> first;
+  for (std::size_t at = 0; (at = message.find("sim.", at)) != std::string::npos; ++at) {
+    if (at > 0 && message[at - 1] != ' ' && message[at - 1] != '(') continue;
+    std::string key = message.substr(at, message.find_first_of(" :(),", at) - at);
+    while (!key.empty() && !robot.origins.contains(key)) {
+      const auto dot = key.rfind('.');
+      key = dot == std::string::npos ? std::string() : key.substr(0, dot);
+    }
+    if (key.empty()) continue;
+    const SourceLocation where = robot.where(key);
+    if (where.file == robot.label) return where;
+    if (!first) first = where;
   }
-  if (key.empty()) return std::nullopt;
-  return robot.where(key);
+  return first;
 }
 
 // The robot file's `sim:` section as lib/sim checks it (sim::SimParams::

@@ -180,6 +180,7 @@ TEST_F(RobotValidation, ControlRateTheSimulatorCannotStepAt) {
   // 500 Hz: the SEA servo (1000 Hz) would be latched less often than it runs.
   const auto r = run(std::string(kRobot) + "timing:\n  control_rate: 500\n", urdf_);
   expectRefused(r, "bot/robot.yaml:6:17", {"timing.control_rate = 500 Hz", "sim.actuators.servo_rate"});
+  EXPECT_EQ(r.err.find("sim.world.time_step"), std::string::npos) << "no key of a robot file: " << r.err;
 }
 
 TEST_F(RobotValidation, FeetOtherThanTheControllersForBackendSim) {
@@ -241,6 +242,13 @@ TEST_F(RobotValidation, SimSectionValueOutOfRange) {
 TEST_F(RobotValidation, SimSectionContactSwitchThatOpensAboveItsCloseForce) {
   const auto r = run(std::string(kRobot) + "sim:\n  contact:\n    switch_close_force: 5\n", urdf_);
   expectRefused(r, "bot/robot.yaml:7:25", {"robot file: sim.contact.switch_close_force", "switch_open_force"});
+}
+
+// A check across two keys points at the one the robot's own file sets, not
+// at its partner in the robot it extends.
+TEST_F(RobotValidation, CrossKeyCheckPointsIntoTheFileThatExtends) {
+  const auto r = run("extends: mercury\nsim:\n  contact:\n    switch_open_force: 30\n", urdf_);
+  expectRefused(r, "bot/robot.yaml:4:24", {"sim.contact.switch_close_force", "sim.contact.switch_open_force (30"});
 }
 
 TEST_F(RobotValidation, SimSectionAnkleJointTheUrdfLacks) {
