@@ -1,5 +1,7 @@
 #include "figures.hpp"
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -19,7 +21,12 @@ bool runGnuplot(const std::string& script) {
   std::fwrite(script.data(), 1, script.size(), pipe);
   const int status = ::pclose(pipe);
   if (status != 0) {
-    std::fprintf(stderr, "pab: gnuplot failed (status %d), figures may be missing\n", status);
+    // The shell's 127: no gnuplot on the PATH (scripts/setup installs it).
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+      std::fprintf(stderr, "pab: gnuplot not found, figures skipped (Debian: apt-get install gnuplot-nox)\n");
+    else
+      std::fprintf(stderr, "pab: gnuplot failed (exit %d), figures may be missing\n",
+                   WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
     return false;
   }
   return true;

@@ -14,7 +14,7 @@
 namespace pab::terrain {
 namespace {
 
-// OctoMap reports on stderr (fprintf and std::cerr) while it reads a file;
+// OctoMap reports on stderr (fprintf and std::cerr) while it reads or writes a file;
 // its findings reach the user as our InputError instead. Single-threaded use
 // only: it points file descriptor 2 at /dev/null for its lifetime.
 class StderrSilenced {
@@ -91,7 +91,12 @@ std::unique_ptr<octomap::OcTree> readTerrainFile(const std::string& path, const 
 void writeTerrainFile(const octomap::OcTree& tree, const std::string& path) {
   // writeBinary prunes, hence the copy of a const tree.
   octomap::OcTree copy(tree);
-  if (!copy.writeBinary(path)) throw std::runtime_error("cannot write terrain file '" + path + "'");
+  bool written = false;
+  {
+    const StderrSilenced quiet;  // its " done." is OctoMap's debug output, not ours
+    written = copy.writeBinary(path);
+  }
+  if (!written) throw std::runtime_error("cannot write terrain file '" + path + "'");
 }
 
 HeightGrid heightGridFromOcTree(const octomap::OcTree& tree) {
