@@ -339,8 +339,9 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     for (const auto& r : o.log_rows) log.row(r);
     const SeedOutcome::Numbers& n = o.n;
     // The seed the user interrupted neither survived nor failed: its rows
-    // are in the log, its numbers in no statistic (and the seeds after it
-    // did not run).
+    // are in the log, its numbers in no statistic, and neither are those of
+    // the seeds after it (with --jobs, other workers may have finished some:
+    // one process would not have run them).
     if (n.interrupted > 0.0) break;
     ++seeds_run;
     min_steps = std::min(min_steps, static_cast<int>(n.steps));

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -117,7 +118,15 @@ void SimStepBackend::runSeedsInWorkers(const model::Model& model, int workers, c
   // Read whole messages as they come; a worker's EOF closes its slot.
   std::vector<std::vector<char>> buffers(fds.size());
   std::size_t open = fds.size();
+  bool stop_forwarded = false;
   while (open > 0) {
+    // A Ctrl-C at a terminal reaches the workers with us (one process
+    // group); a SIGINT sent to our pid alone (kill, timeout, a harness) does
+    // not: pass it on once, so they stop after their current step too.
+    if (control.stopRequested() && !stop_forwarded) {
+      for (const pid_t pid : pids) ::kill(pid, SIGINT);
+      stop_forwarded = true;
+    }
     std::vector<pollfd> polled;
     std::vector<std::size_t> index;
     for (std::size_t i = 0; i < fds.size(); ++i)
@@ -125,7 +134,7 @@ void SimStepBackend::runSeedsInWorkers(const model::Model& model, int workers, c
         polled.push_back({fds[i], POLLIN, 0});
         index.push_back(i);
       }
-    if (::poll(polled.data(), polled.size(), -1) < 0) {
+    if (::poll(polled.data(), polled.size(), 100) < 0) {  // ms: how soon a stop is passed on
       if (errno == EINTR) continue;
       throw std::runtime_error("sim backend: poll failed");
     }
