@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace pab::control {
 
@@ -10,9 +11,10 @@ namespace {
 // The Gram path is taken when the smallest singular value is at least this
 // many times the threshold (so rounding cannot move it across), and the
 // Gram's condition number below 1 / kGramConditionFloor (so its rounding,
-// eps times the condition number, stays below 1e-6 relative).
+// eps times that condition number, stays below 2.2e-7 relative: A's own
+// condition number below about 3e4).
 constexpr double kThresholdMargin = 10.0;
-constexpr double kGramConditionFloor = 1e-10;
+constexpr double kGramConditionFloor = 1e-9;
 }  // namespace
 
 PseudoInverse::PseudoInverse(int rows, int cols)
@@ -32,6 +34,9 @@ PseudoInverse::PseudoInverse(int rows, int cols)
 }
 
 int PseudoInverse::compute(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold) {
+  if (A.rows() != rows_ || A.cols() != cols_)  // the buffers, the Gram's fixed storage among them, are this size
+    throw std::invalid_argument("PseudoInverse: a " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
+                                " matrix given to one sized " + std::to_string(rows_) + " x " + std::to_string(cols_));
   last_used_svd_ = !tryGram(A, threshold);
   return last_used_svd_ ? computeBySvd(A, threshold) : static_cast<int>(singular_values_.size());
 }

@@ -7,8 +7,8 @@
 // Two paths, one result. A well-conditioned matrix (every singular value well
 // above the threshold) is inverted through the eigen-decomposition of its
 // smaller Gram matrix, A A' = U S^2 U' for a wide A: A^+ = A' U S^-2 U'. That
-// is a third of JacobiSVD's time on the 3 x 12 and 6 x 12 contact Jacobians
-// of every tick (tests/bench/control: pseudo_inverse). Squaring A squares its
+// is a third of the SVD path's time on the 3 x 12 and 6 x 12 contact
+// Jacobians of every tick (tests/bench/control). Squaring A squares its
 // condition number, so anything near rank-deficient, or with a singular value
 // near the threshold, takes the SVD, which decides the rank.
 
@@ -25,18 +25,23 @@ class PseudoInverse {
   int rows() const { return rows_; }
   int cols() const { return cols_; }
 
-  // A^+ (cols x rows) of A (rows x cols). Returns the numerical rank.
+  // A^+ (cols x rows) of A (rows x cols). Returns the numerical rank. Throws
+  // std::invalid_argument for an A of another size.
   int compute(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold);
   const Eigen::MatrixXd& result() const { return pinv_; }
   // Singular values of the last A, largest first.
   const Eigen::VectorXd& singularValues() const { return singular_values_; }
   // Whether the last compute() took the SVD (for tests).
   bool lastUsedSvd() const { return last_used_svd_; }
+  // The SVD path whatever the matrix (for benchmarks: the reference).
+  int computeBySvdOnly(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold) {
+    return computeBySvd(A, threshold);
+  }
 
  private:
-  // Up to this size the Gram matrix and its eigen-decomposition live on the
-  // stack (Eigen's dynamic SelfAdjointEigenSolver allocates a workspace in
-  // compute()); larger matrices always take the SVD.
+  // Up to this size the Gram matrix and its eigen-decomposition are stored
+  // inline, in the object (Eigen's dynamic SelfAdjointEigenSolver allocates a
+  // workspace in compute()); larger matrices always take the SVD.
   static constexpr int kMaxGram = 12;
   using GramMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGram, kMaxGram>;
 

@@ -3,7 +3,7 @@
 // guess, the swing spline, the state machine, the safety layer and the
 // low-level servos. No reference implementation of these exists to run beside
 // them; MuJoCo's mass matrix (about 1.1 us, dependencies.md) is the scale.
-// The stance IK's pseudo-inverse runs beside Eigen's JacobiSVD on the same
+// The stance IK's pseudo-inverse runs beside its JacobiSVD path on the same
 // contact Jacobians (the ratio is the figure).
 
 #include <benchmark/benchmark.h>
@@ -77,19 +77,14 @@ void BM_PseudoInverse(benchmark::State& state) {
 }
 BENCHMARK(BM_PseudoInverse)->Arg(2)->Arg(1)->ArgName("feet");
 
-// The reference: Eigen's JacobiSVD, truncated at the same threshold.
+// The reference: the same class's JacobiSVD path (what every matrix took
+// before the Gram path), truncated at the same threshold.
 void BM_JacobiSvdPseudoInverse(benchmark::State& state) {
   const Eigen::MatrixXd J = contactJacobian(static_cast<int>(state.range(0)));
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J.rows(), J.cols(), Eigen::ComputeThinU | Eigen::ComputeThinV);
-  Eigen::MatrixXd copy = J, pinv(J.cols(), J.rows());
+  control::PseudoInverse pinv(static_cast<int>(J.rows()), static_cast<int>(J.cols()));
   for (auto _ : state) {
-    copy = J;
-    svd.compute(copy);
-    const Eigen::VectorXd& sigma = svd.singularValues();
-    pinv.noalias() = svd.matrixV() *
-                     (sigma.array() > 1e-7).select(sigma.cwiseInverse(), 0.0).asDiagonal() *
-                     svd.matrixU().transpose();
-    benchmark::DoNotOptimize(pinv.data());
+    pinv.computeBySvdOnly(J, 1e-7);
+    benchmark::DoNotOptimize(pinv.result().data());
   }
 }
 BENCHMARK(BM_JacobiSvdPseudoInverse)->Arg(2)->Arg(1)->ArgName("feet");

@@ -48,6 +48,9 @@ struct Case {
   std::vector<double> sigma;  // largest first
   double threshold;
   bool expect_svd;
+  // Relative to the result's norm: rounding, about eps times the squared
+  // condition number on the Gram path.
+  double tolerance = 1e-9;
 };
 
 class PseudoInverseCases : public ::testing::TestWithParam<Case> {};
@@ -66,16 +69,17 @@ TEST_P(PseudoInverseCases, MatchesATruncatedBdcsvdAndTheMoorePenroseConditions) 
     EXPECT_EQ(pinv.lastUsedSvd(), c.expect_svd) << c.name;
     EXPECT_EQ(rank, expected_rank) << c.name;
     const double scale = expected.norm();
-    EXPECT_LT((P - expected).norm(), 1e-9 * scale) << c.name << " trial " << trial;
+    EXPECT_LT((P - expected).norm(), c.tolerance * scale) << c.name << " trial " << trial;
     EXPECT_LT((pinv.singularValues() - Eigen::BDCSVD<Eigen::MatrixXd>(A).singularValues()).norm(),
               1e-9 * sigma[0])
         << c.name;
     if (rank == std::min(c.rows, c.cols)) {
       // Moore-Penrose: A P A = A, P A P = P, A P and P A symmetric.
-      EXPECT_LT((A * P * A - A).norm(), 1e-10 * A.norm()) << c.name;
-      EXPECT_LT((P * A * P - P).norm(), 1e-10 * P.norm()) << c.name;
-      EXPECT_LT((A * P - (A * P).transpose()).norm(), 1e-9) << c.name;
-      EXPECT_LT((P * A - (P * A).transpose()).norm(), 1e-9) << c.name;
+      const double mp = std::max(1e-10, c.tolerance);
+      EXPECT_LT((A * P * A - A).norm(), mp * A.norm()) << c.name;
+      EXPECT_LT((P * A * P - P).norm(), mp * P.norm()) << c.name;
+      EXPECT_LT((A * P - (A * P).transpose()).norm(), 10 * mp) << c.name;
+      EXPECT_LT((P * A - (P * A).transpose()).norm(), 10 * mp) << c.name;
     }
   }
 }
@@ -95,6 +99,10 @@ INSTANTIATE_TEST_SUITE_P(
         // A singular value near the threshold: the SVD decides, either way.
         Case{"just_above_threshold", 3, 12, {1.0, 0.5, 3e-5}, 1e-5, true},
         Case{"just_below_threshold", 3, 12, {1.0, 0.5, 0.8e-5}, 1e-5, true},
+        // The Gram path's limit: A's condition number 2e4 (the Gram's 4e8)
+        // still takes it, to about eps * 4e8 relative; 5e4 (2.5e9) does not.
+        Case{"gram_limit", 3, 12, {1.0, 0.5, 5e-5}, 1e-7, false, 1e-6},
+        Case{"past_the_gram_limit", 3, 12, {1.0, 0.5, 2e-5}, 1e-7, true},
         // Ill-conditioned beyond what squaring keeps accurate.
         Case{"ill_conditioned", 3, 12, {1.0, 0.5, 1e-6}, 1e-9, true}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
@@ -116,6 +124,12 @@ TEST(PseudoInverse, NeitherPathAllocates) {
   pinv.compute(singular, 1e-5);
   EXPECT_TRUE(pinv.lastUsedSvd());
   EXPECT_EQ(counter.count(), 0) << "SVD path";
+}
+
+TEST(PseudoInverse, AMatrixOfAnotherSizeIsRefused) {
+  PseudoInverse pinv(3, 12);
+  EXPECT_THROW(pinv.compute(Eigen::MatrixXd::Identity(13, 13), 1e-7), std::invalid_argument);
+  EXPECT_THROW(pinv.compute(Eigen::MatrixXd::Identity(3, 6), 1e-7), std::invalid_argument);
 }
 
 TEST(PseudoInverse, ANonFiniteMatrixTakesTheSvd) {
