@@ -198,7 +198,6 @@ void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector
   }
 }
 
-// The grid's points, each resolved as the run it will be.
 // An experiment's values other than its robot's name (a robot variant names
 // its scratch file), as YAML.
 std::string valuesBesidesTheRobot(Experiment experiment) {
@@ -206,11 +205,39 @@ std::string valuesBesidesTheRobot(Experiment experiment) {
   return config::toYaml(experiment, false);
 }
 
+// Backend lip reads a robot file only through the experiment's defaults
+// (planner, lip.step_period): each --vary-robot axis must change them, between
+// two points that differ in that axis alone (with the keys that move with it;
+// or, for a single value, against
+// the experiment's own robot). `values[i]` is point i's valuesBesidesTheRobot,
+// `base[i]` the same without its robot variant.
+void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::vector<std::vector<std::size_t>>& grid,
+                                 const std::vector<std::string>& values, const std::vector<std::string>& base) {
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (!axes[a].robot) continue;
+    bool matters = false;
+    for (std::size_t i = 0; i < grid.size() && !matters; ++i) {
+      if (axes[a].values.size() == 1) matters = values[i] != base[i];
+      for (std::size_t j = i + 1; j < grid.size() && !matters; ++j) {
+        bool only_a = grid[i][a] != grid[j][a];  // a, and the keys that move with it
+        for (std::size_t b = 0; b < axes.size() && only_a; ++b)
+          only_a = axes[b].group == axes[a].group || grid[i][b] == grid[j][b];
+        matters = only_a && values[i] != values[j];
+      }
+    }
+    if (matters) continue;
+    const SweepAxis& axis = axes[a];
+    throw InputError(axis.origin.file.empty() ? SourceLocation{"--vary-robot " + axis.key, 0, 0} : axis.origin,
+                     "backend lip reads a robot file only for the experiment's planner and lip.step_period defaults, "
+                     "and no value of " + axis.key + " changes them: the sweep would run the same LIP for each");
+  }
+}
+
+// The grid's points, each resolved as the run it will be.
 struct SweepPlan {
   std::vector<PlannedPoint> points;
   std::string experiment_name;
   std::uint64_t first_seeds = 1;  // seeds of the first point
-  bool lip_backend = false;       // backend lip, with robot axes
 };
 
 // Every point resolved, and so validated, before anything is written. Robot
@@ -227,7 +254,8 @@ SweepPlan planSweep(const SweepOptions& options) {
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   SweepPlan plan;
   std::optional<std::vector<std::string>> metric_names;
-  bool robot_variant_matters = false;  // to backend lip, some point's robot variant changes a value
+  bool lip = false;  // some point runs backend lip
+  std::vector<std::string> values, base;  // per point: valuesBesidesTheRobot, with and without its robot variant
   {
     ScratchDirectory scratch;
     for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -248,7 +276,7 @@ SweepPlan planSweep(const SweepOptions& options) {
         }
       }
       ResolvedExperiment resolved = resolveSweptExperiment(options, point.overrides, axis_of_override);
-      const std::string without_robot_variant = valuesBesidesTheRobot(resolved.config);
+      base.push_back(valuesBesidesTheRobot(resolved.config));
       if (resolved.config.backend == "hardware")
         throw InputError({options.experiment, 0, 0}, "backend hardware runs one experiment at a time (a robot to "
                                                      "reset between points); sweep backends lip and sim");
@@ -266,24 +294,16 @@ SweepPlan planSweep(const SweepOptions& options) {
             throw InputError(first_robot_axis->origin, "vary_robot " + axes + ": " + e.reason());
           throw InputError({"--vary-robot " + axes, 0, 0}, e.reason());
         }
-        // Backend lip reads the robot file only through the experiment's
-        // defaults (planner, lip.step_period).
-        if (resolved.config.backend == "lip" && valuesBesidesTheRobot(resolved.config) != without_robot_variant)
-          robot_variant_matters = true;
       }
+      values.push_back(valuesBesidesTheRobot(resolved.config));
+      lip = lip || resolved.config.backend == "lip";
       plan.experiment_name = resolved.name;
-      plan.lip_backend = resolved.config.backend == "lip" && !robot_keys.empty();
       if (i == 0) plan.first_seeds = resolved.config.seeds;
       if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
       plan.points.push_back(std::move(point));
     }
   }
-  if (!robot_variant_matters && !plan.points.empty() && plan.lip_backend) {
-    const SweepAxis& axis = *std::find_if(options.axes.begin(), options.axes.end(), [](const SweepAxis& a) { return a.robot; });
-    throw InputError(axis.origin.file.empty() ? SourceLocation{"--vary-robot " + axis.key, 0, 0} : axis.origin,
-                     "backend lip reads a robot file only for the experiment's planner and lip.step_period defaults, "
-                     "and no point's robot variant changes them: the sweep would run the same LIP at every point");
-  }
+  if (lip) requireRobotAxesReachTheLip(options.axes, grid, values, base);
   if (metric_names)
     for (const std::string& name : options.metrics) {
       if (std::find(metric_names->begin(), metric_names->end(), name) != metric_names->end()) continue;

@@ -81,7 +81,7 @@ TEST_F(PabSweep, SweptRobotKeysRunFromAFileThatReproducesThePoint) {
   ASSERT_LE(pab("run lip-case2 --set lip.step_period=0.36 --out direct" + common).code, 1);
   EXPECT_EQ(metricsOf(dir_ / "direct"), metricsOf(sw / "points" / "02"));
   EXPECT_NE(metricsOf(sw / "points" / "01"), metricsOf(sw / "points" / "02"));
-  // The point's experiment.yaml names its robot file by absolute path: it
+  // The point's experiment.yaml names the robot file recorded beside it: it
   // runs again from anywhere.
   fs::create_directories(dir_ / "elsewhere");
   ASSERT_LE(pab("run '" + (sw / "points" / "02" / "experiment.yaml").string() + "' --out elsewhere/again -q --no-figures").code, 1);
@@ -257,6 +257,8 @@ TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
       {"nosuch", "no sweep or experiment named 'nosuch'"},
       // Backend lip reads a robot file only for the planner's defaults.
       {"lip-case2 --vary-robot sim.mocap.noise_sigma=[0.002,0.01]", "backend lip reads a robot file only"},
+      {"lip-case2 --vary-robot timing.swing=[0.36] --vary-robot sim.mocap.noise_sigma=[0.002,0.01]",
+       "no value of sim.mocap.noise_sigma changes them"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = pab("sweep " + args + " --out out -q");
