@@ -47,9 +47,10 @@ std::vector<ExperimentListing> embeddedExperiments();
 std::string showExperiment(const ResolvedExperiment& experiment);
 
 // The experiment's robot file, fully resolved (its `extends` applied): every
-// key with its unit comment. For reading and the run directory's record: its
-// `urdf` is relative to the robot's own file (named in the header), so a
-// robot of your own `extends` the robot instead of copying this.
+// key with its unit comment; the header names the file and URDF it was
+// resolved from. Its `urdf` is relative to where it is written: beside the
+// robot's own file as shown, beside the URDF's copy in a run directory. A
+// robot of your own `extends` the robot rather than copying this.
 std::string showRobot(const ResolvedExperiment& experiment);
 std::string showRobot(const LoadedRobot& robot);  // an embedded robot by name, say
 
