@@ -20,6 +20,10 @@ bool runGnuplot(const std::string& script) {
   }
   std::fwrite(script.data(), 1, script.size(), pipe);
   const int status = ::pclose(pipe);
+  if (status == -1) {
+    std::fprintf(stderr, "pab: gnuplot could not be waited for, figures may be missing\n");
+    return false;
+  }
   if (status != 0) {
     // The shell's 127: no gnuplot on the PATH (scripts/setup installs it).
     if (WIFEXITED(status) && WEXITSTATUS(status) == 127)

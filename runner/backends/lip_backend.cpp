@@ -12,9 +12,9 @@
 
 #include "backends/expectation_scope.hpp"
 #include "backends/phase_path_window.hpp"
+#include "backends/sim_backend_config.hpp"  // originOf
 #include "backends/sim_seed_stats.hpp"
 #include "common/no_data.hpp"
-#include "backends/sim_backend_config.hpp"  // originOf
 #include "config/yaml_writer.hpp"
 #include "planner/uncertainty.hpp"
 
@@ -34,7 +34,10 @@ std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node
   if (a.IsMap() && b.IsMap()) {
     for (const auto& entry : a) {
       const std::string key = entry.first.as<std::string>();
-      if (auto d = firstDifference(entry.second, b[key], path.empty() ? key : path + "." + key)) return d;
+      const std::string at = path.empty() ? key : path + "." + key;
+      const YAML::Node other = b[key];
+      if (!other.IsDefined()) return at;
+      if (auto d = firstDifference(entry.second, other, at)) return d;
     }
     return std::nullopt;
   }
@@ -44,7 +47,8 @@ std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node
 
 std::optional<std::string> firstDifference(const std::string& a, const std::string& b) {
   if (a == b) return std::nullopt;
-  return firstDifference(YAML::Load(a), YAML::Load(b), "");
+  // The texts differ: some leaf does, or (a key only b has) the section does.
+  return firstDifference(YAML::Load(a), YAML::Load(b), "").value_or("");
 }
 
 }  // namespace
@@ -60,7 +64,7 @@ void validateLipExperiment(const Experiment& e, const std::map<std::string, Sour
        {std::pair{"sim", firstDifference(config::toYaml(e.sim, false), config::toYaml(defaults.sim, false))},
         std::pair{"hardware", firstDifference(config::toYaml(e.hardware, false), config::toYaml(defaults.hardware, false))}}) {
     if (!differs) continue;
-    const std::string key = std::string(section) + "." + *differs;
+    const std::string key = differs->empty() ? std::string(section) : std::string(section) + "." + *differs;
     throw InputError(originOf(origins, key, originOf(origins, section, {})),
                      "backend lip does not read " + key + " (section " + section + " is backend " + section + "'s)");
   }
