@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -459,21 +460,45 @@ TEST_F(PushedSeeds, OracleSeedsPushedAtTheReleaseBalance200Steps) { expectBalanc
 // The humanoid ablation with torque-controlled ankles (robots/valkyrie-
 // actuated-ankles) walks on the same controller: at least 2 of 8 seeds pushed
 // at the release take their 20 steps (measured 2026-12-21: 5 of 8), every
-// WBDC solved. One unpushed run would test the luck of its rounding: its
-// length ranged 6-71 steps under 1e-14 perturbations (docs/humanoids.md).
+// WBDC solved, and the seeds that walk land near their plans (median 0.031-
+// 0.034 m each, measured). One unpushed run would test the luck of its
+// rounding: its length ranged 6-71 steps under 1e-14 perturbations
+// (docs/humanoids.md).
 TEST_F(PabCommand, ValkyrieWithActuatedAnklesWalksTwentyStepsInPushedSeeds) {
-  const nlohmann::json summary = passingRunSummary("valkyrie-actuated-ankles-seeds", "-j2");
+  const nlohmann::json summary = passingRunSummary("valkyrie-actuated-ankles-seeds", "-j2 --set log.seeds=8");
   EXPECT_EQ(summary["robot"], "valkyrie-actuated-ankles");
   EXPECT_EQ(summary["metrics"]["seeds_run"], 8);
   EXPECT_GE(summary["metrics"]["survival_rate"].get<double>(), 0.25);
   EXPECT_EQ(summary["metrics"]["wbdc_failures"], 0.0);
+  std::map<std::string, std::vector<double>> landing;  // per seed, every step
+  const auto rows = readCsv(dir_ / "valkyrie-actuated-ankles-seeds" / "log.csv");
+  ASSERT_GT(rows.size(), 1u);
+  const std::size_t error = std::find(rows[0].begin(), rows[0].end(), "landing_error [m]") - rows[0].begin();
+  ASSERT_LT(error, rows[0].size());
+  for (std::size_t i = 1; i < rows.size(); ++i) landing[rows[i][0]].push_back(std::stod(rows[i][error]));
+  int walked = 0;
+  for (auto& [seed, errors] : landing) {
+    if (errors.size() < 20) continue;  // fell
+    ++walked;
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    EXPECT_LT(errors[errors.size() / 2], 0.05) << "seed " << seed;  // m, median
+  }
+  EXPECT_GE(walked, 2);
 }
 
-// The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations.
-TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectations) {
+// The swing-leg ablation (robots/mercury-leg-ik) holds case 2's expectations
+// but its typical four steps, which experiments/case2-leg-ik.yaml bounds at
+// 0.13 m/s (case2-seeds' worst seed) rather than case 2's 0.1.
+TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectationsButTheTypicalWindow) {
   const nlohmann::json summary = passingRunSummary("case2-leg-ik");
   EXPECT_EQ(summary["robot"], "mercury-leg-ik");
   EXPECT_EQ(summary["metrics"]["min_steps_completed"], 100.0);
+  const auto& verdicts = summary["expectations"];
+  const auto window = std::find_if(verdicts.begin(), verdicts.end(), [](const auto& v) {
+    return v["key"] == "expect.max_typical_window_lateral_velocity";
+  });
+  ASSERT_NE(window, verdicts.end());
+  EXPECT_EQ((*window)["limit"], 0.13);
 }
 
 // `pab analyze landing` on a traced run: every analysed step sits in one bin,
@@ -592,6 +617,17 @@ TEST_F(PabCommand, InterruptedClosedLoopCountsNoUnfinishedSeed) {
   EXPECT_EQ(summary["metrics"]["seeds_run"], 0.0);
   EXPECT_TRUE(summary["metrics"]["survival_rate"].is_null());
   EXPECT_TRUE(summary["metrics"]["median_landing_error"].is_null());
+  // With worker processes (-j2) too: the SIGINT goes to pab's pid alone, as
+  // kill or timeout send it, and pab passes it on (the workers would
+  // otherwise run all 20 seeds to their end).
+  fs::remove_all(dir_ / "out");
+  const int jobs_status =
+      runAndInterrupt(dir_, {"case2-seeds", "-j2", "--set", "steps=300"}, "run.json", 0);
+  ASSERT_TRUE(WIFEXITED(jobs_status));
+  EXPECT_EQ(WEXITSTATUS(jobs_status), 130);
+  const auto jobs = nlohmann::json::parse(readFile(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(jobs["complete"], false);
+  EXPECT_LT(jobs["metrics"]["seeds_run"].get<double>(), 20.0);
 }
 
 TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
