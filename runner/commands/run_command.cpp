@@ -1,4 +1,5 @@
 // `pab run NAME|FILE [--set key=value]... [--seed N] [--out DIR] [--jobs N] [--quiet]`
+#include <algorithm>
 #include <cstdio>
 
 #include "command_registry.hpp"
@@ -45,8 +46,10 @@ void addRunCommand(CLI::App& app) {
     const auto result = pab::runner::runExperiment(options);
     if (!args->quiet) {
       using pab::runner::metricText;
+      int width = 0;  // the longest name's, so the values line up
+      for (const auto& entry : result.metrics.values) width = std::max(width, static_cast<int>(entry.first.size()));
       for (const auto& [name, value] : result.metrics.values)
-        std::printf("  %-30s %s\n", name.c_str(), metricText(value).c_str());
+        std::printf("  %-*s %s\n", width, name.c_str(), metricText(value).c_str());
       for (const auto& v : result.verdicts)
         std::printf("  %-4s %s: %s %s %.6g (is %s)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
                     v.metric.c_str(), v.relation.c_str(), v.limit, metricText(v.value).c_str());
