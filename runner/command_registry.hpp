@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,11 +44,16 @@ int& exitCode();
 std::string& invocation();
 std::string shellQuoted(const std::string& argument);
 
-// A --seed: digits only (CLI11 would wrap "-3" round to 2^64 - 3).
+// A --seed: digits only (CLI11 would wrap "-3" round to 2^64 - 3), at most
+// the experiment key `seed`'s largest value, 2^63 - 1.
 inline const CLI::Validator kWholeNumber(
     [](std::string& text) {
       const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-      return digits ? std::string() : "'" + text + "' is not a whole number >= 0";
+      if (!digits) return "'" + text + "' is not a whole number >= 0";
+      const std::string largest = "9223372036854775807";
+      const std::string trimmed = text.substr(std::min(text.find_first_not_of('0'), text.size() - 1));
+      const bool too_large = trimmed.size() > largest.size() || (trimmed.size() == largest.size() && trimmed > largest);
+      return too_large ? "'" + text + "' is larger than " + largest + " (2^63 - 1)" : std::string();
     },
     "N");
 

@@ -146,7 +146,7 @@ struct Experiment {
     v.field("description", description, {.unit = "-", .doc = "one line for `pab list`", .required = true});
     v.field("robot", robot, {.unit = "-", .doc = "robot name (robots/<name>/robot.yaml)"});
     v.field("backend", backend, {.unit = "-", .doc = "what runs the experiment (`pab list` shows the backends)"});
-    v.field("seed", seed, {.unit = "", .doc = "first random seed; seed k of M uses seed + k (--seed overrides)", .min = 0.0});
+    v.field("seed", seed, {.unit = "", .doc = "first random seed, at most 2^63 - 1; seed k of M uses seed + k (--seed overrides)", .min = 0.0});
     v.field("seeds", seeds, {.unit = "", .doc = "number of seeds M (independent error realisations)", .min = 1.0, .max = 1000000.0});
     v.field("steps", steps, {.unit = "", .doc = "footsteps per seed N", .min = 1.0, .max = 100000000.0});
     v.field("planner", planner, {.doc = "LIP velocity-reversal planner (default: the robot's)"});

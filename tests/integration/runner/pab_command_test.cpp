@@ -105,6 +105,7 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
       {"sweep eq30-sufficency", "no sweep named 'eq30-sufficency' (did you mean 'eq30-sufficiency'?)"},
       {"analyze uncertanty", "unknown analyze subcommand 'uncertanty' (did you mean 'uncertainty'?)"},
       {"run lip-case2 --seed -3", "--seed: '-3' is not a whole number >= 0"},
+      {"show lip-case2 --seed 18446744073709551615", "--seed: '18446744073709551615' is larger than 9223372036854775807"},
       {"analyze uncertainty --experiment case2", "case2: runs backend sim, which has no error bounds to analyse"},
       {"run lip-case2 --out ''", "--out: the output directory's name is empty"},
       // The wrong kind of thing, said as such.
