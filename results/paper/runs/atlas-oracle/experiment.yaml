@@ -5,7 +5,7 @@ name: atlas-oracle  # name in the outputs (run directory, summary.json); default
 description: "Atlas sim, damped passive ankles, oracle (paper Fig. 4): stands up; walking falls by step 3"  # one line for `pab list`
 robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)
-seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
+seed: 1  # first random seed, at most 2^63 - 1; seed k of M uses seed + k (--seed overrides)
 seeds: 1  # number of seeds M (independent error realisations)
 steps: 20  # footsteps per seed N
 planner:  # LIP velocity-reversal planner (default: the robot's)

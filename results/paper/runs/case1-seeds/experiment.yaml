@@ -7,7 +7,7 @@ name: case1-seeds  # name in the outputs (run directory, summary.json); default 
 description: "Mercury sim, case 1 over 20 seeds: at least 19 fall"  # one line for `pab list`
 robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)
-seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
+seed: 1  # first random seed, at most 2^63 - 1; seed k of M uses seed + k (--seed overrides)
 seeds: 20  # number of seeds M (independent error realisations)
 steps: 30  # footsteps per seed N
 planner:  # LIP velocity-reversal planner (default: the robot's)

@@ -6,7 +6,7 @@ name: lip-case2-run  # name in the outputs (run directory, summary.json); defaul
 description: "LIP, case 2 errors, 1000 seeds of 100 steps: one run's largest lateral velocity"  # one line for `pab list`
 robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)
-seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
+seed: 1  # first random seed, at most 2^63 - 1; seed k of M uses seed + k (--seed overrides)
 seeds: 1000  # number of seeds M (independent error realisations)
 steps: 100  # footsteps per seed N
 planner:  # LIP velocity-reversal planner (default: the robot's)

@@ -6,7 +6,7 @@ name: mocap-no-adjust  # name in the outputs (run directory, summary.json); defa
 description: "Mercury sim, ablation: MoCap fusion without Eq. 31"  # one line for `pab list`
 robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: sim  # what runs the experiment (`pab list` shows the backends)
-seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
+seed: 1  # first random seed, at most 2^63 - 1; seed k of M uses seed + k (--seed overrides)
 seeds: 1  # number of seeds M (independent error realisations)
 steps: 30  # footsteps per seed N
 planner:  # LIP velocity-reversal planner (default: the robot's)

@@ -13,7 +13,7 @@ name: lip-case2  # name in the outputs (run directory, summary.json); default th
 description: "LIP, paper case 2 errors (delta 0.002, eta 0.015): balances"  # one line for `pab list`
 robot: robot.yaml  # robot name (robots/<name>/robot.yaml)
 backend: lip  # what runs the experiment (`pab list` shows the backends)
-seed: 1  # first random seed; seed k of M uses seed + k (--seed overrides)
+seed: 1  # first random seed, at most 2^63 - 1; seed k of M uses seed + k (--seed overrides)
 seeds: 100  # number of seeds M (independent error realisations)
 steps: 1000  # footsteps per seed N
 planner:  # LIP velocity-reversal planner (default: the robot's)
