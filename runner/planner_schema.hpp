@@ -22,7 +22,7 @@ void describe(V& v, StepLimits& s) {
 template <class V>
 void describe(V& v, LipPlannerParams& p) {
   v.field("gravity", p.gravity, {.unit = "m/s^2", .doc = "gravitational acceleration", .min = 0.0, .max = 100.0, .min_exclusive = true});
-  v.field("height", p.height, {.unit = "m", .doc = "constant CoM height h of the LIP (facts file: Mercury body height)", .min = 0.0, .max = 5.0, .min_exclusive = true});
+  v.field("height", p.height, {.unit = "m", .doc = "constant CoM height h of the LIP (the robot's walking height; Mercury: 0.89 m, facts file)", .min = 0.0, .max = 5.0, .min_exclusive = true});
   v.field("t_prime", p.t_prime, {.unit = "s", .doc = "velocity-reversal time t' (x, y), paper Table I", .min = 0.0, .max = 5.0, .min_exclusive = true});
   v.field("kappa", p.kappa, {.unit = "", .doc = "bias toward the target (x, y), paper Table I (Eq. 16 sign)", .min = -10.0, .max = 10.0});
   v.field("target", p.target, {.unit = "m", .doc = "world point the robot balances around (x, y)", .min = -100.0, .max = 100.0});
