@@ -7,7 +7,7 @@ actuated_joints: [back_bkz, back_bky, back_bkx, l_arm_shy, l_arm_shx, l_arm_ely,
 feet: [r_foot, l_foot]  # foot contact frames (right, left)
 planner:  # LIP planner defaults
   gravity: 9.81  # [m/s^2] gravitational acceleration
-  height: 0.872  # [m] constant CoM height h of the LIP (facts file: Mercury body height)
+  height: 0.872  # [m] constant CoM height h of the LIP (the robot's walking height; Mercury: 0.89 m, facts file)
   t_prime: [0.18, 0.18]  # [s] velocity-reversal time t' (x, y), paper Table I
   kappa: [0.22, 0.22]  # bias toward the target (x, y), paper Table I (Eq. 16 sign)
   target: [0, 0]  # [m] world point the robot balances around (x, y)

@@ -10,7 +10,7 @@ seeds: 100  # number of seeds M (independent error realisations)
 steps: 1000  # footsteps per seed N
 planner:  # LIP velocity-reversal planner (default: the robot's)
   gravity: 9.81  # [m/s^2] gravitational acceleration
-  height: 0.89  # [m] constant CoM height h of the LIP (facts file: Mercury body height)
+  height: 0.89  # [m] constant CoM height h of the LIP (the robot's walking height; Mercury: 0.89 m, facts file)
   t_prime: [0.18, 0.18]  # [s] velocity-reversal time t' (x, y), paper Table I
   kappa: [0.12, 0.09]  # bias toward the target (x, y), paper Table I (Eq. 16 sign)
   target: [0, 0]  # [m] world point the robot balances around (x, y)

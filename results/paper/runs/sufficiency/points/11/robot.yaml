@@ -7,7 +7,7 @@ actuated_joints: [r_abduction, r_hip, r_knee, l_abduction, l_hip, l_knee]  # act
 feet: [r_foot, l_foot]  # foot contact frames (right, left)
 planner:  # LIP planner defaults
   gravity: 9.81  # [m/s^2] gravitational acceleration
-  height: 0.89  # [m] constant CoM height h of the LIP (facts file: Mercury body height)
+  height: 0.89  # [m] constant CoM height h of the LIP (the robot's walking height; Mercury: 0.89 m, facts file)
   t_prime: [0.18, 0.18]  # [s] velocity-reversal time t' (x, y), paper Table I
   kappa: [0.12, 0.09]  # bias toward the target (x, y), paper Table I (Eq. 16 sign)
   target: [0, 0]  # [m] world point the robot balances around (x, y)
