@@ -10,8 +10,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,10 +52,12 @@ inline const CLI::Validator kWholeNumber(
     [](std::string& text) {
       const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
       if (!digits) return "'" + text + "' is not a whole number >= 0";
-      const std::string largest = "9223372036854775807";
-      const std::string trimmed = text.substr(std::min(text.find_first_not_of('0'), text.size() - 1));
-      const bool too_large = trimmed.size() > largest.size() || (trimmed.size() == largest.size() && trimmed > largest);
-      return too_large ? "'" + text + "' is larger than " + largest + " (2^63 - 1)" : std::string();
+      constexpr auto largest = std::numeric_limits<std::int64_t>::max();
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      return error != std::errc() || value > static_cast<std::uint64_t>(largest)
+                 ? "'" + text + "' is larger than " + std::to_string(largest) + " (2^63 - 1)"
+                 : std::string();
     },
     "N");
 

@@ -160,10 +160,9 @@ RunResult runExperiment(const RunOptions& options) {
   // robot file beside it, and that file the URDF beside it.
   ResolvedExperiment recorded = experiment;
   recorded.config.robot = "robot.yaml";
-  std::string urdf = std::filesystem::path(experiment.robot.config.urdf).filename().string();
-  for (const char* taken : {"experiment.yaml", "robot.yaml", "log.csv", "trace.csv", "summary.json", "run.json", "figures"})
-    if (urdf == taken) urdf = "robot.urdf";  // a URDF file named like a record keeps none of them from being written
-  recorded.robot.config.urdf = urdf;
+  // Under its own name, which no record of the directory ends in (else as robot.urdf).
+  const std::string urdf = std::filesystem::path(experiment.robot.config.urdf).filename().string();
+  recorded.robot.config.urdf = urdf.ends_with(".urdf") ? urdf : "robot.urdf";
   dir.writeAtomic("experiment.yaml", showExperiment(recorded));
   dir.writeAtomic("robot.yaml", showRobot(recorded));
   dir.writeAtomic(recorded.robot.config.urdf, experiment.robot.urdf_text);

@@ -207,10 +207,10 @@ std::string valuesBesidesTheRobot(Experiment experiment) {
 
 // Backend lip reads a robot file only through the experiment's defaults
 // (planner, lip.step_period): each --vary-robot axis must change them, between
-// two points that differ in that axis alone (with the keys that move with it;
-// or, for a single value, against
-// the experiment's own robot). `values[i]` is point i's valuesBesidesTheRobot,
-// `base[i]` the same without its robot variant.
+// two points that differ in that axis alone (and the keys that move with it),
+// or, for an axis of one value, against the experiment's own robot.
+// `values[i]` is point i's valuesBesidesTheRobot, `base[i]` the same without
+// its robot variant.
 void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::vector<std::vector<std::size_t>>& grid,
                                  const std::vector<std::string>& values, const std::vector<std::string>& base) {
   for (std::size_t a = 0; a < axes.size(); ++a) {

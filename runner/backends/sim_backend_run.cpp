@@ -250,8 +250,9 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.steps = static_cast<double>(controller.phase().steps);
   n.survived = !fall.status().fallen && n.steps >= e.steps ? 1.0 : 0.0;
   n.fallen = fall.status().fallen ? 1.0 : 0.0;
-  n.interrupted = !fall.status().fallen && n.steps < e.steps && control.stopRequested() ? 1.0 : 0.0;
-  if (!fall.status().fallen && n.steps < e.steps && !control.stopRequested())
+  const bool short_of_steps = !fall.status().fallen && n.steps < e.steps;
+  n.interrupted = short_of_steps && control.stopRequested() ? 1.0 : 0.0;
+  if (short_of_steps && !control.stopRequested())
     std::fprintf(stderr, "pab: seed %llu stopped at the run's time limit, %.2f s after the release (twice the nominal step period per step), with %.0f of %d steps\n",
                  static_cast<unsigned long long>(sp.sim.seed), until - release, n.steps, e.steps);
   if (fall.status().fallen) {

@@ -107,11 +107,11 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                         : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
                                                             : nullptr;
   if (!checked) return;
-  // At the --set the user typed, when one of the two came from the command line.
+  // At sim.skip_steps, unless only steps came from a --set the user typed.
   const SourceLocation steps_at = originOf(origins, "steps", {});
-  const SourceLocation skip_at = originOf(origins, "sim.skip_steps", steps_at);
-  const bool steps_typed = steps_at.file.rfind("--set", 0) == 0 && skip_at.file.rfind("--set", 0) != 0;
-  throw InputError(steps_typed ? steps_at : originOf(origins, "sim.skip_steps", originOf(origins, "steps", originOf(origins, checked, {}))),
+  const SourceLocation skip_at = originOf(origins, "sim.skip_steps", originOf(origins, "steps", originOf(origins, checked, {})));
+  const bool steps_typed = steps_at.file.starts_with("--set") && !skip_at.file.starts_with("--set");
+  throw InputError(steps_typed ? steps_at : skip_at,
                    "sim.skip_steps = " + std::to_string(e.sim.skip_steps) + " leaves none of the " +
                        std::to_string(e.steps) + " steps for the statistics " + checked +
                        " checks: sim.skip_steps must be < steps");
