@@ -5,8 +5,15 @@ extends: case2
 description: "Mercury sim, case 2 with the planner on the ALIP state (an ablation, not the paper's)"
 robot: mercury-alip
 expect:
-  # [m] measured 0.020 on 2026-12-21 (case2: 0.013): the landings miss more;
-  # not the paper's bound, a regression bound.
-  max_median_landing_error: 0.025
-  # [m/s] measured 0.116 after step 10 (case2: 0.169); regression bound.
-  max_lateral_velocity: 0.18
+  # The gait is bimodal over seeds (2026-12-21, `pab sweep case2-alip --vary
+  # 'seed=[1,2,3,4,5,6,7,8]' --vary-robot 'sim.contact.sole=[patch, corners]'`):
+  # 8 of the 16 runs walk narrow (median landing error 0.018-0.023 m, typical
+  # four steps 0.081-0.100 m/s), 7 settle into a wide sway whose outward steps
+  # land short (0.064-0.071 m, 0.154-0.158 m/s), one in between (0.041 m,
+  # 0.129 m/s); which a seed takes changes with rounding. So only what holds
+  # in both is asserted: 100 steps (case2's), and the largest lateral velocity
+  # after step 10, at most 0.182 m/s in all 16 (case2: 0.169).
+  max_median_landing_error: ~
+  max_typical_window_lateral_velocity: ~
+  ball_inside_feasible: ~
+  max_lateral_velocity: 0.19   # [m/s] regression bound over the 16 runs' 0.182

@@ -21,6 +21,11 @@ constexpr std::array<config::EnumEntry<WorldParams::Solver>, 2> kSolverNames{
 constexpr std::span<const config::EnumEntry<WorldParams::Solver>> enumEntries(WorldParams::Solver) {
   return kSolverNames;
 }
+constexpr std::array<config::EnumEntry<ContactParams::Sole>, 2> kSoleNames{
+    {{ContactParams::Sole::Corners, "corners"}, {ContactParams::Sole::Patch, "patch"}}};
+constexpr std::span<const config::EnumEntry<ContactParams::Sole>> enumEntries(ContactParams::Sole) {
+  return kSoleNames;
+}
 constexpr std::array<config::EnumEntry<AnkleParams::Mode>, 3> kAnkleModeNames{
     {{AnkleParams::Mode::Passive, "passive"}, {AnkleParams::Mode::Welded, "welded"},
      {AnkleParams::Mode::Damped, "damped"}}};
@@ -57,6 +62,7 @@ void describe(V& v, ContactParams& c) {
   v.field("restitution", c.restitution, {.unit = "", .doc = "bounce (facts: 0)", .min = 0.0, .max = 1.0});
   v.field("stiffness", c.stiffness, {.unit = "N/m", .doc = "contact spring per point (chosen; ODE ERP/CFM from it)", .min = 0.0, .max = 1e12, .min_exclusive = true});
   v.field("damping", c.damping, {.unit = "N s/m", .doc = "contact damper per point (chosen, slightly overdamped)", .min = 0.0, .max = 1e12});
+  v.field("sole", c.sole, {.unit = "-", .doc = "a box on a face: corners, one contact per corner (12 LCP rows); patch, one with rolling and spin friction (6 rows, the same wrench set; pivots about the centre at its moment bound)"});
   v.field("max_points_per_geom", c.max_points_per_geom, {.unit = "", .doc = "contact points per collision pair (box-plane: 4)", .min = 1.0, .max = 16.0});
   v.field("switch_close_force", c.switch_close_force, {.unit = "N", .doc = "foot contact switch closes above this normal force", .min = 0.0, .max = 1e6});
   v.field("switch_open_force", c.switch_open_force, {.unit = "N", .doc = "and opens below this one (hysteresis)", .min = 0.0, .max = 1e6});

@@ -1,6 +1,7 @@
 #include "sim/ground_contact.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/terrain_contact.hpp"
@@ -69,6 +70,64 @@ GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params,
   surface_.bounce_vel = 0.01;  // m/s below which nothing bounces
   surface_.soft_erp = contactErp(params, time_step);
   surface_.soft_cfm = contactCfm(params, time_step);
+  // The patch: the four corners' springs and dampers in parallel (k and c
+  // times 4: the same ERP, a quarter of the CFM), the pyramid on both
+  // tangents, rolling and spin bounds set per box in makePatch.
+  patch_surface_ = surface_;
+  patch_surface_.mode |= dContactRolling | dContactAxisDep | dContactFDir1;
+  patch_surface_.mu2 = params.friction;
+  patch_surface_.soft_cfm = 0.25 * surface_.soft_cfm;
+}
+
+namespace {
+
+// Four contacts sharing one normal: a box lying on a face.
+bool onAFace(const dContact* contacts, int count) {
+  if (count != 4) return false;
+  const dReal* n0 = contacts[0].geom.normal;
+  for (int i = 1; i < count; ++i) {
+    const dReal* n = contacts[i].geom.normal;
+    if (n0[0] * n[0] + n0[1] * n[1] + n0[2] * n[2] < 1.0 - 1e-9) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void GroundContact::makePatch(dGeomID box, dContact* corners) const {
+  dContact patch = corners[0];
+  for (int k = 0; k < 3; ++k)
+    patch.geom.pos[k] = 0.25 * (corners[0].geom.pos[k] + corners[1].geom.pos[k] + corners[2].geom.pos[k] +
+                                corners[3].geom.pos[k]);
+  patch.geom.depth = 0.25 * (corners[0].geom.depth + corners[1].geom.depth + corners[2].geom.depth + corners[3].geom.depth);
+  // The face's axes: the two box axes furthest from the normal (ODE's
+  // rotation is row-major, box axis i its column i).
+  const dReal* R = dGeomGetRotation(box);
+  dVector3 lengths;
+  dGeomBoxGetLengths(box, lengths);
+  const dReal* n = patch.geom.normal;
+  int thickness = 0;
+  double largest = -1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double along = std::abs(R[i] * n[0] + R[4 + i] * n[1] + R[8 + i] * n[2]);
+    if (along > largest) largest = along, thickness = i;
+  }
+  const int a1 = (thickness + 1) % 3, a2 = (thickness + 2) % 3;
+  // First friction direction: box axis a1 in the contact plane.
+  const double dot = R[a1] * n[0] + R[4 + a1] * n[1] + R[8 + a1] * n[2];
+  double t1[3] = {R[a1] - dot * n[0], R[4 + a1] - dot * n[1], R[8 + a1] - dot * n[2]};
+  const double norm = std::sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+  for (double& c : t1) c /= norm;
+  patch.fdir1[0] = t1[0], patch.fdir1[1] = t1[1], patch.fdir1[2] = t1[2];
+  patch.surface = patch_surface_;
+  // ODE rolls about t1 (the centre of pressure moves along t2 = n x t1, i.e.
+  // along axis a2), about t2 (along a1) and spins about n; each moment is
+  // bounded by its coefficient times the patch's normal force (dContactApprox1_N).
+  const double half1 = 0.5 * lengths[a1], half2 = 0.5 * lengths[a2];
+  patch.surface.rho = half2;
+  patch.surface.rho2 = half1;
+  patch.surface.rhoN = params_.friction * std::hypot(half1, half2);
+  corners[0] = patch;
 }
 
 GroundContact::~GroundContact() {
@@ -84,15 +143,21 @@ void GroundContact::collide() {
     dContact* first = &contacts_[static_cast<std::size_t>(active_)];
     const int found = terrain_ ? collideBoxWithTerrain(boxes_[b], *terrain_, per_box, &first->geom, sizeof(dContact))
                                : dCollide(boxes_[b], plane_, per_box, &first->geom, sizeof(dContact));
-    for (int i = 0; i < found; ++i) {
+    int used = found;
+    if (params_.sole == ContactParams::Sole::Patch && onAFace(first, found)) {
+      makePatch(boxes_[b], first);
+      used = 1;
+    } else {
+      for (int i = 0; i < found; ++i) first[i].surface = surface_;
+    }
+    for (int i = 0; i < used; ++i) {
       dContact& contact = first[i];
-      contact.surface = surface_;
       dJointID joint = dJointCreateContact(world_, group_, &contact);
       dJointAttach(joint, dGeomGetBody(contact.geom.g1), nullptr);
       dJointSetFeedback(joint, &feedback_[static_cast<std::size_t>(active_ + i)]);
       contact_foot_[static_cast<std::size_t>(active_ + i)] = box_foot_[b];
     }
-    active_ += found;
+    active_ += used;
   }
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // Foot-ground contact (internal to lib/sim): the URDF's collision boxes against
 // the plane z = 0, or against a terrain (sim/terrain_contact.hpp) when
-// SimParams::terrain is set; soft contacts with Coulomb friction, the force
-// each foot receives (from ODE joint feedback) and its contact switch.
+// SimParams::terrain is set; soft contacts with Coulomb friction, a box lying
+// on a face as one patch contact (ContactParams::sole), the force each foot
+// receives (from ODE joint feedback) and its contact switch.
 //
 // The boxes are collided with the plane directly (dCollide), without a space:
 // there is nothing else to collide, and it skips the broad phase. Contact
@@ -39,6 +40,7 @@ class GroundContact {
   const Eigen::Matrix3Xd& footForces() const { return foot_force_; }  // N, world, on each foot
   const Eigen::Vector3d& otherForce() const { return other_force_; }  // N, world, on non-foot boxes
   bool switchClosed(int foot) const { return switch_closed_[foot] != 0; }
+  // Contacts in this step's LCP: a box on a face counts 1 with ContactParams::Sole::Patch.
   int activePoints() const { return active_; }
 
   // ODE's soft-contact parameters for the spring-damper of ContactParams.
@@ -58,7 +60,11 @@ class GroundContact {
   std::vector<dJointFeedback> feedback_;
   std::vector<int> contact_foot_;       // active contact -> foot
   int active_ = 0;
-  dSurfaceParameters surface_{};
+  // Turns the four contacts of a box lying on a face into one patch, in corners[0].
+  void makePatch(dGeomID box, dContact* corners) const;
+
+  dSurfaceParameters surface_{};        // a corner's
+  dSurfaceParameters patch_surface_{};  // a patch's (ContactParams::sole)
   Eigen::Matrix3Xd foot_force_;
   Eigen::Vector3d other_force_ = Eigen::Vector3d::Zero();
   std::vector<char> switch_closed_;

@@ -180,6 +180,7 @@ sim:
     # points sinks 0.18 mm; about critical damping (2 sqrt(8 k m) / 8 = 8.6e3)
     stiffness: 1.0e6
     damping: 1.0e4
+    sole: corners             # chosen: the ankles push the centre of pressure to the sole's edges, where a patch would pivot about its centre (lib/sim/sim_params.hpp)
     max_points_per_geom: 4    # [-] box-plane gives at most 4
     switch_close_force: 100.0  # [N] chosen: 7 % of the weight, as Mercury's 10 %
     switch_open_force: 50.0    # [N] chosen

@@ -74,6 +74,13 @@ pab::sim::SimParams quick(int iterations) {
 
 // The defaults: direct solver, passive ankles, SEAs, all sensors.
 void BM_MercuryStep_Standing_Direct(benchmark::State& state) { runSteps(state, pab::sim::SimParams{}, true); }
+// Each sole as four corner contacts (12 LCP rows) instead of the default
+// patch (6), the humanoids' choice (sim.contact.sole).
+void BM_MercuryStep_Standing_Direct_Corners(benchmark::State& state) {
+  pab::sim::SimParams params;
+  params.contact.sole = pab::sim::ContactParams::Sole::Corners;
+  runSteps(state, params, true);
+}
 void BM_MercuryStep_Air_Direct(benchmark::State& state) {
   pab::sim::SimParams params;
   params.world.gravity = 0.0;  // stays in the air: no contacts at all
@@ -104,6 +111,7 @@ pab::sim::SimParams humanoidParams(const std::vector<std::string>& ankles, const
   params.foot_order = feet;
   params.model_mismatch.links.clear();
   params.contact.extra_boxes.clear();
+  params.contact.sole = pab::sim::ContactParams::Sole::Corners;  // as their robot files
   params.mocap.occlusions.clear();
   return params;
 }
@@ -207,6 +215,7 @@ void BM_MuJoCo_MercuryStep_Welded(benchmark::State& state) { mujocoWelded(state,
 void BM_MuJoCo_ValkyrieStep_Welded(benchmark::State& state) { mujocoWelded(state, kValkyrieUrdf); }
 
 BENCHMARK(BM_MercuryStep_Standing_Direct);
+BENCHMARK(BM_MercuryStep_Standing_Direct_Corners);
 BENCHMARK(BM_MercuryStep_Air_Direct);
 BENCHMARK(BM_MercuryStep_Standing_Direct_Points)->Arg(1)->Arg(2);
 BENCHMARK(BM_MercuryStep_Standing_QuickStep)->Arg(20)->Arg(50);

@@ -1,7 +1,16 @@
 // Ground contact: the normal forces that hold a resting body equal its
-// weight (statics), and the contact switch closes and opens with the load.
+// weight (statics), the contact switch closes and opens with the load, and
+// a box lying on a face is held alike as four corner contacts or as one patch
+// (ContactParams::Sole): the same statics, sliding, tipping thresholds (the
+// centre of pressure reaches the face's edge) and the torsion their friction
+// bounds give, each against its closed form.
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "sim_test_support.hpp"
 
@@ -10,9 +19,25 @@ namespace {
 
 using test::kMercuryUrdf;
 
-TEST(Contact, BoxRestingOnTheGroundCarriesItsWeight) {
+// Each test runs with both sole models.
+class SoleContact : public ::testing::TestWithParam<ContactParams::Sole> {
+ protected:
+  SimParams blockParams() const {
+    SimParams params = test::smallRobotParams("block");
+    params.contact.sole = GetParam();
+    return params;
+  }
+  bool patch() const { return GetParam() == ContactParams::Sole::Patch; }
+};
+
+INSTANTIATE_TEST_SUITE_P(Sole, SoleContact, ::testing::Values(ContactParams::Sole::Patch, ContactParams::Sole::Corners),
+                         [](const auto& info) {
+                           return std::string(info.param == ContactParams::Sole::Patch ? "Patch" : "Corners");
+                         });
+
+TEST_P(SoleContact, BoxRestingOnTheGroundCarriesItsWeight) {
   const double mass = 2.0;
-  SimParams params = test::smallRobotParams("block");
+  SimParams params = blockParams();
   Simulator sim(parseRobotDescription(test::boxUrdf(mass, 0.2, 0.2, 0.1), "<box>", params.ankles,
                                       params.model_mismatch), params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
@@ -33,6 +58,7 @@ TEST(Contact, BoxRestingOnTheGroundCarriesItsWeight) {
   EXPECT_NEAR(sim.groundTruth().q(2), 0.05 - mass * 9.81 / (4 * params.contact.stiffness), 2e-5);
   // Friction holds it: no drift.
   EXPECT_LT(sim.groundTruth().v.head<3>().norm(), 1e-6);
+  EXPECT_EQ(sim.groundTruth().contact_points, patch() ? 1 : 4);
 
   q(2) = 0.5;  // lifted: the switch opens on the next step
   sim.setState(q, Eigen::VectorXd::Zero(6));
@@ -41,8 +67,9 @@ TEST(Contact, BoxRestingOnTheGroundCarriesItsWeight) {
   EXPECT_DOUBLE_EQ(sim.groundTruth().contact_force.col(0).norm(), 0.0);
 }
 
-TEST(Contact, MercuryStandingOnWeldedFeetCarriesItsWeightAndClosesBothSwitches) {
+TEST_P(SoleContact, MercuryStandingOnWeldedFeetCarriesItsWeightAndClosesBothSwitches) {
   SimParams params = idealParams();  // welded ankles: statically stable on the two line feet
+  params.contact.sole = GetParam();
   Simulator sim(kMercuryUrdf, params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(sim.nq());
   q(3) = 1.0;
@@ -64,9 +91,9 @@ TEST(Contact, MercuryStandingOnWeldedFeetCarriesItsWeightAndClosesBothSwitches) 
   EXPECT_LT(sim.groundTruth().v.norm(), 1e-3);  // standing still
 }
 
-TEST(Contact, SlidingBoxStopsAfterTheCoulombDistance) {
+TEST_P(SoleContact, SlidingBoxStopsAfterTheCoulombDistance) {
   // v0^2 / (2 mu g) with mu = 1.8 (facts), along a friction-pyramid axis.
-  SimParams params = test::smallRobotParams("block");
+  SimParams params = blockParams();
   Simulator sim(parseRobotDescription(test::boxUrdf(2.0, 0.2, 0.2, 0.1), "<box>", params.ankles,
                                       params.model_mismatch), params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
@@ -83,6 +110,72 @@ TEST(Contact, SlidingBoxStopsAfterTheCoulombDistance) {
   const double expected = v0 * v0 / (2.0 * 1.8 * 9.81);
   EXPECT_NEAR(distance, expected, 0.03 * expected);
   EXPECT_LT(std::abs(sim.groundTruth().v(0)), 1e-6);  // stuck again
+}
+
+// Largest tilt (rad) of a tall block pushed sideways at its CoM for 1 s (or
+// until it passes 0.2 rad).
+double tiltUnderPush(const SimParams& params, const Eigen::Vector3d& push) {
+  // 0.1 m (x) by 0.2 m (y) sole, CoM 0.2 m up: it tips about an edge when
+  // the push's moment F h exceeds the weight's W (half extent), long before
+  // it slides (mu = 1.8).
+  Simulator sim(parseRobotDescription(test::boxUrdf(2.0, 0.1, 0.2, 0.4), "<box>", params.ankles,
+                                      params.model_mismatch), params);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  q(2) = 0.2, q(3) = 1.0;
+  sim.setState(q, Eigen::VectorXd::Zero(6));
+  for (int i = 0; i < 750; ++i) sim.step(sim.makeCommand());  // settle
+  sim.setBaseForce(push);
+  double tilt = 0.0;
+  for (int i = 0; i < 1500; ++i) {
+    sim.step(sim.makeCommand());
+    const Eigen::Vector4d& wxyz = sim.groundTruth().q.segment<4>(3);
+    const Eigen::Quaterniond r(wxyz(0), wxyz(1), wxyz(2), wxyz(3));
+    tilt = std::max(tilt, std::acos(std::clamp((r * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)));
+    if (tilt > 0.2) break;  // tipping over; spare ODE the block's fall onto its side
+  }
+  return tilt;
+}
+
+TEST_P(SoleContact, TallBlockTipsWhenTheCentreOfPressureWouldLeaveTheSole) {
+  const SimParams params = blockParams();
+  const double weight = 2.0 * 9.81, height = 0.2;
+  // Along x the half extent is 0.05 m: threshold F = W 0.05 / 0.2 = 0.25 W.
+  const double along_x = weight * 0.05 / height, along_y = weight * 0.1 / height;
+  EXPECT_LT(tiltUnderPush(params, {0.8 * along_x, 0, 0}), 2e-3);
+  EXPECT_GT(tiltUnderPush(params, {1.2 * along_x, 0, 0}), 0.1);
+  // Along y, 0.1 m: 0.5 W (the patch's two rolling bounds are not swapped).
+  EXPECT_LT(tiltUnderPush(params, {0, 0.8 * along_y, 0}), 2e-3);
+  EXPECT_GT(tiltUnderPush(params, {0, 1.2 * along_y, 0}), 0.1);
+}
+
+TEST_P(SoleContact, SpinningBoxStopsWithinTheTorsionItsFrictionBounds) {
+  // A 0.2 m square sole spun at w0 about the vertical. The patch bounds the
+  // torsion at mu W r (r the half diagonal), so it stops after
+  // w0^2 Iz / (2 mu W r). The corners' friction pyramids (axes x and y) saturate
+  // both axes at each corner, whose spin velocity is diagonal: sqrt(2) mu W r,
+  // an angle sqrt(2) shorter.
+  SimParams params = blockParams();
+  params.contact.friction = 0.1;  // [-] a slow stop, many steps to measure
+  const double mass = 2.0, side = 0.2, w0 = 3.0;
+  Simulator sim(parseRobotDescription(test::boxUrdf(mass, side, side, 0.1), "<box>", params.ankles,
+                                      params.model_mismatch), params);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  q(2) = 0.05, q(3) = 1.0;
+  sim.setState(q, Eigen::VectorXd::Zero(6));
+  for (int i = 0; i < 750; ++i) sim.step(sim.makeCommand());
+  q = sim.groundTruth().q;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+  v(5) = w0;
+  sim.setState(q, v);
+  double angle = 0.0;
+  for (int i = 0; i < 1500; ++i) {
+    sim.step(sim.makeCommand());
+    angle += sim.groundTruth().v(5) * params.world.time_step;
+  }
+  const double iz = mass * 2 * side * side / 12, r = std::hypot(0.5 * side, 0.5 * side);
+  const double patch_angle = w0 * w0 * iz / (2 * params.contact.friction * mass * 9.81 * r);
+  EXPECT_NEAR(angle, patch() ? patch_angle : patch_angle / std::sqrt(2.0), 0.05 * patch_angle);
+  EXPECT_LT(std::abs(sim.groundTruth().v(5)), 1e-6);  // stopped
 }
 
 TEST(Contact, SwitchHasHysteresisBetweenOpenAndCloseForce) {
