@@ -77,7 +77,11 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const pab::InputError& e) {
-    std::cerr << "pab: " << e.what() << "\n";
+    // One line per error (a file's schema errors come together).
+    std::string message = e.what();
+    for (std::size_t at = message.find('\n'); at != std::string::npos; at = message.find('\n', at + 1))
+      message.insert(at + 1, "pab: ");
+    std::cerr << "pab: " << message << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "pab: error: " << e.what() << "\n";

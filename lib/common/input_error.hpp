@@ -1,7 +1,8 @@
 #pragma once
 // The one error type for bad user input (URDF, robot YAML, experiment files,
-// command-line values). The `pab` command turns it into one line on stderr and
-// exit code 2; nothing else may be written when it is thrown.
+// command-line values). The `pab` command turns it into a line on stderr per
+// error it carries (config::YamlReader gathers a file's) and exit code 2;
+// nothing else may be written when it is thrown.
 
 #include <stdexcept>
 #include <string>

@@ -1,6 +1,8 @@
 #include "config/yaml_reader.hpp"
 
+#include <algorithm>
 #include <set>
+#include <utility>
 #include <string_view>
 
 namespace pab::config {
@@ -96,20 +98,48 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   return node;
 }
 
-void YamlReader::rejectUnknownKeys() const {
+void YamlReader::rejectUnknownKeys() {
   std::set<std::string> seen;
   for (auto it = level_.mapping->begin(); it != level_.mapping->end(); ++it) {
     // A copy: yaml-cpp's iterator yields a temporary pair (a reference would dangle).
     const YAML::Node key = it->first;
     const std::string where = level_.prefix.empty() ? "" : " in '" + level_.prefix + "'";
-    const ReadContext ctx{file_, level_.prefix};
-    if (!key.IsScalar()) throwAt(ctx, key, "keys must be plain names" + where);
+    if (!key.IsScalar()) {
+      collectAt(key, level_.prefix, "keys must be plain names" + where);
+      continue;
+    }
     const std::string name = key.Scalar();
-    if (!seen.insert(name).second) throwAt(ctx, key, "duplicate key '" + name + "'" + where);
+    if (!seen.insert(name).second) {
+      collectAt(key, level_.prefix, "duplicate key '" + name + "'" + where);
+      continue;
+    }
     bool known = false;
     for (const auto& n : level_.names) known = known || n == name;
-    if (!known) throwAt(ctx, key, "unknown key '" + name + "'" + where + suggestionSuffix(name, level_.names));
+    if (!known) collectAt(key, level_.prefix, "unknown key '" + name + "'" + where + suggestionSuffix(name, level_.names));
   }
+}
+
+void YamlReader::collectAt(const YAML::Node& node, const std::string& path, const std::string& why) {
+  try {
+    throwAt(ReadContext{file_, path}, node, why);
+  } catch (const InputError& e) {
+    errors_.push_back(e);
+  }
+}
+
+void YamlReader::throwCollected() {
+  if (errors_.empty()) return;
+  // In document order; the first error is the InputError's own location.
+  std::stable_sort(errors_.begin(), errors_.end(), [](const InputError& a, const InputError& b) {
+    return std::pair(a.where().line, a.where().column) < std::pair(b.where().line, b.where().column);
+  });
+  std::string reason = errors_.front().reason();
+  const std::size_t shown = std::min(errors_.size(), kMaxReportedErrors);
+  for (std::size_t i = 1; i < shown; ++i) reason += std::string("\n") + errors_[i].what();
+  if (errors_.size() > shown) reason += "\n(" + std::to_string(errors_.size() - shown) + " more errors not shown)";
+  const SourceLocation where = errors_.front().where();
+  errors_.clear();
+  throw InputError(where, reason);
 }
 
 }  // namespace pab::config

@@ -3,7 +3,9 @@
 // mapping names override the struct's current values; keys it leaves out keep
 // them (so defaults in code, a robot file, a parent experiment and --set apply
 // as successive layers). Unknown keys, wrong types, out-of-range numbers and
-// unknown enum names are pab::InputError at file:line:column.
+// unknown enum names are pab::InputError at file:line:column; the reader
+// goes on past each one, so one InputError lists every such error of the
+// mapping, a line each, in document order (up to kMaxReportedErrors).
 //
 //   KeyOrigins origins;
 //   readYaml(YAML::LoadFile(path), path, params, &origins);
@@ -32,24 +34,20 @@ YAML::Node parseYaml(const std::string& text, const std::string& file);
 // The same for one value (a --set right-hand side): empty or ~ stays null.
 YAML::Node parseYamlValue(const std::string& text, const std::string& file);
 
+inline constexpr std::size_t kMaxReportedErrors = 20;
+
 class YamlReader {
  public:
   YamlReader(std::string file, KeyOrigins* origins) : file_(std::move(file)), origins_(origins) {}
 
-  // Applies `mapping` (a map, or null for "nothing to change") to `object`.
+  // Applies `mapping` (a map, or null for "nothing to change") to `object`;
+  // throws one InputError for all the errors found (a field in error keeps
+  // its value, the others are applied).
   template <class T>
   void read(const YAML::Node& mapping, T& object, const std::string& prefix = "") {
-    if (mapping.IsNull()) return;
-    const std::string& path = prefix.empty() ? std::string("the document") : prefix;
-    if (!mapping.IsMap()) {
-      const ReadContext ctx{file_, path};
-      throwAt(ctx, mapping, path + ": expected a mapping of keys, got " + nodeKind(mapping));
-    }
-    Level saved = level_;
-    level_ = Level{&mapping, prefix, {}};
-    visitFields(*this, object);
-    rejectUnknownKeys();
-    level_ = std::move(saved);
+    ++depth_;
+    readMapping(mapping, object, prefix);
+    if (--depth_ == 0) throwCollected();
   }
 
   // Called by describe() for each field.
@@ -67,7 +65,12 @@ class YamlReader {
       readList(child, value, path);
     } else {
       const ReadContext ctx{file_, path};
-      ValueCodec<T>::read(ctx, child, value, meta);
+      try {
+        ValueCodec<T>::read(ctx, child, value, meta);
+      } catch (const InputError& e) {
+        errors_.push_back(e);
+        return;
+      }
     }
     if (origins_) (*origins_)[path] = locate(file_, child);
   }
@@ -75,20 +78,36 @@ class YamlReader {
   const std::string& file() const { return file_; }
 
  private:
+  template <class T>
+  void readMapping(const YAML::Node& mapping, T& object, const std::string& prefix) {
+    if (mapping.IsNull()) return;
+    const std::string& path = prefix.empty() ? std::string("the document") : prefix;
+    if (!mapping.IsMap()) {
+      collectAt(mapping, path, path + ": expected a mapping of keys, got " + nodeKind(mapping));
+      return;
+    }
+    Level saved = level_;
+    level_ = Level{&mapping, prefix, {}};
+    visitFields(*this, object);
+    rejectUnknownKeys();
+    level_ = std::move(saved);
+  }
+
   // A sequence of mappings; entry i is read onto a default element at path[i].
   template <class E>
   void readList(const YAML::Node& sequence, std::vector<E>& list, const std::string& path) {
     if (!sequence.IsSequence()) {
-      const ReadContext ctx{file_, path};
-      throwAt(ctx, sequence, path + ": expected a sequence of mappings, got " + nodeKind(sequence));
+      collectAt(sequence, path, path + ": expected a sequence of mappings, got " + nodeKind(sequence));
+      return;
     }
+    const std::size_t errors_before = errors_.size();
     std::vector<E> parsed(sequence.size());
     for (std::size_t i = 0; i < sequence.size(); ++i) {
       const std::string entry = path + "[" + std::to_string(i) + "]";
       read(sequence[i], parsed[i], entry);
       if (origins_) (*origins_)[entry] = locate(file_, sequence[i]);
     }
-    list = std::move(parsed);
+    if (errors_.size() == errors_before) list = std::move(parsed);
   }
 
   struct Level {
@@ -96,11 +115,17 @@ class YamlReader {
     std::string prefix;
     std::vector<std::string> names;
   };
-  void rejectUnknownKeys() const;
+  void rejectUnknownKeys();
+  // Records an error at `node` and goes on.
+  void collectAt(const YAML::Node& node, const std::string& path, const std::string& why);
+  // At the end of the outermost read: every recorded error in one InputError.
+  void throwCollected();
 
   std::string file_;
   KeyOrigins* origins_;
   Level level_;
+  int depth_ = 0;
+  std::vector<InputError> errors_;
 };
 
 template <class T>

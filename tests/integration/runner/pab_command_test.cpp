@@ -52,7 +52,8 @@ TEST_F(PabCommand, ListShowsTheEmbeddedExperiments) {
   EXPECT_NE(r.out.find("lip-case2"), std::string::npos);
 }
 
-// Each class of bad input: exit 2, one line with file:line:column, nothing written.
+// Each class of bad input: exit 2, one line with file:line:column, nothing
+// written; several errors of one file, a line each.
 TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
   struct Case {
     const char* name;
@@ -83,6 +84,18 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(nothingWritten()) << c.name;
   }
+  // Several errors in one file: all of them, a "pab: file:line:column" line
+  // each, in document order.
+  write("several.yaml", "description: d\nsteps: many\nsim:\n  skip_step: 3\nplaner: {}\n");
+  const auto several = pab("run several.yaml --no-figures");
+  EXPECT_EQ(several.code, 2) << several.err;
+  EXPECT_NE(several.err.find("pab: several.yaml:2:8: steps: expected an integer, got 'many'\n"
+                             "pab: several.yaml:4:3: unknown key 'skip_step' in 'sim' (did you mean 'skip_steps'?)\n"
+                             "pab: several.yaml:5:1: unknown key 'planer' (did you mean 'planner'?)\n"),
+            std::string::npos)
+      << several.err;
+  EXPECT_EQ(std::count(several.err.begin(), several.err.end(), '\n'), 3) << several.err;
+  EXPECT_TRUE(nothingWritten());
   const auto r = pab("run lip-case2 --set planner.kappa=[0.1] --out out");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("planner.kappa: expected a sequence of 2 numbers"), std::string::npos) << r.err;

@@ -2,6 +2,10 @@
 // file:line:column it reports; and the writer's round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "config/did_you_mean.hpp"
 #include "config/overrides.hpp"
 #include "config/schema.hpp"
@@ -179,6 +183,43 @@ TEST(ConfigReader, DuplicateKeyIsAnError) {
   const auto e = errorOf([] { load("count: 2\ncount: 3\n"); });
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.reason(), "duplicate key 'count'");
+}
+
+// One InputError carries every schema error of the file, a line each in
+// document order, the first being the error's own location.
+TEST(ConfigReader, EveryErrorOfTheFileIsReportedInDocumentOrder) {
+  const InputError e = errorOf([] {
+    load("name: x\n"
+         "inner:\n"
+         "  gain: 20\n"      // line 3: out of range
+         "  pear: [0, 0]\n"  // line 4: unknown key
+         "count: many\n"     // line 5: wrong type
+         "mode: medium\n");  // line 6: unknown enum value
+  });
+  EXPECT_EQ(e.where().line, 3);
+  const std::string what = e.what();
+  std::vector<std::string> lines;
+  for (std::size_t start = 0, end; start <= what.size(); start = end + 1) {
+    end = std::min(what.find('\n', start), what.size());
+    lines.push_back(what.substr(start, end - start));
+  }
+  ASSERT_EQ(lines.size(), 4u) << what;
+  EXPECT_EQ(lines[0].rfind("t.yaml:3:", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("inner.gain"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1].rfind("t.yaml:4:3: unknown key 'pear'", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("t.yaml:5:", 0), 0u) << lines[2];
+  EXPECT_NE(lines[2].find("count"), std::string::npos) << lines[2];
+  EXPECT_EQ(lines[3].rfind("t.yaml:6:", 0), 0u) << lines[3];
+  EXPECT_NE(lines[3].find("medium"), std::string::npos) << lines[3];
+}
+
+TEST(ConfigReader, ErrorsPastTheReportedNumberAreCounted) {
+  std::string text = "name: x\n";
+  const std::size_t unknown = config::kMaxReportedErrors + 5;
+  for (std::size_t i = 0; i < unknown; ++i) text += "typo" + std::to_string(i) + ": 1\n";
+  const std::string what = errorOf([&] { load(text); }).what();
+  EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), static_cast<long>(config::kMaxReportedErrors)) << what;
+  EXPECT_NE(what.find("(5 more errors not shown)"), std::string::npos) << what;
 }
 
 TEST(ConfigWriter, OutputReadsBackToTheSameValues) {
