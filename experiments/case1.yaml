@@ -11,7 +11,7 @@ sim:
   # The release step is left out of the landing statistics, as case 2 leaves
   # out its first 10: every run's first target is beyond reach (the robot
   # starts from standing, its CoM 0.13 m beside the stance foot; case 2 and
-  # the oracle miss it by 0.11-0.13 m too). Case 1 falls within a few steps.
+  # the oracle miss it by 0.10-0.11 m too). Case 1 falls within a few steps.
   skip_steps: 1           # [-] the release step
 expect:
   min_steps: ~

@@ -8,4 +8,4 @@ description: "Mercury sim, oracle, ALIP planner state (ablation), 20 seeds pushe
 robot: mercury-alip
 expect:
   min_survival_rate: 0.95   # [-] 19 of 20
-  max_lateral_velocity: 0.2   # [m/s] measured 0.166 (worst seed, 2026-12-21); regression bound
+  max_lateral_velocity: 0.2   # [m/s] measured 0.170 (worst seed, 2026-12-21); regression bound

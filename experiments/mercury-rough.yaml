@@ -3,9 +3,9 @@
 # terrain, an OctoMap of 0.1 m tiles each 0 or 1 cm high (lib/terrain), and
 # balances there. Nothing in the controller knows the map: each landing is
 # planned at the stance foot's height and the contact switch ends the swing.
-# Measured (2026-12-16, 8 seeds: sensor noise differs, the map is the same):
-# 8 of 8 balance for 150 steps on 1 cm, 6 of 8 on 2 cm (falls at steps
-# 25-37), 1 of 8 on 3 cm (falls at 7-11): docs/terrain.md.
+# Measured (2026-12-21, 8 seeds: sensor noise differs, the map is the same):
+# 8 of 8 balance for 150 steps on 1 cm, 8 of 8 on 2 cm, 5 of 8 on 3 cm
+# (falls at steps 6-126): docs/terrain.md.
 description: "Mercury sim, case 2 controller, blind on 1 cm OctoMap bumps: balances"
 robot: mercury
 backend: sim
@@ -27,6 +27,6 @@ expect:
   min_survival_rate: 1.0
   # [m] the feet met the bumps: a 0.2 m sole spans two or three 0.1 m tiles and
   # rests, tilted on its passive ankle, on the higher ones, so the touch-down
-  # heights spread by 0.56-1.03 cm per seed (measured; the flat floor: 0.07 cm)
+  # heights spread by 0.57-1.02 cm per seed (measured; the flat floor: under 0.1 cm)
   min_touchdown_height_range: 0.004
-  max_median_landing_error: 0.02      # [m] measured 0.014 (flat: 0.011)
+  max_median_landing_error: 0.02      # [m] measured 0.014 (flat: 0.012)

@@ -1,5 +1,5 @@
 # The same noise levels with the filter told the noise it gets (the two keys
-# move together): docs/sweeps.md, 20, 20 and 18 of 20 seeds balance.
+# move together): docs/sweeps.md, all 20 seeds balance at each level (2026-12-21).
 description: "Mercury sim, case 2 over 20 seeds with the LED noise raised 5-20 mm and the filter tuned to it"
 experiment: case2-seeds
 vary_robot:
