@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "backend.hpp"
 #include "backends/lip_backend.hpp"
@@ -214,9 +215,13 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
       if (!layer.label.starts_with(prefix) || hasKey(config::schemaOf(Experiment{}), key) ||
           !hasKey(config::schemaOf(RobotConfig{}), key))
         throw;
-      throw InputError(e.where(), e.reason() + " (" + key + " is a robot-file key, `pab schema robot`: it goes in a "
-                                               "robot file that `extends` the robot, run with --set robot=FILE, "
-                                               "or in `pab sweep --vary-robot`)");
+      const std::string hint = " (" + key + " is a robot-file key, `pab schema robot`: it goes in a robot file that "
+                               "`extends` the robot, run with --set robot=FILE, or in `pab sweep --vary-robot`)";
+      bool first = true;
+      throw e.mapped([&](InputError::Entry x) {
+        if (std::exchange(first, false)) x.reason += hint;
+        return x;
+      });
     }
   }
   out.config.robot = robot_in_force;

@@ -62,7 +62,7 @@ void describe(V& v, ContactParams& c) {
   v.field("restitution", c.restitution, {.unit = "", .doc = "bounce (facts: 0)", .min = 0.0, .max = 1.0});
   v.field("stiffness", c.stiffness, {.unit = "N/m", .doc = "contact spring per point (chosen; ODE ERP/CFM from it)", .min = 0.0, .max = 1e12, .min_exclusive = true});
   v.field("damping", c.damping, {.unit = "N s/m", .doc = "contact damper per point (chosen, slightly overdamped)", .min = 0.0, .max = 1e12});
-  v.field("sole", c.sole, {.unit = "-", .doc = "a box on a face: corners, one contact per corner (12 LCP rows); patch, one with rolling and spin friction (6 rows, the same wrench set; pivots about the centre at its moment bound)"});
+  v.field("sole", c.sole, {.unit = "-", .doc = "a box lying on a face: corners, one contact per corner (12 LCP rows); patch, one with rolling and spin friction (6 rows; the centre of pressure on the face, the corners' torsion; pivots about its centre at the moment bound)"});
   v.field("max_points_per_geom", c.max_points_per_geom, {.unit = "", .doc = "contact points per collision pair (box-plane: 4)", .min = 1.0, .max = 16.0});
   v.field("switch_close_force", c.switch_close_force, {.unit = "N", .doc = "foot contact switch closes above this normal force", .min = 0.0, .max = 1e6});
   v.field("switch_open_force", c.switch_open_force, {.unit = "N", .doc = "and opens below this one (hysteresis)", .min = 0.0, .max = 1e6});

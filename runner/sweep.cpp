@@ -78,17 +78,21 @@ ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std
   try {
     return resolveExperiment(options.experiment, overrides);
   } catch (const InputError& e) {
+    // One --set layer's errors all come from it (one reader per layer).
     const std::string& file = e.where().file;
+    const auto relocatedTo = [&](const SourceLocation& to, const std::string& prefix) {
+      return e.mapped([&](const InputError::Entry& x) { return InputError::Entry{to, prefix + x.reason}; });
+    };
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (file != "--set " + overrides[i]) continue;
       if (i < options.overrides.size()) {
         const auto origin = options.override_origins.find(overrides[i]);
-        if (origin != options.override_origins.end()) throw InputError(origin->second, "set " + overrides[i] + ": " + e.reason());
+        if (origin != options.override_origins.end()) throw relocatedTo(origin->second, "set " + overrides[i] + ": ");
         break;
       }
       const SweepAxis* axis = axis_of_override[i - options.overrides.size()];
-      if (!axis->origin.file.empty()) throw InputError(axis->origin, "vary " + overrides[i] + ": " + e.reason());
-      throw InputError({"--vary " + overrides[i], 0, 0}, e.reason());
+      if (!axis->origin.file.empty()) throw relocatedTo(axis->origin, "vary " + overrides[i] + ": ");
+      throw relocatedTo({"--vary " + overrides[i], 0, 0}, "");
     }
     throw;
   }
@@ -290,9 +294,11 @@ SweepPlan planSweep(const SweepOptions& options) {
           if (e.where().file != file.string()) throw;
           std::string axes;
           for (const auto& [key, value] : robot_keys) axes += (axes.empty() ? "" : " ") + key + "=" + value;
-          if (!first_robot_axis->origin.file.empty())
-            throw InputError(first_robot_axis->origin, "vary_robot " + axes + ": " + e.reason());
-          throw InputError({"--vary-robot " + axes, 0, 0}, e.reason());
+          // Every error of the point's robot file, at the axes that wrote it.
+          const bool in_file = !first_robot_axis->origin.file.empty();
+          const SourceLocation to = in_file ? first_robot_axis->origin : SourceLocation{"--vary-robot " + axes, 0, 0};
+          const std::string prefix = in_file ? "vary_robot " + axes + ": " : "";
+          throw e.mapped([&](const InputError::Entry& x) { return InputError::Entry{to, prefix + x.reason}; });
         }
       }
       values.push_back(valuesBesidesTheRobot(resolved.config));

@@ -14,7 +14,25 @@ std::string formatInputError(const SourceLocation& where, const std::string& rea
   return out + ": " + reason;
 }
 
+namespace {
+
+std::string formatAll(const std::vector<InputError::Entry>& entries) {
+  std::string out;
+  for (const InputError::Entry& e : entries) out += (out.empty() ? "" : "\n") + formatInputError(e.where, e.reason);
+  return out;
+}
+
+std::vector<InputError::Entry> atLeastOne(std::vector<InputError::Entry> entries) {
+  if (entries.empty()) entries.push_back({{}, "bad input"});
+  return entries;
+}
+
+}  // namespace
+
 InputError::InputError(SourceLocation where, const std::string& what)
-    : std::runtime_error(formatInputError(where, what)), where_(std::move(where)), reason_(what) {}
+    : InputError(std::vector<Entry>{{std::move(where), what}}) {}
+
+InputError::InputError(std::vector<Entry> entries)
+    : std::runtime_error(formatAll(atLeastOne(entries))), entries_(atLeastOne(std::move(entries))) {}
 
 }  // namespace pab

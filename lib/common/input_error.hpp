@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pab {
 
@@ -17,15 +18,32 @@ struct SourceLocation {
 
 class InputError : public std::runtime_error {
  public:
-  InputError(SourceLocation where, const std::string& what);
+  struct Entry {
+    SourceLocation where;
+    std::string reason;
+  };
 
-  const SourceLocation& where() const { return where_; }
-  // The bare reason, without the location prefix that what() carries.
-  const std::string& reason() const { return reason_; }
+  InputError(SourceLocation where, const std::string& what);
+  // Several errors, the first being where(); what() has a line for each.
+  explicit InputError(std::vector<Entry> entries);
+
+  const SourceLocation& where() const { return entries_.front().where; }
+  // The first error's bare reason, without the location prefix that what() carries.
+  const std::string& reason() const { return entries_.front().reason; }
+  const std::vector<Entry>& entries() const { return entries_; }
+
+  // The same errors, each passed through `f` (Entry -> Entry): relocating
+  // them to where the user gave the value.
+  template <class F>
+  InputError mapped(F&& f) const {
+    std::vector<Entry> out;
+    out.reserve(entries_.size());
+    for (const Entry& e : entries_) out.push_back(f(e));
+    return InputError(std::move(out));
+  }
 
  private:
-  SourceLocation where_;
-  std::string reason_;
+  std::vector<Entry> entries_;
 };
 
 // "file:line:column: reason", dropping the parts that are unknown (and the

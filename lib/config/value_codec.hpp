@@ -79,8 +79,9 @@ struct ValueCodec;  // specialised below; a missing one is a compile error
 template <>
 struct ValueCodec<double> {
   static void read(const ReadContext& ctx, const YAML::Node& n, double& v, const FieldMeta& m) {
-    v = readDouble(ctx, n);
-    checkRange(ctx, n, v, m);
+    const double read = readDouble(ctx, n);
+    checkRange(ctx, n, read, m);
+    v = read;  // only a valid value replaces the one in force
   }
   static std::string write(double v) { return formatDouble(v); }
   static std::string typeName() { return "number"; }
@@ -89,11 +90,12 @@ struct ValueCodec<double> {
 template <Integer T>
 struct ValueCodec<T> {
   static void read(const ReadContext& ctx, const YAML::Node& n, T& v, const FieldMeta& m) {
-    v = static_cast<T>(readInteger(ctx, n, static_cast<std::int64_t>(std::numeric_limits<T>::min()),
-                                   static_cast<std::int64_t>(std::min<std::uint64_t>(
-                                       std::numeric_limits<T>::max(),
-                                       std::numeric_limits<std::int64_t>::max()))));
-    checkRange(ctx, n, static_cast<double>(v), m);
+    const auto read = static_cast<T>(readInteger(ctx, n, static_cast<std::int64_t>(std::numeric_limits<T>::min()),
+                                                 static_cast<std::int64_t>(std::min<std::uint64_t>(
+                                                     std::numeric_limits<T>::max(),
+                                                     std::numeric_limits<std::int64_t>::max()))));
+    checkRange(ctx, n, static_cast<double>(read), m);
+    v = read;
   }
   static std::string write(T v) { return std::to_string(v); }
   static std::string typeName() { return "integer"; }

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <set>
-#include <utility>
 #include <string_view>
+#include <utility>
 
 namespace pab::config {
 
@@ -123,23 +123,30 @@ void YamlReader::collectAt(const YAML::Node& node, const std::string& path, cons
   try {
     throwAt(ReadContext{file_, path}, node, why);
   } catch (const InputError& e) {
-    errors_.push_back(e);
+    record(e);
   }
 }
 
+void YamlReader::record(const InputError& e) { errors_.insert(errors_.end(), e.entries().begin(), e.entries().end()); }
+
 void YamlReader::throwCollected() {
   if (errors_.empty()) return;
-  // In document order; the first error is the InputError's own location.
-  std::stable_sort(errors_.begin(), errors_.end(), [](const InputError& a, const InputError& b) {
-    return std::pair(a.where().line, a.where().column) < std::pair(b.where().line, b.where().column);
+  // In document order (one reader reads one file); the first error is the
+  // InputError's own location.
+  std::stable_sort(errors_.begin(), errors_.end(), [](const InputError::Entry& a, const InputError::Entry& b) {
+    return std::pair(a.where.line, a.where.column) < std::pair(b.where.line, b.where.column);
   });
-  std::string reason = errors_.front().reason();
-  const std::size_t shown = std::min(errors_.size(), kMaxReportedErrors);
-  for (std::size_t i = 1; i < shown; ++i) reason += std::string("\n") + errors_[i].what();
-  if (errors_.size() > shown) reason += "\n(" + std::to_string(errors_.size() - shown) + " more errors not shown)";
-  const SourceLocation where = errors_.front().where();
+  std::vector<InputError::Entry> shown(errors_.begin(),
+                                       errors_.begin() + static_cast<std::ptrdiff_t>(
+                                                             std::min(errors_.size(), kMaxReportedErrors)));
+  if (errors_.size() > shown.size()) {
+    InputError::Entry more;
+    more.where.file = file_;
+    more.reason = "(" + std::to_string(errors_.size() - shown.size()) + " more errors not shown)";
+    shown.push_back(std::move(more));
+  }
   errors_.clear();
-  throw InputError(where, reason);
+  throw InputError(std::move(shown));
 }
 
 }  // namespace pab::config

@@ -42,12 +42,14 @@ class YamlReader {
 
   // Applies `mapping` (a map, or null for "nothing to change") to `object`;
   // throws one InputError for all the errors found (a field in error keeps
-  // its value, the others are applied).
+  // its value and records no origin, the others are applied).
   template <class T>
   void read(const YAML::Node& mapping, T& object, const std::string& prefix = "") {
-    ++depth_;
-    readMapping(mapping, object, prefix);
-    if (--depth_ == 0) throwCollected();
+    {
+      const DepthGuard nested(depth_);
+      readMapping(mapping, object, prefix);
+    }
+    if (depth_ == 0) throwCollected();
   }
 
   // Called by describe() for each field.
@@ -59,6 +61,7 @@ class YamlReader {
     if (!child.IsDefined()) return;
     const std::string path = level_.prefix.empty() ? std::string(name)
                                                    : level_.prefix + "." + std::string(name);
+    const std::size_t errors_before = errors_.size();
     if constexpr (Describable<T, YamlReader>) {
       read(child, value, path);
     } else if constexpr (IsDescribableList<T, YamlReader>::value) {
@@ -68,11 +71,11 @@ class YamlReader {
       try {
         ValueCodec<T>::read(ctx, child, value, meta);
       } catch (const InputError& e) {
-        errors_.push_back(e);
-        return;
+        record(e);
       }
     }
-    if (origins_) (*origins_)[path] = locate(file_, child);
+    // A key in error is not in force: it records no origin.
+    if (origins_ && errors_.size() == errors_before) (*origins_)[path] = locate(file_, child);
   }
 
   const std::string& file() const { return file_; }
@@ -107,7 +110,12 @@ class YamlReader {
       read(sequence[i], parsed[i], entry);
       if (origins_) (*origins_)[entry] = locate(file_, sequence[i]);
     }
-    if (errors_.size() == errors_before) list = std::move(parsed);
+    if (errors_.size() != errors_before) {
+      // Not applied: neither are its entries' origins.
+      if (origins_) std::erase_if(*origins_, [&](const auto& o) { return o.first.starts_with(path + "["); });
+      return;
+    }
+    list = std::move(parsed);
   }
 
   struct Level {
@@ -115,8 +123,18 @@ class YamlReader {
     std::string prefix;
     std::vector<std::string> names;
   };
+  // Counts nested reads, also when one ends in another exception.
+  struct DepthGuard {
+    explicit DepthGuard(int& depth) : depth_(depth) { ++depth_; }
+    ~DepthGuard() { --depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+    int& depth_;
+  };
+
   void rejectUnknownKeys();
-  // Records an error at `node` and goes on.
+  // Records an error (each of its entries) and goes on.
+  void record(const InputError& e);
   void collectAt(const YAML::Node& node, const std::string& path, const std::string& why);
   // At the end of the outermost read: every recorded error in one InputError.
   void throwCollected();
@@ -125,7 +143,7 @@ class YamlReader {
   KeyOrigins* origins_;
   Level level_;
   int depth_ = 0;
-  std::vector<InputError> errors_;
+  std::vector<InputError::Entry> errors_;
 };
 
 template <class T>

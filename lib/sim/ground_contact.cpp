@@ -81,51 +81,88 @@ GroundContact::GroundContact(const OdeRobot& robot, const ContactParams& params,
 
 namespace {
 
-// Four contacts sharing one normal: a box lying on a face.
-bool onAFace(const dContact* contacts, int count) {
-  if (count != 4) return false;
-  const dReal* n0 = contacts[0].geom.normal;
-  for (int i = 1; i < count; ++i) {
-    const dReal* n = contacts[i].geom.normal;
-    if (n0[0] * n[0] + n0[1] * n[1] + n0[2] * n[2] < 1.0 - 1e-9) return false;
+double dot3(const dReal* a, const dReal* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Box axis i (ODE's rotation is row-major: axis i is column i).
+void boxAxis(const dReal* R, int i, dReal* axis) {
+  axis[0] = R[i];
+  axis[1] = R[4 + i];
+  axis[2] = R[8 + i];
+}
+
+// The box axis through the face the contacts lie on, or -1 when they are not
+// a face resting on one surface: four contacts with one normal, on the four
+// corners of the face across the axis nearest the normal (the plane's
+// contacts always are; the terrain's four deepest corners need not be), over
+// one surface plane (the terrain's column tops at one height).
+int faceAxis(dGeomID box, const dContact* contacts, int count) {
+  constexpr double kSameNormal = 1e-9;   // [-] 1 - cos of the angle between normals
+  constexpr double kSameSurface = 1e-6;  // [m] spread of the surface heights under the corners
+  if (count != 4) return -1;
+  const dReal* n = contacts[0].geom.normal;
+  for (int i = 1; i < count; ++i)
+    if (dot3(n, contacts[i].geom.normal) < 1.0 - kSameNormal) return -1;
+  const dReal* R = dGeomGetRotation(box);
+  const dReal* centre = dGeomGetPosition(box);
+  int thickness = 0;
+  double largest = -1.0;
+  for (int i = 0; i < 3; ++i) {
+    dVector3 axis;
+    boxAxis(R, i, axis);
+    const double along = std::abs(dot3(axis, n));
+    if (along > largest) {
+      largest = along;
+      thickness = i;
+    }
   }
-  return true;
+  dVector3 axis;
+  boxAxis(R, thickness, axis);
+  double side = 0.0, surface_low = 0.0, surface_high = 0.0;
+  for (int i = 0; i < count; ++i) {
+    const dContactGeom& g = contacts[i].geom;
+    const dVector3 offset{g.pos[0] - centre[0], g.pos[1] - centre[1], g.pos[2] - centre[2], 0.0};
+    const double across = dot3(offset, axis);
+    if (i == 0) side = across;
+    if (across * side <= 0.0) return -1;  // corners of both faces
+    const double surface = dot3(g.pos, n) + g.depth;
+    surface_low = i == 0 ? surface : std::min(surface_low, surface);
+    surface_high = i == 0 ? surface : std::max(surface_high, surface);
+  }
+  return surface_high - surface_low <= kSameSurface ? thickness : -1;
 }
 
 }  // namespace
 
-void GroundContact::makePatch(dGeomID box, dContact* corners) const {
+void GroundContact::makePatch(dGeomID box, int thickness, dContact* corners) const {
   dContact patch = corners[0];
   for (int k = 0; k < 3; ++k)
     patch.geom.pos[k] = 0.25 * (corners[0].geom.pos[k] + corners[1].geom.pos[k] + corners[2].geom.pos[k] +
                                 corners[3].geom.pos[k]);
   patch.geom.depth = 0.25 * (corners[0].geom.depth + corners[1].geom.depth + corners[2].geom.depth + corners[3].geom.depth);
-  // The face's axes: the two box axes furthest from the normal (ODE's
-  // rotation is row-major, box axis i its column i).
+  // The face's axes: the two box axes across `thickness`.
   const dReal* R = dGeomGetRotation(box);
   dVector3 lengths;
   dGeomBoxGetLengths(box, lengths);
   const dReal* n = patch.geom.normal;
-  int thickness = 0;
-  double largest = -1.0;
-  for (int i = 0; i < 3; ++i) {
-    const double along = std::abs(R[i] * n[0] + R[4 + i] * n[1] + R[8 + i] * n[2]);
-    if (along > largest) largest = along, thickness = i;
-  }
   const int a1 = (thickness + 1) % 3, a2 = (thickness + 2) % 3;
-  // First friction direction: box axis a1 in the contact plane.
-  const double dot = R[a1] * n[0] + R[4 + a1] * n[1] + R[8 + a1] * n[2];
-  double t1[3] = {R[a1] - dot * n[0], R[4 + a1] - dot * n[1], R[8 + a1] - dot * n[2]};
-  const double norm = std::sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
-  for (double& c : t1) c /= norm;
-  patch.fdir1[0] = t1[0], patch.fdir1[1] = t1[1], patch.fdir1[2] = t1[2];
+  // First friction direction: box axis a1 in the contact plane (so the
+  // patch's friction pyramid is along the sole's axes; the corners' is along
+  // dPlaneSpace's, the world's x and y on flat ground).
+  dVector3 t1;
+  boxAxis(R, a1, t1);
+  const dReal along = dot3(t1, n);
+  for (int k = 0; k < 3; ++k) t1[k] -= along * n[k];
+  const dReal norm = std::sqrt(dot3(t1, t1));
+  for (int k = 0; k < 3; ++k) patch.fdir1[k] = t1[k] / norm;
   patch.surface = patch_surface_;
   // ODE rolls about t1 (the centre of pressure moves along t2 = n x t1, i.e.
   // along axis a2), about t2 (along a1) and spins about n; each moment is
   // bounded by its coefficient times the patch's normal force (dContactApprox1_N).
-  const double half1 = 0.5 * lengths[a1], half2 = 0.5 * lengths[a2];
+  const dReal half1 = 0.5 * lengths[a1], half2 = 0.5 * lengths[a2];
   patch.surface.rho = half2;
   patch.surface.rho2 = half1;
+  // Four corners with friction cones: mu N times the half diagonal (their
+  // pyramids allow up to mu N (half1 + half2)).
   patch.surface.rhoN = params_.friction * std::hypot(half1, half2);
   corners[0] = patch;
 }
@@ -144,8 +181,9 @@ void GroundContact::collide() {
     const int found = terrain_ ? collideBoxWithTerrain(boxes_[b], *terrain_, per_box, &first->geom, sizeof(dContact))
                                : dCollide(boxes_[b], plane_, per_box, &first->geom, sizeof(dContact));
     int used = found;
-    if (params_.sole == ContactParams::Sole::Patch && onAFace(first, found)) {
-      makePatch(boxes_[b], first);
+    const int face = params_.sole == ContactParams::Sole::Patch ? faceAxis(boxes_[b], first, found) : -1;
+    if (face >= 0) {
+      makePatch(boxes_[b], face, first);
       used = 1;
     } else {
       for (int i = 0; i < found; ++i) first[i].surface = surface_;

@@ -40,7 +40,7 @@ class GroundContact {
   const Eigen::Matrix3Xd& footForces() const { return foot_force_; }  // N, world, on each foot
   const Eigen::Vector3d& otherForce() const { return other_force_; }  // N, world, on non-foot boxes
   bool switchClosed(int foot) const { return switch_closed_[foot] != 0; }
-  // Contacts in this step's LCP: a box on a face counts 1 with ContactParams::Sole::Patch.
+  // Contacts in this step's LCP: a box lying on a face counts 1 with ContactParams::Sole::Patch.
   int activePoints() const { return active_; }
 
   // ODE's soft-contact parameters for the spring-damper of ContactParams.
@@ -48,6 +48,10 @@ class GroundContact {
   static double contactCfm(const ContactParams& params, double time_step);
 
  private:
+  // Turns the four contacts of a box lying on its face across box axis
+  // `thickness` into one patch, in corners[0].
+  void makePatch(dGeomID box, int thickness, dContact* corners) const;
+
   dWorldID world_;
   ContactParams params_;
   dGeomID plane_ = nullptr;
@@ -60,9 +64,6 @@ class GroundContact {
   std::vector<dJointFeedback> feedback_;
   std::vector<int> contact_foot_;       // active contact -> foot
   int active_ = 0;
-  // Turns the four contacts of a box lying on a face into one patch, in corners[0].
-  void makePatch(dGeomID box, dContact* corners) const;
-
   dSurfaceParameters surface_{};        // a corner's
   dSurfaceParameters patch_surface_{};  // a patch's (ContactParams::sole)
   Eigen::Matrix3Xd foot_force_;

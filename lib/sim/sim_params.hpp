@@ -52,24 +52,30 @@ struct ContactParams {
   double stiffness = 2.0e5;   // N/m per contact point
   double damping = 2.0e3;     // N s/m per contact point
   int max_points_per_geom = 4;  // [-] ODE box-plane gives at most 4
-  // How a box lying on a face (four corners in contact along one normal)
-  // enters ODE's LCP:
+  // How a box lying on a face (its four corners in contact with one surface,
+  // along one normal: a sole, or a fallen robot's torso box) enters ODE's LCP:
   //  - Corners: one contact per corner, each with its friction pyramid (12 rows).
   //  - Patch: one contact at the corners' centroid with their four springs and
-  //    dampers in parallel, the pyramid on the total load, and rolling and
-  //    spin friction bounded at the face's half extents and friction times its
-  //    half diagonal times the load: the centre of pressure anywhere on the
-  //    face and the corners' largest torsion, the corners' wrench set, in 6
-  //    rows. An edge or a corner in contact stays corners.
+  //    dampers in parallel, a friction pyramid along the face's axes on the
+  //    total load, and rolling and spin friction bounded at the face's half
+  //    extents and friction times its half diagonal, times the load: the
+  //    centre of pressure anywhere on the face, and the torsion of four
+  //    corners with friction cones (their pyramids allow up to mu N times the
+  //    half extents' sum), in 6 rows. Anything else in contact (an edge, a
+  //    corner, a face over two terrain heights) stays corners.
   // Each bounded LCP row costs about 1 us of ODE's pivoting (docs/speed.md),
   // so Patch halves the contacts' cost; tests/unit/sim/contact_test.cpp holds
-  // the two to the same statics, sliding, tipping thresholds and torsion.
-  // Where they differ: a patch whose moment bound is reached pivots about the
-  // face's centre, not its edge, until the far corners lift and the corners
-  // take over. A passive ankle passes the sole little more than its weak
-  // spring's moment (Mercury: 0.02 N m/rad, facts), far inside the bound (its
-  // 1 cm wide sole at 200 N: 1 N m); actuated ankles reach it, so the
-  // humanoids' robot files choose Corners. Mercury's default: Patch.
+  // the two to the same statics, sliding and tipping thresholds.
+  // Where they differ: the patch bounds sliding, rolling and spin apart, where
+  // the corners share their friction between sliding and torsion; it has no
+  // tilt stiffness (its rolling rows hold velocity, so a small tilt a landing
+  // leaves stays, where the corners' springs level it); and at its moment
+  // bound it pivots about the face's centre, not its edge, until the far
+  // corners lift and the corners take over. A passive ankle passes the sole
+  // little more than its weak spring's moment (Mercury: 0.02 N m/rad, facts),
+  // far inside the bound (its 1 cm wide sole at 200 N: 1 N m); actuated ankles
+  // reach it, so the humanoids' robot files choose Corners. Mercury's default:
+  // Patch.
   enum class Sole : std::uint8_t { Corners, Patch };
   Sole sole = Sole::Patch;
   // Contact switch (the real robot's foot limit switch): closes when the foot's

@@ -136,7 +136,7 @@ sim:
     restitution: 0.0          # [-] facts
     stiffness: 2.0e5          # [N/m] per point, chosen: 0.12 mm sink standing on 8 points
     damping: 2.0e3            # [N s/m] per point, chosen: slightly over critical, no bounce
-    sole: patch               # chosen: a flat sole as one contact, the corners' wrench set in half the LCP rows; the passive ankles keep its moment far inside the bound (lib/sim/sim_params.hpp)
+    sole: patch               # chosen: a flat sole as one contact in half the LCP rows, its centre of pressure bounded to the sole; the passive ankles keep its moment far inside the bound (lib/sim/sim_params.hpp)
     max_points_per_geom: 4    # [-] box-plane gives at most 4
     switch_close_force: 20.0  # [N] contact switch closes (about 10 % of the weight), chosen
     switch_open_force: 10.0   # [N] and opens (hysteresis), chosen

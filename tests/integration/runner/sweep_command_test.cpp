@@ -240,6 +240,25 @@ TEST_F(PabSweep, SweepFileErrorsNameTheirLine) {
   }
 }
 
+// A point's robot file with two bad values: both errors at the sweep file's
+// line that swept them, none at the scratch file the point was written to.
+TEST_F(PabSweep, EveryErrorOfASweptRobotValueNamesTheSweepFile) {
+  write("two.yaml",
+        "description: x\nexperiment: case2\nvary_robot:\n  \"sim.contact.sole,sim.contact.stiffness\": [[pach, -1]]\n");
+  const auto r = pab("sweep two.yaml --out out -q");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("pab: two.yaml:4:3: vary_robot sim.contact.sole=pach sim.contact.stiffness=-1: unknown value "
+                       "'pach' for sim.contact.sole"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("\npab: two.yaml:4:3: vary_robot sim.contact.sole=pach sim.contact.stiffness=-1: "
+                       "sim.contact.stiffness = -1 N/m is out of range"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("pab-sweep-"), std::string::npos) << r.err;  // the scratch directory
+  EXPECT_TRUE(nothingWritten());
+}
+
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"lip-case2", "nothing to sweep"},

@@ -213,6 +213,22 @@ TEST(ConfigReader, EveryErrorOfTheFileIsReportedInDocumentOrder) {
   EXPECT_NE(lines[3].find("medium"), std::string::npos) << lines[3];
 }
 
+// A key in error changes nothing: its value stays the one in force and it
+// records no origin; the file's valid keys still apply.
+TEST(ConfigReader, AKeyInErrorKeepsItsValueAndRecordsNoOrigin) {
+  Params p;
+  config::KeyOrigins origins;
+  EXPECT_THROW(config::readYaml(config::parseYaml("count: 99\nrate: 5\ninner: {gain: 20}\n", "t.yaml"), "t.yaml", p,
+                                &origins),
+               InputError);
+  EXPECT_EQ(p.count, 3);          // out of [1, 10]: the default stays
+  EXPECT_DOUBLE_EQ(p.inner.gain, 2.0);
+  EXPECT_DOUBLE_EQ(p.rate, 5.0);  // valid: applied
+  EXPECT_FALSE(origins.contains("count"));
+  EXPECT_FALSE(origins.contains("inner.gain"));
+  EXPECT_TRUE(origins.contains("rate"));
+}
+
 TEST(ConfigReader, ErrorsPastTheReportedNumberAreCounted) {
   std::string text = "name: x\n";
   const std::size_t unknown = config::kMaxReportedErrors + 5;

@@ -87,6 +87,7 @@ SimParams valkyrieParams() {
   params.foot_order = {"rightFoot", "leftFoot"};
   params.model_mismatch.links.clear();
   params.contact.extra_boxes.clear();
+  params.contact.sole = ContactParams::Sole::Corners;  // as its robot file: 8 contact points on the soles
   params.mocap.occlusions.clear();
   return params;
 }

@@ -8,8 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <ode/ode.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <numbers>
 #include <string>
 
 #include "sim_test_support.hpp"
@@ -55,7 +58,7 @@ TEST_P(SoleContact, BoxRestingOnTheGroundCarriesItsWeight) {
   }
   EXPECT_NEAR(normal, mass * 9.81, 0.01 * mass * 9.81);
   // Penetration: weight / (4 points x stiffness), the softness chosen in ContactParams.
-  EXPECT_NEAR(sim.groundTruth().q(2), 0.05 - mass * 9.81 / (4 * params.contact.stiffness), 2e-5);
+  EXPECT_NEAR(sim.groundTruth().q(2), 0.05 - mass * 9.81 / (4 * params.contact.stiffness), 1e-9);
   // Friction holds it: no drift.
   EXPECT_LT(sim.groundTruth().v.head<3>().norm(), 1e-6);
   EXPECT_EQ(sim.groundTruth().contact_points, patch() ? 1 : 4);
@@ -89,6 +92,7 @@ TEST_P(SoleContact, MercuryStandingOnWeldedFeetCarriesItsWeightAndClosesBothSwit
   EXPECT_NEAR(normal, weight, 0.01 * weight);
   EXPECT_TRUE(sim.sensors().contact_switch.all());
   EXPECT_LT(sim.groundTruth().v.norm(), 1e-3);  // standing still
+  EXPECT_EQ(sim.groundTruth().contact_points, patch() ? 2 : 8);  // each sole one patch, or its four corners
 }
 
 TEST_P(SoleContact, SlidingBoxStopsAfterTheCoulombDistance) {
@@ -112,16 +116,29 @@ TEST_P(SoleContact, SlidingBoxStopsAfterTheCoulombDistance) {
   EXPECT_LT(std::abs(sim.groundTruth().v(0)), 1e-6);  // stuck again
 }
 
-// Largest tilt (rad) of a tall block pushed sideways at its CoM for 1 s (or
-// until it passes 0.2 rad).
-double tiltUnderPush(const SimParams& params, const Eigen::Vector3d& push) {
-  // 0.1 m (x) by 0.2 m (y) sole, CoM 0.2 m up: it tips about an edge when
-  // the push's moment F h exceeds the weight's W (half extent), long before
-  // it slides (mu = 1.8).
-  Simulator sim(parseRobotDescription(test::boxUrdf(2.0, 0.1, 0.2, 0.4), "<box>", params.ankles,
+// ODE's Dantzig solver reports "LCP internal error" (a degenerate pivot it
+// recovers from) for four corner contacts whose load has shifted onto one
+// edge, as in the tipping test below; silenced there so the test log stays
+// clean.
+struct QuietOdeMessages {
+  QuietOdeMessages() : saved(dGetMessageHandler()) { dSetMessageHandler([](int, const char*, va_list) {}); }
+  ~QuietOdeMessages() { dSetMessageHandler(saved); }
+  QuietOdeMessages(const QuietOdeMessages&) = delete;
+  QuietOdeMessages& operator=(const QuietOdeMessages&) = delete;
+  dMessageFunction* saved;
+};
+
+// Largest rotation (rad) from its start of a tall block (edges `size`, set
+// down in orientation `start`, its CoM 0.2 m up) pushed sideways at its CoM
+// for 1 s, or until it passes 0.2 rad.
+double tiltUnderPush(const SimParams& params, const Eigen::Vector3d& size, const Eigen::Quaterniond& start,
+                     const Eigen::Vector3d& push) {
+  const QuietOdeMessages quiet;
+  Simulator sim(parseRobotDescription(test::boxUrdf(2.0, size.x(), size.y(), size.z()), "<box>", params.ankles,
                                       params.model_mismatch), params);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
-  q(2) = 0.2, q(3) = 1.0;
+  q(2) = 0.2;
+  q(3) = start.w(), q(4) = start.x(), q(5) = start.y(), q(6) = start.z();
   sim.setState(q, Eigen::VectorXd::Zero(6));
   for (int i = 0; i < 750; ++i) sim.step(sim.makeCommand());  // settle
   sim.setBaseForce(push);
@@ -130,22 +147,45 @@ double tiltUnderPush(const SimParams& params, const Eigen::Vector3d& push) {
     sim.step(sim.makeCommand());
     const Eigen::Vector4d& wxyz = sim.groundTruth().q.segment<4>(3);
     const Eigen::Quaterniond r(wxyz(0), wxyz(1), wxyz(2), wxyz(3));
-    tilt = std::max(tilt, std::acos(std::clamp((r * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)));
+    tilt = std::max(tilt, start.angularDistance(r));
     if (tilt > 0.2) break;  // tipping over; spare ODE the block's fall onto its side
   }
   return tilt;
 }
 
+// The sole's half extents along world x and y: it tips about an edge when
+// the push's moment F h (h = 0.2 m) exceeds the weight's W x half extent,
+// long before it slides (mu = 1.8). Upright, yawed (the patch's axes follow
+// the box), lying on its side (the face across box axis x, not z) and both.
+struct TippingCase {
+  const char* name;
+  Eigen::Vector3d size;  // m, box edges
+  Eigen::Quaterniond start;
+  double half_x, half_y;  // m, the sole's half extents along world x and y
+};
+
 TEST_P(SoleContact, TallBlockTipsWhenTheCentreOfPressureWouldLeaveTheSole) {
   const SimParams params = blockParams();
   const double weight = 2.0 * 9.81, height = 0.2;
-  // Along x the half extent is 0.05 m: threshold F = W 0.05 / 0.2 = 0.25 W.
-  const double along_x = weight * 0.05 / height, along_y = weight * 0.1 / height;
-  EXPECT_LT(tiltUnderPush(params, {0.8 * along_x, 0, 0}), 2e-3);
-  EXPECT_GT(tiltUnderPush(params, {1.2 * along_x, 0, 0}), 0.1);
-  // Along y, 0.1 m: 0.5 W (the patch's two rolling bounds are not swapped).
-  EXPECT_LT(tiltUnderPush(params, {0, 0.8 * along_y, 0}), 2e-3);
-  EXPECT_GT(tiltUnderPush(params, {0, 1.2 * along_y, 0}), 0.1);
+  const double half_pi = std::numbers::pi / 2;
+  const TippingCase cases[] = {
+      {"upright", {0.1, 0.2, 0.4}, Eigen::Quaterniond::Identity(), 0.05, 0.1},
+      {"yawed", {0.1, 0.2, 0.4}, Eigen::Quaterniond(Eigen::AngleAxisd(half_pi, Eigen::Vector3d::UnitZ())), 0.1, 0.05},
+      {"on its side", {0.4, 0.2, 0.1}, Eigen::Quaterniond(Eigen::AngleAxisd(-half_pi, Eigen::Vector3d::UnitY())), 0.05,
+       0.1},
+      // Not a rotation about one axis, so its transpose turns other faces down.
+      {"on its side, yawed", {0.4, 0.2, 0.1},
+       Eigen::Quaterniond(Eigen::AngleAxisd(half_pi, Eigen::Vector3d::UnitZ()) *
+                          Eigen::AngleAxisd(-half_pi, Eigen::Vector3d::UnitY())),
+       0.1, 0.05},
+  };
+  for (const TippingCase& c : cases) {
+    const double along_x = weight * c.half_x / height, along_y = weight * c.half_y / height;
+    EXPECT_LT(tiltUnderPush(params, c.size, c.start, {0.8 * along_x, 0, 0}), 2e-3) << c.name;
+    EXPECT_GT(tiltUnderPush(params, c.size, c.start, {1.2 * along_x, 0, 0}), 0.1) << c.name;
+    EXPECT_LT(tiltUnderPush(params, c.size, c.start, {0, 0.8 * along_y, 0}), 2e-3) << c.name;
+    EXPECT_GT(tiltUnderPush(params, c.size, c.start, {0, 1.2 * along_y, 0}), 0.1) << c.name;
+  }
 }
 
 TEST_P(SoleContact, SpinningBoxStopsWithinTheTorsionItsFrictionBounds) {

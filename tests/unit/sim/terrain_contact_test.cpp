@@ -112,5 +112,40 @@ TEST(TerrainContact, BoxOnARaisedColumnRestsOnItsTopCarryingItsWeight) {
   EXPECT_TRUE(sim.sensors().contact_switch(0));
 }
 
+// The patch sole (ContactParams::Sole) takes four contacts only when they are
+// one face resting on one surface. On a terrain the four deepest corners
+// need not be: a toe driven into a step's side gives its end face's four
+// corners, top and bottom; a sole across two column tops, its bottom corners
+// over two heights. Those keep their corner contacts.
+TEST(TerrainContact, PatchSoleOnlyWhereTheFourCornersAreOneFaceOnOneSurface) {
+  const auto contactsAfterOneStep = [](double floor_top, double step_top, double x, double z) {
+    SimParams params = test::smallRobotParams("block");
+    params.contact.sole = ContactParams::Sole::Patch;
+    auto grid = std::make_shared<terrain::HeightGrid>();  // x >= 0 at step_top, x < 0 at floor_top
+    grid->resolution = 0.01;
+    grid->x0 = -0.5, grid->y0 = -0.5;
+    grid->nx = grid->ny = 100;
+    grid->top.resize(10000);
+    for (int i = 0; i < 100; ++i)
+      for (int j = 0; j < 100; ++j) grid->top[static_cast<std::size_t>(j * 100 + i)] = i >= 50 ? step_top : floor_top;
+    params.terrain = grid;
+    Simulator sim(parseRobotDescription(test::boxUrdf(0.5, 0.2, 0.01, 0.01), "<box>", params.ankles,
+                                        params.model_mismatch), params);  // Mercury's sole
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+    q(0) = x, q(2) = z, q(3) = 1.0;
+    sim.setState(q, Eigen::VectorXd::Zero(6));
+    sim.step(sim.makeCommand());
+    return sim.groundTruth().contact_points;
+  };
+  // Flat on a 2 cm top, sunk 0.5 mm: one patch.
+  EXPECT_EQ(contactsAfterOneStep(0.0, 0.02, 0.2, 0.02 + 0.005 - 0.0005), 1);
+  // The toe 3 mm into the 2 cm step's side, the box 7-17 mm up: its end
+  // face's four corners, both faces' corners.
+  EXPECT_EQ(contactsAfterOneStep(0.0, 0.02, -0.097, 0.012), 4);
+  // Across a 1 mm step, 0.5 mm into the floor: four bottom corners over
+  // two surfaces.
+  EXPECT_EQ(contactsAfterOneStep(0.0, 0.001, 0.0, 0.005 - 0.0005), 4);
+}
+
 }  // namespace
 }  // namespace pab::sim
