@@ -4,8 +4,8 @@
 # balances there. Nothing in the controller knows the map: each landing is
 # planned at the stance foot's height and the contact switch ends the swing.
 # Measured (2026-12-21, 8 seeds: sensor noise differs, the map is the same):
-# 8 of 8 balance for 150 steps on 1 cm, 8 of 8 on 2 cm, 5 of 8 on 3 cm
-# (falls at steps 6-126): docs/terrain.md.
+# 8 of 8 balance for 150 steps on 1 cm, 7 of 8 on 2 cm (a fall at step 135),
+# none on 3 cm (all at step 6): docs/terrain.md.
 description: "Mercury sim, case 2 controller, blind on 1 cm OctoMap bumps: balances"
 robot: mercury
 backend: sim
@@ -29,4 +29,4 @@ expect:
   # rests, tilted on its passive ankle, on the higher ones, so the touch-down
   # heights spread by 0.57-1.02 cm per seed (measured; the flat floor: under 0.1 cm)
   min_touchdown_height_range: 0.004
-  max_median_landing_error: 0.02      # [m] measured 0.014 (flat: 0.012)
+  max_median_landing_error: 0.02      # [m] measured 0.015 over 8 seeds (flat: 0.012)
