@@ -23,5 +23,6 @@ expect:
   max_lateral_velocity: 0.25
   # [m/s] paper Fig. 7(b) is "an example phase path of four steps" within
   # 0.1 m/s: the typical four steps (median over every four consecutive
-  # switches after step 10 of their largest |ydot|; measured 0.089).
+  # switches after step 10 of their largest |ydot|; measured 0.089). One
+  # draw: seeds 1-20 span 0.080-0.117, half within (docs/case1-case2.md).
   max_typical_window_lateral_velocity: 0.1

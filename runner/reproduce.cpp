@@ -126,6 +126,10 @@ constexpr Deviation kDeviations[] = {
     {"case2-seeds", "typical_window_abs_ydot",
      "case 2 over 20 seeds: worst seed's typical four-step phase path, sampled at the switches [m/s]",
      "within 0.1 (Fig. 7b)", 0.0, 0.1},
+    // The asserted case-2 row is one seed's draw; where the seeds center.
+    {"case2-seeds", "median_seed_typical_window_abs_ydot",
+     "case 2 over 20 seeds: the median seed's typical four-step phase path, sampled at the switches [m/s]",
+     "within 0.1 (Fig. 7b)", 0.0, 0.1},
     // The paper's planner and errors alone, without the robot: the strict
     // maximum over a run is not 0.1 even on the model it plans with.
     {"lip-case2-run", "median_seed_max_abs_ydot",

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "backends/closed_loop_setup.hpp"
 #include "backends/phase_path_window.hpp"
@@ -17,6 +18,7 @@
 #include "backends/sim_seed_outcome.hpp"
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
+#include "common/median.hpp"
 #include "common/no_data.hpp"
 #include "control/biped.hpp"
 #include "control/fall_detector.hpp"
@@ -330,6 +332,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
   double high_landing = 0.0;
   double qp_failures = 0, qp_solved = 0;
+  std::vector<double> seed_typical_window_ydot;  // per seed, for the median seed
   const auto worst = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::max(acc, v); };
   const auto best = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::min(acc, v); };
   for (int k = 0; k < e.seeds; ++k) {
@@ -367,6 +370,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(high_landing, n.high_landing);
     worst(max_ydot, n.max_ydot);
     worst(typical_window_ydot, n.typical_window_ydot);
+    seed_typical_window_ydot.push_back(n.typical_window_ydot);
     worst(max_ydot_ticks, n.max_ydot_ticks);
     worst(typical_window_ydot_ticks, n.typical_window_ydot_ticks);
     worst(max_y, n.max_y);
@@ -394,6 +398,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // Fig. 7(b)'s four-step phase path, typical rather than chosen
   // (phase_path_window.hpp): worst seed.
   m.set("typical_window_abs_ydot", typical_window_ydot);
+  // The same of the median seed (as the lip backend's): where a run of the
+  // experiment typically lands, when one seed's is a draw. Seeds with no
+  // window (a fall before one) do not count; no data if none has one.
+  m.set("median_seed_typical_window_abs_ydot", median(seed_typical_window_ydot));
   // Both from the true base at every tick after sim.skip_steps rather than at
   // the switches: the continuous phase path (Fig. 7(b) draws it), whose
   // velocity between the switches the samples miss; worst seed.

@@ -436,6 +436,28 @@ TEST_F(PabCommand, AnalyzeLipReadsTheRunsDynamicsTrace) {
   EXPECT_EQ(pab("analyze lip nowhere").code, 2);
 }
 
+// Over several seeds, median_seed_typical_window_abs_ydot is the median of
+// the seeds' own typical four steps and typical_window_abs_ydot the worst,
+// each seed run again alone (seed k of a run from seed s is seed s + k).
+TEST_F(PabCommand, MedianSeedTypicalWindowIsTheMedianOfTheSeedsRunAlone) {
+  const std::string common = " --set steps=20 --set log.trace_every=0 --quiet --no-figures --out ";
+  const std::string three = std::string("run case2 --set seeds=3") + common + "three";
+  ASSERT_LE(pab(three).code, 1);
+  std::vector<double> alone;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const std::string out = "seed" + std::to_string(seed);
+    const std::string alone_run = std::string("run case2 --seed ") + std::to_string(seed) + common + out;
+    ASSERT_LE(pab(alone_run).code, 1);
+    alone.push_back(
+        nlohmann::json::parse(readFile(dir_ / out / "summary.json"))["metrics"]["typical_window_abs_ydot"].get<double>());
+  }
+  std::sort(alone.begin(), alone.end());
+  const auto metrics = nlohmann::json::parse(readFile(dir_ / "three" / "summary.json"))["metrics"];
+  EXPECT_DOUBLE_EQ(metrics["median_seed_typical_window_abs_ydot"].get<double>(), alone[1]);
+  EXPECT_DOUBLE_EQ(metrics["typical_window_abs_ydot"].get<double>(), alone[2]);
+  EXPECT_LT(alone[0], alone[2]);  // the seeds differ, so median and worst are different seeds' values
+}
+
 // The ALIP-state ablations (robots/mercury-alip) hold their expect blocks:
 // the oracle's lateral velocity bound well under mercury-oracle's measured 0.20.
 TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {
