@@ -140,7 +140,7 @@ sim:  # the simulated robot and world (backend sim; defaults: Mercury, lib/sim/s
     restitution: 0  # bounce (facts: 0)
     stiffness: 2e+05  # [N/m] contact spring per point (chosen; ODE ERP/CFM from it)
     damping: 2000  # [N s/m] contact damper per point (chosen, slightly overdamped)
-    sole: patch  # a box on a face: corners, one contact per corner (12 LCP rows); patch, one with rolling and spin friction (6 rows, the same wrench set; pivots about the centre at its moment bound)
+    sole: patch  # a box lying on a face: corners, one contact per corner (12 LCP rows); patch, one with rolling and spin friction (6 rows; the centre of pressure on the face, the corners' torsion; pivots about its centre at the moment bound)
     max_points_per_geom: 4  # contact points per collision pair (box-plane: 4)
     switch_close_force: 20  # [N] foot contact switch closes above this normal force
     switch_open_force: 10  # [N] and opens below this one (hysteresis)
