@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <utility>
 
 #include "backend.hpp"
 #include "backends/lip_backend.hpp"
@@ -217,11 +216,9 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
         throw;
       const std::string hint = " (" + key + " is a robot-file key, `pab schema robot`: it goes in a robot file that "
                                "`extends` the robot, run with --set robot=FILE, or in `pab sweep --vary-robot`)";
-      bool first = true;
-      throw e.mapped([&](InputError::Entry x) {
-        if (std::exchange(first, false)) x.reason += hint;
-        return x;
-      });
+      std::vector<InputError::Entry> entries = e.entries();
+      entries.front().reason += hint;
+      throw InputError(std::move(entries));
     }
   }
   out.config.robot = robot_in_force;

@@ -80,19 +80,16 @@ ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std
   } catch (const InputError& e) {
     // One --set layer's errors all come from it (one reader per layer).
     const std::string& file = e.where().file;
-    const auto relocatedTo = [&](const SourceLocation& to, const std::string& prefix) {
-      return e.mapped([&](const InputError::Entry& x) { return InputError::Entry{to, prefix + x.reason}; });
-    };
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (file != "--set " + overrides[i]) continue;
       if (i < options.overrides.size()) {
         const auto origin = options.override_origins.find(overrides[i]);
-        if (origin != options.override_origins.end()) throw relocatedTo(origin->second, "set " + overrides[i] + ": ");
+        if (origin != options.override_origins.end()) throw e.relocatedTo(origin->second, "set " + overrides[i] + ": ");
         break;
       }
       const SweepAxis* axis = axis_of_override[i - options.overrides.size()];
-      if (!axis->origin.file.empty()) throw relocatedTo(axis->origin, "vary " + overrides[i] + ": ");
-      throw relocatedTo({"--vary " + overrides[i], 0, 0}, "");
+      if (!axis->origin.file.empty()) throw e.relocatedTo(axis->origin, "vary " + overrides[i] + ": ");
+      throw e.relocatedTo({"--vary " + overrides[i], 0, 0}, "");
     }
     throw;
   }
@@ -298,7 +295,7 @@ SweepPlan planSweep(const SweepOptions& options) {
           const bool in_file = !first_robot_axis->origin.file.empty();
           const SourceLocation to = in_file ? first_robot_axis->origin : SourceLocation{"--vary-robot " + axes, 0, 0};
           const std::string prefix = in_file ? "vary_robot " + axes + ": " : "";
-          throw e.mapped([&](const InputError::Entry& x) { return InputError::Entry{to, prefix + x.reason}; });
+          throw e.relocatedTo(to, prefix);
         }
       }
       values.push_back(valuesBesidesTheRobot(resolved.config));

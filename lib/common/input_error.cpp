@@ -35,4 +35,11 @@ InputError::InputError(SourceLocation where, const std::string& what)
 InputError::InputError(std::vector<Entry> entries)
     : std::runtime_error(formatAll(atLeastOne(entries))), entries_(atLeastOne(std::move(entries))) {}
 
+InputError InputError::relocatedTo(const SourceLocation& to, const std::string& prefix) const {
+  std::vector<Entry> moved;
+  moved.reserve(entries_.size());
+  for (const Entry& e : entries_) moved.push_back({to, prefix + e.reason});
+  return InputError(std::move(moved));
+}
+
 }  // namespace pab

@@ -32,15 +32,9 @@ class InputError : public std::runtime_error {
   const std::string& reason() const { return entries_.front().reason; }
   const std::vector<Entry>& entries() const { return entries_; }
 
-  // The same errors, each passed through `f` (Entry -> Entry): relocating
-  // them to where the user gave the value.
-  template <class F>
-  InputError mapped(F&& f) const {
-    std::vector<Entry> out;
-    out.reserve(entries_.size());
-    for (const Entry& e : entries_) out.push_back(f(e));
-    return InputError(std::move(out));
-  }
+  // The same errors, each moved to `to` (where the user gave the value that
+  // caused it), its reason after `prefix`.
+  InputError relocatedTo(const SourceLocation& to, const std::string& prefix) const;
 
  private:
   std::vector<Entry> entries_;

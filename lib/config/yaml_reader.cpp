@@ -105,26 +105,22 @@ void YamlReader::rejectUnknownKeys() {
     const YAML::Node key = it->first;
     const std::string where = level_.prefix.empty() ? "" : " in '" + level_.prefix + "'";
     if (!key.IsScalar()) {
-      collectAt(key, level_.prefix, "keys must be plain names" + where);
+      collectAt(key, "keys must be plain names" + where);
       continue;
     }
     const std::string name = key.Scalar();
     if (!seen.insert(name).second) {
-      collectAt(key, level_.prefix, "duplicate key '" + name + "'" + where);
+      collectAt(key, "duplicate key '" + name + "'" + where);
       continue;
     }
     bool known = false;
     for (const auto& n : level_.names) known = known || n == name;
-    if (!known) collectAt(key, level_.prefix, "unknown key '" + name + "'" + where + suggestionSuffix(name, level_.names));
+    if (!known) collectAt(key, "unknown key '" + name + "'" + where + suggestionSuffix(name, level_.names));
   }
 }
 
-void YamlReader::collectAt(const YAML::Node& node, const std::string& path, const std::string& why) {
-  try {
-    throwAt(ReadContext{file_, path}, node, why);
-  } catch (const InputError& e) {
-    record(e);
-  }
+void YamlReader::collectAt(const YAML::Node& node, const std::string& why) {
+  errors_.push_back({locate(file_, node), why});
 }
 
 void YamlReader::record(const InputError& e) { errors_.insert(errors_.end(), e.entries().begin(), e.entries().end()); }

@@ -86,7 +86,7 @@ class YamlReader {
     if (mapping.IsNull()) return;
     const std::string& path = prefix.empty() ? std::string("the document") : prefix;
     if (!mapping.IsMap()) {
-      collectAt(mapping, path, path + ": expected a mapping of keys, got " + nodeKind(mapping));
+      collectAt(mapping, path + ": expected a mapping of keys, got " + nodeKind(mapping));
       return;
     }
     Level saved = level_;
@@ -100,7 +100,7 @@ class YamlReader {
   template <class E>
   void readList(const YAML::Node& sequence, std::vector<E>& list, const std::string& path) {
     if (!sequence.IsSequence()) {
-      collectAt(sequence, path, path + ": expected a sequence of mappings, got " + nodeKind(sequence));
+      collectAt(sequence, path + ": expected a sequence of mappings, got " + nodeKind(sequence));
       return;
     }
     const std::size_t errors_before = errors_.size();
@@ -133,9 +133,9 @@ class YamlReader {
   };
 
   void rejectUnknownKeys();
-  // Records an error (each of its entries) and goes on.
+  // Records an error (each of its entries), or one at `node`, and goes on.
   void record(const InputError& e);
-  void collectAt(const YAML::Node& node, const std::string& path, const std::string& why);
+  void collectAt(const YAML::Node& node, const std::string& why);
   // At the end of the outermost read: every recorded error in one InputError.
   void throwCollected();
 
