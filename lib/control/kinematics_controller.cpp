@@ -63,17 +63,17 @@ Eigen::Ref<const Eigen::MatrixXd> KinematicsController::contactJacobian() const 
   return contact_jacobian_[static_cast<std::size_t>(active_set_)];
 }
 
-void KinematicsController::fillTaskError(const Eigen::Ref<const Eigen::VectorXd>& target,
+void KinematicsController::fillTaskError(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& target,
                                          Eigen::Ref<Eigen::VectorXd> error) const {
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const Row& r = rows_[i];
     if (r.axis == PostureAxis::Height) {
-      error[static_cast<Eigen::Index>(i)] = target[static_cast<Eigen::Index>(i)] - model::framePosition(data_, r.frame).z();
+      error[static_cast<Eigen::Index>(i)] = target[static_cast<Eigen::Index>(i)] - model::framePosition(kinematics, r.frame).z();
       continue;
     }
     const double roll_d = r.roll_row >= 0 ? target[r.roll_row] : 0.0;
     const double pitch_d = r.pitch_row >= 0 ? target[r.pitch_row] : 0.0;
-    const Eigen::Vector3d w = orientationError(model::frameRotation(data_, r.frame), roll_d, pitch_d);
+    const Eigen::Vector3d w = orientationError(model::frameRotation(kinematics, r.frame), roll_d, pitch_d);
     error[static_cast<Eigen::Index>(i)] = r.axis == PostureAxis::Roll ? w.x() : w.y();
   }
 }
@@ -82,12 +82,34 @@ void KinematicsController::taskErrorAt(const Eigen::Ref<const Eigen::VectorXd>& 
                                        const Eigen::Ref<const Eigen::VectorXd>& target,
                                        Eigen::Ref<Eigen::VectorXd> error) {
   model::forwardKinematics(model_, data_, q);
-  fillTaskError(target, error);
+  fillTaskError(data_, target, error);
 }
 
 void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
                                        const Eigen::Ref<const Eigen::VectorXd>& target) {
   model::forwardKinematics(model_, data_, q);
+  solveStanceAt(data_, q, in_contact, target);
+}
+
+void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
+  solveStance(q, in_contact, target);
+  solveStanceRate(target_rate);
+}
+
+void KinematicsController::solveStanceFromKinematics(const model::Data& kinematics,
+                                                     const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                     const std::array<bool, 2>& in_contact,
+                                                     const Eigen::Ref<const Eigen::VectorXd>& target,
+                                                     const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
+  solveStanceAt(kinematics, q, in_contact, target);
+  solveStanceRate(target_rate);
+}
+
+void KinematicsController::solveStanceAt(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const std::array<bool, 2>& in_contact,
+                                         const Eigen::Ref<const Eigen::VectorXd>& target) {
 
   // N_c from the active feet.
   const bool right = in_contact[0], left = in_contact[1];
@@ -101,7 +123,7 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
     for (Side s : kSides) {
       if (!in_contact[static_cast<std::size_t>(index(s))]) continue;
       const ResolvedLeg& leg = biped_.leg(s);
-      footContactJacobian(model_, data_, leg, Jc.middleRows(row, leg.contactRows()));
+      footContactJacobian(model_, kinematics, leg, Jc.middleRows(row, leg.contactRows()));
       row += leg.contactRows();
     }
     PseudoInverse& pinv = *contact_pinv_[static_cast<std::size_t>(active_set_)];
@@ -114,12 +136,12 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
   int jacobian_frame = -1;
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const Row& r = rows_[i];
-    if (r.frame != jacobian_frame) model::frameJacobian(model_, data_, r.frame, frame_jacobian_);
+    if (r.frame != jacobian_frame) model::frameJacobian(model_, kinematics, r.frame, frame_jacobian_);
     jacobian_frame = r.frame;
     const int source = r.axis == PostureAxis::Height ? 2 : r.axis == PostureAxis::Roll ? 3 : 4;
     task_jacobian_.row(static_cast<Eigen::Index>(i)) = frame_jacobian_.row(source);
   }
-  fillTaskError(target, task_error_);
+  fillTaskError(kinematics, target, task_error_);
 
   // Eq. 1.
   projected_task_.noalias() = task_jacobian_.lazyProduct(null_space_);  // small: no GEMM packing
@@ -132,10 +154,7 @@ void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& 
   qddot_des_.setZero();
 }
 
-void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
-                                       const Eigen::Ref<const Eigen::VectorXd>& target,
-                                       const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
-  solveStance(q, in_contact, target);
+void KinematicsController::solveStanceRate(const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
   stance_velocity_.noalias() = task_pinv_.result() * target_rate;
   qdot_des_ = stance_velocity_.tail(model_.nj);
 }

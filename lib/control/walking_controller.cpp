@@ -285,8 +285,12 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     target_set_ = true;
   }
 
+  // One kinematics pass at the estimate, velocities included, serves the
+  // stance IK, the feet and the WBDC.
+  model::forwardKinematics(model_, data_, state.q, state.v);
+  kinematics_fresh_ = true;
   const std::array<bool, 2> in_contact{out.feet[0].active, out.feet[1].active};
-  kinematics_.solveStance(state.q, in_contact, target_, target_rate_);
+  kinematics_.solveStanceFromKinematics(data_, state.q, in_contact, target_, target_rate_);
 
   if (out.phase == WalkPhase::Swing) {
     const Side sw = out.swing;
@@ -343,7 +347,7 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   }
   const WbdcResult result =
       wbdc_.step({state.q, state.v, q_des_full_, v_des_full_, a_des_full_,
-                  std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_});
+                  std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_, &data_});
   switch (result.status) {
     case WbdcStatus::kOk: ++qp_counts_.solved; break;
     case WbdcStatus::kBadInput: ++qp_counts_.bad_input; break;

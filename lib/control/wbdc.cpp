@@ -114,23 +114,23 @@ WbdcStatus Wbdc::check(const WbdcInput& input) const {
   return WbdcStatus::kOk;
 }
 
-void Wbdc::build_contacts(const WbdcInput& input) {
+void Wbdc::build_contacts(const WbdcInput& input, const model::Data& kinematics) {
   nf_ = 0;
   ni_ = 0;
   for (const WbdcContact& c : input.contacts) {
     const int rows = contact_variables(c.type);
     auto J = Jc_.middleRows(nf_, rows);
     if (c.type == ContactType::kPoint) {
-      model::pointJacobian(model_, data_, c.frame, Eigen::Vector3d::Zero(), J);
-      Jcdot_v_.segment<3>(nf_) = model::pointJdotV(model_, data_, c.frame, Eigen::Vector3d::Zero());
+      model::pointJacobian(model_, kinematics, c.frame, Eigen::Vector3d::Zero(), J);
+      Jcdot_v_.segment<3>(nf_) = model::pointJdotV(model_, kinematics, c.frame, Eigen::Vector3d::Zero());
     } else {
-      model::frameJacobian(model_, data_, c.frame, J);
-      Jcdot_v_.segment<6>(nf_) = model::frameJdotV(model_, data_, c.frame);
+      model::frameJacobian(model_, kinematics, c.frame, J);
+      Jcdot_v_.segment<6>(nf_) = model::frameJdotV(model_, kinematics, c.frame);
     }
     const int cone_rows = contact_rows(c.type);
     // Point feet touch flat ground: the cone's normal is the world z axis, not
     // the (leg-fixed) foot frame's. A sole's frame is the contact frame.
-    const Eigen::Matrix3d& R = c.type == ContactType::kPoint ? kWorldAxes : model::frameRotation(data_, c.frame);
+    const Eigen::Matrix3d& R = c.type == ContactType::kPoint ? kWorldAxes : model::frameRotation(kinematics, c.frame);
     contact_cone(c.type, R, params_, c.max_normal_force,
                  U_.topLeftCorner(cone_rows, rows), u_.head(cone_rows));
     CI_.block(ni_, nf_, cone_rows, rows) = U_.topLeftCorner(cone_rows, rows);
@@ -155,16 +155,17 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
 
   // One kinematics pass with velocities (the contact Jacobians and Jdot v
   // need them), shared by A (rotor inertia included) and b + g.
-  model::forwardKinematics(model_, data_, input.q, input.v);
-  A_ = model::crbaFromKinematics(model_, data_);
-  h_ = model::nonlinearEffectsFromKinematics(model_, data_, input.v);
+  model::Data& data = input.kinematics ? *input.kinematics : data_;
+  if (!input.kinematics) model::forwardKinematics(model_, data_, input.q, input.v);
+  A_ = model::crbaFromKinematics(model_, data);
+  h_ = model::nonlinearEffectsFromKinematics(model_, data, input.v);
 
   // Zero the contact block of the QP before refilling it (sizes change with
   // the contact set).
   const int n_max = static_cast<int>(G_.rows());
   G_.topLeftCorner(n_max - nv, n_max - nv).setZero();
   CI_.setZero();
-  build_contacts(input);
+  build_contacts(input, data);
   const int nf = nf_, n = nf + nv;
 
   // Dynamically consistent inverse Jc_bar = A^-1 Jc' (Jc A^-1 Jc')^-1 and

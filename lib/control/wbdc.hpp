@@ -36,6 +36,11 @@ struct WbdcInput {
   // Per-call joint gains (nj), 1/s^2 and 1/s; null: WbdcParams::kp / kd.
   const Eigen::VectorXd* kp = nullptr;
   const Eigen::VectorXd* kd = nullptr;
+  // A kinematics pass the caller shares: forwardKinematics(q, v) of this
+  // model already run on it. The WBDC also writes its mass-matrix and bias
+  // workspace there (the kinematics stay valid). Null: the WBDC runs the pass
+  // in its own Data. Either way the results are the same to the bit.
+  model::Data* kinematics = nullptr;
 };
 
 enum class WbdcStatus {
@@ -99,7 +104,7 @@ class Wbdc {
  private:
   WbdcStatus check(const WbdcInput& input) const;
   // Stacks Jc, Jcdot v and the cone rows of the active contacts.
-  void build_contacts(const WbdcInput& input);
+  void build_contacts(const WbdcInput& input, const model::Data& kinematics);
 
   const model::Model& model_;
   model::Data data_;

@@ -178,6 +178,31 @@ TEST(KinematicsController, TargetRatesGiveStanceVelocitiesThatKeepTheFeetStill) 
   EXPECT_TRUE(kc.qdotDesired().isZero(0.0));
 }
 
+TEST(KinematicsController, SharedKinematicsGiveTheSameBitsAndAreWhatIsRead) {
+  // The walking controller hands the stance IK the kinematics pass (with
+  // velocities) the WBDC reads too: the result is solveStance's to the bit.
+  const model::Model& m = mercury();
+  KinematicsController own(m, mercuryBiped()), shared(m, mercuryBiped());
+  const Problem p = problem(own, 1e-2);
+  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(m.nv, -0.4, 0.7);
+  const Eigen::Vector3d rate(0.3, 0.0, -0.1);
+  model::Data data(m);
+  model::forwardKinematics(m, data, p.q, v);
+  for (const Case& c : kCases) {
+    own.solveStance(p.q, c.contact, p.target, rate);
+    shared.solveStanceFromKinematics(data, p.q, c.contact, p.target, rate);
+    EXPECT_EQ(shared.deltaQ(), own.deltaQ()) << c.name;
+    EXPECT_EQ(shared.qDesired(), own.qDesired()) << c.name;
+    EXPECT_EQ(shared.qdotDesired(), own.qdotDesired()) << c.name;
+    EXPECT_EQ(shared.contactNullSpace(), own.contactNullSpace()) << c.name;
+  }
+  // The given pass is what is read: kinematics of another configuration move the step.
+  model::forwardKinematics(m, data, perturbedStance(0.05, -0.03), v);
+  shared.solveStanceFromKinematics(data, p.q, {true, true}, p.target, rate);
+  own.solveStance(p.q, {true, true}, p.target, rate);
+  EXPECT_GT((shared.deltaQ() - own.deltaQ()).norm(), 1e-3);
+}
+
 TEST(KinematicsController, TaskRowsAreData) {
   // Height and pitch only (e.g. a planar robot): two rows, J_b rows follow.
   const model::Model& m = mercury();
@@ -231,13 +256,19 @@ TEST(KinematicsController, PerTickFunctionsDoNotAllocate) {
   kc.solveStance(p.q, {false, false}, p.target, p.target);
   counts[3] = counter.count();
   counter.reset();
+  model::Data data(m);
+  model::forwardKinematics(m, data, p.q);
+  counter.reset();
+  kc.solveStanceFromKinematics(data, p.q, kCases[0].contact, p.target, p.target);
+  counts[3] += counter.count();
+  counter.reset();
   kc.setSwingLeg(Side::Left, leg, leg, leg);
   counts[4] = counter.count();
   counter.reset();
   kc.taskErrorAt(p.q, p.target, e);
   counts[5] = counter.count();
   const char* what[6] = {"solveStance double", "solveStance right", "solveStance left",
-                         "solveStance none, with rates", "setSwingLeg", "taskErrorAt"};
+                         "solveStance none, with rates; from shared kinematics", "setSwingLeg", "taskErrorAt"};
   for (int k = 0; k < 6; ++k) EXPECT_EQ(counts[k], 0) << what[k];
 }
 

@@ -431,6 +431,33 @@ TEST_F(WbdcTest, TorqueLimitsHoldTheTorquesAndLeaveLooseProblemsAlone) {
   EXPECT_EQ(counter.count(), 0);
 }
 
+TEST_F(WbdcTest, SharedKinematicsGiveTheSameBitsAndAreWhatIsRead) {
+  // The walking controller hands the WBDC the kinematics pass the stance IK
+  // read: the solution is that of the WBDC's own pass to the bit.
+  Wbdc own(model_, mercury_params(), 2), shared(model_, mercury_params(), 2);
+  model::Data data(model_);
+  for (const Scenario& s : {moving(model_, double_stance(), 6), moving(model_, right_stance(), 7)}) {
+    model::forwardKinematics(model_, data, s.q, s.v);
+    WbdcInput input = input_of(s);
+    const WbdcResult a = own.step(input);
+    input.kinematics = &data;
+    const WbdcResult b = shared.step(input);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_EQ(b.solution->tau(), a.solution->tau());
+    EXPECT_EQ(b.solution->forces(), a.solution->forces());
+    EXPECT_EQ(b.solution->qdd(), a.solution->qdd());
+  }
+  // The given pass is what is read: kinematics of another configuration move the torques.
+  const Scenario s = moving(model_, right_stance(), 7);
+  model::forwardKinematics(model_, data, standing_configuration(model_), s.v);
+  WbdcInput input = input_of(s);
+  const VectorXd tau = own.step(input).solution->tau();
+  input.kinematics = &data;
+  const WbdcResult moved = shared.step(input);
+  ASSERT_TRUE(moved.ok());
+  EXPECT_GT((moved.solution->tau() - tau).norm(), 1e-3);
+}
+
 TEST_F(WbdcTest, StepDoesNotAllocate) {
   Wbdc wbdc(model_, mercury_params(), 2);
   const std::vector<Scenario> scenarios = {moving(model_, double_stance(), 3),
