@@ -13,4 +13,7 @@ expect:
   min_lateral_estimation_error: ~
   ball_inside_feasible: ~
   min_median_landing_error_within_reach: ~   # measured and shown by pab reproduce
-  max_median_landing_error_within_reach: ~
+  # [m] case 1's band (0.01-0.05; facts: 0.045 m without Eq. 31) on the median
+  # seed, which one draw does not move (case1.yaml)
+  min_median_seed_landing_error_within_reach: 0.01
+  max_median_seed_landing_error_within_reach: 0.05

@@ -65,6 +65,12 @@ std::vector<Verdict> evaluate(const Expectations& e, const Metrics& m) {
   if (e.max_median_landing_error_within_reach)
     check(out, m, "max_median_landing_error_within_reach", "median_landing_error_within_reach", Relation::at_most,
           *e.max_median_landing_error_within_reach);
+  if (e.min_median_seed_landing_error_within_reach)
+    check(out, m, "min_median_seed_landing_error_within_reach", "median_seed_landing_error_within_reach",
+          Relation::at_least, *e.min_median_seed_landing_error_within_reach);
+  if (e.max_median_seed_landing_error_within_reach)
+    check(out, m, "max_median_seed_landing_error_within_reach", "median_seed_landing_error_within_reach",
+          Relation::at_most, *e.max_median_seed_landing_error_within_reach);
   return out;
 }
 

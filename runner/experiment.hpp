@@ -99,6 +99,8 @@ struct Expectations {
   std::optional<double> max_median_landing_error;
   std::optional<double> min_median_landing_error_within_reach;
   std::optional<double> max_median_landing_error_within_reach;
+  std::optional<double> min_median_seed_landing_error_within_reach;
+  std::optional<double> max_median_seed_landing_error_within_reach;
   std::optional<double> min_touchdown_height_range;
 
   template <class V>
@@ -120,6 +122,8 @@ struct Expectations {
     v.field("max_median_landing_error", max_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at most (largest over seeds)", .min = 0.0, .max = 100.0});
     v.field("min_median_landing_error_within_reach", min_median_landing_error_within_reach, {.unit = "m", .doc = "sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
     v.field("max_median_landing_error_within_reach", max_median_landing_error_within_reach, {.unit = "m", .doc = "sim: the same median, at most (largest over seeds)", .min = 0.0, .max = 100.0});
+    v.field("min_median_seed_landing_error_within_reach", min_median_seed_landing_error_within_reach, {.unit = "m", .doc = "sim: the median seed's median landing error of the steps before the first target beyond reach, at least", .min = 0.0, .max = 100.0});
+    v.field("max_median_seed_landing_error_within_reach", max_median_seed_landing_error_within_reach, {.unit = "m", .doc = "sim: the median seed's same median, at most", .min = 0.0, .max = 100.0});
     v.field("min_touchdown_height_range", min_touchdown_height_range, {.unit = "m", .doc = "sim: spread of the true foot heights at the touch-downs, at least (largest over seeds): the feet met the terrain", .min = 0.0, .max = 100.0});
   }
 };

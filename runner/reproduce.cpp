@@ -73,9 +73,11 @@ const std::map<std::string, ClaimText>& claimTexts() {
        {"case 1 median landing error of the steps within reach (before the first step planned beyond it), at "
         "least [m]",
         "0.045 without Eq. 31"}},
-      {"case1:expect.max_median_landing_error_within_reach",
-       {"case 1 median landing error of the steps within reach (before the first step planned beyond it), at "
-        "most [m]",
+      {"case1-seeds:expect.min_median_seed_landing_error_within_reach",
+       {"case 1 over 20 seeds: the median seed's median landing error of the steps within reach, at least [m]",
+        "0.045 without Eq. 31"}},
+      {"case1-seeds:expect.max_median_seed_landing_error_within_reach",
+       {"case 1 over 20 seeds: the median seed's median landing error of the steps within reach, at most [m]",
         "0.045 without Eq. 31"}},
       {"case1:expect.ball_inside_feasible", {"analysis fed with case 1's errors: ball inside the feasible set", "no"}},
       {"case2:expect.min_steps", {"case 2 steps without a fall (MoCap fusion, Eq. 31)", "50-step run"}},
@@ -135,6 +137,11 @@ constexpr Deviation kDeviations[] = {
     {"lip-case2-run", "median_seed_max_abs_ydot",
      "LIP with case 2's errors, 100-step runs: median over 1000 seeds of the max lateral velocity after step 10 [m/s]",
      "within 0.1", 0.0, 0.1},
+    // The asserted upper end is the median seed's (case1-seeds); one seed's
+    // value is the median of its few steps before the fall, a draw.
+    {"case1", "median_landing_error_within_reach",
+     "case 1 median landing error of the steps within reach (before the first step planned beyond it) [m]",
+     "0.01 to 0.05", 0.01, 0.05},
     {"case1-seeds", "median_landing_error_within_reach",
      "case 1 over 20 seeds: worst seed's median landing error of the steps within reach [m]", "0.01 to 0.05", 0.01, 0.05},
     {"case1", "median_landing_error", "case 1 median landing error over every step after sim.skip_steps (1), to the fall [m]",

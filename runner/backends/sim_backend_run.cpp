@@ -333,6 +333,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double high_landing = 0.0;
   double qp_failures = 0, qp_solved = 0;
   std::vector<double> seed_typical_window_ydot;  // per seed, for the median seed
+  std::vector<double> seed_median_within_reach;   // per seed, for the median seed
   const auto worst = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::max(acc, v); };
   const auto best = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::min(acc, v); };
   for (int k = 0; k < e.seeds; ++k) {
@@ -371,6 +372,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(max_ydot, n.max_ydot);
     worst(typical_window_ydot, n.typical_window_ydot);
     seed_typical_window_ydot.push_back(n.typical_window_ydot);
+    seed_median_within_reach.push_back(n.median_landing_within_reach);
     worst(max_ydot_ticks, n.max_ydot_ticks);
     worst(typical_window_ydot_ticks, n.typical_window_ydot_ticks);
     worst(max_y, n.max_y);
@@ -431,6 +433,9 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // figure describes the steps before the fall, not the fall itself.
   m.set("median_landing_error_within_reach", worst_median_within_reach);
   m.set("min_median_landing_error_within_reach", min_median_within_reach);
+  // The same of the median seed: a run's value is the median of the two to
+  // four steps before its fall, one draw of a spread (case1-seeds).
+  m.set("median_seed_landing_error_within_reach", median(seed_median_within_reach));
   // The paper's analysis fed with what this run measured (Sec. VI: "with a
   // state observation error of 2 mm and nominal foot landing locations of
   // 0.015 m, our uncertainty analysis predicts a stable walking behavior"):

@@ -104,6 +104,8 @@ void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocat
                         : e.expect.max_median_landing_error ? "expect.max_median_landing_error"
                         : e.expect.min_median_landing_error_within_reach ? "expect.min_median_landing_error_within_reach"
                         : e.expect.max_median_landing_error_within_reach ? "expect.max_median_landing_error_within_reach"
+                        : e.expect.min_median_seed_landing_error_within_reach ? "expect.min_median_seed_landing_error_within_reach"
+                        : e.expect.max_median_seed_landing_error_within_reach ? "expect.max_median_seed_landing_error_within_reach"
                         : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
                                                             : nullptr;
   if (!checked) return;

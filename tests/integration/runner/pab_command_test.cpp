@@ -458,6 +458,26 @@ TEST_F(PabCommand, MedianSeedTypicalWindowIsTheMedianOfTheSeedsRunAlone) {
   EXPECT_LT(alone[0], alone[2]);  // the seeds differ, so median and worst are different seeds' values
 }
 
+// The same for case 1's landing error within reach: the median seed's and
+// the worst seed's are those of the seeds run alone.
+TEST_F(PabCommand, MedianSeedLandingErrorWithinReachIsTheMedianOfTheSeedsRunAlone) {
+  const std::string common = " --set log.trace_every=0 --quiet --no-figures --out ";
+  ASSERT_LE(pab(std::string("run case1 --set seeds=3") + common + "three").code, 1);
+  std::vector<double> alone;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const std::string out = "seed" + std::to_string(seed);
+    ASSERT_LE(pab(std::string("run case1 --seed ") + std::to_string(seed) + common + out).code, 1);
+    alone.push_back(nlohmann::json::parse(readFile(dir_ / out / "summary.json"))["metrics"]
+                        ["median_landing_error_within_reach"]
+                            .get<double>());
+  }
+  std::sort(alone.begin(), alone.end());
+  const auto metrics = nlohmann::json::parse(readFile(dir_ / "three" / "summary.json"))["metrics"];
+  EXPECT_DOUBLE_EQ(metrics["median_seed_landing_error_within_reach"].get<double>(), alone[1]);
+  EXPECT_DOUBLE_EQ(metrics["median_landing_error_within_reach"].get<double>(), alone[2]);
+  EXPECT_LT(alone[0], alone[2]);
+}
+
 // The ALIP-state ablations (robots/mercury-alip) hold their expect blocks:
 // the oracle's lateral velocity bound well under mercury-oracle's measured 0.20.
 TEST_F(PabCommand, AlipAblationsMeetTheirExpectations) {

@@ -94,9 +94,12 @@ TEST(Expectations, ClosedLoopClaimsReadTheirMetrics) {
   e.max_median_landing_error = 0.015;
   e.min_median_landing_error_within_reach = 0.01;
   e.max_median_landing_error_within_reach = 0.05;  // 0.053 (worst seed) fails
+  m.set("median_seed_landing_error_within_reach", 0.04);
+  e.min_median_seed_landing_error_within_reach = 0.041;  // 0.04 (median seed) fails
+  e.max_median_seed_landing_error_within_reach = 0.05;
   const auto v = evaluate(e, m);
-  ASSERT_EQ(v.size(), 9u);
-  const bool expected[] = {true, true, false, true, false, true, true, true, false};
+  ASSERT_EQ(v.size(), 11u);
+  const bool expected[] = {true, true, false, true, false, true, true, true, false, false, true};
   for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i].passed, expected[i]) << v[i].key;
   EXPECT_EQ(v[4].value, 0.05);
 

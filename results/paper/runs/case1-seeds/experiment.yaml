@@ -82,4 +82,6 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   max_median_landing_error: ~  # [m] sim: median landing error, at most (largest over seeds)
   min_median_landing_error_within_reach: ~  # [m] sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)
   max_median_landing_error_within_reach: ~  # [m] sim: the same median, at most (largest over seeds)
+  min_median_seed_landing_error_within_reach: 0.01  # [m] sim: the median seed's median landing error of the steps before the first target beyond reach, at least
+  max_median_seed_landing_error_within_reach: 0.05  # [m] sim: the median seed's same median, at most
   min_touchdown_height_range: ~  # [m] sim: spread of the true foot heights at the touch-downs, at least (largest over seeds): the feet met the terrain
