@@ -30,6 +30,20 @@ int equalityRows(const WbdcParams& params) { return kBaseDofs + static_cast<int>
 int torqueLimitRows(const WbdcParams& params, int nj) {
   return params.torque_limits ? 2 * (nj - static_cast<int>(params.passive_joints.size())) : 0;
 }
+// The condensed path needs B = S_f A N_c of full row rank. Row j of B is row
+// j of S_f A projected by N_c; the Cholesky pivot of B B' at j is the squared
+// distance of that row from the span of the rows before it. A pivot below
+// kRankTol times max((B B')_jj, |row j of S_f A|^2) means row j of B is
+// (nearly) dependent, or N_c has (nearly) annihilated it: rounding in B is
+// ~1e-16 of that scale, so (B B')^-1 would amplify it by up to eps/kRankTol
+// ~ 1e-10 relative, beyond what "the same solution to rounding" allows, and
+// the full QP (whose equalities stay well posed through -S_f Jc') is solved
+// instead. Mercury's point-foot contact sets have ratios of 0.09 or more,
+// Valkyrie's two soles 0.2 (wbdc_condensed_test), far above it. Structural
+// cases fall back: Mercury with a 6-D sole (N_c kills rank), and a passive
+// ankle next to a sole contact (only the foot is beyond it, so its column of
+// A lies in the span of Jc' and its row of B is zero: pivot ~1e-33).
+constexpr double kRankTol = 1e-6;
 }
 
 Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
@@ -41,7 +55,8 @@ Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
       nj_(model.nj),
       me_(equalityRows(params_)),
       solver_({6 * max_contacts + model.nv, equalityRows(params_),
-               kSurfaceContactRows * max_contacts + torqueLimitRows(params_, model.nj)}) {
+               kSurfaceContactRows * max_contacts + torqueLimitRows(params_, model.nj)}),
+      condensed_solver_({6 * max_contacts, 0, kSurfaceContactRows * max_contacts}) {
   if (params_.kp.size() != nj_ || params_.kd.size() != nj_) {
     throw std::invalid_argument("WbdcParams: kp and kd need " + std::to_string(nj_) +
                                 " entries (one per actuated joint)");
@@ -81,6 +96,11 @@ Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
   ce_.setZero(me_);
   CI_.setZero(mi, n);
   ci_.setZero(mi);
+  BBt_.setZero(me_, me_);
+  Y_.setZero(me_, max_rows);
+  y_.setZero(me_);
+  H_.setZero(max_rows, max_rows);
+  h_F_.setZero(max_rows);
   U_.setZero(kSurfaceContactRows, 6);
   u_.setZero(kSurfaceContactRows);
   solution_.nv_ = nv_;
@@ -253,19 +273,48 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
     }
   }
 
-  const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
-                                      CI_.topLeftCorner(ni_, n), ci_.head(ni_));
-  result.qp_status = qp.status;
-  result.qp_iterations = qp.iterations;
-  if (!qp.optimal()) {
-    result.status = WbdcStatus::kQpFailed;
-    return result;
-  }
-  const auto x = qp.solution->x();
   WbdcSolution& s = solution_;
+  if (!params_.torque_limits && !force_full_qp_ && condense()) {
+    // The QP in F (rho eliminated); then rho = B' L^-T (y - Y F).
+    last_path_ = WbdcQpPath::kCondensed;
+    if (nf > 0) {
+      const qp::Result qp = condensed_solver_.solve(H_.topLeftCorner(nf, nf), h_F_.head(nf),
+                                                    CE_.topLeftCorner(0, nf), ce_.head(0),
+                                                    CI_.topLeftCorner(ni_, nf), ci_.head(ni_));
+      result.qp_status = qp.status;
+      result.qp_iterations = qp.iterations;
+      if (!qp.optimal()) {
+        result.status = WbdcStatus::kQpFailed;
+        return result;
+      }
+      s.forces_.head(nf) = qp.solution->x();
+      y_.noalias() -= Y_.leftCols(nf) * s.forces_.head(nf);
+    } else {
+      result.qp_status = qp::Status::kOptimal;
+      result.qp_iterations = 0;
+    }
+    // z = L^-T (y - Y F), back substitution with L in BBt_'s lower triangle.
+    for (int i = me_ - 1; i >= 0; --i) {
+      double sum = y_[i];
+      for (int k = i + 1; k < me_; ++k) sum -= BBt_(k, i) * y_[k];
+      y_[i] = sum / BBt_(i, i);
+    }
+    s.rho_.noalias() = ANc_.transpose() * y_;
+  } else {
+    last_path_ = WbdcQpPath::kFull;
+    const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
+                                        CI_.topLeftCorner(ni_, n), ci_.head(ni_));
+    result.qp_status = qp.status;
+    result.qp_iterations = qp.iterations;
+    if (!qp.optimal()) {
+      result.status = WbdcStatus::kQpFailed;
+      return result;
+    }
+    const auto x = qp.solution->x();
+    s.forces_.head(nf) = x.head(nf);
+    s.rho_ = x.segment(nf, nv);
+  }
   s.nf_ = nf;
-  s.forces_.head(nf) = x.head(nf);
-  s.rho_ = x.segment(nf, nv);
   s.qdd_ = qdd0_;
   s.qdd_.noalias() += Nc_ * s.rho_;
   // Eq. 10: [0; tau] = A qdd + b + g - Jc' F.
@@ -275,6 +324,57 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
   s.tau_ = tmp_nv_.tail(nj_);  // 0 on the passive joints, by the equality
   result.solution = &solution_;
   return result;
+}
+
+// Condensing (torque limits off): with B = S_f A N_c, C = -S_f Jc', c = ce
+// the QP is min F'WF + r rho'rho s.t. C F + B rho = c, cone rows on F. For a
+// given F, the rho part is a least-norm problem with the unique solution
+//   rho(F) = B' (B B')^-1 (c - C F),  value r (c - C F)' (B B')^-1 (c - C F)
+// (B of full row rank). Proof of the same optimum: every feasible (F, rho)
+// costs at least F'WF + r |rho(F)|^2, with equality at rho(F), and the
+// inequalities involve F only; so minimising that over the cone gives the
+// full QP's F*, and rho(F*) its rho* (both unique: the cost is strictly convex).
+// With B B' = L L', Y = L^-1 C, y = L^-1 c the QP in F is
+//   min 1/2 F' (2W + 2r Y'Y) F - 2r (Y'y)' F   s.t. the cone rows.
+bool Wbdc::condense() {
+  const int me = me_, nf = nf_;
+  const double r = params_.relaxation_weight;
+  BBt_.noalias() = ANc_.lazyProduct(ANc_.transpose());
+  for (int j = 0; j < me; ++j) {
+    const int row = j < kBaseDofs ? j : kBaseDofs + params_.passive_joints[static_cast<std::size_t>(j - kBaseDofs)];
+    double pivot = BBt_(j, j);
+    for (int k = 0; k < j; ++k) pivot -= BBt_(j, k) * BBt_(j, k);
+    const double scale = std::max(BBt_(j, j), A_.row(row).squaredNorm());
+    if (!(pivot > kRankTol * scale)) return false;
+    const double ljj = std::sqrt(pivot);
+    BBt_(j, j) = ljj;
+    for (int i = j + 1; i < me; ++i) {
+      double sum = BBt_(i, j);
+      for (int k = 0; k < j; ++k) sum -= BBt_(i, k) * BBt_(j, k);
+      BBt_(i, j) = sum / ljj;
+    }
+  }
+  // Y = L^-1 C and y = L^-1 c by forward substitution.
+  for (int col = 0; col < nf; ++col) {
+    for (int i = 0; i < me; ++i) {
+      double sum = CE_(i, col);
+      for (int k = 0; k < i; ++k) sum -= BBt_(i, k) * Y_(k, col);
+      Y_(i, col) = sum / BBt_(i, i);
+    }
+  }
+  for (int i = 0; i < me; ++i) {
+    double sum = ce_[i];
+    for (int k = 0; k < i; ++k) sum -= BBt_(i, k) * y_[k];
+    y_[i] = sum / BBt_(i, i);
+  }
+  // H = 2W + 2r Y'Y, exactly symmetric; h = -2r Y'y.
+  for (int j = 0; j < nf; ++j) {
+    const auto Yj = Y_.col(j).head(me);
+    H_(j, j) = G_(j, j) + 2.0 * r * Yj.squaredNorm();
+    for (int i = j + 1; i < nf; ++i) H_(i, j) = H_(j, i) = 2.0 * r * Y_.col(i).head(me).dot(Yj);
+    h_F_[j] = -2.0 * r * Yj.dot(y_);
+  }
+  return true;
 }
 
 WbdcQpView Wbdc::last_qp() const {

@@ -13,6 +13,11 @@
 // A includes the rotor inertia on the actuated diagonal (it is part of the
 // model's mass matrix). Every buffer is sized in the constructor; step()
 // does not allocate.
+//
+// Without torque limits, rho appears only in the cost and the equalities, so
+// step() eliminates it exactly and solves a QP in F alone (the condensed
+// path, see wbdc.cpp); the full QP in [F; rho] is the reference path, taken
+// with torque limits, when S_f A N_c lacks full row rank, or when forced.
 
 #include <span>
 
@@ -65,6 +70,13 @@ class WbdcSolution {
   Eigen::VectorXd tau_, qdd_, forces_, rho_;
 };
 
+// Which QP the last step solved.
+enum class WbdcQpPath {
+  kNone,       // no step has reached the QP yet
+  kCondensed,  // rho eliminated: a QP in F with the cone rows only
+  kFull,       // the QP in x = [F; rho] of last_qp()
+};
+
 struct WbdcResult {
   WbdcStatus status = WbdcStatus::kBadInput;
   qp::Status qp_status = qp::Status::kSizeMismatch;
@@ -93,13 +105,21 @@ class Wbdc {
   [[nodiscard]] WbdcResult step(const WbdcInput& input);
 
   const WbdcParams& params() const { return params_; }
+  // The full QP in x = [F; rho] of the last step, whichever path solved it.
   WbdcQpView last_qp() const;
   int force_variables() const { return nf_; }
+  WbdcQpPath last_path() const { return last_path_; }
+  // The reference path for tests and benchmarks, not a tuning option: always
+  // solve the full QP (same optimum as the condensed one, to rounding).
+  void force_full_qp(bool on) { force_full_qp_ = on; }
 
  private:
   WbdcStatus check(const WbdcInput& input) const;
   // Stacks Jc, Jcdot v and the cone rows of the active contacts.
   void build_contacts(const WbdcInput& input);
+  // The QP in F alone with rho eliminated; false (nothing written) when
+  // S_f A N_c lacks full row rank, so the full QP must be solved instead.
+  bool condense();
 
   const model::Model& model_;
   model::Data data_;
@@ -127,6 +147,15 @@ class Wbdc {
   Eigen::MatrixXd G_, CE_, CI_, U_;
   Eigen::VectorXd g_, ce_, ci_, u_;
   qp::GoldfarbIdnaniSolver solver_;
+  // Condensed path: B = S_f A N_c (ANc_), C = -S_f Jc', c = ce_; B B' = L L'.
+  Eigen::MatrixXd BBt_;        // me x me, L in its lower triangle
+  Eigen::MatrixXd Y_;          // me x max rows: L^-1 C
+  Eigen::VectorXd y_;          // me: L^-1 c, then L^-T (y - Y F)
+  Eigen::MatrixXd H_;          // max rows x max rows: Hessian in F
+  Eigen::VectorXd h_F_;        // max rows: gradient in F
+  qp::GoldfarbIdnaniSolver condensed_solver_;
+  bool force_full_qp_ = false;
+  WbdcQpPath last_path_ = WbdcQpPath::kNone;
   WbdcSolution solution_;
 };
 

@@ -1,6 +1,8 @@
 // WBDC on Mercury: the QP alone on problems recorded from the real controller
 // (single support, double support, mid-transition), and the whole step
-// (dynamics, contact Jacobians, projector, QP, torque). Goals: QP median
+// (dynamics, contact Jacobians, projector, QP, torque), by the condensed QP
+// in F (the default) and by the full QP in [F; rho] (the reference path,
+// Wbdc::force_full_qp), in the same run. Goals: QP median
 // <= 10 us, step <= 25 us. No reference WBDC exists to run beside it; the
 // MuJoCo mass matrix + bias forces (about 1.4 us, dependencies.md) bound what
 // the dynamics part of a step can cost.
@@ -86,19 +88,28 @@ void wbdc_qp_recorded(benchmark::State& state) {
 }
 BENCHMARK(wbdc_qp_recorded)->DenseRange(0, 2);
 
-void wbdc_step(benchmark::State& state) {
+void run_step(benchmark::State& state, bool full_qp) {
   const int which = static_cast<int>(state.range(0));
   const MercuryWbdc m;
   pab::control::Wbdc wbdc(m.model, MercuryWbdc::params(), 2);
+  wbdc.force_full_qp(full_qp);
   const pab::control::WbdcInput input{m.q, m.v, m.q_d, m.v_d, m.a_d, m.contacts(which)};
   for (auto _ : state) {
     const pab::control::WbdcResult r = wbdc.step(input);
     if (!r.ok()) state.SkipWithError("WBDC step failed");
     benchmark::DoNotOptimize(r.solution);
   }
+  const pab::control::WbdcQpPath expected =
+      full_qp ? pab::control::WbdcQpPath::kFull : pab::control::WbdcQpPath::kCondensed;
+  if (wbdc.last_path() != expected) state.SkipWithError("unexpected QP path");
   state.SetLabel(kCaseNames[which]);
 }
+
+void wbdc_step(benchmark::State& state) { run_step(state, false); }
 BENCHMARK(wbdc_step)->DenseRange(0, 2);
+
+void wbdc_step_full_qp(benchmark::State& state) { run_step(state, true); }
+BENCHMARK(wbdc_step_full_qp)->DenseRange(0, 2);
 
 }  // namespace
 

@@ -1,0 +1,315 @@
+// The WBDC's condensed QP (rho eliminated, a QP in F alone; wbdc.cpp) against
+// the full QP in [F; rho], the reference path (Wbdc::force_full_qp): the same
+// forces, rho, qdd and tau to 1e-9 relative on the wbdc_test scenarios, on
+// random states with random normal-force bounds (many with cone rows
+// active), and on Valkyrie with passive ankles and surface contacts. When
+// S_f A N_c lacks full row rank (Mercury with 6-D sole contacts) the full QP
+// is taken and its result is the reference's; with torque limits the full
+// QP is always taken. Neither path allocates.
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "control/wbdc.hpp"
+#include "model/configuration.hpp"
+#include "model/jacobians.hpp"
+#include "model/kinematics.hpp"
+#include "model/rnea.hpp"
+#include "model/urdf_loader.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace pab::control {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// Relative agreement of the two paths: |a - b|_inf <= kTol (1 + |b|_inf).
+constexpr double kTol = 1e-9;
+
+model::Model load_mercury() {
+  model::ModelOptions options;
+  options.jointOrder = {"r_abduction", "r_hip", "r_knee", "l_abduction", "l_hip", "l_knee"};
+  const char* names[] = {"r_abduction", "r_hip", "r_knee", "l_abduction", "l_hip", "l_knee"};
+  for (int j = 0; j < 6; ++j) options.rotorInertia[names[j]] = 0.05 + 0.02 * j;
+  return model::loadUrdf(PAB_SOURCE_DIR "/robots/mercury/mercury.urdf", options);
+}
+
+WbdcParams mercury_params() {
+  WbdcParams params;
+  params.kp = VectorXd::Constant(6, 300.0);
+  params.kd = VectorXd::Constant(6, 10.0);
+  return params;
+}
+
+struct State {
+  VectorXd q, v, q_d, v_d, a_d;
+  std::vector<WbdcContact> contacts;
+  WbdcInput input() const { return WbdcInput{q, v, q_d, v_d, a_d, contacts}; }
+};
+
+// wbdc_test's moving state: knees bent, a little roll, random velocity,
+// tracking errors and feed-forward; `spread` scales the joint angles' draw.
+State mercury_state(const model::Model& model, std::vector<WbdcContact> contacts, unsigned seed,
+                    double spread = 0.0, double speed = 0.5) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  State s;
+  s.q = model::neutralConfiguration(model);
+  s.q[2] = 0.85;
+  const double joints[6] = {-0.03, -0.35, 0.7, 0.03, -0.35, 0.7};
+  for (int j = 0; j < 6; ++j) s.q[7 + j] = joints[j] + spread * u(rng);
+  const Eigen::Quaterniond orientation =
+      Eigen::AngleAxisd(0.05 + spread * u(rng), Eigen::Vector3d::UnitX()) *
+      Eigen::AngleAxisd(spread * u(rng), Eigen::Vector3d::UnitY()) *
+      Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d::UnitZ());
+  s.q[3] = orientation.x(), s.q[4] = orientation.y(), s.q[5] = orientation.z(), s.q[6] = orientation.w();
+  s.v = VectorXd::NullaryExpr(model.nv, [&] { return speed * u(rng); });
+  s.q_d = s.q;
+  for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * u(rng);
+  s.v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * u(rng); });
+  s.a_d = VectorXd::NullaryExpr(model.nv, [&] { return 2.0 * u(rng); });
+  s.contacts = std::move(contacts);
+  return s;
+}
+
+double relative_gap(const VectorXd& a, const VectorXd& b) {
+  return (a - b).lpNorm<Eigen::Infinity>() / (1.0 + b.lpNorm<Eigen::Infinity>());
+}
+
+// Cone rows active at the full QP's solution (|CI x - ci| within 1e-9 of the
+// row's scale).
+int active_rows(const Wbdc& full, const WbdcSolution& s) {
+  const WbdcQpView qp = full.last_qp();
+  VectorXd x(qp.G.rows());
+  x << s.forces(), s.rho();
+  const VectorXd slack = qp.CI * x - qp.ci;
+  int active = 0;
+  for (Eigen::Index i = 0; i < slack.size(); ++i)
+    active += std::abs(slack[i]) <= 1e-9 * (1.0 + std::abs(qp.ci[i]) + qp.CI.row(i).norm() * x.norm());
+  return active;
+}
+
+// Smallest Cholesky pivot of B B' relative to its diagonal entry (B = the rho
+// columns of the equalities): how far the condensed path is from falling back.
+double smallest_relative_pivot(const Wbdc& wbdc) {
+  const WbdcQpView qp = wbdc.last_qp();
+  const Eigen::Index nf = wbdc.force_variables();
+  const MatrixXd B = qp.CE.rightCols(qp.CE.cols() - nf);
+  const MatrixXd K = B * B.transpose();
+  const Eigen::LLT<MatrixXd> llt(K);
+  const MatrixXd L = llt.matrixL();
+  double smallest = 1.0;
+  for (Eigen::Index j = 0; j < K.rows(); ++j) smallest = std::min(smallest, L(j, j) * L(j, j) / K(j, j));
+  return smallest;
+}
+
+// Steps both controllers on the state and checks that `condensed` took the
+// condensed path (`expect_condensed`) or the full one, and that its solution
+// matches the reference's. Returns the number of active cone rows.
+int expect_same(Wbdc& condensed, Wbdc& full, const State& s, bool expect_condensed, const std::string& what,
+                double* worst_gap = nullptr) {
+  const WbdcResult a = condensed.step(s.input());
+  const WbdcResult b = full.step(s.input());
+  EXPECT_TRUE(a.ok()) << what << ": " << to_string(a.status) << " / " << qp::to_string(a.qp_status);
+  EXPECT_TRUE(b.ok()) << what << ": " << to_string(b.status) << " / " << qp::to_string(b.qp_status);
+  if (!a.ok() || !b.ok()) return 0;
+  EXPECT_EQ(condensed.last_path(), expect_condensed ? WbdcQpPath::kCondensed : WbdcQpPath::kFull) << what;
+  EXPECT_EQ(full.last_path(), WbdcQpPath::kFull) << what;
+  const WbdcSolution& x = *a.solution;
+  const WbdcSolution& y = *b.solution;
+  const double gaps[4] = {relative_gap(x.forces(), y.forces()), relative_gap(x.rho(), y.rho()),
+                          relative_gap(x.qdd(), y.qdd()), relative_gap(x.tau(), y.tau())};
+  const char* names[4] = {"forces", "rho", "qdd", "tau"};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_LE(gaps[k], kTol) << what << ": " << names[k];
+    if (worst_gap) *worst_gap = std::max(*worst_gap, gaps[k]);
+  }
+  if (!expect_condensed) {
+    // The fallback is the reference path itself: the same bits.
+    EXPECT_EQ(x.forces(), y.forces()) << what;
+    EXPECT_EQ(x.rho(), y.rho()) << what;
+    EXPECT_EQ(x.tau(), y.tau()) << what;
+  }
+  return active_rows(full, y);
+}
+
+class WbdcCondensedTest : public ::testing::Test {
+ protected:
+  WbdcCondensedTest() : model_(load_mercury()), right_(model_.frameIndex("r_foot")), left_(model_.frameIndex("l_foot")) {}
+  std::vector<WbdcContact> both(double right_bound = 500.0, double left_bound = 500.0) const {
+    return {{right_, ContactType::kPoint, right_bound}, {left_, ContactType::kPoint, left_bound}};
+  }
+  std::vector<WbdcContact> right(double bound = 500.0) const { return {{right_, ContactType::kPoint, bound}}; }
+  std::vector<WbdcContact> left(double bound = 500.0) const { return {{left_, ContactType::kPoint, bound}}; }
+
+  model::Model model_;
+  int right_, left_;
+};
+
+// wbdc_test's scenarios: double and single stance, mid-transition, at rest
+// with a zero and a 10 N bound (both active), and the stiff R = 1e8.
+TEST_F(WbdcCondensedTest, MatchesTheFullQpOnTheWbdcTestScenarios) {
+  WbdcParams stiff = mercury_params();
+  stiff.relaxation_weight = 1e8;
+  for (const WbdcParams& params : {mercury_params(), stiff}) {
+    Wbdc condensed(model_, params, 2), full(model_, params, 2);
+    full.force_full_qp(true);
+    double worst = 0.0, pivot = 1.0;
+    int active = 0;
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+      const std::string tag = "R " + std::to_string(params.relaxation_weight) + " seed " + std::to_string(seed);
+      active += expect_same(condensed, full, mercury_state(model_, both(), seed), true, tag + " both", &worst);
+      pivot = std::min(pivot, smallest_relative_pivot(full));
+      active += expect_same(condensed, full, mercury_state(model_, right(), seed), true, tag + " right", &worst);
+      pivot = std::min(pivot, smallest_relative_pivot(full));
+      active += expect_same(condensed, full, mercury_state(model_, both(90.0, 10.0), seed), true, tag + " 90/10", &worst);
+    }
+    for (const auto& contacts : {both(500.0, 0.0), both(500.0, 10.0), both(), right()}) {
+      State rest = mercury_state(model_, contacts, 1, 0.0, 0.0);
+      rest.v.setZero(), rest.v_d.setZero(), rest.a_d.setZero(), rest.q_d = rest.q;
+      active += expect_same(condensed, full, rest, true, "at rest", &worst);
+    }
+    EXPECT_GE(active, 10) << "the 10 N and zero bounds must bind";
+    std::printf("R %g: worst relative gap %.3g, %d active cone rows, smallest relative pivot of B B' %.3g\n",
+                params.relaxation_weight, worst, active, pivot);
+  }
+}
+
+// Random states (joint angles, base orientation, velocities) and random
+// normal-force bounds from 0 to 400 N: the pyramid faces and bounds bind in
+// many of them.
+TEST_F(WbdcCondensedTest, MatchesTheFullQpOnRandomStatesWithActiveCones) {
+  Wbdc condensed(model_, mercury_params(), 2), full(model_, mercury_params(), 2);
+  full.force_full_qp(true);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> bound(0.0, 400.0);
+  std::uniform_int_distribution<int> stance(0, 2);
+  int with_active = 0, compared = 0;
+  double worst = 0.0;
+  for (unsigned seed = 100; seed < 300; ++seed) {
+    const int which = stance(rng);
+    const double b0 = bound(rng), b1 = bound(rng);
+    const auto contacts = which == 0 ? both(b0, b1) : which == 1 ? right(b0) : left(b1);
+    const State s = mercury_state(model_, contacts, seed, 0.3, 1.0);
+    const int active = expect_same(condensed, full, s, true, "seed " + std::to_string(seed), &worst);
+    with_active += active > 0;
+    ++compared;
+  }
+  EXPECT_GE(with_active, compared / 4) << "too few instances with active cone rows";
+  std::printf("%d random instances, %d with active cone rows, worst relative gap %.3g\n", compared, with_active, worst);
+}
+
+// Valkyrie: 6-D sole contacts, with and without four passive ankles. With
+// them B = S_f A N_c has zero rows (only the contacted foot is beyond an
+// ankle, so its column of A lies in the span of Jc' and N_c annihilates it):
+// the full QP is taken. Without them the condensed path is.
+TEST(WbdcCondensedValkyrie, MatchesTheFullQpWithPassiveAnklesAndSurfaceContacts) {
+  const model::Model model = model::loadUrdf(PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf", {});
+  WbdcParams params;
+  params.kp = VectorXd::Constant(model.nj, 700.0);
+  params.kd = VectorXd::Constant(model.nj, 40.0);
+  params.relaxation_weight = 1000.0;
+  for (const char* ankle : {"leftAnklePitch", "leftAnkleRoll", "rightAnklePitch", "rightAnkleRoll"})
+    params.passive_joints.push_back(model.jointIndex(ankle));
+  double worst = 0.0;
+  int active = 0;
+  for (const bool passive : {true, false}) {
+    WbdcParams p = params;
+    if (!passive) p.passive_joints.clear();
+    Wbdc condensed(model, p, 2), full(model, p, 2);
+    full.force_full_qp(true);
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      State s;
+      s.q = model::neutralConfiguration(model);
+      s.q[2] = 1.0;
+      for (const char* side : {"left", "right"}) {
+        s.q[model.configurationIndex(std::string(side) + "HipPitch")] = -0.4;
+        s.q[model.configurationIndex(std::string(side) + "KneePitch")] = 0.8;
+        s.q[model.configurationIndex(std::string(side) + "AnklePitch")] = -0.4;
+      }
+      const double scale = seed % 2 ? 1.0 : 0.1;  // the calm states leave the cones inactive
+      s.v = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
+      s.q_d = s.q;
+      for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * scale * u(rng);
+      s.v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
+      s.a_d = VectorXd::NullaryExpr(model.nv, [&] { return 1.0 * scale * u(rng); });
+      const double left_bound = seed % 3 == 0 ? 50.0 : 3000.0;  // a binding bound on some
+      s.contacts = {{model.frameIndex("rightFoot"), ContactType::kSurface, 3000.0},
+                    {model.frameIndex("leftFoot"), ContactType::kSurface, left_bound}};
+      active += expect_same(condensed, full, s, !passive, "seed " + std::to_string(seed), &worst);
+    }
+  }
+  EXPECT_GT(active, 0);
+  std::printf("Valkyrie: worst relative gap %.3g, %d active cone rows\n", worst, active);
+}
+
+// Mercury with 6-D sole contacts: two soles make Jc square (N_c = 0, B = 0
+// up to rounding); a sole and a point foot leave B of rank at most 3 < 6.
+// The condensed path must detect it and solve the full QP.
+TEST_F(WbdcCondensedTest, FallsBackToTheFullQpWhenBLacksFullRowRank) {
+  Wbdc condensed(model_, mercury_params(), 2), full(model_, mercury_params(), 2);
+  full.force_full_qp(true);
+  const std::vector<std::vector<WbdcContact>> sets = {
+      {{right_, ContactType::kSurface, 500.0}, {left_, ContactType::kSurface, 500.0}},
+      {{right_, ContactType::kSurface, 500.0}, {left_, ContactType::kPoint, 500.0}},
+      {{right_, ContactType::kPoint, 500.0}, {left_, ContactType::kSurface, 500.0}}};
+  int solved = 0;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      const State s = mercury_state(model_, sets[k], seed, 0.0, 0.1);
+      const WbdcResult r = full.step(s.input());
+      if (!r.ok()) continue;  // a singular contact Jacobian is no QP to compare
+      ++solved;
+      expect_same(condensed, full, s, false, "set " + std::to_string(k) + " seed " + std::to_string(seed));
+    }
+  }
+  EXPECT_GE(solved, 6);
+  // The fallback does not allocate either.
+  const State s = mercury_state(model_, sets[1], 1, 0.0, 0.1);
+  (void)condensed.step(s.input());
+  test::AllocationCounter counter;
+  (void)condensed.step(s.input());
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_EQ(condensed.last_path(), WbdcQpPath::kFull);
+}
+
+// The torque-limit ablation has rows on rho: always the full QP.
+TEST_F(WbdcCondensedTest, TorqueLimitsTakeTheFullQp) {
+  WbdcParams limited = mercury_params();
+  limited.torque_limits = true;
+  limited.torque_min = VectorXd::Constant(6, -8.0);
+  limited.torque_max = VectorXd::Constant(6, 8.0);
+  Wbdc condensed(model_, limited, 2), full(model_, limited, 2);
+  full.force_full_qp(true);
+  for (unsigned seed = 1; seed <= 4; ++seed)
+    expect_same(condensed, full, mercury_state(model_, both(), seed), false, "seed " + std::to_string(seed));
+}
+
+TEST_F(WbdcCondensedTest, CondensedStepDoesNotAllocate) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  const std::vector<State> states = {mercury_state(model_, both(), 3), mercury_state(model_, right(), 4),
+                                     mercury_state(model_, both(90.0, 10.0), 5)};
+  for (const State& s : states) (void)wbdc.step(s.input());
+  long allocations = 0;
+  int condensed = 0;
+  {
+    test::AllocationCounter counter;
+    for (const State& s : states) {
+      condensed += wbdc.step(s.input()).ok() && wbdc.last_path() == WbdcQpPath::kCondensed;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(condensed, 3);
+}
+
+}  // namespace
+}  // namespace pab::control
