@@ -180,10 +180,11 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
   h_ = model::nonlinearEffectsFromKinematics(model_, data_, input.v);
 
   // Zero the contact block of the QP before refilling it (sizes change with
-  // the contact set).
+  // the contact set); of CI only the previous step's ni x n corner can be
+  // nonzero (every write is inside it).
   const int n_max = static_cast<int>(G_.rows());
   G_.topLeftCorner(n_max - nv, n_max - nv).setZero();
-  CI_.setZero();
+  CI_.topLeftCorner(ni_, nf_ + nv).setZero();
   build_contacts(input);
   const int nf = nf_, n = nf + nv;
 
@@ -200,7 +201,7 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
     A_llt_.matrixL().solveInPlace(Ainv_JcT);
     A_llt_.matrixU().solveInPlace(Ainv_JcT);
     auto Lambda_inv = Lambda_inv_.topLeftCorner(nf, nf);
-    Lambda_inv.noalias() = Jc * Ainv_JcT;
+    Lambda_inv.noalias() = Jc.lazyProduct(Ainv_JcT);  // coefficient-wise: no GEMM packing at this size
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> Lambda_inv_llt(Lambda_inv);  // in place
     if (Lambda_inv_llt.info() != Eigen::Success) {
       return {WbdcStatus::kSingularContact, result.qp_status, 0, nullptr};
@@ -243,7 +244,7 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
   // S_f (A (qdd0 + N_c rho) + b + g - Jc' F) = 0:
   //   [-S_f Jc' | S_f A N_c] x = -S_f (A qdd0 + b + g).
   // A passive joint's row of Eq. 10 equals zero the same way (its torque is 0).
-  ANc_.topRows(kBaseDofs).noalias() = A_.topRows(kBaseDofs) * Nc_;
+  ANc_.topRows(kBaseDofs).noalias() = A_.topRows(kBaseDofs).lazyProduct(Nc_);  // 6 x 12 x 12
   CE_.topLeftCorner(kBaseDofs, nf) = -Jc.leftCols(kBaseDofs).transpose();
   ce_.head(kBaseDofs) = -h_.head(kBaseDofs);
   ce_.head(kBaseDofs).noalias() -= A_.topRows(kBaseDofs) * qdd0_;
