@@ -15,6 +15,13 @@ namespace {
 // condition number below about 3e4).
 constexpr double kThresholdMargin = 10.0;
 constexpr double kGramConditionFloor = 1e-9;
+// The computed G^-1 is the inverse of G + E with ||E|| <= about k^2 eps ||G||
+// (Cholesky and the triangular inversion are backward stable), and its own
+// rounding is eps times cond(G) <= 1e9 relative: at most about 1e-6 of its
+// norm in all, inside the accepted set. The bound on ||G^-1|| is inflated by
+// this much more than that, so rounding cannot make the test accept a matrix
+// that the exact test would refuse.
+constexpr double kRoundingSlack = 1e-3;
 }  // namespace
 
 PseudoInverse::PseudoInverse(int rows, int cols)
@@ -23,13 +30,14 @@ PseudoInverse::PseudoInverse(int rows, int cols)
       wide_(rows <= cols),
       matrix_(rows, cols),
       gram_(std::min({rows, cols, kMaxGram}), std::min({rows, cols, kMaxGram})),
-      gram_eigen_(std::min({rows, cols, kMaxGram})),
-      gram_scaled_u_t_(gram_.rows(), gram_.cols()),
+      chol_(gram_.rows(), gram_.cols()),
+      chol_inverse_(gram_.rows(), gram_.cols()),
       gram_inverse_(gram_.rows(), gram_.cols()),
       svd_(rows, cols, Eigen::ComputeThinU | Eigen::ComputeThinV),
       scaled_u_t_(std::min(rows, cols), rows),
-      singular_values_(std::min(rows, cols)),
-      pinv_(cols, rows) {
+      pinv_(cols, rows),
+      gram_eigen_(gram_.rows()),
+      singular_values_(std::min(rows, cols)) {
   if (rows < 1 || cols < 1) throw std::invalid_argument("PseudoInverse: empty matrix");
 }
 
@@ -37,32 +45,92 @@ int PseudoInverse::compute(const Eigen::Ref<const Eigen::MatrixXd>& A, double th
   if (A.rows() != rows_ || A.cols() != cols_)  // the buffers, the Gram's fixed storage among them, are this size
     throw std::invalid_argument("PseudoInverse: a " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
                                 " matrix given to one sized " + std::to_string(rows_) + " x " + std::to_string(cols_));
+  singular_values_valid_ = false;
   last_used_svd_ = !tryGram(A, threshold);
-  return last_used_svd_ ? computeBySvd(A, threshold) : static_cast<int>(singular_values_.size());
+  return last_used_svd_ ? computeBySvd(A, threshold) : static_cast<int>(gram_.rows());
+}
+
+const Eigen::VectorXd& PseudoInverse::singularValues() const {
+  if (singular_values_valid_) return singular_values_;
+  if (last_used_svd_) {
+    singular_values_ = svd_.singularValues();
+  } else {
+    gram_eigen_.compute(gram_, Eigen::EigenvaluesOnly);  // ascending
+    const auto& lambda = gram_eigen_.eigenvalues();
+    const Eigen::Index k = lambda.size();
+    for (Eigen::Index i = 0; i < k; ++i) singular_values_[i] = std::sqrt(std::max(0.0, lambda[k - 1 - i]));
+  }
+  singular_values_valid_ = true;
+  return singular_values_;
 }
 
 bool PseudoInverse::tryGram(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold) {
+  const Eigen::Index k = gram_.rows();
   if (std::min(rows_, cols_) > kMaxGram) return false;
   // lazyProduct: coefficient-wise evaluation, no GEMM blocking workspace on the heap.
   if (wide_)
     gram_.noalias() = A.lazyProduct(A.transpose());
   else
     gram_.noalias() = A.transpose().lazyProduct(A);
-  gram_eigen_.compute(gram_);  // eigenvalues ascending
-  if (gram_eigen_.info() != Eigen::Success) return false;
-  const auto& lambda = gram_eigen_.eigenvalues();
-  const Eigen::Index k = lambda.size();
-  const double lambda_min = lambda[0], lambda_max = lambda[k - 1];
-  if (!(lambda_min > kGramConditionFloor * lambda_max)) return false;  // also catches NaN
-  const double margin = kThresholdMargin * threshold;
-  if (!(lambda_min > margin * margin)) return false;
 
-  const GramMatrix& U = gram_eigen_.eigenvectors();
-  for (Eigen::Index i = 0; i < k; ++i) {
-    singular_values_[i] = std::sqrt(lambda[k - 1 - i]);
-    gram_scaled_u_t_.row(i) = U.col(i).transpose() / lambda[i];
+  // lambda_max <= min(trace(G), ||G||_1): G is symmetric positive
+  // semi-definite, so its eigenvalues are >= 0 and sum to the trace; and any
+  // induced norm bounds the spectral radius. A non-finite trace (a NaN or
+  // infinite entry of A lands on G's diagonal) refuses the matrix here.
+  const double trace = gram_.trace();
+  if (!std::isfinite(trace)) return false;
+  const double lambda_max_bound = std::min(trace, gram_.cwiseAbs().colwise().sum().maxCoeff());
+
+  // G = L L', lower L, written out: k <= 12, no pivoting needed for a
+  // positive definite G, and nothing on the heap. Stops at a pivot that is
+  // not positive (or NaN): G is then not numerically positive definite.
+  for (Eigen::Index j = 0; j < k; ++j) {
+    double d = gram_(j, j);
+    for (Eigen::Index p = 0; p < j; ++p) d -= chol_(j, p) * chol_(j, p);
+    if (!(d > 0.0)) return false;
+    const double ljj = std::sqrt(d);
+    chol_(j, j) = ljj;
+    for (Eigen::Index i = j + 1; i < k; ++i) {
+      double s = gram_(i, j);
+      for (Eigen::Index p = 0; p < j; ++p) s -= chol_(i, p) * chol_(j, p);
+      chol_(i, j) = s / ljj;
+    }
   }
-  gram_inverse_.noalias() = U.lazyProduct(gram_scaled_u_t_);
+  // M = L^-1, lower triangular, column by column (forward substitution).
+  for (Eigen::Index j = 0; j < k; ++j) {
+    chol_inverse_(j, j) = 1.0 / chol_(j, j);
+    for (Eigen::Index i = j + 1; i < k; ++i) {
+      double s = 0.0;
+      for (Eigen::Index p = j; p < i; ++p) s -= chol_(i, p) * chol_inverse_(p, j);
+      chol_inverse_(i, j) = s / chol_(i, i);
+    }
+  }
+  // G^-1 = M' M: entry (i, j) sums over p >= max(i, j), M being lower.
+  for (Eigen::Index j = 0; j < k; ++j) {
+    for (Eigen::Index i = j; i < k; ++i) {
+      double s = 0.0;
+      for (Eigen::Index p = i; p < k; ++p) s += chol_inverse_(p, i) * chol_inverse_(p, j);
+      gram_inverse_(i, j) = s;
+      gram_inverse_(j, i) = s;
+    }
+  }
+
+  // lambda_min = 1 / ||G^-1||_2 >= 1 / min(||G^-1||_F, ||G^-1||_1): the
+  // Frobenius norm and any induced norm bound the spectral norm from above.
+  // Each is within sqrt(k) of it, so the test below is at most k^1.5 stricter
+  // on cond(G) than the exact one (k^0.75 on cond(A)); matrices in that band
+  // take the SVD. The rounding slack keeps the bound on the safe side.
+  const double frobenius = gram_inverse_.norm();
+  if (!std::isfinite(frobenius)) return false;
+  const double inverse_norm_bound =
+      (1.0 + kRoundingSlack) * std::min(frobenius, gram_inverse_.cwiseAbs().colwise().sum().maxCoeff());
+  const double lambda_min_bound = 1.0 / inverse_norm_bound;
+  // The same two conditions as on the exact eigenvalues, on bounds that can
+  // only make them harder to meet.
+  if (!(lambda_min_bound > kGramConditionFloor * lambda_max_bound)) return false;
+  const double margin = kThresholdMargin * threshold;
+  if (!(lambda_min_bound > margin * margin)) return false;
+
   if (wide_)
     pinv_.noalias() = A.transpose().lazyProduct(gram_inverse_);  // A' (A A')^-1
   else
@@ -73,10 +141,10 @@ bool PseudoInverse::tryGram(const Eigen::Ref<const Eigen::MatrixXd>& A, double t
 int PseudoInverse::computeBySvd(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold) {
   // JacobiSVD::compute allocates when given an Eigen::Ref; from a plain
   // matrix of the preallocated size it does not.
+  singular_values_valid_ = false;
   matrix_ = A;
   svd_.compute(matrix_);
   const Eigen::VectorXd& sigma = svd_.singularValues();
-  singular_values_ = sigma;
   int rank = 0;
   for (Eigen::Index i = 0; i < sigma.size(); ++i) {
     const double inverse = sigma[i] > threshold ? 1.0 / sigma[i] : 0.0;

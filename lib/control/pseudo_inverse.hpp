@@ -5,12 +5,14 @@
 // support) thresholds are absolute values on the singular values.
 //
 // Two paths, one result. A well-conditioned matrix (every singular value well
-// above the threshold) is inverted through the eigen-decomposition of its
-// smaller Gram matrix, A A' = U S^2 U' for a wide A: A^+ = A' U S^-2 U'. That
-// is a third of the SVD path's time on the 3 x 12 and 6 x 12 contact
-// Jacobians of every tick (tests/bench/control). Squaring A squares its
-// condition number, so anything near rank-deficient, or with a singular value
-// near the threshold, takes the SVD, which decides the rank.
+// above the threshold) is inverted through a Cholesky factorisation of its
+// smaller Gram matrix, G = A A' = L L' for a wide A: A^+ = A' G^-1, with
+// G^-1 = L^-T L^-1. The acceptance test is not the exact eigenvalues of G
+// but guaranteed bounds on them (see tryGram), so it only ever accepts a
+// matrix that the exact test would. Squaring A squares its condition number,
+// so anything near rank-deficient, with a singular value near the threshold,
+// or in the narrow band where the bounds are too loose to decide, takes the
+// SVD, which decides the rank.
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -29,19 +31,23 @@ class PseudoInverse {
   // std::invalid_argument for an A of another size.
   int compute(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold);
   const Eigen::MatrixXd& result() const { return pinv_; }
-  // Singular values of the last A, largest first.
-  const Eigen::VectorXd& singularValues() const { return singular_values_; }
+  // Singular values of the last A, largest first. compute() does not pay for
+  // them: on the Gram path they are the square roots of the Gram matrix's
+  // eigenvalues, decomposed at the first call after compute() (not
+  // allocation-free on every Eigen version, and not safe to call from two
+  // threads at once: it fills a cache). For tests and diagnostics.
+  const Eigen::VectorXd& singularValues() const;
   // Whether the last compute() took the SVD (for tests).
   bool lastUsedSvd() const { return last_used_svd_; }
   // The SVD path whatever the matrix (for benchmarks: the reference).
   int computeBySvdOnly(const Eigen::Ref<const Eigen::MatrixXd>& A, double threshold) {
+    last_used_svd_ = true;
     return computeBySvd(A, threshold);
   }
 
  private:
-  // Up to this size the Gram matrix and its eigen-decomposition are stored
-  // inline, in the object (Eigen's dynamic SelfAdjointEigenSolver allocates a
-  // workspace in compute()); larger matrices always take the SVD.
+  // Up to this size the Gram matrix and its factors are stored inline, in the
+  // object; larger matrices always take the SVD.
   static constexpr int kMaxGram = 12;
   using GramMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGram, kMaxGram>;
 
@@ -52,14 +58,17 @@ class PseudoInverse {
   bool wide_;                   // rows <= cols: the Gram matrix is A A'
   Eigen::MatrixXd matrix_;      // copy of A, rows x cols
   GramMatrix gram_;             // k x k, k = min(rows, cols)
-  Eigen::SelfAdjointEigenSolver<GramMatrix> gram_eigen_;
-  GramMatrix gram_scaled_u_t_;  // diag(1/sigma^2) U', k x k
-  GramMatrix gram_inverse_;     // (A A')^-1 or (A' A)^-1, k x k
+  GramMatrix chol_;             // L (lower triangle), G = L L'
+  GramMatrix chol_inverse_;     // L^-1 (lower triangle)
+  GramMatrix gram_inverse_;     // G^-1 = L^-T L^-1, k x k
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   Eigen::MatrixXd scaled_u_t_;  // diag(1/sigma) U^T, k x rows
-  Eigen::VectorXd singular_values_;
   Eigen::MatrixXd pinv_;        // cols x rows
   bool last_used_svd_ = false;
+  // The on-demand singular values of the Gram path (singularValues()).
+  mutable Eigen::SelfAdjointEigenSolver<GramMatrix> gram_eigen_;
+  mutable Eigen::VectorXd singular_values_;
+  mutable bool singular_values_valid_ = false;
 };
 
 }  // namespace pab::control
