@@ -22,6 +22,66 @@ constexpr double kGramConditionFloor = 1e-9;
 // this much more than that, so rounding cannot make the test accept a matrix
 // that the exact test would refuse.
 constexpr double kRoundingSlack = 1e-3;
+
+// The stance IK's shapes, 3 x 12 and 6 x 12, at compile-time sizes: Eigen
+// unrolls and vectorises the two products (about a quarter of the Gram
+// path's time at run-time sizes).
+template <int K, int N, class Gram>
+void gramWide(const Eigen::Ref<const Eigen::MatrixXd>& A, Gram& G) {
+  const Eigen::Map<const Eigen::Matrix<double, K, N>, 0, Eigen::OuterStride<>> a(A.data(), K, N,
+                                                                                 Eigen::OuterStride<>(A.outerStride()));
+  const Eigen::Matrix<double, K, K> g = a.lazyProduct(a.transpose());
+  G = g;
+}
+
+template <int K, int N, class Gram>
+void pinvWide(const Eigen::Ref<const Eigen::MatrixXd>& A, const Gram& G, Eigen::MatrixXd& P) {
+  const Eigen::Map<const Eigen::Matrix<double, K, N>, 0, Eigen::OuterStride<>> a(A.data(), K, N,
+                                                                                 Eigen::OuterStride<>(A.outerStride()));
+  const Eigen::Matrix<double, K, K> g = G;
+  Eigen::Map<Eigen::Matrix<double, N, K>> p(P.data());
+  p.noalias() = a.transpose().lazyProduct(g);
+}
+
+// G^-1 through G = L L' (M = L^-1), for K x K (K > 0) or k x k (K = 0).
+template <int K, class Gram>
+bool choleskyInverse(const Gram& G, Gram& L, Gram& M, Gram& inverse, Eigen::Index k) {
+  const Eigen::Index n = K > 0 ? K : k;
+  // G = L L', lower L, written out: n <= 12, no pivoting needed for a
+  // positive definite G, and nothing on the heap. Stops at a pivot that is
+  // not positive (or NaN): G is then not numerically positive definite.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double d = G(j, j);
+    for (Eigen::Index p = 0; p < j; ++p) d -= L(j, p) * L(j, p);
+    if (!(d > 0.0)) return false;
+    const double ljj = std::sqrt(d);
+    L(j, j) = ljj;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = G(i, j);
+      for (Eigen::Index p = 0; p < j; ++p) s -= L(i, p) * L(j, p);
+      L(i, j) = s / ljj;
+    }
+  }
+  // M = L^-1, lower triangular, column by column (forward substitution).
+  for (Eigen::Index j = 0; j < n; ++j) {
+    M(j, j) = 1.0 / L(j, j);
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = 0.0;
+      for (Eigen::Index p = j; p < i; ++p) s -= L(i, p) * M(p, j);
+      M(i, j) = s / L(i, i);
+    }
+  }
+  // G^-1 = M' M: entry (i, j) sums over p >= max(i, j), M being lower.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      double s = 0.0;
+      for (Eigen::Index p = i; p < n; ++p) s += M(p, i) * M(p, j);
+      inverse(i, j) = s;
+      inverse(j, i) = s;
+    }
+  }
+  return true;
+}
 }  // namespace
 
 PseudoInverse::PseudoInverse(int rows, int cols)
@@ -68,7 +128,12 @@ bool PseudoInverse::tryGram(const Eigen::Ref<const Eigen::MatrixXd>& A, double t
   const Eigen::Index k = gram_.rows();
   if (std::min(rows_, cols_) > kMaxGram) return false;
   // lazyProduct: coefficient-wise evaluation, no GEMM blocking workspace on the heap.
-  if (wide_)
+  // G is computed in full (both triangles, symmetric to rounding).
+  if (wide_ && cols_ == 12 && k == 6)
+    gramWide<6, 12>(A, gram_);
+  else if (wide_ && cols_ == 12 && k == 3)
+    gramWide<3, 12>(A, gram_);
+  else if (wide_)
     gram_.noalias() = A.lazyProduct(A.transpose());
   else
     gram_.noalias() = A.transpose().lazyProduct(A);
@@ -81,39 +146,12 @@ bool PseudoInverse::tryGram(const Eigen::Ref<const Eigen::MatrixXd>& A, double t
   if (!std::isfinite(trace)) return false;
   const double lambda_max_bound = std::min(trace, gram_.cwiseAbs().colwise().sum().maxCoeff());
 
-  // G = L L', lower L, written out: k <= 12, no pivoting needed for a
-  // positive definite G, and nothing on the heap. Stops at a pivot that is
-  // not positive (or NaN): G is then not numerically positive definite.
-  for (Eigen::Index j = 0; j < k; ++j) {
-    double d = gram_(j, j);
-    for (Eigen::Index p = 0; p < j; ++p) d -= chol_(j, p) * chol_(j, p);
-    if (!(d > 0.0)) return false;
-    const double ljj = std::sqrt(d);
-    chol_(j, j) = ljj;
-    for (Eigen::Index i = j + 1; i < k; ++i) {
-      double s = gram_(i, j);
-      for (Eigen::Index p = 0; p < j; ++p) s -= chol_(i, p) * chol_(j, p);
-      chol_(i, j) = s / ljj;
-    }
-  }
-  // M = L^-1, lower triangular, column by column (forward substitution).
-  for (Eigen::Index j = 0; j < k; ++j) {
-    chol_inverse_(j, j) = 1.0 / chol_(j, j);
-    for (Eigen::Index i = j + 1; i < k; ++i) {
-      double s = 0.0;
-      for (Eigen::Index p = j; p < i; ++p) s -= chol_(i, p) * chol_inverse_(p, j);
-      chol_inverse_(i, j) = s / chol_(i, i);
-    }
-  }
-  // G^-1 = M' M: entry (i, j) sums over p >= max(i, j), M being lower.
-  for (Eigen::Index j = 0; j < k; ++j) {
-    for (Eigen::Index i = j; i < k; ++i) {
-      double s = 0.0;
-      for (Eigen::Index p = i; p < k; ++p) s += chol_inverse_(p, i) * chol_inverse_(p, j);
-      gram_inverse_(i, j) = s;
-      gram_inverse_(j, i) = s;
-    }
-  }
+  // Compile-time sizes for the stance IK's 3 x 3 and 6 x 6 Gram matrices let
+  // the compiler unroll the loops.
+  const bool positive = k == 6   ? choleskyInverse<6>(gram_, chol_, chol_inverse_, gram_inverse_, k)
+                        : k == 3 ? choleskyInverse<3>(gram_, chol_, chol_inverse_, gram_inverse_, k)
+                                 : choleskyInverse<0>(gram_, chol_, chol_inverse_, gram_inverse_, k);
+  if (!positive) return false;
 
   // lambda_min = 1 / ||G^-1||_2 >= 1 / min(||G^-1||_F, ||G^-1||_1): the
   // Frobenius norm and any induced norm bound the spectral norm from above.
@@ -131,7 +169,11 @@ bool PseudoInverse::tryGram(const Eigen::Ref<const Eigen::MatrixXd>& A, double t
   const double margin = kThresholdMargin * threshold;
   if (!(lambda_min_bound > margin * margin)) return false;
 
-  if (wide_)
+  if (wide_ && cols_ == 12 && k == 6)
+    pinvWide<6, 12>(A, gram_inverse_, pinv_);
+  else if (wide_ && cols_ == 12 && k == 3)
+    pinvWide<3, 12>(A, gram_inverse_, pinv_);
+  else if (wide_)
     pinv_.noalias() = A.transpose().lazyProduct(gram_inverse_);  // A' (A A')^-1
   else
     pinv_.noalias() = gram_inverse_.lazyProduct(A.transpose());  // (A' A)^-1 A'
