@@ -8,13 +8,13 @@ set multiplot layout 3,1 title 'Fig. 6(a) case 2: base and CoM position, kinemat
 set xrange [9.5:12.5]
 set arrow from 9.588000, graph 0 to 9.588000, graph 1 nohead lc rgb 'black' lw 0.5
 set arrow from 9.952000, graph 0 to 9.952000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.316000, graph 0 to 10.316000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.680000, graph 0 to 10.680000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.040000, graph 0 to 11.040000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.404000, graph 0 to 11.404000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.768000, graph 0 to 11.768000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.132000, graph 0 to 12.132000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.496000, graph 0 to 12.496000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.308000, graph 0 to 10.308000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.664000, graph 0 to 10.664000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.028000, graph 0 to 11.028000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.396000, graph 0 to 11.396000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.756000, graph 0 to 11.756000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.116000, graph 0 to 12.116000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.484000, graph 0 to 12.484000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'x [m]'
@@ -37,13 +37,13 @@ set multiplot layout 3,1 title 'Fig. 6(b) case 2: base velocity, kinematics vs t
 set xrange [9.5:12.5]
 set arrow from 9.588000, graph 0 to 9.588000, graph 1 nohead lc rgb 'black' lw 0.5
 set arrow from 9.952000, graph 0 to 9.952000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.316000, graph 0 to 10.316000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.680000, graph 0 to 10.680000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.040000, graph 0 to 11.040000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.404000, graph 0 to 11.404000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.768000, graph 0 to 11.768000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.132000, graph 0 to 12.132000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.496000, graph 0 to 12.496000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.308000, graph 0 to 10.308000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.664000, graph 0 to 10.664000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.028000, graph 0 to 11.028000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.396000, graph 0 to 11.396000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.756000, graph 0 to 11.756000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.116000, graph 0 to 12.116000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.484000, graph 0 to 12.484000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'vx [m/s]'
@@ -64,10 +64,10 @@ set output 'results/paper/figures/fig7a_case1_phase.png'
 set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'
 set xlabel 'y [m]'
 set ylabel 'ydot [m/s]'
-plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=6.05267 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=6.03467 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7b_case2_phase.png'
 set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'
-plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.6973 && ($2)<=13.1507 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.6833 && ($2)<=13.138 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7c_estimation_error.png'
 set title 'Fig. 7(c): lateral base estimation error'
 set xlabel 'time [s]'
