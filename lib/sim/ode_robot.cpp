@@ -106,6 +106,8 @@ OdeRobot::OdeRobot(const RobotDescription& description, const WorldParams& world
   pose_scratch_.resize(body_count);
   velocity_scratch_.resize(body_count);
   omega_scratch_.resize(body_count);
+  ankle_angles_.assign(2 * ankles_.size(), 0.0);
+  readAnkleAngles();
 }
 
 OdeRobot::~OdeRobot() {
@@ -182,6 +184,7 @@ void OdeRobot::setState(const Eigen::VectorXd& q, const Eigen::VectorXd& v, cons
     raw_angle_[k] = dJointGetHingeAngle(hinges_[k]);
     turns_[k] = 2.0 * std::numbers::pi * std::round((q(7 + k) - raw_angle_[k]) / (2.0 * std::numbers::pi));
   }
+  readAnkleAngles();
 }
 
 void OdeRobot::unwrapAngles() {
@@ -190,6 +193,13 @@ void OdeRobot::unwrapAngles() {
     if (raw - raw_angle_[k] > std::numbers::pi) turns_[k] -= 2.0 * std::numbers::pi;
     if (raw - raw_angle_[k] < -std::numbers::pi) turns_[k] += 2.0 * std::numbers::pi;
     raw_angle_[k] = raw;
+  }
+}
+
+void OdeRobot::readAnkleAngles() {
+  for (std::size_t a = 0; a < ankles_.size(); ++a) {
+    ankle_angles_[2 * a] = dJointGetUniversalAngle2(ankles_[a]);
+    ankle_angles_[2 * a + 1] = dJointGetUniversalAngle1(ankles_[a]);
   }
 }
 
@@ -274,6 +284,7 @@ void OdeRobot::step(double time_step) {
   else
     dWorldQuickStep(world_, time_step);
   unwrapAngles();
+  readAnkleAngles();
 }
 
 }  // namespace pab::sim

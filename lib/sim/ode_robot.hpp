@@ -54,8 +54,9 @@ class OdeRobot {
   double jointRate(int joint) const { return dJointGetHingeAngleRate(hinges_[joint]); }
   double jointDamping(int joint) const { return damping_[joint]; }
   void addJointTorque(int joint, double torque) { dJointAddHingeTorque(hinges_[joint], torque); }
-  double anklePitch(int ankle) const { return dJointGetUniversalAngle2(ankles_[ankle]); }
-  double ankleRoll(int ankle) const { return dJointGetUniversalAngle1(ankles_[ankle]); }
+  // Read from ODE once per step and per setState, as the hinges' angles.
+  double anklePitch(int ankle) const { return ankle_angles_[static_cast<std::size_t>(2 * ankle)]; }
+  double ankleRoll(int ankle) const { return ankle_angles_[static_cast<std::size_t>(2 * ankle + 1)]; }
   double anklePitchRate(int ankle) const { return dJointGetUniversalAngle2Rate(ankles_[ankle]); }
   double ankleRollRate(int ankle) const { return dJointGetUniversalAngle1Rate(ankles_[ankle]); }
   void addAnkleTorques(int ankle, double pitch, double roll) {
@@ -76,6 +77,7 @@ class OdeRobot {
 
  private:
   void unwrapAngles();
+  void readAnkleAngles();
   void placeBody(int body, const Eigen::Isometry3d& link_pose, const Eigen::Vector3d& link_velocity,
                  const Eigen::Vector3d& angular_velocity);
 
@@ -92,6 +94,7 @@ class OdeRobot {
   std::vector<double> damping_;    // per actuated joint, URDF <dynamics damping>
   std::vector<double> turns_;      // per actuated joint: 2 pi k added to ODE's angle
   std::vector<double> raw_angle_;  // ODE's angle after the last step or setState
+  std::vector<double> ankle_angles_;  // [pitch, roll] per ankle, ODE's, as raw_angle_
   unsigned long steps_ = 0;        // seeds ODE's constraint-order shuffle (determinism)
   std::vector<Eigen::Isometry3d> pose_scratch_;
   std::vector<Eigen::Vector3d> velocity_scratch_, omega_scratch_;
