@@ -27,9 +27,10 @@ expect:
   # [m] the landing errors of the steps before the fall, i.e. before the first
   # target beyond the leg's reach (from there on the foot chases a point it
   # cannot reach). Facts: 0.045 m without Eq. 31; asked: 0.01-0.05. This run's
-  # value is the median of its two to four steps before the fall: over seeds
-  # 1-20 it spreads over 0.037-0.053, 3 of 20 above 0.05, so the band's upper
-  # end is asserted on the median seed (case1-seeds); pab reproduce shows this
-  # run's value against the whole band.
+  # value is one step's (the second; the third is planned beyond reach): over
+  # seeds 1-20 it spreads over 0.037-0.054, 4 of 20 above 0.05 (2026-12-21
+  # 08:43 UTC; 0.037-0.053, 3 of 20, before the condensed WBDC QP), so the
+  # band's upper end is asserted on the median seed (case1-seeds, 0.042);
+  # pab reproduce shows this run's value (0.041) against the whole band.
   min_median_landing_error_within_reach: 0.01
   ball_inside_feasible: false          # the analysis predicts the failure

@@ -12,7 +12,9 @@ expect:
   # land short (0.064-0.071 m, 0.154-0.158 m/s), one in between (0.041 m,
   # 0.129 m/s); which a seed takes changes with rounding. So only what holds
   # in both is asserted: 100 steps (case2's), and the largest lateral velocity
-  # after step 10, at most 0.182 m/s in all 16 (case2: 0.175).
+  # after step 10, at most 0.182 m/s in all 16 (case2 then: 0.175). Seed 1
+  # took the wide sway after the condensed WBDC QP (2026-12-21 08:44 UTC:
+  # median landing error 0.069 m, max 0.170 m/s; case2: 0.170).
   max_median_landing_error: ~
   max_typical_window_lateral_velocity: ~
   ball_inside_feasible: ~

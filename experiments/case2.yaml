@@ -17,12 +17,13 @@ expect:
   max_median_landing_error: 0.015      # [m] paper: "nominally less than 0.015 m"
   max_lateral_estimation_error: 0.005  # [m] paper: MoCap brings it to 2 mm; band 5 mm
   ball_inside_feasible: true           # Sec. VI: the analysis predicts stable walking
-  # [m/s] paper Fig. 7(b): within 0.1 m/s. Not reproduced (measured 0.175 at the
+  # [m/s] paper Fig. 7(b): within 0.1 m/s. Not reproduced (measured 0.170 at the
   # switches after step 10): asserted at 0.25 as a regression bound, and shown
   # against the paper's figure by `pab reproduce`.
   max_lateral_velocity: 0.25
   # [m/s] paper Fig. 7(b) is "an example phase path of four steps" within
   # 0.1 m/s: the typical four steps (median over every four consecutive
-  # switches after step 10 of their largest |ydot|; measured 0.089). One
-  # draw: seeds 1-20 span 0.080-0.117, half within (docs/case1-case2.md).
+  # switches after step 10 of their largest |ydot|; measured 0.094). One
+  # draw: seeds 1-20 span 0.082-0.113, 14 of 20 within (2026-12-21 08:43 UTC;
+  # 0.080-0.117, half within, before the condensed WBDC QP; docs/case1-case2.md).
   max_typical_window_lateral_velocity: 0.1

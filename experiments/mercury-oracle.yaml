@@ -14,7 +14,8 @@ sim:
 expect:
   min_steps: 200              # [-] no fall over the whole run
   min_survival_rate: 1.0      # [-] every seed balances
-  # [m/s] at the foot switches after step 10: measured 0.128, its typical four
-  # steps 0.092 (2026-12-21); the paper's 0.1 is not reached over the run.
-  # Regression bound above the pushed seeds' worst, 0.167 (mercury-oracle-seeds).
+  # [m/s] at the foot switches after step 10: measured 0.129, its typical four
+  # steps 0.092 (2026-12-21, results/paper); the paper's 0.1 is not reached
+  # over the run. Regression bound above the pushed seeds' worst, 0.170
+  # (mercury-oracle-seeds).
   max_lateral_velocity: 0.25
