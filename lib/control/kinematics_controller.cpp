@@ -88,28 +88,27 @@ void KinematicsController::taskErrorAt(const Eigen::Ref<const Eigen::VectorXd>& 
 void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
                                        const Eigen::Ref<const Eigen::VectorXd>& target) {
   model::forwardKinematics(model_, data_, q);
-  solveStanceAt(data_, q, in_contact, target);
+  solveStance(data_, q, in_contact, target);
 }
 
 void KinematicsController::solveStance(const Eigen::Ref<const Eigen::VectorXd>& q, const std::array<bool, 2>& in_contact,
                                        const Eigen::Ref<const Eigen::VectorXd>& target,
                                        const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
   solveStance(q, in_contact, target);
-  solveStanceRate(target_rate);
+  followTargetRate(target_rate);
 }
 
-void KinematicsController::solveStanceFromKinematics(const model::Data& kinematics,
-                                                     const Eigen::Ref<const Eigen::VectorXd>& q,
-                                                     const std::array<bool, 2>& in_contact,
-                                                     const Eigen::Ref<const Eigen::VectorXd>& target,
-                                                     const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
-  solveStanceAt(kinematics, q, in_contact, target);
-  solveStanceRate(target_rate);
+void KinematicsController::solveStance(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const std::array<bool, 2>& in_contact,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
+  solveStance(kinematics, q, in_contact, target);
+  followTargetRate(target_rate);
 }
 
-void KinematicsController::solveStanceAt(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                         const std::array<bool, 2>& in_contact,
-                                         const Eigen::Ref<const Eigen::VectorXd>& target) {
+void KinematicsController::solveStance(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const std::array<bool, 2>& in_contact,
+                                       const Eigen::Ref<const Eigen::VectorXd>& target) {
 
   // N_c from the active feet.
   const bool right = in_contact[0], left = in_contact[1];
@@ -154,7 +153,7 @@ void KinematicsController::solveStanceAt(const model::Data& kinematics, const Ei
   qddot_des_.setZero();
 }
 
-void KinematicsController::solveStanceRate(const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
+void KinematicsController::followTargetRate(const Eigen::Ref<const Eigen::VectorXd>& target_rate) {
   stance_velocity_.noalias() = task_pinv_.result() * target_rate;
   qdot_des_ = stance_velocity_.tail(model_.nj);
 }

@@ -68,13 +68,15 @@ class KinematicsController {
                    const Eigen::Ref<const Eigen::VectorXd>& target,
                    const Eigen::Ref<const Eigen::VectorXd>& target_rate);
 
-  // As above, from a kinematics pass the caller shares: `kinematics` holds
-  // forwardKinematics of q on this controller's model (velocities, if run,
-  // are not read), e.g. the pass the WBDC reads too. The results are those of
-  // solveStance(q, ...) to the bit.
-  void solveStanceFromKinematics(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                 const std::array<bool, 2>& in_contact, const Eigen::Ref<const Eigen::VectorXd>& target,
-                                 const Eigen::Ref<const Eigen::VectorXd>& target_rate);
+  // Both, from a kinematics pass the caller shares: `kinematics` must hold
+  // forwardKinematics of exactly this q on this controller's model
+  // (velocities, if run, are not read), e.g. the pass the WBDC reads too.
+  // The results are those of the overloads above to the bit.
+  void solveStance(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
+                   const std::array<bool, 2>& in_contact, const Eigen::Ref<const Eigen::VectorXd>& target);
+  void solveStance(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
+                   const std::array<bool, 2>& in_contact, const Eigen::Ref<const Eigen::VectorXd>& target,
+                   const Eigen::Ref<const Eigen::VectorXd>& target_rate);
 
   // Eq. 4: the swing leg's joints (in the leg's joint order) replace q_st's.
   void setSwingLeg(Side side, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
@@ -109,10 +111,8 @@ class KinematicsController {
   // Which pseudo-inverse and Jacobian storage a contact set uses.
   enum ContactSet { kRightOnly = 0, kLeftOnly = 1, kBoth = 2 };
 
-  // Eq. 1-3 from the kinematics of q (the stance solve proper).
-  void solveStanceAt(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     const std::array<bool, 2>& in_contact, const Eigen::Ref<const Eigen::VectorXd>& target);
-  void solveStanceRate(const Eigen::Ref<const Eigen::VectorXd>& target_rate);
+  // qdot_des of the stance joints from the targets' rates (after a solve).
+  void followTargetRate(const Eigen::Ref<const Eigen::VectorXd>& target_rate);
   void fillTaskError(const model::Data& kinematics, const Eigen::Ref<const Eigen::VectorXd>& target,
                      Eigen::Ref<Eigen::VectorXd> error) const;
 

@@ -128,14 +128,8 @@ void WalkingController::holdJoints() {
   }
 }
 
-Eigen::Vector3d WalkingController::footWorld(Side side) {
-  // Only the swing start, the plan and the touch-down read the feet: the
-  // kinematics of this tick's state runs on the first of them.
-  if (!kinematics_fresh_) {
-    model::forwardKinematics(model_, data_, estimator_.state().q);
-    kinematics_fresh_ = true;
-  }
-  return footPosition(data_, biped_.leg(side));
+Eigen::Vector3d WalkingController::footWorld(Side side) const {
+  return footPosition(data_, biped_.leg(side));  // this tick's kinematics pass
 }
 
 double WalkingController::groundHeight(Side stance) { return footWorld(stance).z(); }
@@ -204,8 +198,7 @@ void WalkingController::planningState(const estimation::RobotState& state, Eigen
     velocity = state.com_velocity.head<2>();
     return;
   }
-  const Eigen::Vector3d& L = model::centroidalAngularMomentum(model_, data_, state.q, state.v);
-  kinematics_fresh_ = true;  // the forward kinematics of state.q ran
+  const Eigen::Vector3d& L = model::centroidalAngularMomentumFromKinematics(model_, data_);
   position = data_.com.head<2>();
   velocity = planner::alipVelocity(data_.comVelocity, L, model_.mass, planner_.height);
 }
@@ -232,7 +225,6 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   if (!started_ || restart) estimator_.reset(sensors, toStance(out.stance));
   if (restart) estimator_restarted_ = true;
   const estimation::RobotState& state = estimator_.update(sensors, toStance(out.stance));
-  kinematics_fresh_ = false;  // data_ is refreshed by footWorld when needed
   const auto q_joints = state.q.tail(nj);
   const auto v_joints = state.v.tail(nj);
   step_completed_ = false;
@@ -279,18 +271,17 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     target_[r] = height ? height_target_ : 0.0;
     target_rate_[r] = height ? height_rate : 0.0;
   }
+  // One kinematics pass at the estimate, velocities included, serves the
+  // planner's state, the stance IK, the feet and the WBDC.
+  model::forwardKinematics(model_, data_, state.q, state.v);
   if (!out.base_held && !target_set_) {
     Eigen::Vector2d velocity;
     planningState(state, planner_.target, velocity);  // balance around where the robot was released
     target_set_ = true;
   }
 
-  // One kinematics pass at the estimate, velocities included, serves the
-  // stance IK, the feet and the WBDC.
-  model::forwardKinematics(model_, data_, state.q, state.v);
-  kinematics_fresh_ = true;
   const std::array<bool, 2> in_contact{out.feet[0].active, out.feet[1].active};
-  kinematics_.solveStanceFromKinematics(data_, state.q, in_contact, target_, target_rate_);
+  kinematics_.solveStance(data_, state.q, in_contact, target_, target_rate_);
 
   if (out.phase == WalkPhase::Swing) {
     const Side sw = out.swing;
@@ -347,7 +338,8 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   }
   const WbdcResult result =
       wbdc_.step({state.q, state.v, q_des_full_, v_des_full_, a_des_full_,
-                  std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_, &data_});
+                  std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_},
+                  data_);
   switch (result.status) {
     case WbdcStatus::kOk: ++qp_counts_.solved; break;
     case WbdcStatus::kBadInput: ++qp_counts_.bad_input; break;

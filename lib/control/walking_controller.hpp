@@ -110,12 +110,12 @@ class WalkingController {
   // Foot-frame height of a landing at `xy` (world): the stance foot's, plus the
   // ground map's step from under the stance foot to `xy` when there is a map.
   double landingHeight(Side stance, const Eigen::Vector2d& xy);
-  Eigen::Vector3d footWorld(Side side);
+  Eigen::Vector3d footWorld(Side side) const;
 
   const model::Model& model_;
   WalkingControllerParams params_;
   estimation::Estimator& estimator_;
-  model::Data data_;
+  model::Data data_;  // this tick's kinematics pass at the estimate (update), shared
   WalkingStateMachine sm_;
   KinematicsController kinematics_;
   LegIk leg_ik_;
@@ -128,7 +128,6 @@ class WalkingController {
   std::array<int, 2> hip_in_leg_{};
 
   const GroundMap* ground_map_ = nullptr;
-  bool kinematics_fresh_ = false;  // data_ holds this tick's forward kinematics
   bool started_ = false;
   bool target_set_ = false;
   bool estimator_restarted_ = false;

@@ -36,14 +36,15 @@ int torqueLimitRows(const WbdcParams& params, int nj) {
 // kRankTol times max((B B')_jj, |row j of S_f A|^2) means row j of B is
 // (nearly) dependent, or N_c has (nearly) annihilated it: rounding in B is
 // ~1e-16 of that scale, so (B B')^-1 would amplify it by up to eps/kRankTol
-// ~ 1e-10 relative, beyond what "the same solution to rounding" allows, and
-// the full QP (whose equalities stay well posed through -S_f Jc') is solved
-// instead. Mercury's point-foot contact sets have ratios of 0.09 or more,
-// Valkyrie's two soles 0.2 (wbdc_condensed_test), far above it. Structural
-// cases fall back: Mercury with a 6-D sole (N_c kills rank), and a passive
-// ankle next to a sole contact (only the foot is beyond it, so its column of
-// A lies in the span of Jc' and its row of B is zero: pivot ~1e-33).
-constexpr double kRankTol = 1e-6;
+// ~ 1e-10 relative (an estimate), beyond what "the same solution to rounding"
+// allows, and the full QP (whose equalities stay well posed through
+// -S_f Jc') is solved instead. Mercury's point-foot contact sets stay far
+// above it and Valkyrie's two soles without passive ankles too
+// (wbdc_condensed_test asserts a margin on last_condense_pivot()).
+// Structural cases fall back: Mercury with a 6-D sole (N_c kills rank), and
+// a passive ankle next to a sole contact (only the foot is beyond it, so its
+// column of A lies in the span of Jc' and its row of B is zero).
+constexpr double kRankTol = Wbdc::kCondenseRankTolerance;
 }
 
 Wbdc::Wbdc(const model::Model& model, WbdcParams params, int max_contacts)
@@ -168,15 +169,31 @@ void Wbdc::build_contacts(const WbdcInput& input, const model::Data& kinematics)
 }
 
 WbdcResult Wbdc::step(const WbdcInput& input) {
-  WbdcResult result;
-  result.status = check(input);
-  if (result.status != WbdcStatus::kOk) return result;
-  const int nv = nv_;
-
+  last_path_ = WbdcQpPath::kNone;
+  last_condense_pivot_ = std::numeric_limits<double>::quiet_NaN();
+  const WbdcStatus status = check(input);
+  if (status != WbdcStatus::kOk) return {status, qp::Status::kSizeMismatch, 0, nullptr};
   // One kinematics pass with velocities (the contact Jacobians and Jdot v
   // need them), shared by A (rotor inertia included) and b + g.
-  model::Data& data = input.kinematics ? *input.kinematics : data_;
-  if (!input.kinematics) model::forwardKinematics(model_, data_, input.q, input.v);
+  model::forwardKinematics(model_, data_, input.q, input.v);
+  return solve(input, data_);
+}
+
+WbdcResult Wbdc::step(const WbdcInput& input, model::Data& kinematics) {
+  last_path_ = WbdcQpPath::kNone;
+  last_condense_pivot_ = std::numeric_limits<double>::quiet_NaN();
+  const WbdcStatus status = check(input);
+  if (status != WbdcStatus::kOk) return {status, qp::Status::kSizeMismatch, 0, nullptr};
+  if (kinematics.bodyPlacements.size() != model_.bodies.size() ||
+      kinematics.framePlacements.size() != model_.frames.size() || kinematics.massMatrix.rows() != nv_)
+    return {WbdcStatus::kBadInput, qp::Status::kSizeMismatch, 0, nullptr};
+  return solve(input, kinematics);
+}
+
+WbdcResult Wbdc::solve(const WbdcInput& input, model::Data& data) {
+  WbdcResult result;
+  result.status = WbdcStatus::kOk;
+  const int nv = nv_;
   A_ = model::crbaFromKinematics(model_, data);
   h_ = model::nonlinearEffectsFromKinematics(model_, data, input.v);
 
@@ -275,47 +292,14 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
     }
   }
 
-  WbdcSolution& s = solution_;
-  if (!params_.torque_limits && !force_full_qp_ && condense()) {
-    // The QP in F (rho eliminated); then rho = B' L^-T (y - Y F).
-    last_path_ = WbdcQpPath::kCondensed;
-    if (nf > 0) {
-      const qp::Result qp = condensed_solver_.solve(H_.topLeftCorner(nf, nf), h_F_.head(nf),
-                                                    CE_.topLeftCorner(0, nf), ce_.head(0),
-                                                    CI_.topLeftCorner(ni_, nf), ci_.head(ni_));
-      result.qp_status = qp.status;
-      result.qp_iterations = qp.iterations;
-      if (!qp.optimal()) {
-        result.status = WbdcStatus::kQpFailed;
-        return result;
-      }
-      s.forces_.head(nf) = qp.solution->x();
-      y_.noalias() -= Y_.leftCols(nf) * s.forces_.head(nf);
-    } else {
-      result.qp_status = qp::Status::kOptimal;
-      result.qp_iterations = 0;
-    }
-    // z = L^-T (y - Y F), back substitution with L in BBt_'s lower triangle.
-    for (int i = me_ - 1; i >= 0; --i) {
-      double sum = y_[i];
-      for (int k = i + 1; k < me_; ++k) sum -= BBt_(k, i) * y_[k];
-      y_[i] = sum / BBt_(i, i);
-    }
-    s.rho_.noalias() = ANc_.transpose() * y_;
-  } else {
-    last_path_ = WbdcQpPath::kFull;
-    const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
-                                        CI_.topLeftCorner(ni_, n), ci_.head(ni_));
-    result.qp_status = qp.status;
-    result.qp_iterations = qp.iterations;
-    if (!qp.optimal()) {
-      result.status = WbdcStatus::kQpFailed;
-      return result;
-    }
-    const auto x = qp.solution->x();
-    s.forces_.head(nf) = x.head(nf);
-    s.rho_ = x.segment(nf, nv);
+  // The condensed QP where it applies; the full one, the reference, where it
+  // does not or (never seen) where the condensed one fails.
+  const bool condensed = !params_.torque_limits && !force_full_qp_ && condense() && solveCondensed(result);
+  if (!condensed && !solveFull(result)) {
+    result.status = WbdcStatus::kQpFailed;
+    return result;
   }
+  WbdcSolution& s = solution_;
   s.nf_ = nf;
   s.qdd_ = qdd0_;
   s.qdd_.noalias() += Nc_ * s.rho_;
@@ -338,16 +322,61 @@ WbdcResult Wbdc::step(const WbdcInput& input) {
 // full QP's F*, and rho(F*) its rho* (both unique: the cost is strictly convex).
 // With B B' = L L', Y = L^-1 C, y = L^-1 c the QP in F is
 //   min 1/2 F' (2W + 2r Y'Y) F - 2r (Y'y)' F   s.t. the cone rows.
+bool Wbdc::solveCondensed(WbdcResult& result) {
+  const int nf = nf_;
+  WbdcSolution& s = solution_;
+  last_path_ = WbdcQpPath::kCondensed;
+  if (nf > 0) {
+    const qp::Result qp = condensed_solver_.solve(H_.topLeftCorner(nf, nf), h_F_.head(nf), CE_.topLeftCorner(0, nf),
+                                                  ce_.head(0), CI_.topLeftCorner(ni_, nf), ci_.head(ni_));
+    result.qp_status = qp.status;
+    result.qp_iterations = qp.iterations;
+    if (!qp.optimal()) return false;
+    s.forces_.head(nf) = qp.solution->x();
+    y_.noalias() -= Y_.leftCols(nf) * s.forces_.head(nf);
+  } else {
+    result.qp_status = qp::Status::kOptimal;
+    result.qp_iterations = 0;
+  }
+  // rho = B' L^-T (y - Y F): back substitution with L in BBt_'s lower triangle.
+  for (int i = me_ - 1; i >= 0; --i) {
+    double sum = y_[i];
+    for (int k = i + 1; k < me_; ++k) sum -= BBt_(k, i) * y_[k];
+    y_[i] = sum / BBt_(i, i);
+  }
+  s.rho_.noalias() = ANc_.transpose() * y_;
+  return true;
+}
+
+bool Wbdc::solveFull(WbdcResult& result) {
+  const int nf = nf_, n = nf_ + nv_;
+  last_path_ = WbdcQpPath::kFull;
+  const qp::Result qp = solver_.solve(G_.topLeftCorner(n, n), g_.head(n), CE_.leftCols(n), ce_,
+                                      CI_.topLeftCorner(ni_, n), ci_.head(ni_));
+  result.qp_status = qp.status;
+  result.qp_iterations = qp.iterations;
+  if (!qp.optimal()) return false;
+  const auto x = qp.solution->x();
+  solution_.forces_.head(nf) = x.head(nf);
+  solution_.rho_ = x.segment(nf, nv_);
+  return true;
+}
+
 bool Wbdc::condense() {
   const int me = me_, nf = nf_;
   const double r = params_.relaxation_weight;
   BBt_.noalias() = ANc_.lazyProduct(ANc_.transpose());
+  last_condense_pivot_ = std::numeric_limits<double>::infinity();
   for (int j = 0; j < me; ++j) {
     const int row = j < kBaseDofs ? j : kBaseDofs + params_.passive_joints[static_cast<std::size_t>(j - kBaseDofs)];
     double pivot = BBt_(j, j);
     for (int k = 0; k < j; ++k) pivot -= BBt_(j, k) * BBt_(j, k);
     const double scale = std::max(BBt_(j, j), A_.row(row).squaredNorm());
-    if (!(pivot > kRankTol * scale)) return false;
+    last_condense_pivot_ = std::min(last_condense_pivot_, pivot / scale);
+    if (!(pivot > kRankTol * scale)) {
+      last_condense_pivot_ = pivot / scale;  // the refused one (also NaN)
+      return false;
+    }
     const double ljj = std::sqrt(pivot);
     BBt_(j, j) = ljj;
     for (int i = j + 1; i < me; ++i) {
@@ -369,11 +398,11 @@ bool Wbdc::condense() {
     for (int k = 0; k < i; ++k) sum -= BBt_(i, k) * y_[k];
     y_[i] = sum / BBt_(i, i);
   }
-  // H = 2W + 2r Y'Y, exactly symmetric; h = -2r Y'y.
+  // H = 2W + 2r Y'Y (2W: the force block of G), exactly symmetric; h = -2r Y'y.
   for (int j = 0; j < nf; ++j) {
     const auto Yj = Y_.col(j).head(me);
     H_(j, j) = G_(j, j) + 2.0 * r * Yj.squaredNorm();
-    for (int i = j + 1; i < nf; ++i) H_(i, j) = H_(j, i) = 2.0 * r * Y_.col(i).head(me).dot(Yj);
+    for (int i = j + 1; i < nf; ++i) H_(i, j) = H_(j, i) = G_(i, j) + 2.0 * r * Y_.col(i).head(me).dot(Yj);
     h_F_[j] = -2.0 * r * Yj.dot(y_);
   }
   return true;

@@ -19,6 +19,7 @@
 // path, see wbdc.cpp); the full QP in [F; rho] is the reference path, taken
 // with torque limits, when S_f A N_c lacks full row rank, or when forced.
 
+#include <limits>
 #include <span>
 
 #include <Eigen/Cholesky>
@@ -41,11 +42,6 @@ struct WbdcInput {
   // Per-call joint gains (nj), 1/s^2 and 1/s; null: WbdcParams::kp / kd.
   const Eigen::VectorXd* kp = nullptr;
   const Eigen::VectorXd* kd = nullptr;
-  // A kinematics pass the caller shares: forwardKinematics(q, v) of this
-  // model already run on it. The WBDC also writes its mass-matrix and bias
-  // workspace there (the kinematics stay valid). Null: the WBDC runs the pass
-  // in its own Data. Either way the results are the same to the bit.
-  model::Data* kinematics = nullptr;
 };
 
 enum class WbdcStatus {
@@ -77,7 +73,7 @@ class WbdcSolution {
 
 // Which QP the last step solved.
 enum class WbdcQpPath {
-  kNone,       // no step has reached the QP yet
+  kNone,       // the last step returned before its QP (or no step yet)
   kCondensed,  // rho eliminated: a QP in F with the cone rows only
   kFull,       // the QP in x = [F; rho] of last_qp()
 };
@@ -108,12 +104,25 @@ class Wbdc {
   Wbdc(const model::Model& model, WbdcParams params, int max_contacts);
 
   [[nodiscard]] WbdcResult step(const WbdcInput& input);
+  // The same from a kinematics pass the caller shares (in/out): it must hold
+  // forwardKinematics(input.q, input.v) of this model; the WBDC writes its
+  // mass-matrix and bias workspace there too (the kinematics stay valid).
+  // The results are step(input)'s to the bit. kBadInput if `kinematics` was
+  // not sized for this model.
+  [[nodiscard]] WbdcResult step(const WbdcInput& input, model::Data& kinematics);
 
   const WbdcParams& params() const { return params_; }
   // The full QP in x = [F; rho] of the last step, whichever path solved it.
   WbdcQpView last_qp() const;
   int force_variables() const { return nf_; }
   WbdcQpPath last_path() const { return last_path_; }
+  // Below this smallest Cholesky pivot of S_f A N_c (S_f A N_c)', relative to
+  // its row's scale, the condensing is refused (wbdc.cpp says why).
+  static constexpr double kCondenseRankTolerance = 1e-6;
+  // That smallest relative pivot in the last step's condensing (the first
+  // refused one if it was refused; NaN if the step did not condense): how far
+  // a contact set is from the fallback (tests, diagnostics).
+  double last_condense_pivot() const { return last_condense_pivot_; }
   // The reference path for tests and benchmarks, not a tuning option: always
   // solve the full QP (same optimum as the condensed one, to rounding).
   void force_full_qp(bool on) { force_full_qp_ = on; }
@@ -122,9 +131,16 @@ class Wbdc {
   WbdcStatus check(const WbdcInput& input) const;
   // Stacks Jc, Jcdot v and the cone rows of the active contacts.
   void build_contacts(const WbdcInput& input, const model::Data& kinematics);
-  // The QP in F alone with rho eliminated; false (nothing written) when
-  // S_f A N_c lacks full row rank, so the full QP must be solved instead.
+  // Everything after the kinematics pass.
+  WbdcResult solve(const WbdcInput& input, model::Data& kinematics);
+  // The QP in F alone with rho eliminated; false when S_f A N_c lacks full
+  // row rank (BBt_ then holds a partial factor; nothing else is written), so
+  // the full QP must be solved instead.
   bool condense();
+  // The condensed QP and rho from it; the full QP. Each fills the solution's
+  // forces and rho and returns false if its QP failed (status in `result`).
+  bool solveCondensed(WbdcResult& result);
+  bool solveFull(WbdcResult& result);
 
   const model::Model& model_;
   model::Data data_;
@@ -161,6 +177,7 @@ class Wbdc {
   qp::GoldfarbIdnaniSolver condensed_solver_;
   bool force_full_qp_ = false;
   WbdcQpPath last_path_ = WbdcQpPath::kNone;
+  double last_condense_pivot_ = std::numeric_limits<double>::quiet_NaN();
   WbdcSolution solution_;
 };
 

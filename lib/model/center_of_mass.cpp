@@ -23,6 +23,10 @@ const Eigen::Vector3d& centerOfMass(const Model& model, Data& data, ConstVectorR
 const Eigen::Vector3d& centerOfMass(const Model& model, Data& data, ConstVectorRef q,
                                     ConstVectorRef v) {
   forwardKinematics(model, data, q, v);
+  return centerOfMassFromKinematics(model, data);
+}
+
+const Eigen::Vector3d& centerOfMassFromKinematics(const Model& model, Data& data) {
   sumCenterOfMass(model, data);
   // m v_c = m v_O + w x h; m a_c = m a_O + alpha x h + w x (m v_O + w x h),
   // summed over bodies (world origin, classical accelerations at dv/dt = 0).
@@ -45,7 +49,12 @@ const Eigen::Vector3d& centerOfMass(const Model& model, Data& data, ConstVectorR
 
 const Eigen::Vector3d& centroidalAngularMomentum(const Model& model, Data& data, ConstVectorRef q,
                                                  ConstVectorRef v) {
-  centerOfMass(model, data, q, v);
+  forwardKinematics(model, data, q, v);
+  return centroidalAngularMomentumFromKinematics(model, data);
+}
+
+const Eigen::Vector3d& centroidalAngularMomentumFromKinematics(const Model& model, Data& data) {
+  centerOfMassFromKinematics(model, data);
   // Spatial momentum about the world origin, then shifted to the CoM.
   Vector6d total = Vector6d::Zero();
   for (std::size_t b = 0; b < model.bodies.size(); ++b) total += data.worldInertias[b] * data.velocities[b];

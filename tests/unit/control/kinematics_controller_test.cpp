@@ -190,7 +190,7 @@ TEST(KinematicsController, SharedKinematicsGiveTheSameBitsAndAreWhatIsRead) {
   model::forwardKinematics(m, data, p.q, v);
   for (const Case& c : kCases) {
     own.solveStance(p.q, c.contact, p.target, rate);
-    shared.solveStanceFromKinematics(data, p.q, c.contact, p.target, rate);
+    shared.solveStance(data, p.q, c.contact, p.target, rate);
     EXPECT_EQ(shared.deltaQ(), own.deltaQ()) << c.name;
     EXPECT_EQ(shared.qDesired(), own.qDesired()) << c.name;
     EXPECT_EQ(shared.qdotDesired(), own.qdotDesired()) << c.name;
@@ -198,7 +198,7 @@ TEST(KinematicsController, SharedKinematicsGiveTheSameBitsAndAreWhatIsRead) {
   }
   // The given pass is what is read: kinematics of another configuration move the step.
   model::forwardKinematics(m, data, perturbedStance(0.05, -0.03), v);
-  shared.solveStanceFromKinematics(data, p.q, {true, true}, p.target, rate);
+  shared.solveStance(data, p.q, {true, true}, p.target, rate);
   own.solveStance(p.q, {true, true}, p.target, rate);
   EXPECT_GT((shared.deltaQ() - own.deltaQ()).norm(), 1e-3);
 }
@@ -245,7 +245,9 @@ TEST(KinematicsController, PerTickFunctionsDoNotAllocate) {
   Eigen::Vector3d e;
   const Eigen::Vector3d leg(0.1, -0.5, 1.0);
   // Count first, assert after: a failing EXPECT allocates its message.
-  long counts[6] = {};
+  long counts[7] = {};
+  model::Data data(m);
+  model::forwardKinematics(m, data, p.q);
   test::AllocationCounter counter;
   for (int k = 0; k < 3; ++k) {
     counter.reset();
@@ -256,20 +258,18 @@ TEST(KinematicsController, PerTickFunctionsDoNotAllocate) {
   kc.solveStance(p.q, {false, false}, p.target, p.target);
   counts[3] = counter.count();
   counter.reset();
-  model::Data data(m);
-  model::forwardKinematics(m, data, p.q);
-  counter.reset();
-  kc.solveStanceFromKinematics(data, p.q, kCases[0].contact, p.target, p.target);
-  counts[3] += counter.count();
-  counter.reset();
   kc.setSwingLeg(Side::Left, leg, leg, leg);
   counts[4] = counter.count();
   counter.reset();
   kc.taskErrorAt(p.q, p.target, e);
   counts[5] = counter.count();
-  const char* what[6] = {"solveStance double", "solveStance right", "solveStance left",
-                         "solveStance none, with rates; from shared kinematics", "setSwingLeg", "taskErrorAt"};
-  for (int k = 0; k < 6; ++k) EXPECT_EQ(counts[k], 0) << what[k];
+  counter.reset();
+  kc.solveStance(data, p.q, kCases[0].contact, p.target, p.target);
+  counts[6] = counter.count();
+  const char* what[7] = {"solveStance double", "solveStance right", "solveStance left",
+                         "solveStance none, with rates", "setSwingLeg", "taskErrorAt",
+                         "solveStance from shared kinematics, with rates"};
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(counts[k], 0) << what[k];
 }
 
 }  // namespace

@@ -438,10 +438,9 @@ TEST_F(WbdcTest, SharedKinematicsGiveTheSameBitsAndAreWhatIsRead) {
   model::Data data(model_);
   for (const Scenario& s : {moving(model_, double_stance(), 6), moving(model_, right_stance(), 7)}) {
     model::forwardKinematics(model_, data, s.q, s.v);
-    WbdcInput input = input_of(s);
+    const WbdcInput input = input_of(s);
     const WbdcResult a = own.step(input);
-    input.kinematics = &data;
-    const WbdcResult b = shared.step(input);
+    const WbdcResult b = shared.step(input, data);
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(b.solution->tau(), a.solution->tau());
     EXPECT_EQ(b.solution->forces(), a.solution->forces());
@@ -450,12 +449,15 @@ TEST_F(WbdcTest, SharedKinematicsGiveTheSameBitsAndAreWhatIsRead) {
   // The given pass is what is read: kinematics of another configuration move the torques.
   const Scenario s = moving(model_, right_stance(), 7);
   model::forwardKinematics(model_, data, standing_configuration(model_), s.v);
-  WbdcInput input = input_of(s);
+  const WbdcInput input = input_of(s);
   const VectorXd tau = own.step(input).solution->tau();
-  input.kinematics = &data;
-  const WbdcResult moved = shared.step(input);
+  const WbdcResult moved = shared.step(input, data);
   ASSERT_TRUE(moved.ok());
   EXPECT_GT((moved.solution->tau() - tau).norm(), 1e-3);
+  // A Data of another model is refused before anything is read.
+  model::Data foreign(model::loadUrdf(PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf"));
+  EXPECT_EQ(shared.step(input, foreign).status, WbdcStatus::kBadInput);
+  EXPECT_EQ(shared.last_path(), WbdcQpPath::kNone);
 }
 
 TEST_F(WbdcTest, StepDoesNotAllocate) {
