@@ -34,6 +34,8 @@ class OdeRobot {
 
   int jointCount() const { return static_cast<int>(actuated_.size()); }
   int ankleCount() const { return static_cast<int>(ankles_.size()); }
+  // ODE's handles, for forces and contacts: moving a body through them would
+  // leave the joint and ankle angles read at the last step or setState stale.
   dWorldID world() const { return world_; }
   dBodyID body(int index) const { return bodies_[index]; }
   const RobotDescription& description() const { return description_; }
