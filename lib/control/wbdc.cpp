@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/cholesky.hpp"
 #include "control/wbdc_contact_cone.hpp"
 #include "model/crba.hpp"
 #include "model/jacobians.hpp"
@@ -367,24 +368,17 @@ bool Wbdc::condense() {
   const double r = params_.relaxation_weight;
   BBt_.noalias() = ANc_.lazyProduct(ANc_.transpose());
   last_condense_pivot_ = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < me; ++j) {
-    const int row = j < kBaseDofs ? j : kBaseDofs + params_.passive_joints[static_cast<std::size_t>(j - kBaseDofs)];
-    double pivot = BBt_(j, j);
-    for (int k = 0; k < j; ++k) pivot -= BBt_(j, k) * BBt_(j, k);
-    const double scale = std::max(BBt_(j, j), A_.row(row).squaredNorm());
-    last_condense_pivot_ = std::min(last_condense_pivot_, pivot / scale);
-    if (!(pivot > kRankTol * scale)) {
-      last_condense_pivot_ = pivot / scale;  // the refused one (also NaN)
-      return false;
-    }
-    const double ljj = std::sqrt(pivot);
-    BBt_(j, j) = ljj;
-    for (int i = j + 1; i < me; ++i) {
-      double sum = BBt_(i, j);
-      for (int k = 0; k < j; ++k) sum -= BBt_(i, k) * BBt_(j, k);
-      BBt_(i, j) = sum / ljj;
-    }
-  }
+  // B B' = L L' in place; each pivot against its row's scale (above).
+  const auto pivot_ok = [&](Eigen::Index j, double pivot) {
+    const auto k = static_cast<std::size_t>(j);
+    const Eigen::Index row = j < kBaseDofs ? j : kBaseDofs + params_.passive_joints[k - kBaseDofs];
+    const double relative = pivot / std::max(BBt_(j, j), A_.row(row).squaredNorm());
+    last_condense_pivot_ = std::min(last_condense_pivot_, relative);
+    if (relative > kRankTol) return true;
+    last_condense_pivot_ = relative;  // the refused one (also NaN)
+    return false;
+  };
+  if (!choleskyLower(BBt_, BBt_, me, pivot_ok)) return false;
   // Y = L^-1 C and y = L^-1 c by forward substitution.
   for (int col = 0; col < nf; ++col) {
     for (int i = 0; i < me; ++i) {

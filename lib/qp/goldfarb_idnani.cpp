@@ -1,5 +1,7 @@
 #include "qp/goldfarb_idnani.hpp"
 
+#include "common/cholesky.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -127,19 +129,9 @@ bool GoldfarbIdnaniSolver::factorize(const Eigen::Ref<const Eigen::MatrixXd>& G)
     }
     return true;
   }
-  // Cholesky, column by column (only the lower triangle of G is read).
-  for (int j = 0; j < n; ++j) {
-    double pivot = G(j, j);
-    for (int k = 0; k < j; ++k) pivot -= L_(j, k) * L_(j, k);
-    if (!(pivot > kPivotTol * std::abs(G(j, j)))) return false;
-    const double ljj = std::sqrt(pivot);
-    L_(j, j) = ljj;
-    for (int i = j + 1; i < n; ++i) {
-      double sum = G(i, j);
-      for (int k = 0; k < j; ++k) sum -= L_(i, k) * L_(j, k);
-      L_(i, j) = sum / ljj;
-    }
-  }
+  // Cholesky (only the lower triangle of G is read).
+  const auto pivot_ok = [&](Eigen::Index j, double pivot) { return pivot > kPivotTol * std::abs(G(j, j)); };
+  if (!choleskyLower(G, L_, n, pivot_ok)) return false;
   // J = L^-T (upper triangular): row c of J is column c of L^-1.
   for (int c = 0; c < n; ++c) {
     for (int i = 0; i < c; ++i) J_(c, i) = 0.0;
