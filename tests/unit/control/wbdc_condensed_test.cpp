@@ -2,13 +2,18 @@
 // the full QP in [F; rho], the reference path (Wbdc::force_full_qp): the same
 // forces, rho, qdd and tau to 1e-9 relative on the wbdc_test scenarios, on
 // random states with random normal-force bounds (many with cone rows
-// active), and on Valkyrie with passive ankles and surface contacts. When
-// S_f A N_c lacks full row rank (Mercury with 6-D sole contacts) the full QP
-// is taken and its result is the reference's; with torque limits the full
-// QP is always taken. Neither path allocates.
+// active), and on Valkyrie with surface contacts; the contact sets that must
+// condense stay a margin above the rank tolerance (last_condense_pivot()).
+// When S_f A N_c lacks full row rank (Mercury with 6-D sole contacts,
+// Valkyrie's passive ankles next to a sole) the full QP is taken; with torque
+// limits it always is. A full-QP step runs the reference code itself, so
+// there the checks that can fail are the path, the refused pivot and an
+// independent physical check (RNEA, contact Jacobians, bounds) that every
+// solution gets. Neither path allocates.
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -95,49 +100,111 @@ int active_rows(const Wbdc& full, const WbdcSolution& s) {
   return active;
 }
 
-// Smallest Cholesky pivot of B B' relative to its diagonal entry (B = the rho
-// columns of the equalities): how far the condensed path is from falling back.
-double smallest_relative_pivot(const Wbdc& wbdc) {
-  const WbdcQpView qp = wbdc.last_qp();
-  const Eigen::Index nf = wbdc.force_variables();
-  const MatrixXd B = qp.CE.rightCols(qp.CE.cols() - nf);
-  const MatrixXd K = B * B.transpose();
-  const Eigen::LLT<MatrixXd> llt(K);
-  const MatrixXd L = llt.matrixL();
-  double smallest = 1.0;
-  for (Eigen::Index j = 0; j < K.rows(); ++j) smallest = std::min(smallest, L(j, j) * L(j, j) / K(j, j));
-  return smallest;
+// Independent of both QP paths: the solution against the model's RNEA (not
+// the CRBA and bias terms the WBDC builds its QP from) and contact
+// Jacobians. The unactuated rows of RNEA(q, v, qdd) - Jc' F vanish (the six
+// base rows and the passive joints'), the actuated ones are tau, Jc qdd +
+// Jcdot v = 0, and a point contact's normal force lies in [0, bound].
+// Feasibility only: optimality is what the comparison with the full QP adds.
+void expect_physical(const model::Model& model, const Wbdc& wbdc, const State& s, const WbdcSolution& x,
+                     const std::string& what) {
+  model::Data data(model);
+  const VectorXd inverse_dynamics = model::rnea(model, data, s.q, s.v, x.qdd());
+  model::forwardKinematics(model, data, s.q, s.v);
+  const Eigen::Index nf = x.forces().size();
+  MatrixXd Jc(nf, model.nv);
+  VectorXd Jcdot_v(nf);
+  Eigen::Index row = 0;
+  for (const WbdcContact& c : s.contacts) {
+    const Eigen::Index rows = c.type == ContactType::kPoint ? 3 : 6;
+    if (c.type == ContactType::kPoint) {
+      model::pointJacobian(model, data, c.frame, Eigen::Vector3d::Zero(), Jc.middleRows(row, 3));
+      Jcdot_v.segment<3>(row) = model::pointJdotV(model, data, c.frame, Eigen::Vector3d::Zero());
+      const double normal = x.forces()[row + 2];
+      EXPECT_GE(normal, -1e-9 * (1.0 + c.max_normal_force)) << what << ": normal force";
+      EXPECT_LE(normal, c.max_normal_force + 1e-9 * (1.0 + c.max_normal_force)) << what << ": normal force";
+    } else {
+      model::frameJacobian(model, data, c.frame, Jc.middleRows(row, 6));
+      Jcdot_v.segment<6>(row) = model::frameJdotV(model, data, c.frame);
+    }
+    row += rows;
+  }
+  ASSERT_EQ(row, nf) << what;
+  VectorXd generalized = inverse_dynamics - Jc.transpose() * x.forces();
+  const double scale = 1.0 + inverse_dynamics.lpNorm<Eigen::Infinity>() +
+                       (Jc.transpose() * x.forces()).lpNorm<Eigen::Infinity>();
+  VectorXd expected(model.nv);
+  expected << VectorXd::Zero(6), x.tau();
+  for (const int j : wbdc.params().passive_joints) {
+    EXPECT_LE(std::abs(x.tau()[j]), 1e-9 * scale) << what << ": passive joint " << j;
+    expected[6 + j] = 0.0;
+  }
+  EXPECT_LE((generalized - expected).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << what << ": equations of motion";
+  const VectorXd contact_acceleration = Jc * x.qdd() + Jcdot_v;
+  EXPECT_LE(contact_acceleration.lpNorm<Eigen::Infinity>(),
+            1e-9 * (1.0 + (Jc * x.qdd()).lpNorm<Eigen::Infinity>() + Jcdot_v.lpNorm<Eigen::Infinity>()))
+      << what << ": contact acceleration";
 }
 
-// Steps both controllers on the state and checks that `condensed` took the
-// condensed path (`expect_condensed`) or the full one, and that its solution
-// matches the reference's. Returns the number of active cone rows.
-int expect_same(Wbdc& condensed, Wbdc& full, const State& s, bool expect_condensed, const std::string& what,
-                double* worst_gap = nullptr) {
+// What a step of the condensed controller is expected to take.
+enum class Expect { kCondensed, kFull, kEither };
+
+struct Outcome {
+  bool ok = false;
+  WbdcQpPath path = WbdcQpPath::kNone;
+  int active = 0;  // cone rows active at the reference's solution
+  double pivot = std::numeric_limits<double>::quiet_NaN();  // condensed.last_condense_pivot()
+};
+
+// Steps both controllers on the state and checks the path `condensed` took.
+// A condensed solution must match the reference's (the full QP, forced in
+// `full`); a full-QP one is the reference code itself, so comparing the two
+// could not fail: it gets the path check, the check that its condensing was
+// refused below the tolerance, and the physical check (which every solution
+// gets).
+Outcome expect_same(const model::Model& model, Wbdc& condensed, Wbdc& full, const State& s, Expect expect,
+                    const std::string& what, double* worst_gap = nullptr) {
+  Outcome out;
   const WbdcResult a = condensed.step(s.input());
   const WbdcResult b = full.step(s.input());
   EXPECT_TRUE(a.ok()) << what << ": " << to_string(a.status) << " / " << qp::to_string(a.qp_status);
   EXPECT_TRUE(b.ok()) << what << ": " << to_string(b.status) << " / " << qp::to_string(b.qp_status);
-  if (!a.ok() || !b.ok()) return 0;
-  EXPECT_EQ(condensed.last_path(), expect_condensed ? WbdcQpPath::kCondensed : WbdcQpPath::kFull) << what;
+  if (!a.ok() || !b.ok()) return out;
+  out.ok = true;
+  out.path = condensed.last_path();
+  out.pivot = condensed.last_condense_pivot();
+  if (expect != Expect::kEither) {
+    EXPECT_EQ(out.path, expect == Expect::kCondensed ? WbdcQpPath::kCondensed : WbdcQpPath::kFull) << what;
+  }
   EXPECT_EQ(full.last_path(), WbdcQpPath::kFull) << what;
   const WbdcSolution& x = *a.solution;
   const WbdcSolution& y = *b.solution;
-  const double gaps[4] = {relative_gap(x.forces(), y.forces()), relative_gap(x.rho(), y.rho()),
-                          relative_gap(x.qdd(), y.qdd()), relative_gap(x.tau(), y.tau())};
-  const char* names[4] = {"forces", "rho", "qdd", "tau"};
-  for (int k = 0; k < 4; ++k) {
-    EXPECT_LE(gaps[k], kTol) << what << ": " << names[k];
-    if (worst_gap) *worst_gap = std::max(*worst_gap, gaps[k]);
-  }
-  if (!expect_condensed) {
-    // The fallback is the reference path itself: the same bits.
+  expect_physical(model, condensed, s, x, what);
+  if (out.path == WbdcQpPath::kCondensed) {
+    EXPECT_GT(out.pivot, Wbdc::kCondenseRankTolerance) << what;
+    const double gaps[4] = {relative_gap(x.forces(), y.forces()), relative_gap(x.rho(), y.rho()),
+                            relative_gap(x.qdd(), y.qdd()), relative_gap(x.tau(), y.tau())};
+    const char* names[4] = {"forces", "rho", "qdd", "tau"};
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_LE(gaps[k], kTol) << what << ": " << names[k];
+      if (worst_gap) *worst_gap = std::max(*worst_gap, gaps[k]);
+    }
+  } else {
+    EXPECT_EQ(out.path, WbdcQpPath::kFull) << what;
+    // Refused (a pivot at or below the tolerance), or never condensed (NaN).
+    EXPECT_FALSE(out.pivot > Wbdc::kCondenseRankTolerance) << what << ": pivot " << out.pivot;
+    // A determinism check only: both controllers ran the same full-QP code
+    // on the same input, so this holds whether or not the solution is right.
     EXPECT_EQ(x.forces(), y.forces()) << what;
-    EXPECT_EQ(x.rho(), y.rho()) << what;
     EXPECT_EQ(x.tau(), y.tau()) << what;
   }
-  return active_rows(full, y);
+  out.active = active_rows(full, y);
+  return out;
 }
+
+// How far above Wbdc::kCondenseRankTolerance the contact sets that must
+// condense stay (their smallest relative pivot of B B').
+constexpr double kPivotMargin = 1e3;
 
 class WbdcCondensedTest : public ::testing::Test {
  protected:
@@ -160,24 +227,29 @@ TEST_F(WbdcCondensedTest, MatchesTheFullQpOnTheWbdcTestScenarios) {
   for (const WbdcParams& params : {mercury_params(), stiff}) {
     Wbdc condensed(model_, params, 2), full(model_, params, 2);
     full.force_full_qp(true);
-    double worst = 0.0, pivot = 1.0;
+    double worst = 0.0, pivot = std::numeric_limits<double>::infinity();
     int active = 0;
+    auto run = [&](const State& s, const std::string& what) {
+      const Outcome out = expect_same(model_, condensed, full, s, Expect::kCondensed, what, &worst);
+      active += out.active;
+      pivot = std::min(pivot, out.pivot);
+    };
     for (unsigned seed = 1; seed <= 12; ++seed) {
       const std::string tag = "R " + std::to_string(params.relaxation_weight) + " seed " + std::to_string(seed);
-      active += expect_same(condensed, full, mercury_state(model_, both(), seed), true, tag + " both", &worst);
-      pivot = std::min(pivot, smallest_relative_pivot(full));
-      active += expect_same(condensed, full, mercury_state(model_, right(), seed), true, tag + " right", &worst);
-      pivot = std::min(pivot, smallest_relative_pivot(full));
-      active += expect_same(condensed, full, mercury_state(model_, both(90.0, 10.0), seed), true, tag + " 90/10", &worst);
+      run(mercury_state(model_, both(), seed), tag + " both");
+      run(mercury_state(model_, right(), seed), tag + " right");
+      run(mercury_state(model_, left(), seed), tag + " left");
+      run(mercury_state(model_, both(90.0, 10.0), seed), tag + " 90/10");
     }
     for (const auto& contacts : {both(500.0, 0.0), both(500.0, 10.0), both(), right()}) {
       State rest = mercury_state(model_, contacts, 1, 0.0, 0.0);
       rest.v.setZero(), rest.v_d.setZero(), rest.a_d.setZero(), rest.q_d = rest.q;
-      active += expect_same(condensed, full, rest, true, "at rest", &worst);
+      run(rest, "at rest");
     }
     EXPECT_GE(active, 10) << "the 10 N and zero bounds must bind";
-    std::printf("R %g: worst relative gap %.3g, %d active cone rows, smallest relative pivot of B B' %.3g\n",
-                params.relaxation_weight, worst, active, pivot);
+    EXPECT_GT(pivot, kPivotMargin * Wbdc::kCondenseRankTolerance)
+        << "smallest relative pivot of B B' over single, double and transition stance: " << pivot;
+    std::printf("R %g: worst relative gap %.3g, %d active cone rows\n", params.relaxation_weight, worst, active);
   }
 }
 
@@ -191,17 +263,19 @@ TEST_F(WbdcCondensedTest, MatchesTheFullQpOnRandomStatesWithActiveCones) {
   std::uniform_real_distribution<double> bound(0.0, 400.0);
   std::uniform_int_distribution<int> stance(0, 2);
   int with_active = 0, compared = 0;
-  double worst = 0.0;
+  double worst = 0.0, pivot = std::numeric_limits<double>::infinity();
   for (unsigned seed = 100; seed < 300; ++seed) {
     const int which = stance(rng);
     const double b0 = bound(rng), b1 = bound(rng);
     const auto contacts = which == 0 ? both(b0, b1) : which == 1 ? right(b0) : left(b1);
     const State s = mercury_state(model_, contacts, seed, 0.3, 1.0);
-    const int active = expect_same(condensed, full, s, true, "seed " + std::to_string(seed), &worst);
-    with_active += active > 0;
+    const Outcome out = expect_same(model_, condensed, full, s, Expect::kCondensed, "seed " + std::to_string(seed), &worst);
+    with_active += out.active > 0;
+    pivot = std::min(pivot, out.pivot);
     ++compared;
   }
   EXPECT_GE(with_active, compared / 4) << "too few instances with active cone rows";
+  EXPECT_GT(pivot, kPivotMargin * Wbdc::kCondenseRankTolerance) << "smallest relative pivot of B B': " << pivot;
   std::printf("%d random instances, %d with active cone rows, worst relative gap %.3g\n", compared, with_active, worst);
 }
 
@@ -217,7 +291,7 @@ TEST(WbdcCondensedValkyrie, MatchesTheFullQpWithPassiveAnklesAndSurfaceContacts)
   params.relaxation_weight = 1000.0;
   for (const char* ankle : {"leftAnklePitch", "leftAnkleRoll", "rightAnklePitch", "rightAnkleRoll"})
     params.passive_joints.push_back(model.jointIndex(ankle));
-  double worst = 0.0;
+  double worst = 0.0, pivot = std::numeric_limits<double>::infinity();
   int active = 0;
   for (const bool passive : {true, false}) {
     WbdcParams p = params;
@@ -244,9 +318,14 @@ TEST(WbdcCondensedValkyrie, MatchesTheFullQpWithPassiveAnklesAndSurfaceContacts)
       const double left_bound = seed % 3 == 0 ? 50.0 : 3000.0;  // a binding bound on some
       s.contacts = {{model.frameIndex("rightFoot"), ContactType::kSurface, 3000.0},
                     {model.frameIndex("leftFoot"), ContactType::kSurface, left_bound}};
-      active += expect_same(condensed, full, s, !passive, "seed " + std::to_string(seed), &worst);
+      const Outcome out = expect_same(model, condensed, full, s, passive ? Expect::kFull : Expect::kCondensed,
+                                      "seed " + std::to_string(seed), &worst);
+      active += out.active;
+      if (!passive) pivot = std::min(pivot, out.pivot);
     }
   }
+  EXPECT_GT(pivot, kPivotMargin * Wbdc::kCondenseRankTolerance)
+      << "smallest relative pivot of B B' with two soles and no passive ankles: " << pivot;
   EXPECT_GT(active, 0);
   std::printf("Valkyrie: worst relative gap %.3g, %d active cone rows\n", worst, active);
 }
@@ -268,7 +347,7 @@ TEST_F(WbdcCondensedTest, FallsBackToTheFullQpWhenBLacksFullRowRank) {
       const WbdcResult r = full.step(s.input());
       if (!r.ok()) continue;  // a singular contact Jacobian is no QP to compare
       ++solved;
-      expect_same(condensed, full, s, false, "set " + std::to_string(k) + " seed " + std::to_string(seed));
+      expect_same(model_, condensed, full, s, Expect::kFull, "set " + std::to_string(k) + " seed " + std::to_string(seed));
     }
   }
   EXPECT_GE(solved, 6);
@@ -289,8 +368,17 @@ TEST_F(WbdcCondensedTest, TorqueLimitsTakeTheFullQp) {
   limited.torque_max = VectorXd::Constant(6, 8.0);
   Wbdc condensed(model_, limited, 2), full(model_, limited, 2);
   full.force_full_qp(true);
-  for (unsigned seed = 1; seed <= 4; ++seed)
-    expect_same(condensed, full, mercury_state(model_, both(), seed), false, "seed " + std::to_string(seed));
+  int binding = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const State s = mercury_state(model_, both(), seed);
+    expect_same(model_, condensed, full, s, Expect::kFull, "seed " + std::to_string(seed));
+    // What the full QP is there for: the limits hold (an independent check).
+    const WbdcResult r = condensed.step(s.input());
+    ASSERT_TRUE(r.ok());
+    EXPECT_LE(r.solution->tau().lpNorm<Eigen::Infinity>(), 8.0 + 1e-9) << "seed " << seed;
+    binding += r.solution->tau().lpNorm<Eigen::Infinity>() > 8.0 - 1e-6;
+  }
+  EXPECT_GT(binding, 0) << "no state reaches the limits";
 }
 
 TEST_F(WbdcCondensedTest, CondensedStepDoesNotAllocate) {
