@@ -279,45 +279,67 @@ TEST_F(WbdcCondensedTest, MatchesTheFullQpOnRandomStatesWithActiveCones) {
   std::printf("%d random instances, %d with active cone rows, worst relative gap %.3g\n", compared, with_active, worst);
 }
 
+model::Model load_valkyrie() { return model::loadUrdf(PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf", {}); }
+
+// Valkyrie's gains, with its four ankle joints passive or not.
+WbdcParams valkyrie_params(const model::Model& model, bool passive_ankles) {
+  WbdcParams params;
+  params.kp = VectorXd::Constant(model.nj, 700.0);
+  params.kd = VectorXd::Constant(model.nj, 40.0);
+  params.relaxation_weight = 1000.0;
+  if (passive_ankles)
+    for (const char* ankle : {"leftAnklePitch", "leftAnkleRoll", "rightAnklePitch", "rightAnkleRoll"})
+      params.passive_joints.push_back(model.jointIndex(ankle));
+  return params;
+}
+
+// Knees bent in a crouch, `spread` random joint angles and base tilt on top;
+// random velocity, tracking errors and feed-forward, scaled by `scale`.
+State valkyrie_state(const model::Model& model, unsigned seed, double scale, double spread,
+                     std::vector<WbdcContact> contacts) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  State s;
+  s.q = model::neutralConfiguration(model);
+  s.q[2] = 1.0;
+  for (const char* side : {"left", "right"}) {
+    s.q[model.configurationIndex(std::string(side) + "HipPitch")] = -0.4;
+    s.q[model.configurationIndex(std::string(side) + "KneePitch")] = 0.8;
+    s.q[model.configurationIndex(std::string(side) + "AnklePitch")] = -0.4;
+  }
+  if (spread > 0.0) {
+    for (int j = 0; j < model.nj; ++j) s.q[7 + j] += spread * u(rng);
+    const Eigen::Quaterniond tilt = Eigen::AngleAxisd(spread * u(rng), Eigen::Vector3d::UnitX()) *
+                                    Eigen::AngleAxisd(spread * u(rng), Eigen::Vector3d::UnitY());
+    s.q[3] = tilt.x(), s.q[4] = tilt.y(), s.q[5] = tilt.z(), s.q[6] = tilt.w();
+  }
+  s.v = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
+  s.q_d = s.q;
+  for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * scale * u(rng);
+  s.v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
+  s.a_d = VectorXd::NullaryExpr(model.nv, [&] { return 1.0 * scale * u(rng); });
+  s.contacts = std::move(contacts);
+  return s;
+}
+
 // Valkyrie: 6-D sole contacts, with and without four passive ankles. With
 // them B = S_f A N_c has zero rows (only the contacted foot is beyond an
 // ankle, so its column of A lies in the span of Jc' and N_c annihilates it):
 // the full QP is taken. Without them the condensed path is.
 TEST(WbdcCondensedValkyrie, MatchesTheFullQpWithPassiveAnklesAndSurfaceContacts) {
-  const model::Model model = model::loadUrdf(PAB_SOURCE_DIR "/robots/valkyrie/valkyrie.urdf", {});
-  WbdcParams params;
-  params.kp = VectorXd::Constant(model.nj, 700.0);
-  params.kd = VectorXd::Constant(model.nj, 40.0);
-  params.relaxation_weight = 1000.0;
-  for (const char* ankle : {"leftAnklePitch", "leftAnkleRoll", "rightAnklePitch", "rightAnkleRoll"})
-    params.passive_joints.push_back(model.jointIndex(ankle));
+  const model::Model model = load_valkyrie();
   double worst = 0.0, pivot = std::numeric_limits<double>::infinity();
   int active = 0;
   for (const bool passive : {true, false}) {
-    WbdcParams p = params;
-    if (!passive) p.passive_joints.clear();
+    const WbdcParams p = valkyrie_params(model, passive);
     Wbdc condensed(model, p, 2), full(model, p, 2);
     full.force_full_qp(true);
     for (unsigned seed = 1; seed <= 8; ++seed) {
-      std::mt19937 rng(seed);
-      std::uniform_real_distribution<double> u(-1.0, 1.0);
-      State s;
-      s.q = model::neutralConfiguration(model);
-      s.q[2] = 1.0;
-      for (const char* side : {"left", "right"}) {
-        s.q[model.configurationIndex(std::string(side) + "HipPitch")] = -0.4;
-        s.q[model.configurationIndex(std::string(side) + "KneePitch")] = 0.8;
-        s.q[model.configurationIndex(std::string(side) + "AnklePitch")] = -0.4;
-      }
       const double scale = seed % 2 ? 1.0 : 0.1;  // the calm states leave the cones inactive
-      s.v = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
-      s.q_d = s.q;
-      for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * scale * u(rng);
-      s.v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
-      s.a_d = VectorXd::NullaryExpr(model.nv, [&] { return 1.0 * scale * u(rng); });
       const double left_bound = seed % 3 == 0 ? 50.0 : 3000.0;  // a binding bound on some
-      s.contacts = {{model.frameIndex("rightFoot"), ContactType::kSurface, 3000.0},
-                    {model.frameIndex("leftFoot"), ContactType::kSurface, left_bound}};
+      const State s = valkyrie_state(model, seed, scale, 0.0,
+                                     {{model.frameIndex("rightFoot"), ContactType::kSurface, 3000.0},
+                                      {model.frameIndex("leftFoot"), ContactType::kSurface, left_bound}});
       const Outcome out = expect_same(model, condensed, full, s, passive ? Expect::kFull : Expect::kCondensed,
                                       "seed " + std::to_string(seed), &worst);
       active += out.active;
@@ -328,6 +350,43 @@ TEST(WbdcCondensedValkyrie, MatchesTheFullQpWithPassiveAnklesAndSurfaceContacts)
       << "smallest relative pivot of B B' with two soles and no passive ankles: " << pivot;
   EXPECT_GT(active, 0);
   std::printf("Valkyrie: worst relative gap %.3g, %d active cone rows\n", worst, active);
+}
+
+// Valkyrie with passive ankles and point feet (at the soles' centres of
+// pressure, off the ankle axes): the passive joints add rows to the
+// equalities (me = 10 > 6), with nonzero columns of Jc' in them, and unlike a
+// sole a point force leaves the ankle rows of B nonzero, so the condensed
+// path can be taken (it is, on every one of these states: the pivots stay
+// above 1e-2). Each step is compared with whichever path it took; every
+// condensed one must match the full QP.
+TEST(WbdcCondensedValkyrie, MatchesTheFullQpWithPassiveAnklesAndPointFeet) {
+  const model::Model model = load_valkyrie();
+  const WbdcParams p = valkyrie_params(model, true);
+  Wbdc condensed(model, p, 2), full(model, p, 2);
+  full.force_full_qp(true);
+  const int right = model.frameIndex("rightCOP_Frame"), left = model.frameIndex("leftCOP_Frame");
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> bound(0.0, 3000.0);
+  int compared = 0, taken = 0, active = 0;
+  double worst = 0.0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    const double b0 = bound(rng), b1 = bound(rng);
+    const std::vector<WbdcContact> contacts =
+        seed % 3 == 0   ? std::vector<WbdcContact>{{right, ContactType::kPoint, b0}}
+        : seed % 3 == 1 ? std::vector<WbdcContact>{{right, ContactType::kPoint, b0}, {left, ContactType::kPoint, b1}}
+                        : std::vector<WbdcContact>{{left, ContactType::kPoint, b1}};
+    const State s = valkyrie_state(model, seed, 1.0, 0.2, contacts);
+    const Outcome out = expect_same(model, condensed, full, s, Expect::kEither, "seed " + std::to_string(seed), &worst);
+    if (!out.ok) continue;
+    ++compared;
+    active += out.active;
+    taken += out.path == WbdcQpPath::kCondensed;
+  }
+  EXPECT_GE(compared, 50);
+  EXPECT_GE(taken, compared / 4) << "too few states take the condensed path with passive-joint rows";
+  EXPECT_GT(active, 0);
+  std::printf("Valkyrie, passive ankles, point feet: %d of %d condensed, worst relative gap %.3g, %d active cone rows\n",
+              taken, compared, worst, active);
 }
 
 // Mercury with 6-D sole contacts: two soles make Jc square (N_c = 0, B = 0
