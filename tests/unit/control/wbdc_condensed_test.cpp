@@ -440,6 +440,36 @@ TEST_F(WbdcCondensedTest, TorqueLimitsTakeTheFullQp) {
   EXPECT_GT(binding, 0) << "no state reaches the limits";
 }
 
+// A step that returns before its QP reports no path, whatever the step
+// before it took: the same foot twice makes Jc A^-1 Jc' singular, and three
+// contacts exceed max_contacts.
+TEST_F(WbdcCondensedTest, AStepWithoutAQpReportsNoPath) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  const State good = mercury_state(model_, both(), 3);
+  State twice = good;
+  twice.contacts = {{right_, ContactType::kPoint, 500.0}, {right_, ContactType::kPoint, 500.0}};
+  State too_many = good;
+  too_many.contacts = {{right_, ContactType::kPoint, 500.0}, {left_, ContactType::kPoint, 500.0},
+                       {right_, ContactType::kPoint, 500.0}};
+  for (const auto& [bad, status] : {std::pair{&twice, WbdcStatus::kSingularContact},
+                                    std::pair{&too_many, WbdcStatus::kBadInput}}) {
+    ASSERT_TRUE(wbdc.step(good.input()).ok());
+    ASSERT_EQ(wbdc.last_path(), WbdcQpPath::kCondensed);
+    ASSERT_FALSE(std::isnan(wbdc.last_condense_pivot()));
+    const WbdcResult r = wbdc.step(bad->input());
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.status, status) << to_string(r.status);
+    EXPECT_EQ(wbdc.last_path(), WbdcQpPath::kNone) << to_string(status);
+    EXPECT_TRUE(std::isnan(wbdc.last_condense_pivot())) << to_string(status);
+    // The same through the shared-kinematics overload.
+    ASSERT_TRUE(wbdc.step(good.input()).ok());
+    model::Data kinematics(model_);
+    model::forwardKinematics(model_, kinematics, bad->q, bad->v);
+    EXPECT_EQ(wbdc.step(bad->input(), kinematics).status, status);
+    EXPECT_EQ(wbdc.last_path(), WbdcQpPath::kNone) << to_string(status);
+  }
+}
+
 TEST_F(WbdcCondensedTest, CondensedStepDoesNotAllocate) {
   Wbdc wbdc(model_, mercury_params(), 2);
   const std::vector<State> states = {mercury_state(model_, both(), 3), mercury_state(model_, right(), 4),
