@@ -15,12 +15,22 @@ namespace {
 // condition number below about 3e4).
 constexpr double kThresholdMargin = 10.0;
 constexpr double kGramConditionFloor = 1e-9;
-// The computed G^-1 is the inverse of G + E with ||E|| <= about k^2 eps ||G||
-// (Cholesky and the triangular inversion are backward stable), and its own
-// rounding is eps times cond(G) <= 1e9 relative: at most about 1e-6 of its
-// norm in all, inside the accepted set. The bound on ||G^-1|| is inflated by
-// this much more than that, so rounding cannot make the test accept a matrix
-// that the exact test would refuse.
+// A backward-error argument, so that rounding cannot make the test accept a
+// matrix that the exact test would refuse. The computed inverse X is about
+// (G + E)^-1 with ||E|| <~ k^2 eps ||G|| (Cholesky and the triangular
+// inversion are backward stable): 144 eps ~ 3.2e-14 ||G|| for k <= kMaxGram
+// = 12. Forming G from A in floating point adds at most about n k eps ||G||
+// (n = max(rows, cols)), 144 eps again for the 12-column shapes used here;
+// the two give ||E|| <~ 6.4e-14 ||G||. By Weyl, lambda_min(G) >=
+// lambda_min(G + E) - ||E|| = 1/||X|| - ||E||. The test accepts only if
+// 1/||X|| >= lambda_min_bound > kGramConditionFloor * lambda_max_bound >=
+// 1e-9 ||G||, so there ||E|| <~ 6.4e-14 * 1e9 = 6.4e-5 of 1/||X||, and
+// lambda_min(G) >= (1 - 6.4e-5) / ||X||. Dividing the bound on ||X|| by
+// (1 + kRoundingSlack) instead covers that 15 times over (and the O(k eps)
+// rounding of the norms and the trace). The argument uses only the accepted
+// set's bound on the computed X, never cond(G) itself. It holds while
+// (k^2 + n k) eps * 1e9 stays below 1e-3: n up to about 360 at k = 12 (1500
+// at k = 3); a longer matrix would need a larger slack.
 constexpr double kRoundingSlack = 1e-3;
 
 // The stance IK's shapes, 3 x 12 and 6 x 12, at compile-time sizes: Eigen
