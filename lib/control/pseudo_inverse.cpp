@@ -116,11 +116,13 @@ int PseudoInverse::compute(const Eigen::Ref<const Eigen::MatrixXd>& A, double th
     throw std::invalid_argument("PseudoInverse: a " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
                                 " matrix given to one sized " + std::to_string(rows_) + " x " + std::to_string(cols_));
   singular_values_valid_ = false;
+  computed_ = true;
   last_used_svd_ = !tryGram(A, threshold);
   return last_used_svd_ ? computeBySvd(A, threshold) : static_cast<int>(gram_.rows());
 }
 
-const Eigen::VectorXd& PseudoInverse::singularValues() const {
+const Eigen::VectorXd& PseudoInverse::singularValues() {
+  if (!computed_) throw std::logic_error("PseudoInverse::singularValues() before the first compute()");
   if (singular_values_valid_) return singular_values_;
   if (last_used_svd_) {
     singular_values_ = svd_.singularValues();
@@ -194,6 +196,7 @@ int PseudoInverse::computeBySvd(const Eigen::Ref<const Eigen::MatrixXd>& A, doub
   // JacobiSVD::compute allocates when given an Eigen::Ref; from a plain
   // matrix of the preallocated size it does not.
   singular_values_valid_ = false;
+  computed_ = true;
   matrix_ = A;
   svd_.compute(matrix_);
   const Eigen::VectorXd& sigma = svd_.singularValues();

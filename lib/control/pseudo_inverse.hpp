@@ -34,9 +34,11 @@ class PseudoInverse {
   // Singular values of the last A, largest first. compute() does not pay for
   // them: on the Gram path they are the square roots of the Gram matrix's
   // eigenvalues, decomposed at the first call after compute() (not
-  // allocation-free on every Eigen version, and not safe to call from two
-  // threads at once: it fills a cache). For tests and diagnostics.
-  const Eigen::VectorXd& singularValues() const;
+  // allocation-free on every Eigen version). Not const: it fills a cache in
+  // the object, so like compute() it needs exclusive access. Throws
+  // std::logic_error before the first compute(). The reference is valid
+  // until the next compute(). For tests and diagnostics.
+  const Eigen::VectorXd& singularValues();
   // Whether the last compute() took the SVD (for tests).
   bool lastUsedSvd() const { return last_used_svd_; }
   // The SVD path whatever the matrix (for benchmarks: the reference).
@@ -65,10 +67,11 @@ class PseudoInverse {
   Eigen::MatrixXd scaled_u_t_;  // diag(1/sigma) U^T, k x rows
   Eigen::MatrixXd pinv_;        // cols x rows
   bool last_used_svd_ = false;
+  bool computed_ = false;  // a compute() has filled the buffers
   // The on-demand singular values of the Gram path (singularValues()).
-  mutable Eigen::SelfAdjointEigenSolver<GramMatrix> gram_eigen_;
-  mutable Eigen::VectorXd singular_values_;
-  mutable bool singular_values_valid_ = false;
+  Eigen::SelfAdjointEigenSolver<GramMatrix> gram_eigen_;
+  Eigen::VectorXd singular_values_;
+  bool singular_values_valid_ = false;
 };
 
 }  // namespace pab::control

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 #include "support/allocation_counter.hpp"
 
@@ -315,10 +316,14 @@ TEST(PseudoInverse, ANonFiniteMatrixTakesTheSvd) {
 }
 
 // singularValues() is filled on demand: right after a Gram-path compute and
-// after an SVD-path one, and a later compute() invalidates it.
+// after an SVD-path one, and a later compute() invalidates it. Before the
+// first compute() there are none: it throws.
 TEST(PseudoInverse, SingularValuesFollowTheLastCompute) {
   std::mt19937 rng(2);
   PseudoInverse pinv(3, 12);
+  EXPECT_THROW(pinv.singularValues(), std::logic_error);
+  EXPECT_THROW(pinv.compute(Eigen::MatrixXd::Identity(3, 3), 1e-7), std::invalid_argument);
+  EXPECT_THROW(pinv.singularValues(), std::logic_error) << "a refused compute() computes nothing";
   const Eigen::MatrixXd good = withSingularValues(3, 12, Eigen::Vector3d(2.0, 1.0, 0.5), rng);
   const Eigen::MatrixXd singular = withSingularValues(3, 12, Eigen::Vector3d(3.0, 1.5, 0.0), rng);
   pinv.compute(good, 1e-7);
@@ -332,6 +337,9 @@ TEST(PseudoInverse, SingularValuesFollowTheLastCompute) {
   pinv.computeBySvdOnly(good, 1e-7);
   EXPECT_TRUE(pinv.lastUsedSvd());
   EXPECT_LT((pinv.singularValues() - Eigen::Vector3d(2.0, 1.0, 0.5)).norm(), 1e-12);
+  PseudoInverse svd_first(3, 12);
+  svd_first.computeBySvdOnly(good, 1e-7);
+  EXPECT_LT((svd_first.singularValues() - Eigen::Vector3d(2.0, 1.0, 0.5)).norm(), 1e-12);
 }
 
 }  // namespace
