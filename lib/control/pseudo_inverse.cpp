@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/cholesky.hpp"
+
 namespace pab::control {
 
 namespace {
@@ -57,21 +59,9 @@ void pinvWide(const Eigen::Ref<const Eigen::MatrixXd>& A, const Gram& G, Eigen::
 template <int K, class Gram>
 bool choleskyInverse(const Gram& G, Gram& L, Gram& M, Gram& inverse, Eigen::Index k) {
   const Eigen::Index n = K > 0 ? K : k;
-  // G = L L', lower L, written out: n <= 12, no pivoting needed for a
-  // positive definite G, and nothing on the heap. Stops at a pivot that is
-  // not positive (or NaN): G is then not numerically positive definite.
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double d = G(j, j);
-    for (Eigen::Index p = 0; p < j; ++p) d -= L(j, p) * L(j, p);
-    if (!(d > 0.0)) return false;
-    const double ljj = std::sqrt(d);
-    L(j, j) = ljj;
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      double s = G(i, j);
-      for (Eigen::Index p = 0; p < j; ++p) s -= L(i, p) * L(j, p);
-      L(i, j) = s / ljj;
-    }
-  }
+  // G = L L'; a pivot that is not positive (or NaN) stops it: G is then not
+  // numerically positive definite.
+  if (!choleskyLower(G, L, n, [](Eigen::Index, double d) { return d > 0.0; })) return false;
   // M = L^-1, lower triangular, column by column (forward substitution).
   for (Eigen::Index j = 0; j < n; ++j) {
     M(j, j) = 1.0 / L(j, j);
