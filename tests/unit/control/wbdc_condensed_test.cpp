@@ -58,7 +58,7 @@ struct State {
   WbdcInput input() const { return WbdcInput{q, v, q_d, v_d, a_d, contacts}; }
 };
 
-// wbdc_test's moving state: knees bent, a little roll, random velocity,
+// wbdc_test's moving state: knees bent, a little roll, a random heading, random velocity,
 // tracking errors and feed-forward; `spread` scales the joint angles' draw.
 State mercury_state(const model::Model& model, std::vector<WbdcContact> contacts, unsigned seed,
                     double spread = 0.0, double speed = 0.5) {
@@ -73,7 +73,7 @@ State mercury_state(const model::Model& model, std::vector<WbdcContact> contacts
       Eigen::AngleAxisd(0.05 + spread * u(rng), Eigen::Vector3d::UnitX()) *
       Eigen::AngleAxisd(spread * u(rng), Eigen::Vector3d::UnitY()) *
       Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d::UnitZ());
-  s.q[3] = orientation.x(), s.q[4] = orientation.y(), s.q[5] = orientation.z(), s.q[6] = orientation.w();
+  s.q.segment<4>(3) << orientation.w(), orientation.x(), orientation.y(), orientation.z();  // w first (model/configuration.hpp)
   s.v = VectorXd::NullaryExpr(model.nv, [&] { return speed * u(rng); });
   s.q_d = s.q;
   for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * u(rng);
@@ -163,7 +163,7 @@ struct Outcome {
 // refused below the tolerance, and the physical check (which every solution
 // gets).
 Outcome expect_same(const model::Model& model, Wbdc& condensed, Wbdc& full, const State& s, Expect expect,
-                    const std::string& what, double* worst_gap = nullptr) {
+                    const std::string& what, double* worst_gap = nullptr, double tol = kTol) {
   Outcome out;
   const WbdcResult a = condensed.step(s.input());
   const WbdcResult b = full.step(s.input());
@@ -186,7 +186,7 @@ Outcome expect_same(const model::Model& model, Wbdc& condensed, Wbdc& full, cons
                             relative_gap(x.qdd(), y.qdd()), relative_gap(x.tau(), y.tau())};
     const char* names[4] = {"forces", "rho", "qdd", "tau"};
     for (int k = 0; k < 4; ++k) {
-      EXPECT_LE(gaps[k], kTol) << what << ": " << names[k];
+      EXPECT_LE(gaps[k], tol) << what << ": " << names[k];
       if (worst_gap) *worst_gap = std::max(*worst_gap, gaps[k]);
     }
   } else {
@@ -227,10 +227,15 @@ TEST_F(WbdcCondensedTest, MatchesTheFullQpOnTheWbdcTestScenarios) {
   for (const WbdcParams& params : {mercury_params(), stiff}) {
     Wbdc condensed(model_, params, 2), full(model_, params, 2);
     full.force_full_qp(true);
+    // With R = 1e8 the full QP's weights span 2e-3 (normal forces) to 2e8: a
+    // condition number of 1e11, whose rounding alone reaches ~1e-8 relative
+    // in its solution (measured: 4e-8 upright), so the paths agree to 1e-6
+    // there; a wrong elimination differs at order one.
+    const double tol = params.relaxation_weight > 1e6 ? 1e-6 : kTol;
     double worst = 0.0, pivot = std::numeric_limits<double>::infinity();
     int active = 0;
     auto run = [&](const State& s, const std::string& what) {
-      const Outcome out = expect_same(model_, condensed, full, s, Expect::kCondensed, what, &worst);
+      const Outcome out = expect_same(model_, condensed, full, s, Expect::kCondensed, what, &worst, tol);
       active += out.active;
       pivot = std::min(pivot, out.pivot);
     };
@@ -311,7 +316,7 @@ State valkyrie_state(const model::Model& model, unsigned seed, double scale, dou
     for (int j = 0; j < model.nj; ++j) s.q[7 + j] += spread * u(rng);
     const Eigen::Quaterniond tilt = Eigen::AngleAxisd(spread * u(rng), Eigen::Vector3d::UnitX()) *
                                     Eigen::AngleAxisd(spread * u(rng), Eigen::Vector3d::UnitY());
-    s.q[3] = tilt.x(), s.q[4] = tilt.y(), s.q[5] = tilt.z(), s.q[6] = tilt.w();
+    s.q.segment<4>(3) << tilt.w(), tilt.x(), tilt.y(), tilt.z();
   }
   s.v = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * scale * u(rng); });
   s.q_d = s.q;
@@ -402,7 +407,11 @@ TEST_F(WbdcCondensedTest, FallsBackToTheFullQpWhenBLacksFullRowRank) {
   int solved = 0;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     for (unsigned seed = 1; seed <= 4; ++seed) {
-      const State s = mercury_state(model_, sets[k], seed, 0.0, 0.1);
+      // Joints spread by 0.2 rad: in the symmetric stance two soles on
+      // 3-joint legs are nearly singular (Jc square), and the full path's own
+      // contact acceleration is off by 0.06 m/s^2 there (a contact set no
+      // robot file uses).
+      const State s = mercury_state(model_, sets[k], seed, 0.2, 0.1);
       const WbdcResult r = full.step(s.input());
       if (!r.ok()) continue;  // a singular contact Jacobian is no QP to compare
       ++solved;
