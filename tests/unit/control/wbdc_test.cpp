@@ -19,6 +19,7 @@
 #include "model/rnea.hpp"
 #include "model/urdf_loader.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/random_joint_task.hpp"
 
 namespace pab::control {
 namespace {
@@ -99,10 +100,8 @@ Scenario moving(const model::Model& model, std::vector<WbdcContact> contacts, un
   s.q = standing_configuration(model);
   s.q[3] = std::cos(0.05), s.q[4] = std::sin(0.05);  // a little roll
   s.v = VectorXd::NullaryExpr(model.nv, [&] { return 0.5 * u(rng); });
-  s.q_d = s.q;
-  for (int j = 0; j < model.nj; ++j) s.q_d[7 + j] += 0.05 * u(rng);
-  s.v_d = VectorXd::NullaryExpr(model.nv, [&] { return 0.3 * u(rng); });
-  s.a_d = VectorXd::NullaryExpr(model.nv, [&] { return 2.0 * u(rng); });
+  test::JointTask task = test::randomJointTask(model, s.q, rng);
+  s.q_d = std::move(task.q_d), s.v_d = std::move(task.v_d), s.a_d = std::move(task.a_d);
   s.contacts = std::move(contacts);
   return s;
 }
