@@ -341,7 +341,10 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
                   std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_},
                   data_);
   switch (result.status) {
-    case WbdcStatus::kOk: ++qp_counts_.solved; break;
+    case WbdcStatus::kOk:
+      ++qp_counts_.solved;
+      qp_counts_.condensed += wbdc_.last_path() == WbdcQpPath::kCondensed ? 1 : 0;
+      break;
     case WbdcStatus::kBadInput: ++qp_counts_.bad_input; break;
     case WbdcStatus::kSingularContact: ++qp_counts_.singular_contact; break;
     case WbdcStatus::kQpFailed: ++qp_counts_.qp_failed; break;

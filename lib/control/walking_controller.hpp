@@ -58,6 +58,7 @@ struct StepRecord {
 // QP outcomes since construction (WbdcStatus, and qp::Status of failures).
 struct QpCounts {
   long solved = 0;
+  long condensed = 0;  // of the solved, by the QP in F alone (WbdcQpPath::kCondensed)
   long bad_input = 0;
   long singular_contact = 0;
   long qp_failed = 0;

@@ -151,6 +151,7 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("max_abs_ydot_estimated", summary.max_lateral_velocity);
   m.set("cadence", summary.cadence);
   m.set("wbdc_solved", static_cast<double>(controller.qpCounts().solved));
+  m.set("wbdc_condensed", static_cast<double>(controller.qpCounts().condensed));
   m.set("wbdc_failures", static_cast<double>(controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
                                              controller.qpCounts().singular_contact));
   // The control tick (estimator + controller) on this machine: on a robot it

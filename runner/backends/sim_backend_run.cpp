@@ -290,6 +290,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
   n.max_landing = summary.max_landing_error;
   n.cadence = summary.cadence;
   n.qp_solved = static_cast<double>(controller.qpCounts().solved);
+  n.qp_condensed = static_cast<double>(controller.qpCounts().condensed);
   n.qp_failures = static_cast<double>(controller.qpCounts().qp_failed + controller.qpCounts().bad_input +
                                       controller.qpCounts().singular_contact);
   return out;
@@ -331,7 +332,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double min_estimation = std::numeric_limits<double>::infinity(), min_median = std::numeric_limits<double>::infinity();
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
   double high_landing = 0.0;
-  double qp_failures = 0, qp_solved = 0;
+  double qp_failures = 0, qp_solved = 0, qp_condensed = 0;
   std::vector<double> seed_typical_window_ydot;  // per seed, for the median seed
   std::vector<double> seed_median_within_reach;   // per seed, for the median seed
   const auto worst = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::max(acc, v); };
@@ -383,6 +384,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(touchdown_height_range, n.touchdown_height_range);
     cadence += n.cadence;
     qp_solved += n.qp_solved;
+    qp_condensed += n.qp_condensed;
     qp_failures += n.qp_failures;
   }
   if (seeds_run == 0) {  // interrupted before the first seed finished
@@ -419,6 +421,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // touch-downs after sim.skip_steps (0.1 mm on the floor, the bumps on terrain).
   m.set("touchdown_height_range", touchdown_height_range);
   m.set("wbdc_solved", static_cast<double>(qp_solved));
+  m.set("wbdc_condensed", static_cast<double>(qp_condensed));
   m.set("wbdc_failures", static_cast<double>(qp_failures));
   m.set("first_fall_step", first_fall_step);
   m.set("first_fall_time", first_fall_time);

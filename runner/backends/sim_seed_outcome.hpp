@@ -20,7 +20,7 @@ struct SimStepBackend::SeedOutcome {
     double peak_ydot = 0, max_estimation = 0;
     double observation_nominal = 0, observation_high = 0, observation_max = 0;
     double median_landing = 0, median_landing_estimated = 0, median_landing_within_reach = 0, high_landing = 0;
-    double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_failures = 0, max_y = 0, max_step = 0;
+    double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_condensed = 0, qp_failures = 0, max_y = 0, max_step = 0;
     double touchdown_height_range = 0, typical_window_ydot = 0;
     double max_ydot_ticks = 0, typical_window_ydot_ticks = 0;  // the true base at every tick, not the switches
   } n;

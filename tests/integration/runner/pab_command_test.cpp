@@ -458,6 +458,21 @@ TEST_F(PabCommand, MedianSeedTypicalWindowIsTheMedianOfTheSeedsRunAlone) {
   EXPECT_LT(alone[0], alone[2]);  // the seeds differ, so median and worst are different seeds' values
 }
 
+// Which QP the WBDC solved: Mercury's point feet always condense (rho
+// eliminated); Valkyrie's passive ankles next to its soles make S_f A N_c
+// rank deficient, so it takes the full QP.
+TEST_F(PabCommand, SummaryCountsTheWbdcStepsSolvedCondensed) {
+  const std::string common = " --set log.trace_every=0 --quiet --no-figures --out ";
+  ASSERT_LE(pab("run case2 --set steps=3 --set sim.skip_steps=0" + common + "mercury").code, 1);  // 1: its expect block fails at 3 steps
+  ASSERT_LE(pab("run valkyrie-oracle --set steps=1 --set sim.skip_steps=0" + common + "valkyrie").code, 1);
+  const auto mercury = nlohmann::json::parse(readFile(dir_ / "mercury" / "summary.json"))["metrics"];
+  const auto valkyrie = nlohmann::json::parse(readFile(dir_ / "valkyrie" / "summary.json"))["metrics"];
+  EXPECT_GT(mercury["wbdc_solved"].get<double>(), 1000.0);
+  EXPECT_EQ(mercury["wbdc_condensed"].get<double>(), mercury["wbdc_solved"].get<double>());
+  EXPECT_GT(valkyrie["wbdc_solved"].get<double>(), 1000.0);
+  EXPECT_EQ(valkyrie["wbdc_condensed"].get<double>(), 0.0);
+}
+
 // The same for case 1's landing error within reach: the median seed's and
 // the worst seed's are those of the seeds run alone.
 TEST_F(PabCommand, MedianSeedLandingErrorWithinReachIsTheMedianOfTheSeedsRunAlone) {
