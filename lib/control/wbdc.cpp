@@ -169,26 +169,22 @@ void Wbdc::build_contacts(const WbdcInput& input, const model::Data& kinematics)
   }
 }
 
-WbdcResult Wbdc::step(const WbdcInput& input) {
+WbdcResult Wbdc::step(const WbdcInput& input) { return run(input, nullptr); }
+
+WbdcResult Wbdc::step(const WbdcInput& input, model::Data& kinematics) { return run(input, &kinematics); }
+
+WbdcResult Wbdc::run(const WbdcInput& input, model::Data* shared) {
   last_path_ = WbdcQpPath::kNone;
   last_condense_pivot_ = std::numeric_limits<double>::quiet_NaN();
-  const WbdcStatus status = check(input);
+  WbdcStatus status = check(input);
+  if (shared && (shared->bodyPlacements.size() != model_.bodies.size() ||
+                 shared->framePlacements.size() != model_.frames.size() || shared->massMatrix.rows() != nv_))
+    status = WbdcStatus::kBadInput;
   if (status != WbdcStatus::kOk) return {status, qp::Status::kSizeMismatch, 0, nullptr};
   // One kinematics pass with velocities (the contact Jacobians and Jdot v
   // need them), shared by A (rotor inertia included) and b + g.
-  model::forwardKinematics(model_, data_, input.q, input.v);
-  return solve(input, data_);
-}
-
-WbdcResult Wbdc::step(const WbdcInput& input, model::Data& kinematics) {
-  last_path_ = WbdcQpPath::kNone;
-  last_condense_pivot_ = std::numeric_limits<double>::quiet_NaN();
-  const WbdcStatus status = check(input);
-  if (status != WbdcStatus::kOk) return {status, qp::Status::kSizeMismatch, 0, nullptr};
-  if (kinematics.bodyPlacements.size() != model_.bodies.size() ||
-      kinematics.framePlacements.size() != model_.frames.size() || kinematics.massMatrix.rows() != nv_)
-    return {WbdcStatus::kBadInput, qp::Status::kSizeMismatch, 0, nullptr};
-  return solve(input, kinematics);
+  if (!shared) model::forwardKinematics(model_, data_, input.q, input.v);
+  return solve(input, shared ? *shared : data_);
 }
 
 WbdcResult Wbdc::solve(const WbdcInput& input, model::Data& data) {

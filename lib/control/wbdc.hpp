@@ -131,6 +131,8 @@ class Wbdc {
   WbdcStatus check(const WbdcInput& input) const;
   // Stacks Jc, Jcdot v and the cone rows of the active contacts.
   void build_contacts(const WbdcInput& input, const model::Data& kinematics);
+  // Both steps: checks, then the kinematics pass unless `shared` has it.
+  WbdcResult run(const WbdcInput& input, model::Data* shared);
   // Everything after the kinematics pass.
   WbdcResult solve(const WbdcInput& input, model::Data& kinematics);
   // The QP in F alone with rho eliminated; false when S_f A N_c lacks full
