@@ -89,7 +89,7 @@ const std::map<std::string, ClaimText>& claimTexts() {
         "within 0.1"}},
       {"case2:expect.max_typical_window_lateral_velocity",
        {"case 2 typical four-step phase path sampled at the foot switches: median over the windows of four "
-        "consecutive switches after step 10 of their max lateral velocity [m/s]",
+        "consecutive switches after step 10 of their max lateral velocity [m/s] (regression bound 0.13)",
         "within 0.1 (Fig. 7b: four steps)"}},
       {"case1-seeds:expect.max_survival_rate", {"case 1 over 20 seeds: fraction that survives", "fails"}},
       {"case2-seeds:expect.min_survival_rate", {"case 2 over 20 seeds: fraction that balances 50 steps", "balances"}},
@@ -117,6 +117,11 @@ struct Deviation {
 };
 constexpr Deviation kDeviations[] = {
     {"case2", "max_abs_ydot", "case 2 max lateral velocity at the switches after step 10 [m/s]", "within 0.1", 0.0, 0.1},
+    // Asserted only as a regression bound: at the paper's figure over seeds.
+    {"case2", "typical_window_abs_ydot",
+     "case 2 typical four-step phase path sampled at the foot switches: median over the windows of four consecutive "
+     "switches after step 10 of their max lateral velocity [m/s]",
+     "within 0.1 (Fig. 7b: four steps)", 0.0, 0.1},
     // Fig. 7(b) draws the continuous phase path: the true base at every tick,
     // whose velocity between the switches their samples above miss.
     {"case2", "typical_window_abs_ydot_ticks",

@@ -329,12 +329,14 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   a_des_full_.tail(nj) = kinematics_.qddotDesired();
   holdJoints();
   fillGains(out);
+  const bool in_transition =
+      out.phase == WalkPhase::LiftOffTransition || out.phase == WalkPhase::TouchDownTransition;
   int contact_count = 0;
   for (Side s : kSides) {
     const FootContact& foot = out.feet[at(s)];
     if (!foot.active) continue;
     contacts_[static_cast<std::size_t>(contact_count++)] = {biped_.leg(s).foot_frame, biped_.leg(s).type,
-                                                            foot.normal_force_max};
+                                                            foot.normal_force_max, in_transition};
   }
   const WbdcResult result =
       wbdc_.step({state.q, state.v, q_des_full_, v_des_full_, a_des_full_,

@@ -153,7 +153,8 @@ void Wbdc::build_contacts(const WbdcInput& input, const model::Data& kinematics)
     // Point feet touch flat ground: the cone's normal is the world z axis, not
     // the (leg-fixed) foot frame's. A sole's frame is the contact frame.
     const Eigen::Matrix3d& R = c.type == ContactType::kPoint ? kWorldAxes : model::frameRotation(kinematics, c.frame);
-    contact_cone(c.type, R, params_, c.max_normal_force,
+    const double mu = c.in_transition ? params_.transition_friction_coefficient : params_.friction_coefficient;
+    contact_cone(c.type, R, params_, mu, c.max_normal_force,
                  U_.topLeftCorner(cone_rows, rows), u_.head(cone_rows));
     CI_.block(ni_, nf_, cone_rows, rows) = U_.topLeftCorner(cone_rows, rows);
     ci_.segment(ni_, cone_rows) = u_.head(cone_rows);

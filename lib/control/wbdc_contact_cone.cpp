@@ -2,10 +2,9 @@
 
 namespace pab::control {
 
-void contact_cone(ContactType type, const Eigen::Matrix3d& R, const WbdcParams& params,
+void contact_cone(ContactType type, const Eigen::Matrix3d& R, const WbdcParams& params, double mu,
                   double max_normal_force, Eigen::Ref<Eigen::MatrixXd> U,
                   Eigen::Ref<Eigen::VectorXd> u) {
-  const double mu = params.friction_coefficient;
   const int nvar = contact_variables(type);
   // Rows in the contact frame (local force f, local moment m); the world
   // reaction maps to them by R' on each 3-vector.

@@ -18,8 +18,9 @@ inline int contact_rows(ContactType type) {
 }
 
 // Writes the rows into U (contact_rows x contact_variables) and u. R is the
-// contact frame's rotation in the world (its z axis is the surface normal).
-void contact_cone(ContactType type, const Eigen::Matrix3d& R, const WbdcParams& params,
+// contact frame's rotation in the world (its z axis is the surface normal);
+// mu the pyramid's friction coefficient.
+void contact_cone(ContactType type, const Eigen::Matrix3d& R, const WbdcParams& params, double mu,
                   double max_normal_force, Eigen::Ref<Eigen::MatrixXd> U,
                   Eigen::Ref<Eigen::VectorXd> u);
 

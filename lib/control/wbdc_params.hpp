@@ -22,6 +22,9 @@ struct WbdcContact {
   // Upper bound on the normal force, N. Contact transitions change only this
   // (the caller ramps it; facts: 90 <-> 10 N over 0.03 s, 10 -> 200 N at lift-up).
   double max_normal_force = 0.0;
+  // In a contact transition (lift-off or touch-down): the pyramid takes
+  // WbdcParams::transition_friction_coefficient.
+  bool in_transition = false;
 };
 
 struct WbdcParams {
@@ -36,8 +39,11 @@ struct WbdcParams {
   // W on the contact moments of surface contacts, per (N m)^2 (facts: 1 on
   // the wrench for Valkyrie and Atlas).
   double moment_weight = 1.0;
-  // Friction coefficient of the pyramid, - (facts: 0.3).
+  // Friction coefficient of the pyramid, - (facts: 0.3), and of the contacts
+  // in a transition, - (facts: "mu 0.3 (0.5 in the transition contact)", the
+  // release's contact set of the transition phases, both feet).
   double friction_coefficient = 0.3;
+  double transition_friction_coefficient = 0.5;
   // Sole half-sizes of surface contacts along the contact frame's x and y, m
   // (facts: 0.08 and 0.05 for Valkyrie and Atlas).
   double sole_half_length = 0.08;

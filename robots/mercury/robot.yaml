@@ -79,6 +79,7 @@ controller:
     normal_force_weight: 0.001     # [1/N^2] facts
     moment_weight: 1.0             # [1/(N m)^2] facts (surface contacts only)
     friction_coefficient: 0.3      # [-] facts
+    transition_friction_coefficient: 0.5  # [-] facts: "0.5 in the transition contact" (both feet, lift-off and touch-down)
     sole_half_length: 0.08         # [m] facts (surface contacts only)
     sole_half_width: 0.05          # [m] facts (surface contacts only)
     torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)

@@ -103,6 +103,7 @@ controller:
     normal_force_weight: 0.001     # [1/N^2] facts
     moment_weight: 1.0             # [1/(N m)^2] facts
     friction_coefficient: 0.3      # [-] facts
+    transition_friction_coefficient: 0.3  # [-] facts: the humanoids' mu 0.3 (the 0.5 is Mercury's)
     sole_half_length: 0.08         # [m] facts
     sole_half_width: 0.05          # [m] facts
     torque_limits: false           # [-] the paper's Eq. 9-10 (true: an ablation, docs/humanoids.md)

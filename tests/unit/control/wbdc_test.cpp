@@ -154,8 +154,9 @@ class WbdcTest : public ::testing::Test {
     // Jc qdd + Jcdot v = 0.
     EXPECT_LT((Jc * qdd + Jcdot_v).lpNorm<Eigen::Infinity>(), 1e-9);
     // Friction pyramid and normal-force bounds.
-    const double mu = params.friction_coefficient;
     for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      const double mu =
+          s.contacts[c].in_transition ? params.transition_friction_coefficient : params.friction_coefficient;
       const Eigen::Vector3d f = F.segment<3>(3 * static_cast<int>(c));
       EXPECT_GE(f.z(), -1e-9);
       EXPECT_LE(std::abs(f.x()), mu * f.z() + 1e-9);
@@ -192,6 +193,41 @@ TEST_F(WbdcTest, SingleStanceAndTransitionMeetDynamicsContactsAndCone) {
     ASSERT_TRUE(t.ok()) << to_string(t.status);
     expect_consistent(transition, *t.solution, wbdc.params());
   }
+}
+
+// A contact in a transition takes the transition's friction coefficient
+// (facts: 0.3, and 0.5 in the transition contact). With a stance cone of 0.02
+// the moving scenarios' tangential demand presses against it; flagged as in
+// transition, the same contacts use up to 0.5 of their normal force.
+TEST_F(WbdcTest, ContactsInTransitionTakeTheTransitionFrictionCoefficient) {
+  WbdcParams params = mercury_params();
+  params.friction_coefficient = 0.02;
+  params.transition_friction_coefficient = 0.5;
+  Wbdc wbdc(model_, params, 2);
+  double stance_ratio = 0.0, transition_ratio = 0.0;  // largest |f_t| / f_z seen
+  const auto largest_ratio = [](const WbdcSolution& sol) {
+    double ratio = 0.0;
+    for (int c = 0; c < sol.forces().size() / 3; ++c) {
+      const Eigen::Vector3d f = sol.forces().segment<3>(3 * c);
+      if (f.z() > 1.0) ratio = std::max(ratio, f.head<2>().lpNorm<Eigen::Infinity>() / f.z());
+    }
+    return ratio;
+  };
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    Scenario s = moving(model_, double_stance(), seed);
+    const WbdcResult stance = wbdc.step(input_of(s));
+    ASSERT_TRUE(stance.ok()) << to_string(stance.status);
+    expect_consistent(s, *stance.solution, wbdc.params());
+    stance_ratio = std::max(stance_ratio, largest_ratio(*stance.solution));
+    for (WbdcContact& c : s.contacts) c.in_transition = true;
+    const WbdcResult transition = wbdc.step(input_of(s));
+    ASSERT_TRUE(transition.ok()) << to_string(transition.status);
+    expect_consistent(s, *transition.solution, wbdc.params());
+    transition_ratio = std::max(transition_ratio, largest_ratio(*transition.solution));
+  }
+  EXPECT_LE(stance_ratio, 0.02 + 1e-9);
+  EXPECT_GT(transition_ratio, 0.05);  // the wider cone is used, not only allowed
+  EXPECT_LE(transition_ratio, 0.5 + 1e-9);
 }
 
 // With zero velocity and zero commanded acceleration the contact forces carry
