@@ -24,8 +24,9 @@ expect:
   # [m/s] paper Fig. 7(b) is "an example phase path of four steps" within
   # 0.1 m/s: the typical four steps (median over every four consecutive
   # switches after step 10 of their largest |ydot|). At the paper's figure,
-  # not below it: over seeds 1-60 the median is 0.100 and 27 of 60 are within
-  # 0.1 (seed 1: 0.105; range 0.084-0.122; 2026-12-21, docs/case1-case2.md).
+  # not below it: over seeds 1-60 the median is 0.102 and 27 of 60 are within
+  # 0.1 (seed 1: 0.105; range 0.084-0.122; with the transitions' friction at
+  # 0.3 instead of the facts' 0.5: 0.099, 34 of 60; docs/case1-case2.md).
   # Asserted at 0.13, above every one of those seeds, as a regression bound;
   # `pab reproduce` shows the value against the paper's 0.1.
   max_typical_window_lateral_velocity: 0.13

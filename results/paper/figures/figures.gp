@@ -6,15 +6,14 @@ set terminal pngcairo size 900,1000 noenhanced
 set output 'results/paper/figures/fig6a_base_position.png'
 set multiplot layout 3,1 title 'Fig. 6(a) case 2: base and CoM position, kinematics vs truth (black lines: double to single support)'
 set xrange [9.5:12.5]
-set arrow from 9.588000, graph 0 to 9.588000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 9.952000, graph 0 to 9.952000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.308000, graph 0 to 10.308000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.664000, graph 0 to 10.664000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.028000, graph 0 to 11.028000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.396000, graph 0 to 11.396000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.756000, graph 0 to 11.756000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.116000, graph 0 to 12.116000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.484000, graph 0 to 12.484000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.608000, graph 0 to 9.608000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.976000, graph 0 to 9.976000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.696000, graph 0 to 10.696000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.060000, graph 0 to 11.060000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.424000, graph 0 to 11.424000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.788000, graph 0 to 11.788000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.152000, graph 0 to 12.152000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'x [m]'
@@ -35,15 +34,14 @@ set terminal pngcairo size 900,1000 noenhanced
 set output 'results/paper/figures/fig6b_base_velocity.png'
 set multiplot layout 3,1 title 'Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)'
 set xrange [9.5:12.5]
-set arrow from 9.588000, graph 0 to 9.588000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 9.952000, graph 0 to 9.952000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.308000, graph 0 to 10.308000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.664000, graph 0 to 10.664000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.028000, graph 0 to 11.028000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.396000, graph 0 to 11.396000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.756000, graph 0 to 11.756000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.116000, graph 0 to 12.116000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.484000, graph 0 to 12.484000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.608000, graph 0 to 9.608000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.976000, graph 0 to 9.976000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.696000, graph 0 to 10.696000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.060000, graph 0 to 11.060000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.424000, graph 0 to 11.424000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.788000, graph 0 to 11.788000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.152000, graph 0 to 12.152000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'vx [m/s]'
@@ -64,10 +62,10 @@ set output 'results/paper/figures/fig7a_case1_phase.png'
 set title 'Fig. 7(a) case 1: lateral phase path from release to the fall'
 set xlabel 'y [m]'
 set ylabel 'ydot [m/s]'
-plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=6.03467 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=5.98933 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7b_case2_phase.png'
 set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'
-plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.6833 && ($2)<=13.138 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.716 && ($2)<=13.1527 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7c_estimation_error.png'
 set title 'Fig. 7(c): lateral base estimation error'
 set xlabel 'time [s]'

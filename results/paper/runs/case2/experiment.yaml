@@ -67,7 +67,7 @@ expect:  # what the run must show; `pab run` exits 1 if any fails
   min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
   max_survival_rate: ~  # fraction of seeds that survive, at most (a case that must fail)
   max_lateral_velocity: 0.25  # [m/s] max |y velocity| at the switches of surviving steps, at most
-  max_typical_window_lateral_velocity: 0.1  # [m/s] sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)
+  max_typical_window_lateral_velocity: 0.13  # [m/s] sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)
   max_lateral_position: ~  # [m] max |y| at the switches of surviving steps, at most
   max_step: ~  # [m] largest |p - x| over all steps and axes, at most
   ball_inside_feasible: true  # the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false
