@@ -14,7 +14,9 @@ expect:
   # in both is asserted: 100 steps (case2's), and the largest lateral velocity
   # after step 10, at most 0.182 m/s in all 16 (case2 then: 0.175). Seed 1
   # took the wide sway after the condensed WBDC QP (2026-12-21 08:44 UTC:
-  # median landing error 0.069 m, max 0.170 m/s; case2: 0.170).
+  # median landing error 0.069 m, max 0.170 m/s; case2: 0.170) and walks
+  # narrow since the transitions' friction coefficient 0.5 (10:40 UTC:
+  # 0.0201 m, 0.113 m/s; case2: 0.163).
   max_median_landing_error: ~
   max_typical_window_lateral_velocity: ~
   ball_inside_feasible: ~

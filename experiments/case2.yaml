@@ -17,7 +17,7 @@ expect:
   max_median_landing_error: 0.015      # [m] paper: "nominally less than 0.015 m"
   max_lateral_estimation_error: 0.005  # [m] paper: MoCap brings it to 2 mm; band 5 mm
   ball_inside_feasible: true           # Sec. VI: the analysis predicts stable walking
-  # [m/s] paper Fig. 7(b): within 0.1 m/s. Not reproduced (measured 0.170 at the
+  # [m/s] paper Fig. 7(b): within 0.1 m/s. Not reproduced (measured 0.163 at the
   # switches after step 10): asserted at 0.25 as a regression bound, and shown
   # against the paper's figure by `pab reproduce`.
   max_lateral_velocity: 0.25

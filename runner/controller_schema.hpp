@@ -73,7 +73,7 @@ void describe(V& v, WalkingGains& g) {
 
 template <class V>
 void describe(V& v, WbdcParams& w) {
-  v.field("relaxation_weight", w.relaxation_weight, {.unit = "", .doc = "cost R on the task relaxation (facts: 100)", .min = 0.0, .max = 1e12, .min_exclusive = true});
+  v.field("relaxation_weight", w.relaxation_weight, {.unit = "1/(m/s^2 or rad/s^2)^2", .doc = "cost R on the task relaxation (facts: 100)", .min = 0.0, .max = 1e12, .min_exclusive = true});
   v.field("tangential_force_weight", w.tangential_force_weight, {.unit = "1/N^2", .doc = "cost on Fx, Fy (facts: 1)", .min = 0.0, .max = 1e12});
   v.field("normal_force_weight", w.normal_force_weight, {.unit = "1/N^2", .doc = "cost on Fz (facts: 0.001)", .min = 0.0, .max = 1e12});
   v.field("moment_weight", w.moment_weight, {.unit = "1/(N m)^2", .doc = "cost on surface-contact moments (facts: 1)", .min = 0.0, .max = 1e12});

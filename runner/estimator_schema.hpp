@@ -15,7 +15,7 @@ namespace pab::estimation {
 template <class V>
 void describe(V& v, MocapFusionParams& p) {
   v.field("led_sigma", p.led_sigma, {.unit = "m", .doc = "LED noise per axis the filter assumes (paper: 2 mm)", .min = 0.0, .max = 1.0, .min_exclusive = true});
-  v.field("orientation_sigma", p.orientation_sigma, {.unit = "rad", .doc = "tilt error mapping an LED to the IMU point (chosen)", .min = 0.0, .max = 1.0});
+  v.field("orientation_sigma", p.orientation_sigma, {.unit = "rad", .doc = "tilt error of the orientation that maps an LED to the base (chosen)", .min = 0.0, .max = 1.0});
   v.field("kinematic_velocity_sigma", p.kinematic_velocity_sigma, {.unit = "m/s", .doc = "per-tick noise of the kinematic velocity (chosen, coloured-error equivalent)", .min = 0.0, .max = 1e3, .min_exclusive = true});
   v.field("acceleration_psd", p.acceleration_psd, {.unit = "m^2/s^3", .doc = "error density of the accelerometer prediction (chosen, measured range 0.001-0.01)", .min = 0.0, .max = 1e3, .min_exclusive = true});
   v.field("initial_position_sigma", p.initial_position_sigma, {.unit = "m", .doc = "kinematic start vs the MoCap frame (chosen)", .min = 0.0, .max = 1e3, .min_exclusive = true});

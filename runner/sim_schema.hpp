@@ -46,7 +46,7 @@ void describe(V& v, WorldParams& w) {
   v.field("quick_iterations", w.quick_iterations, {.unit = "", .doc = "quick solver iterations (ODE default 20)", .min = 1.0, .max = 10000.0});
   v.field("quick_sor", w.quick_sor, {.unit = "", .doc = "quick solver over-relaxation (ODE default 1.3)", .min = 0.0, .max = 2.0, .min_exclusive = true});
   v.field("joint_erp", w.joint_erp, {.unit = "", .doc = "joint error reduction per step (ODE's recommended 0.2)", .min = 0.0, .max = 1.0});
-  v.field("joint_cfm", w.joint_cfm, {.unit = "", .doc = "joint constraint force mixing, keeps the LCP regular", .min = 0.0, .max = 1.0});
+  v.field("joint_cfm", w.joint_cfm, {.unit = "m/(N s) or rad/(N m s)", .doc = "joint constraint force mixing, keeps the LCP regular", .min = 0.0, .max = 1.0});
 }
 
 template <class V>

@@ -17,7 +17,7 @@ namespace pab::control {
 // One series-elastic actuator, motor side. Defaults: Mercury's Meka SEA
 // (facts file, "Actuator (Meka SEA) figures").
 struct ActuatorParams {
-  double gear_ratio = 102.92;      // N, motor rad per joint rad [facts]
+  double gear_ratio = 102.92;      // -, transmission ratio N: motor rad per joint rad [facts]
   double torque_constant = 0.217;  // kt, N m/A at the motor [facts]
   double efficiency = 0.85;        // eta, drivetrain efficiency [facts]
   double current_limit = 3.0;      // A, symmetric clip [facts]

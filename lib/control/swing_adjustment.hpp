@@ -32,8 +32,9 @@ struct SwingAdjustmentParams {
   SwingAdjustmentMode mode = SwingAdjustmentMode::Eq31;  // the paper's
   // Per radian of tilt. The facts' release gains, -2.0 and -3.0, acted on
   // quaternion components (sin(angle / 2), half the angle for small tilts),
-  // so they are -1.0 and -1.5 per radian. (Robot files set their own;
-  // Mercury's pitch gain is -1.0: walking_controller_params.cpp.)
+  // so they are -1.0 and -1.5 per radian. These defaults are that
+  // conversion; robot files set their own (Mercury's pitch gain is -1.0,
+  // pure kinematic compensation: walking_controller_params.cpp says why).
   double k_roll = -1.0;       // K_phi, rad of abduction per rad of roll [facts: -2.0 per quaternion x]
   double k_pitch = -1.5;      // K_psi, rad of hip per rad of pitch [facts: -3.0 per quaternion y]
 };

@@ -1,7 +1,9 @@
 #pragma once
 // Cartesian swing-foot targets (paper Sec. III-A; facts "Kinematics controller
 // and swing leg"): the default landing location is a fixed offset from the
-// base, (-0.07, +-0.13) m in the base's heading frame, on the ground; the
+// base, (-0.07, +-0.13) m in the base's heading frame, on the ground, as the
+// facts' release does (the paper's text says from the stance foot frame;
+// with the facts' offsets that falls at step 5, docs/case1-case2.md); the
 // retract (mid-swing) location is the x-y midpoint of the swing foot's start
 // and that default location, raised by the swing height.
 

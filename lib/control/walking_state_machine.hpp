@@ -56,11 +56,11 @@ struct WalkParams {
   double touchdown_transition_duration = 0.03;  // s [facts]; 0 = the paper's phase list (2.7 steps/s)
   double transition_force_high = 90.0;       // N, moving foot's bound at the loaded end [facts]
   double transition_force_low = 10.0;        // N, moving foot's bound at the unloaded end [facts]
-  // N, bound of a foot in full contact while walking. Not in the facts: the
-  // value the lift-up ramp ends at, so standing -> walking is continuous. The
-  // moving foot's bound therefore steps 200 -> 90 N when a lift-off transition
-  // starts and 90 -> 200 N when a touch-down transition ends (the facts give
-  // the ramps only).
+  // N, bound of a foot in full contact while walking. Not in the facts (they
+  // give the ramps only). This default is the value the lift-up ramp ends at;
+  // Mercury's robot file sets 400 N, twice its weight (walking_controller_params.cpp).
+  // The moving foot's bound steps from it to 90 N when a lift-off transition
+  // starts and from 90 N back to it when a touch-down transition ends.
   double support_force_bound = 200.0;
   // Fraction of the swing before which a closed contact switch is ignored.
   // Chosen 0.5: the landing target is planned at half swing; before it a

@@ -126,6 +126,8 @@ struct AnkleParams {
   double pitch_rest = -0.5;        // rad, facts
   double roll_rest = 0.0;          // rad, chosen (symmetric foot)
   // Mechanical range, chosen: a passive foot swings freely but stays a foot.
+  // Wider than any walking angle (the rest pitch -0.5 rad plus the legs'
+  // swing), narrow enough that a foot cannot fold flat against its shank.
   double pitch_limit = 1.2;  // rad, |pitch| <= limit
   double roll_limit = 0.6;   // rad, |roll| <= limit
   // Damped only: a centring spring toward the foot square to the shank
@@ -220,7 +222,8 @@ struct MocapParams {
   // typical of a 500 Hz active-marker system over the network. Chosen.
   double latency = 0.004;         // s
   // Facts: the authors' simulator hid two leg markers in three 0.5 s windows.
-  // Chosen: one foot LED per leg, windows after the 4.5 s release.
+  // Chosen: one foot LED per leg, three windows 1.5 s apart from 1.5 s after
+  // the 4.5 s release, so the filter meets occlusion while walking.
   std::vector<OcclusionWindow> occlusions{
       {"r_led3", 6.0, 0.5}, {"l_led3", 6.0, 0.5},
       {"r_led3", 7.5, 0.5}, {"l_led3", 7.5, 0.5},

@@ -17,7 +17,7 @@ struct BumpTerrainParams {
   double tile = 0.1;              // [m] tile edge, a whole number of voxels
   double max_height = 0.01;       // [m] highest tile, a whole number of voxels
   double extent = 2.0;            // [m] the tiles cover [-extent/2, extent/2]^2
-  double clear_half_width = 0.3;  // [m] tiles overlapping this square around the origin stay at 0
+  double clear_half_width = 0.3;  // [m] tiles overlapping this square around the origin stay at 0 (chosen: the start stance, feet 0.13 m out, and its first steps on flat ground)
   std::uint64_t seed = 1;         // tile heights (the map's own seed)
 };
 

@@ -127,7 +127,7 @@ controller:
     transition_low: 72.0      # [N]
     support: 2880.0           # [N] twice the weight
   min_swing_fraction_for_contact: 0.5  # [-] as Mercury
-  first_swing: right
+  first_swing: right          # chosen, as Mercury; either works
   start_posture:
     # [m] chosen: 0.04 m below the walking height (0.872 - 0.0975 - 0.04). Not
     # Valkyrie's 0.08: that crouch bends the knees to 1.39 rad, where holding
@@ -154,7 +154,7 @@ controller:
       - {joint: r_arm_wrx, position: 0.0}
   body_height: 0.872          # [m] facts
   foot_frame_height: 0.0975   # [m] the ankle above the sole: box at -0.06, 0.075 thick (URDF)
-  landing_ik_at_predicted_base: true
+  landing_ik_at_predicted_base: true  # chosen, as Mercury (walking_controller_params.hpp says why)
   estimator_restart_lead: 0.2  # [s] as Mercury
   swing_duration_adaptation: 0.0  # [-] chosen: 0, as Mercury
   safety:

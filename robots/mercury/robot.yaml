@@ -25,7 +25,8 @@ timing:
   release_time: 4.5           # [s] virtual-spring release (facts)
   double_support: 0.01        # [s] (facts)
   transition: 0.03            # [s] (facts)
-  swing: 0.33                 # [s] (facts; paper: 2.7 steps/s)
+  swing: 0.33                 # [s] (facts); the nominal cycle 0.01 + 0.03 + 0.33 + 0.03 s is 2.5 steps/s
+                              # (paper: 2.7); swings ending at touch-down make it 2.7-2.8 in the closed loop
 # The walking controller (paper Sec. III; the same code serves every robot).
 # Values from the paper and the facts file, or chosen where they are silent
 # (control/walking_controller_params.cpp and the headers it names say why).
@@ -62,15 +63,15 @@ controller:
     max_step: 0.3             # [rad] chosen: no jump to the other knee branch
     threshold: 1.0e-7         # [-] as single support
   swing_targets:
-    landing_offset_x: -0.07   # [m] facts
-    landing_offset_y: 0.13    # [m] facts
+    landing_offset_x: -0.07   # [m] facts: from the base (the paper's text: from the stance foot;
+    landing_offset_y: 0.13    # [m] facts   so placed, case 2 and the oracle fall at step 5, docs/case1-case2.md)
     swing_height: 0.1         # [m] facts
   swing_adjustment:           # Eq. 31, per radian of tilt (facts: -2.0 / -3.0 on quaternion parts)
     mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-] the release's gain per radian
     k_pitch: -1.0             # [-] pure kinematic compensation (walking_controller_params.cpp)
   gains:                      # WBDC joint tasks
-    stance: {kp: 300.0, kd: 10.0}      # [1/s^2, 1/s] facts: stance Kp 300
+    stance: {kp: 300.0, kd: 10.0}      # [1/s^2, 1/s] facts: stance Kp 300; Kd chosen where the swing's and the transition's ranges meet
     swing: {kp: 300.0, kd: 12.0}       # [1/s^2, 1/s] facts: Kp 250-400, Kd 10-15
     transition: {kp: 250.0, kd: 8.0}   # [1/s^2, 1/s] facts: Kp 200-300, Kd 5-10
   wbdc:
@@ -141,15 +142,16 @@ sim:
     max_points_per_geom: 4    # [-] box-plane gives at most 4
     switch_close_force: 20.0  # [N] contact switch closes (about 10 % of the weight), chosen
     switch_open_force: 10.0   # [N] and opens (hysteresis), chosen
-    extra_boxes:              # so a falling robot lands on its torso (facts: the authors' body cylinder)
+    extra_boxes:              # so a falling robot lands on its torso (robot-models.md: the authors' sim adds a body cylinder)
       - link: body
         size: [0.1, 0.3, 0.4]     # [m] the torso's extent, chosen
         center: [0.0, 0.0, 0.2]   # [m] around the body CoM
   ankles:
-    mode: passive             # spring-loaded pitch-roll joint, yaw locked
+    mode: passive             # spring-loaded pitch-roll joint, yaw locked (paper Fig. 1: passive ankles,
+                              # yaw limited; the release's sim had pitch only)
     joints: [r_ankle, l_ankle]  # fixed in the URDF (the controller's model)
-    stiffness: 0.02           # [N m/rad] facts
-    damping: 0.005            # [N m s/rad] facts
+    stiffness: 0.02           # [N m/rad] facts (pitch; roll chosen the same)
+    damping: 0.005            # [N m s/rad] facts (pitch; roll chosen the same)
     pitch_rest: -0.5          # [rad] facts
     roll_rest: 0.0            # [rad] chosen: symmetric foot
     pitch_limit: 1.2          # [rad] mechanical range, chosen
@@ -186,7 +188,9 @@ sim:
     noise_sigma: 0.002        # [m] facts: MoCap accuracy 2 mm
     packet_period: 0.002      # [s] facts: packets every 2 ms
     latency: 0.004            # [s] chosen: two packets
-    occlusions:               # [s] start, duration; facts: the release hid leg markers in 0.5 s windows
+    occlusions:               # [s] start, duration; facts: the release hid leg markers in 0.5 s windows;
+                              # chosen: one foot LED per leg, three windows 1.5 s apart from 1.5 s
+                              # after the release, so the filter meets occlusion while walking
       - {led: r_led3, start: 6.0, duration: 0.5}
       - {led: l_led3, start: 6.0, duration: 0.5}
       - {led: r_led3, start: 7.5, duration: 0.5}

@@ -89,7 +89,8 @@ controller:
     landing_offset_x: 0.033   # [m] chosen: under the CoM, as the start posture
     landing_offset_y: 0.14    # [m] chosen: the hip-yaw joints' 0.1016 plus the knee's 0.036 (URDF)
     swing_height: 0.1         # [m] facts (Mercury's)
-  swing_adjustment:           # Eq. 31 per radian (facts: -3.0 / -4.0 on quaternion parts)
+  swing_adjustment:           # Eq. 31 per radian (facts: "swing adjustment gains -3.0 / -4.0", read as roll / pitch;
+                              # the sentence may also mean Valkyrie / Atlas; unused here: both gains are chosen below)
     mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-] pure kinematic compensation, as Mercury (walking_controller_params.cpp)
     k_pitch: -1.0             # [-] pure kinematic compensation, as Mercury
@@ -114,7 +115,7 @@ controller:
     transition_low: 67.0      # [N]
     support: 2700.0           # [N] twice the weight
   min_swing_fraction_for_contact: 0.5  # [-] as Mercury
-  first_swing: right
+  first_swing: right          # chosen, as Mercury; either works
   start_posture:
     leg_height: 0.882         # [m] chosen: 0.08 m below the walking height (1.05 - 0.088 - 0.08)
     foot_x: 0.033             # [m] chosen: under the model's CoM, 0.033 m ahead of the pelvis when standing (as Mercury's)
@@ -136,7 +137,7 @@ controller:
       - {joint: neckYaw, position: 0.0}
   body_height: 1.05           # [m] facts
   foot_frame_height: 0.088    # [m] the ankle above the sole: box at -0.056, 0.064 thick (URDF)
-  landing_ik_at_predicted_base: true
+  landing_ik_at_predicted_base: true  # chosen, as Mercury (walking_controller_params.hpp says why)
   estimator_restart_lead: 0.2  # [s] as Mercury
   swing_duration_adaptation: 0.0  # [-] chosen: 0, as Mercury
   safety:
