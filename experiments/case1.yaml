@@ -20,7 +20,7 @@ expect:
   max_lateral_velocity: ~
   max_typical_window_lateral_velocity: ~
   max_survival_rate: 0.0               # [-] falls within the 30 steps
-  min_fall_step: 3                     # paper: after six steps; band 3-15
+  min_fall_step: 3                     # [-] paper: after six steps; the issue's band 3-15
   max_fall_step: 15
   min_peak_lateral_velocity: 0.3       # [m/s] the issue's band, looser than the paper's over 0.5 m/s
   min_lateral_estimation_error: 0.03   # [m] the issue's band, looser than the paper's over 0.05 m

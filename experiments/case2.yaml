@@ -5,15 +5,16 @@
 description: "Mercury sim, paper case 2 (MoCap fusion, Eq. 31 on): balances"
 robot: mercury
 backend: sim
-steps: 100
+steps: 100          # [-] the issue asks at least 100 (the paper's run: 50)
 sim:
   estimator: mocap
   swing_adjustment: true
-  skip_steps: 10      # release transient left out of the landing and velocity statistics
+  skip_steps: 10      # [-] chosen: the release transient left out of the landing and velocity
+                      # statistics (step 1 is planned beyond reach, 0.31 m/s; the sway settles by step 5-9)
 log:
   trace_every: 6      # [ticks] 250 Hz trace for Fig. 6 and 7
 expect:
-  min_steps: 100                       # paper: a 50-step run; asked: at least 100
+  min_steps: 100                       # [-] paper: a 50-step run; asked: at least 100
   max_median_landing_error: 0.015      # [m] paper: "nominally less than 0.015 m"
   max_lateral_estimation_error: 0.005  # [m] paper: MoCap brings it to 2 mm; band 5 mm
   ball_inside_feasible: true           # Sec. VI: the analysis predicts stable walking

@@ -10,7 +10,7 @@ lip:
 noise:
   delta_max: 0.002   # [m, m/s] paper Sec. IV-B, MoCap accuracy
   eta_max: 0.015     # [m] paper Sec. IV-B, with swing adjustment (Eq. 31)
-  distribution: uniform
+  distribution: uniform   # [-] each error drawn uniformly within its bound (Eq. 20 bounds, no shape given)
 log:
   seeds: 1
 expect:

@@ -6,7 +6,7 @@
 description: "Mercury over UDP (case 2 setup): a robot's bridge or `pab bridge`"
 robot: mercury
 backend: hardware
-steps: 100
+steps: 100                # [-] as case2 (the paper's run: 50)
 hardware:
   estimator: mocap
   swing_adjustment: true

@@ -10,7 +10,7 @@ description: "Mercury sim, case 2 controller, blind on 1 cm OctoMap bumps: balan
 robot: mercury
 backend: sim
 seeds: 4                  # [-] half the 8 measured, to keep the run short (ctest runs 2); the 8-seed figures: docs/terrain.md
-steps: 150
+steps: 150                # [-] chosen: time to walk off the flat square and balance on the bumps (some 55 s)
 planner:
   target: [0.3, 0]        # [m] off the flat start square, onto the bumps
 sim:

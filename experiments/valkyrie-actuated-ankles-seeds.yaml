@@ -5,7 +5,8 @@
 # would be the same run, and that one run's length is chaotic: rounding-level
 # changes (a 1e-14 relative perturbation of the stance IK's pseudo-inverse)
 # gave 6, 7, 8, 56, 60, 66, 69 and 71 steps (docs/humanoids.md). Measured
-# 2026-12-21: 5 of 8 seeds walk the 20 steps, 3 fall at steps 6-7.
+# 2026-12-21: 5 of 8 seeds walked the 20 steps, 3 fell at steps 6-7; at 10:50
+# UTC (code of 10:30) 3 of 8 walk them, 5 fall at steps 6-15.
 extends: valkyrie-actuated-ankles
 description: "Valkyrie sim, torque-controlled ankles, oracle, 8 seeds pushed up to 1 N s at the release, 20 steps: at least 2 walk them (an ablation)"
 seeds: 8                  # [-] chosen: a fraction with 2 cores' worth of runs (13 s wall)
@@ -18,4 +19,4 @@ log:
   seeds: 1
   trace_every: 0
 expect:
-  min_survival_rate: 0.25   # [-] 2 of 8, chosen below the 5 of 8 measured: the claim is that it walks, not how often
+  min_survival_rate: 0.25   # [-] 2 of 8, chosen below the 3-5 of 8 measured: the claim is that it walks, not how often

@@ -158,7 +158,8 @@ sim:
     joint_erp: 0.2            # [-] ODE's recommended joint error reduction
     joint_cfm: 1.0e-9         # [m/(N s) or rad/(N m s), ODE's CFM] as Mercury: keeps the LCP regular
   contact:
-    friction: 1.0             # [-] chosen: rubber sole on a floor
+    friction: 1.0             # [-] chosen: rubber sole on a floor (the release's sim: 0.8, robot-models.md;
+                              # with 0.8 no seed of valkyrie-actuated-ankles-seeds walks 20 steps: docs/humanoids.md)
     restitution: 0.0          # [-] as Mercury (facts)
     # [N/m], [N s/m] per point, chosen: the 136 kg robot on 8 points sinks 0.17 mm;
     # about critical damping (2 sqrt(8 k m) / 8 = 8.2e3)
