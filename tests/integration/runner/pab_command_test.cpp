@@ -312,7 +312,10 @@ TEST_F(PabCommand, SameSeedGivesIdenticalBytesAndNoOverwrite) {
 // the trace and the summary, seeds in order. Three seeds of case 1 (it falls
 // within a few steps) over two and three workers, traces on for two seeds.
 TEST_F(PabCommand, JobsGiveTheSameRunAsOneProcess) {
-  const std::string run = "run case1-seeds --set seeds=3 --set log.seeds=2 --set log.trace_every=30 --quiet --no-figures";
+  // The 20-seed landing band is no claim about 3 seeds: only the runs' equality is tested.
+  const std::string run =
+      "run case1-seeds --set seeds=3 --set log.seeds=2 --set log.trace_every=30 "
+      "--set expect.max_median_seed_landing_error_within_reach=~ --quiet --no-figures";
   ASSERT_EQ(pab(run + " --out one").code, 0);
   ASSERT_EQ(pab(run + " --out two --jobs 2").code, 0);
   ASSERT_EQ(pab(run + " --out three --jobs 3").code, 0);
