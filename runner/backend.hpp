@@ -80,6 +80,10 @@ class StepBackend {
   // Runs the whole experiment (all seeds), streaming rows to `log`. Returns
   // the metrics; a stopped run returns the metrics of what was done.
   virtual Metrics run(LogSink& log, const RunControl& control) = 0;
+  // Why the last run() ended before its steps for a reason other than a stop
+  // request (a lost link): the run is then recorded as failed, not complete.
+  // Empty when it ran to its end (a fall is an end).
+  virtual std::string cutShort() const { return {}; }
 };
 
 // The backends this binary knows, by the name experiment files use.

@@ -185,7 +185,11 @@ RunResult runExperiment(const RunOptions& options) {
   progress.finish();
   log.close();
   if (trace) trace->close();
-  result.status = interruptFlag().load() ? RunStatus::interrupted : RunStatus::completed;
+  // A run cut short (a lost link) is not complete, whatever its metrics say.
+  const std::string cut_short = backend->cutShort();
+  result.status = interruptFlag().load() ? RunStatus::interrupted
+                  : !cut_short.empty()   ? RunStatus::failed
+                                         : RunStatus::completed;
   const bool complete = result.status == RunStatus::completed;
   result.verdicts = evaluate(experiment.config.expect, result.metrics);
   if (estimatorOf(experiment.config) == "oracle") result.note = kOracleNote;
@@ -205,6 +209,9 @@ RunResult runExperiment(const RunOptions& options) {
     record.message = "interrupted (SIGINT) after the run: log.csv and summary.json are whole, figures may be missing";
   else if (result.status == RunStatus::interrupted)
     record.message = "interrupted (SIGINT); log.csv holds the steps done";
+  else if (result.status == RunStatus::failed)
+    record.message = cut_short + "; log.csv holds the " + std::to_string(log.rows()) + " steps done";
+  result.message = record.message;
   dir.writeRecord(record);
   return result;
 }

@@ -41,7 +41,8 @@ struct RunOptions {
 struct RunResult {
   std::filesystem::path directory;
   RunStatus status = RunStatus::running;
-  int exit_code = 0;  // 0 passed, 1 an expectation failed, 130 interrupted
+  int exit_code = 0;  // 0 passed, 1 an expectation failed or the run failed, 130 interrupted
+  std::string message;  // run.json's: why it failed or was interrupted, "" otherwise
   Metrics metrics;
   std::vector<Verdict> verdicts;
   std::string note;  // non-empty for an oracle run: kOracleNote

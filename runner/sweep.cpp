@@ -145,6 +145,8 @@ RunResult readPointResult(const fs::path& directory, int exit_code) {
     return run;
   }
   RunSummary summary = readSummary(directory);
+  // Exit 1 is also a run cut short (a lost link), which is not complete.
+  if (run.status == RunStatus::expectations_failed && !summary.complete) run.status = RunStatus::failed;
   run.metrics = std::move(summary.metrics);
   run.verdicts = std::move(summary.verdicts);
   return run;

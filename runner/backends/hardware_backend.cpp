@@ -90,6 +90,7 @@ std::vector<LogColumn> HardwareStepBackend::columns() const {
 
 Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
   State& s = *state_;
+  cut_short_.clear();
   const Experiment& e = s.experiment;
   HardwareLink& link = s.link;
   control::WalkingController& controller = s.controller;
@@ -135,6 +136,9 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
     link_lost_time = last_time;
     link_lost_reason = lost.what();
     std::fprintf(stderr, "hardware: %s; the run ends at t = %.4f s\n", lost.what(), last_time);
+    char at[48];
+    std::snprintf(at, sizeof at, " at t = %.4f s", last_time);
+    cut_short_ = "link lost" + std::string(at) + ": " + lost.what();
   }
   link.goodbye();
 

@@ -10,6 +10,7 @@
 // directory exists.
 
 #include <memory>
+#include <string>
 
 #include "backend.hpp"
 
@@ -23,10 +24,12 @@ class HardwareStepBackend final : public StepBackend {
   ~HardwareStepBackend() override;
   std::vector<LogColumn> columns() const override;
   Metrics run(LogSink& log, const RunControl& control) override;
+  std::string cutShort() const override { return cut_short_; }
 
  private:
   struct State;
   std::unique_ptr<State> state_;
+  std::string cut_short_;  // the lost link's reason, "" while the link held
 };
 
 }  // namespace pab::runner

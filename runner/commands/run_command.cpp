@@ -60,6 +60,9 @@ void addRunCommand(CLI::App& app) {
       std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),
                   result.directory.c_str());
     }
+    // Said even with --quiet: the run directory does not hold a whole run.
+    if (result.status == pab::runner::RunStatus::failed)
+      std::fprintf(stderr, "pab: the run failed: %s\n", result.message.c_str());
     pab::cli::exitCode() = result.exit_code;
   });
 }

@@ -133,12 +133,40 @@ TEST_F(HardwareCommand, FrozenRobotEndsTheRunAsLinkLost) {
   });
   const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set hardware.port=" + std::to_string(bridge.port));
   freezer.join();
-  EXPECT_EQ(hw.code, 1) << hw.err;  // expect.min_steps fails
+  EXPECT_EQ(hw.code, 1) << hw.err;  // the run failed: the link was lost
   EXPECT_NE(hw.err.find("sent no sensor packet for"), std::string::npos) << hw.err;
   const auto summary = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"));
   EXPECT_EQ(summary["metrics"]["link_lost"], 1.0);
   EXPECT_GT(summary["metrics"]["link_lost_time"].get<double>(), 0.0);
   EXPECT_LT(summary["metrics"]["min_steps_completed"].get<double>(), 100.0);
+}
+
+// A run the lost link cut short is not complete, even with no expectation
+// left to fail: run.json says failed and why, summary.json complete: false,
+// the exit status is 1 and the terminal gives the reason.
+TEST_F(HardwareCommand, RunCutShortByALostLinkIsRecordedAsFailed) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  std::thread freezer([&] {
+    for (int i = 0; i < 600; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (fs::exists(dir_ / "hw" / "log.csv") && readCsv(dir_ / "hw" / "log.csv").size() > 2) break;
+    }
+    kill(bridge.pid, SIGSTOP);
+  });
+  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set expect.min_steps=~ --set hardware.port=" +
+                      std::to_string(bridge.port));
+  freezer.join();
+  EXPECT_EQ(hw.code, 1) << hw.err;
+  EXPECT_NE(hw.err.find("pab: the run failed: link lost at t = "), std::string::npos) << hw.err;
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["passed"], false);
+  EXPECT_TRUE(summary["expectations"].empty());
+  const auto record = nlohmann::json::parse(readFile(dir_ / "hw" / "run.json"));
+  EXPECT_EQ(record["status"], "failed");
+  EXPECT_EQ(record["exit_code"], 1);
+  EXPECT_NE(record["message"].get<std::string>().find("sent no sensor packet for"), std::string::npos) << record;
 }
 
 // Nobody answers (a silent socket): the run gives up after connect_timeout,
