@@ -124,24 +124,44 @@ fs::path RunDirectory::figures() const {
   return dir;
 }
 
-void writeFileAtomic(const fs::path& path, std::string_view content) {
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+namespace {
+
+// Writes all of `content` to `fd`; false with errno set if a write failed.
+bool writeAll(int fd, std::string_view content) {
   std::size_t written = 0;
   while (written < content.size()) {
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      ::close(fd);
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    }
+    if (n < 0) return false;
     written += static_cast<std::size_t>(n);
   }
-  ::fsync(fd);
-  ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename to " + path.string() + ": " + std::strerror(errno));
+  return true;
+}
+
+std::runtime_error writeError(const fs::path& path, int error) {
+  return std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));
+}
+
+}  // namespace
+
+void writeFileAtomic(const fs::path& path, std::string_view content) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw writeError(tmp, errno);
+  // fsync and close report a full disk too (delayed allocation, NFS).
+  const bool written = writeAll(fd, content) && ::fsync(fd) == 0;
+  const int error = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed) {
+    const int cause = written ? errno : error;
+    ::unlink(tmp.c_str());  // no temporary left behind
+    throw writeError(path, cause);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int cause = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot rename to " + path.string() + ": " + std::strerror(cause));
+  }
 }
 
 void RunDirectory::writeAtomic(const fs::path& relative, std::string_view content) const {
@@ -152,7 +172,7 @@ void RunDirectory::writeJson(const fs::path& relative, const nlohmann::ordered_j
   writeAtomic(relative, value.dump(2) + "\n");
 }
 
-void RunDirectory::writeRecord(const RunRecord& record) const {
+static nlohmann::ordered_json recordJson(const RunRecord& record) {
   nlohmann::ordered_json j;
   j["experiment"] = record.experiment;
   j["seed"] = record.seed;
@@ -171,7 +191,23 @@ void RunDirectory::writeRecord(const RunRecord& record) const {
     case RunStatus::failed: j["exit_code"] = 1; break;
   }
   if (!record.message.empty()) j["message"] = record.message;
-  writeJson("run.json", j);
+  return j;
+}
+
+void RunDirectory::writeRecord(const RunRecord& record) const { writeJson("run.json", recordJson(record)); }
+
+void RunDirectory::writeRecordBestEffort(const RunRecord& record) const noexcept {
+  try {
+    writeRecord(record);
+    return;
+  } catch (const std::exception&) {
+  }
+  // No room for a temporary: truncating run.json frees its own block to reuse.
+  const std::string text = recordJson(record).dump(2) + "\n";
+  const int fd = ::open((path_ / "run.json").c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)writeAll(fd, text);
+  ::close(fd);
 }
 
 }  // namespace pab::runner

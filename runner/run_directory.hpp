@@ -73,13 +73,17 @@ class RunDirectory {
   void writeJson(const std::filesystem::path& relative, const nlohmann::ordered_json& value) const;
   // run.json from the record and buildInfo().
   void writeRecord(const RunRecord& record) const;
+  // The same after a failed write (a full disk): never throws, and rewrites
+  // run.json in place when there is no room for a temporary file.
+  void writeRecordBestEffort(const RunRecord& record) const noexcept;
 
  private:
   explicit RunDirectory(std::filesystem::path path) : path_(std::move(path)) {}
   std::filesystem::path path_;
 };
 
-// Writes `path` atomically (temporary sibling + fsync + rename).
+// Writes `path` atomically (temporary sibling + fsync + rename). Throws
+// std::runtime_error naming the file and errno's text; the temporary is removed.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace pab::runner

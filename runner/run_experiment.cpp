@@ -10,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "common/no_data.hpp"
 #include "config/value_codec.hpp"
+#include "csv_log.hpp"
 #include "experiment_loader.hpp"
 #include "figures.hpp"
 #include "markdown_table.hpp"
@@ -49,37 +50,6 @@ InterruptScope::~InterruptScope() {
 }
 
 namespace {
-
-// log.csv: header "name [unit]", then one line per row, shortest round-trip numbers.
-class CsvLog final : public LogSink {
- public:
-  CsvLog(const fs::path& path, const std::vector<LogColumn>& columns) : out_(path, std::ios::binary) {
-    if (!out_) throw std::runtime_error("cannot write " + path.string());
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      if (i) out_ << ',';
-      out_ << columns[i].name;
-      if (!columns[i].unit.empty()) out_ << " [" << columns[i].unit << ']';
-    }
-    out_ << '\n';
-  }
-  void row(std::span<const double> values) override {
-    line_.clear();
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (i) line_ += ',';
-      line_ += config::formatDouble(values[i]);
-    }
-    line_ += '\n';
-    out_ << line_;
-    ++rows_;
-  }
-  void close() { out_.flush(); out_.close(); }
-  std::size_t rows() const { return rows_; }
-
- private:
-  std::ofstream out_;
-  std::string line_;
-  std::size_t rows_ = 0;
-};
 
 // The estimator a closed loop's planner and controller see; empty for lip.
 std::string estimatorOf(const Experiment& e) {
@@ -134,6 +104,62 @@ std::string outcomeLine(const Metrics& metrics) {
   return line;
 }
 
+namespace {
+
+// The run itself, into the directory that holds its inputs and run.json
+// ("running"): the logs, summary.json, figures, and run.json's end.
+RunResult runInto(const RunDirectory& dir, const ResolvedExperiment& experiment, StepBackend& backend,
+                  const RunOptions& options, RunRecord& record) {
+  RunResult result;
+  result.directory = dir.path();
+  CsvLog log(dir.path() / "log.csv", backend.columns());
+  std::optional<CsvLog> trace;
+  if (const auto columns = backend.traceColumns(); !columns.empty()) {
+    trace.emplace(dir.path() / "trace.csv", columns);
+    backend.setTrace(&*trace);
+  }
+  Progress progress(experiment.name, Progress::detect(options.quiet));
+  RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
+                       progress.update(done, total);
+                     }};
+  control.jobs = options.jobs;
+  result.metrics = backend.run(log, control);
+  progress.finish();
+  log.close();
+  if (trace) trace->close();
+  // A run cut short (a lost link) is not complete, whatever its metrics say.
+  const std::string cut_short = backend.cutShort();
+  result.status = interruptFlag().load() ? RunStatus::interrupted
+                  : !cut_short.empty()   ? RunStatus::failed
+                                         : RunStatus::completed;
+  const bool complete = result.status == RunStatus::completed;
+  result.verdicts = evaluate(experiment.config.expect, result.metrics);
+  if (estimatorOf(experiment.config) == "oracle") result.note = kOracleNote;
+  dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete, result.note));
+  if (complete && options.figures)
+    drawRunFigures(dir.path(), log.rows() > 0, result.note.empty() ? "" : " (" + result.note + ")");
+  // Ctrl-C while the figures were drawn (gnuplot, in the same process group,
+  // stops too): the log and summary are whole, the figures may not be.
+  const bool interrupted_after_run = complete && interruptFlag().load();
+  if (interrupted_after_run) result.status = RunStatus::interrupted;
+  if (complete && !interrupted_after_run && !allPassed(result.verdicts)) result.status = RunStatus::expectations_failed;
+  result.exit_code = result.status == RunStatus::completed ? 0
+                     : result.status == RunStatus::interrupted ? 130 : 1;
+  record.status = result.status;
+  record.end = std::chrono::system_clock::now();
+  if (interrupted_after_run)
+    record.message = "interrupted (SIGINT) after the run: log.csv and summary.json are whole, figures may be missing";
+  else if (result.status == RunStatus::interrupted)
+    record.message = "interrupted (SIGINT); log.csv holds the steps done";
+  else if (result.status == RunStatus::failed)
+    record.message = cut_short + "; log.csv holds the " + std::to_string(log.rows()) + " steps done";
+  result.message = record.message;
+  dir.writeRecord(record);
+  return result;
+}
+
+}  // namespace
+
 RunResult runExperiment(const RunOptions& options) {
   // Everything that can be wrong with the input fails here, before any file exists.
   std::vector<std::string> overrides = options.overrides;
@@ -163,57 +189,26 @@ RunResult runExperiment(const RunOptions& options) {
   // Under its own name, which no record of the directory ends in (else as robot.urdf).
   const std::string urdf = std::filesystem::path(experiment.robot.config.urdf).filename().string();
   recorded.robot.config.urdf = urdf.ends_with(".urdf") ? urdf : "robot.urdf";
-  dir.writeAtomic("experiment.yaml", showExperiment(recorded));
-  dir.writeAtomic("robot.yaml", showRobot(recorded));
-  dir.writeAtomic(recorded.robot.config.urdf, experiment.robot.urdf_text);
-  dir.writeRecord(record);
-
-  RunResult result;
-  result.directory = dir.path();
-  CsvLog log(dir.path() / "log.csv", backend->columns());
-  std::optional<CsvLog> trace;
-  if (const auto columns = backend->traceColumns(); !columns.empty()) {
-    trace.emplace(dir.path() / "trace.csv", columns);
-    backend->setTrace(&*trace);
+  try {
+    dir.writeAtomic("experiment.yaml", showExperiment(recorded));
+    dir.writeAtomic("robot.yaml", showRobot(recorded));
+    dir.writeAtomic(recorded.robot.config.urdf, experiment.robot.urdf_text);
+    dir.writeRecord(record);
+  } catch (...) {
+    std::error_code ignored;  // nothing ran yet: leave no half-made directory
+    fs::remove_all(dir.path(), ignored);
+    throw;
   }
-  Progress progress(experiment.name, Progress::detect(options.quiet));
-  RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
-                       progress.update(done, total);
-                     }};
-  control.jobs = options.jobs;
-  result.metrics = backend->run(log, control);
-  progress.finish();
-  log.close();
-  if (trace) trace->close();
-  // A run cut short (a lost link) is not complete, whatever its metrics say.
-  const std::string cut_short = backend->cutShort();
-  result.status = interruptFlag().load() ? RunStatus::interrupted
-                  : !cut_short.empty()   ? RunStatus::failed
-                                         : RunStatus::completed;
-  const bool complete = result.status == RunStatus::completed;
-  result.verdicts = evaluate(experiment.config.expect, result.metrics);
-  if (estimatorOf(experiment.config) == "oracle") result.note = kOracleNote;
-  dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete, result.note));
-  if (complete && options.figures)
-    drawRunFigures(dir.path(), log.rows() > 0, result.note.empty() ? "" : " (" + result.note + ")");
-  // Ctrl-C while the figures were drawn (gnuplot, in the same process group,
-  // stops too): the log and summary are whole, the figures may not be.
-  const bool interrupted_after_run = complete && interruptFlag().load();
-  if (interrupted_after_run) result.status = RunStatus::interrupted;
-  if (complete && !interrupted_after_run && !allPassed(result.verdicts)) result.status = RunStatus::expectations_failed;
-  result.exit_code = result.status == RunStatus::completed ? 0
-                     : result.status == RunStatus::interrupted ? 130 : 1;
-  record.status = result.status;
-  record.end = std::chrono::system_clock::now();
-  if (interrupted_after_run)
-    record.message = "interrupted (SIGINT) after the run: log.csv and summary.json are whole, figures may be missing";
-  else if (result.status == RunStatus::interrupted)
-    record.message = "interrupted (SIGINT); log.csv holds the steps done";
-  else if (result.status == RunStatus::failed)
-    record.message = cut_short + "; log.csv holds the " + std::to_string(log.rows()) + " steps done";
-  result.message = record.message;
-  dir.writeRecord(record);
-  return result;
+  try {
+    return runInto(dir, experiment, *backend, options, record);
+  } catch (const std::exception& e) {
+    // A write that failed (a full disk): run.json must not keep saying "running".
+    record.status = RunStatus::failed;
+    record.end = std::chrono::system_clock::now();
+    record.message = e.what();
+    dir.writeRecordBestEffort(record);
+    throw;
+  }
 }
 
 RunSummary readSummary(const fs::path& directory) {

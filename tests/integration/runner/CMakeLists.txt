@@ -36,3 +36,10 @@ if(GIT_FOUND)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/git_identity_check.cmake)
   set_tests_properties(git_identity PROPERTIES LABELS integration TIMEOUT 60)
 endif()
+
+# Bad input and failed writes at the command line: the message, the exit
+# status, and nothing half-written.
+pab_add_test(pab_errors_test SOURCES pab_errors_test.cpp DEPENDS nlohmann_json::nlohmann_json
+             LABELS integration)
+target_compile_definitions(pab_errors_test PRIVATE PAB_BINARY="$<TARGET_FILE:pab>")
+add_dependencies(pab_errors_test pab)

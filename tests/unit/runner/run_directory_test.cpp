@@ -60,3 +60,34 @@ TEST(RunDirectory, RunRecordHasTheBuildAndTheOutcome) {
 }
 
 }  // namespace
+
+// A write that fails (here the rename onto a directory in the way) names the
+// file and the cause, and leaves no temporary behind.
+TEST(RunDirectory, FailedAtomicWriteRemovesItsTemporary) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  fs::create_directories(dir.path() / "summary.json" / "in-the-way");
+  try {
+    dir.writeAtomic("summary.json", "{}\n");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir.path() / "summary.json").string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / ".summary.json.tmp"));
+}
+
+// After a failed write the run is marked failed, with its reason.
+TEST(RunDirectory, BestEffortRecordMarksTheRunFailed) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  RunRecord record;
+  record.start = std::chrono::system_clock::now();
+  dir.writeRecord(record);
+  record.status = RunStatus::failed;
+  record.message = "cannot write log.csv: No space left on device";
+  dir.writeRecordBestEffort(record);
+  const auto j = nlohmann::json::parse(pab::test::readFile(dir.path() / "run.json"));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["exit_code"], 1);
+  EXPECT_EQ(j["message"], record.message);
+}

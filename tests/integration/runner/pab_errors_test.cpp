@@ -1,0 +1,59 @@
+// `pab` on bad input and failed writes, as a user meets them: a clear
+// message naming the file or flag, exit status 2 for bad input, and nothing
+// left half-written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "pab_fixture.hpp"
+
+using namespace pab_test;
+
+namespace {
+
+class PabErrors : public PabCommand {
+ protected:
+  // `pab args` with files limited to `kib` KiB (ulimit -f): a write past it
+  // fails with EFBIG, as one on a full disk fails with ENOSPC.
+  // SIGXFSZ ignored, so the write returns the error instead of killing pab.
+  Result pabWithFileLimit(const std::string& args, int kib) {
+    const std::string cmd = "cd '" + dir_.string() + "' && trap '' XFSZ && ulimit -f " + std::to_string(kib) +
+                            " && '" PAB_BINARY "' " + args + " >../" + dir_.filename().string() +
+                            ".out 2>../" + dir_.filename().string() + ".err";
+    const int status = std::system(cmd.c_str());
+    const fs::path out = dir_.parent_path() / (dir_.filename().string() + ".out");
+    const fs::path err = dir_.parent_path() / (dir_.filename().string() + ".err");
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(out), readFile(err)};
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+};
+
+}  // namespace
+
+// A log that cannot be written whole (the disk full) fails the run at once:
+// run.json says failed and why, no temporary is left, the exit status is 1
+// and the message names the file and the cause.
+TEST_F(PabErrors, FailedLogWriteMarksTheRunFailed) {
+  const auto r = pabWithFileLimit("run lip-case2 --set steps=2000 --no-figures -q --out out", 64);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write out/log.csv: File too large"), std::string::npos) << r.err;
+  const auto record = nlohmann::json::parse(readFile(dir_ / "out" / "run.json"));
+  EXPECT_EQ(record["status"], "failed");
+  EXPECT_EQ(record["exit_code"], 1);
+  EXPECT_NE(record["message"].get<std::string>().find("File too large"), std::string::npos) << record;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+  for (const auto& entry : fs::directory_iterator(dir_ / "out"))
+    EXPECT_FALSE(entry.path().filename().string().ends_with(".tmp")) << entry.path();
+}
+
+// A failure before the run started (its inputs could not be recorded)
+// leaves no run directory at all.
+TEST_F(PabErrors, FailedInputRecordLeavesNoRunDirectory) {
+  const auto r = pabWithFileLimit("run lip-case2 --no-figures -q --out out", 4);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
