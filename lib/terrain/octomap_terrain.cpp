@@ -4,11 +4,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <random>
+#include <sstream>
+#include <system_error>
 #include <stdexcept>
 
 namespace pab::terrain {
@@ -88,15 +91,53 @@ std::unique_ptr<octomap::OcTree> readTerrainFile(const std::string& path, const 
   return tree;
 }
 
+namespace {
+
+std::runtime_error cannotWrite(const std::filesystem::path& path, const std::error_code& error) {
+  return std::runtime_error("cannot write terrain file '" + path.string() + "': " + error.message());
+}
+
+// `bytes` to a new file beside `path`, flushed to disk; removed on failure.
+void writeTemporary(const std::filesystem::path& tmp, const std::string& bytes) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throw cannotWrite(tmp, {errno, std::generic_category()});
+  std::size_t done = 0;
+  int error = 0;
+  while (done < bytes.size() && error == 0) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno != EINTR) error = errno;
+    if (n > 0) done += static_cast<std::size_t>(n);
+  }
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(tmp.c_str());
+    throw cannotWrite(tmp, {error, std::generic_category()});
+  }
+}
+
+}  // namespace
+
 void writeTerrainFile(const octomap::OcTree& tree, const std::string& path) {
   // writeBinary prunes, hence the copy of a const tree.
   octomap::OcTree copy(tree);
+  std::ostringstream bytes;
   bool written = false;
   {
     const StderrSilenced quiet;  // its " done." is OctoMap's debug output, not ours
-    written = copy.writeBinary(path);
+    written = copy.writeBinary(bytes);
   }
-  if (!written) throw std::runtime_error("cannot write terrain file '" + path + "'");
+  if (!written) throw std::runtime_error("cannot write terrain file '" + path + "': OctoMap could not encode it");
+  // A temporary beside the map, then a hard link to its name: a failure
+  // leaves no partial map, and a map that appeared meanwhile is not replaced.
+  const std::filesystem::path target(path);
+  const std::filesystem::path tmp =
+      target.parent_path() / ("." + target.filename().string() + "." + std::to_string(::getpid()) + ".tmp");
+  writeTemporary(tmp, bytes.str());
+  const bool linked = ::link(tmp.c_str(), target.c_str()) == 0;
+  const std::error_code error(linked ? 0 : errno, std::generic_category());
+  ::unlink(tmp.c_str());
+  if (!linked) throw cannotWrite(target, error);
 }
 
 HeightGrid heightGridFromOcTree(const octomap::OcTree& tree) {

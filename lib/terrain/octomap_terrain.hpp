@@ -23,7 +23,9 @@ std::unique_ptr<octomap::OcTree> makeBumpTerrain(const BumpTerrainParams& params
 // Reads an OctoMap binary file (.bt). Throws InputError at `where` when the
 // file is missing or is not one.
 std::unique_ptr<octomap::OcTree> readTerrainFile(const std::string& path, const SourceLocation& where);
-// Writes `tree` as a .bt file; throws std::runtime_error when it cannot.
+// Writes `tree` as a new .bt file, whole or not at all (a temporary file
+// beside it, then linked to its name); never replaces an existing file.
+// Throws std::runtime_error naming the file and the cause when it cannot.
 void writeTerrainFile(const octomap::OcTree& tree, const std::string& path);
 
 // Column tops of the occupied voxels on a grid at the tree's resolution over

@@ -1,6 +1,11 @@
 // `pab terrain NAME|FILE --out MAP.bt [--set key=value]...`: writes the OctoMap
 // of the experiment's sim.terrain, to view (octovis) or edit and run again
 // with sim.terrain.kind file.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +15,28 @@
 #include "terrain/octomap_terrain.hpp"
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// A bad --out is bad input, said before the map is made: its name, and a
+// directory to create it in that takes a new file (probed with one).
+void requireNewMapFile(const std::string& out) {
+  const pab::SourceLocation where{"--out", 0, 0};
+  if (out.empty() || fs::path(out).filename().empty())
+    throw pab::InputError(where, "'" + out + "' names no file (give a path like maps/rough.bt)");
+  std::error_code error;
+  if (fs::symlink_status(out, error).type() != fs::file_type::not_found)
+    throw pab::InputError({out, 0, 0}, "exists; maps are never overwritten (choose another --out)");
+  const fs::path parent = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
+  if (!fs::is_directory(parent, error))
+    throw pab::InputError(where, "directory '" + parent.string() + "' does not exist (create it first)");
+  const fs::path probe = parent / ("." + fs::path(out).filename().string() + ".probe");
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0)
+    throw pab::InputError(where, "cannot create a file in '" + parent.string() + "': " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
 
 struct TerrainArgs {
   std::string experiment;
@@ -33,8 +60,7 @@ void addTerrainCommand(CLI::App& app) {
     }();
     if (config.kind == pab::runner::TerrainKind::flat)
       throw pab::InputError(where, "sim.terrain.kind is flat: there is no map to write");
-    if (std::filesystem::exists(args->out))
-      throw pab::InputError({args->out, 0, 0}, "exists; maps are never overwritten (choose another --out)");
+    requireNewMapFile(args->out);
     const auto tree = pab::runner::makeTerrainTree(config);
     pab::terrain::writeTerrainFile(*tree, args->out);
     const pab::terrain::HeightGrid grid = pab::terrain::heightGridFromOcTree(*tree);

@@ -57,3 +57,32 @@ TEST_F(PabErrors, FailedInputRecordLeavesNoRunDirectory) {
   EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
+
+// A map that cannot be written whole leaves nothing (no partial file, no
+// temporary), so the same command runs again once there is room.
+TEST_F(PabErrors, TerrainWriteFailureLeavesNoPartialMap) {
+  const auto failed = pabWithFileLimit("terrain mercury-rough --out map.bt", 1);
+  EXPECT_EQ(failed.code, 1) << failed.err;
+  EXPECT_NE(failed.err.find("map.bt"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("File too large"), std::string::npos) << failed.err;
+  EXPECT_FALSE(fs::exists(dir_ / "map.bt"));
+  for (const auto& entry : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << entry.path();
+  const auto retried = pab("terrain mercury-rough --out map.bt");
+  EXPECT_EQ(retried.code, 0) << retried.err;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "map.bt"));
+}
+
+TEST_F(PabErrors, TerrainBadOutExitsTwoWithTheCause) {
+  const struct {
+    std::string out, cause;
+  } cases[] = {{"nodir/t.bt", "directory 'nodir' does not exist"},
+               {"''", "names no file"},
+               {"maps/", "names no file"},
+               {"/proc/x.bt", "cannot create a file in '/proc'"}};
+  for (const auto& c : cases) {
+    const auto r = pab("terrain mercury-rough --out " + c.out);
+    EXPECT_EQ(r.code, 2) << c.out << ": " << r.err;
+    EXPECT_NE(r.err.find(c.cause), std::string::npos) << c.out << ": " << r.err;
+  }
+  for (const auto& entry : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << entry.path();
+}
