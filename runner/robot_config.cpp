@@ -13,6 +13,7 @@
 #include "extends_key.hpp"
 #include "file_name.hpp"
 #include "model/urdf_loader.hpp"
+#include "model/urdf_parse.hpp"
 
 namespace pab::runner {
 
@@ -138,7 +139,7 @@ void checkActuatedJoints(const LoadedRobot& robot, const model::Model& model) {
   std::vector<std::string> movable;
   for (const model::Joint& joint : model.joints) movable.push_back(joint.name);
   // urdfdom parses here only after the model loader accepted the same text.
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(robot.urdf_text);
+  const urdf::ModelInterfaceSharedPtr urdf = model::parseUrdfStrictly(robot.urdf_text, robot.urdf_label);
   for (std::size_t i = 0; i < listed.size(); ++i) {
     const std::string& name = listed[i];
     const SourceLocation at = robot.where(entry("actuated_joints", i));

@@ -1,4 +1,5 @@
 #include "model/urdf_loader.hpp"
+#include "model/urdf_parse.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,8 @@ namespace pab::model {
 
 namespace {
 
-// urdfdom reports why a parse failed only through console_bridge: keep the
-// first error (the cause; later ones are consequences) instead of printing it.
+// urdfdom reports errors only through console_bridge: collect them (the
+// first is the cause, later ones its consequences) instead of printing them.
 class ConsoleCapture final : public console_bridge::OutputHandler {
  public:
   ConsoleCapture() { console_bridge::useOutputHandler(this); }
@@ -28,12 +29,18 @@ class ConsoleCapture final : public console_bridge::OutputHandler {
   ConsoleCapture& operator=(const ConsoleCapture&) = delete;
 
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError_.empty()) firstError_ = text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_.push_back(text);
   }
-  const std::string& firstError() const { return firstError_; }
+  std::string firstError() const { return errors_.empty() ? std::string() : errors_.front(); }
+  // "cause; consequence; ..."
+  std::string allErrors() const {
+    std::string text;
+    for (const std::string& e : errors_) text += (text.empty() ? "" : "; ") + e;
+    return text;
+  }
 
  private:
-  std::string firstError_;
+  std::vector<std::string> errors_;
 };
 
 // Line of the first `name="NAME"` in the text (0 when absent), so errors about
@@ -259,37 +266,46 @@ class Builder {
   std::vector<MovableRecord> movables_;
 };
 
+// The line urdfdom's message points at: it brackets a name ("Joint [knee]
+// is of type ...") or a bad value ("mass [8.0x] is not a float").
+int lineOfMessage(const std::string& xml, const std::string& message) {
+  const std::size_t open = message.find('['), close = message.find(']', open);
+  if (open == std::string::npos || close == std::string::npos) return 0;
+  const std::string bracketed = message.substr(open + 1, close - open - 1);
+  if (const int line = lineOfName(xml, bracketed); line > 0) return line;
+  const std::size_t at = xml.find("=\"" + bracketed + "\"");
+  return at == std::string::npos ? 0 : 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'));
+}
+
 }  // namespace
 
-Model buildModel(const std::string& urdfXml, const std::string& sourceName,
-                 const ModelOptions& options) {
+urdf::ModelInterfaceSharedPtr parseUrdfStrictly(const std::string& urdfXml, const std::string& sourceName) {
   urdf::ModelInterfaceSharedPtr urdf;
-  std::string reason;
+  std::string reason, errors;
   {
     ConsoleCapture capture;
     urdf = urdf::parseURDF(urdfXml);
     reason = capture.firstError();
+    errors = capture.allErrors();
   }
-  if (!urdf) {
-    // Malformed XML: TinyXML (urdfdom's parser) knows where.
-    TiXmlDocument document;
-    document.Parse(urdfXml.c_str());
-    if (document.Error()) {
-      throw InputError(SourceLocation{sourceName, document.ErrorRow(), document.ErrorCol()},
-                       std::string("malformed XML: ") + document.ErrorDesc());
-    }
-    if (reason.find("No root link") != std::string::npos) {
-      reason += " (every link has a parent joint: the joints form a loop)";
-    }
-    // urdfdom names the element in brackets ("Joint [knee] is of type ...").
-    int line = 0;
-    const std::size_t open = reason.find('['), close = reason.find(']', open);
-    if (open != std::string::npos && close != std::string::npos) {
-      line = lineOfName(urdfXml, reason.substr(open + 1, close - open - 1));
-    }
-    throw InputError(SourceLocation{sourceName, line, 0},
-                     "not a valid URDF: " + (reason.empty() ? std::string("urdfdom rejected it") : reason));
+  if (urdf && reason.empty()) return urdf;
+  // Malformed XML: TinyXML (urdfdom's parser) knows where.
+  TiXmlDocument document;
+  document.Parse(urdfXml.c_str());
+  if (document.Error()) {
+    throw InputError(SourceLocation{sourceName, document.ErrorRow(), document.ErrorCol()},
+                     std::string("malformed XML: ") + document.ErrorDesc());
   }
+  if (reason.find("No root link") != std::string::npos) {
+    errors += " (every link has a parent joint: the joints form a loop)";
+  }
+  throw InputError(SourceLocation{sourceName, lineOfMessage(urdfXml, reason), 0},
+                   "not a valid URDF: " + (errors.empty() ? std::string("urdfdom rejected it") : errors));
+}
+
+Model buildModel(const std::string& urdfXml, const std::string& sourceName,
+                 const ModelOptions& options) {
+  const urdf::ModelInterfaceSharedPtr urdf = parseUrdfStrictly(urdfXml, sourceName);
   return Builder(urdfXml, sourceName).build(*urdf, options);
 }
 

@@ -11,4 +11,4 @@ pab_add_component(sim
     imu_model.cpp
     mocap_model.cpp
     simulator.cpp
-  DEPENDS pab::common pab::terrain Eigen3::Eigen PkgConfig::ODE urdfdom::urdfdom_model)
+  DEPENDS pab::common pab::model pab::terrain Eigen3::Eigen PkgConfig::ODE urdfdom::urdfdom_model)

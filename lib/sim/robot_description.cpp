@@ -7,6 +7,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/input_error.hpp"
+#include "model/urdf_parse.hpp"
 
 namespace pab::sim {
 namespace {
@@ -208,10 +209,8 @@ double RobotDescription::totalMass() const {
 
 RobotDescription parseRobotDescription(const std::string& urdf_xml, const std::string& source_name,
                                        const AnkleParams& ankles, const ModelMismatch& mismatch) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
-  if (!model || !model->getRoot())
-    throw InputError(SourceLocation{source_name, 0, 0},
-                     "not a valid URDF (urdfdom rejected it; its reason is printed above)");
+  const urdf::ModelInterfaceSharedPtr model = pab::model::parseUrdfStrictly(urdf_xml, source_name);
+  if (!model->getRoot()) throw InputError(SourceLocation{source_name, 0, 0}, "not a valid URDF: it has no root link");
   RobotDescription out = Builder(*model, source_name, ankles, mismatch).build();
   for (const BodySpec& body : out.bodies) {
     if (!(body.mass > 0.0))

@@ -86,3 +86,28 @@ TEST_F(PabErrors, TerrainBadOutExitsTwoWithTheCause) {
   }
   for (const auto& entry : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << entry.path();
 }
+
+// urdfdom logs a mass it cannot read and drops the <inertial>: that is the
+// file's error at its line, said once, not a robot without mass.
+TEST_F(PabErrors, UrdfValueUrdfdomSkipsIsAnErrorAtItsLine) {
+  std::string urdf = readFile(PAB_SOURCE_DIR "/robots/mercury/mercury.urdf");
+  const std::size_t at = urdf.find("mass value=\"8.0\"");
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, 16, "mass value=\"8.0x\"");
+  const int line = 1 + static_cast<int>(std::count(urdf.begin(), urdf.begin() + static_cast<long>(at), '\n'));
+  write("m2.urdf", urdf);
+  const std::string expected = "pab: m2.urdf:" + std::to_string(line) + ": not a valid URDF: Inertial: mass [8.0x]";
+  const auto model = pab("model m2.urdf");
+  EXPECT_EQ(model.code, 2);
+  EXPECT_EQ(model.err.find(expected), 0u) << model.err;
+  std::string robot = readFile(PAB_SOURCE_DIR "/robots/mercury/robot.yaml");
+  robot.replace(robot.find("mercury.urdf"), 12, "m2.urdf");
+  write("robot.yaml", robot);
+  write("e.yaml", "extends: case2\nrobot: robot.yaml\n");
+  const auto run = pab("run e.yaml --set steps=30 --out out");
+  EXPECT_EQ(run.code, 2);
+  EXPECT_EQ(run.err.find(expected), 0u) << run.err;
+  EXPECT_EQ(run.err.find("Error:"), std::string::npos) << "urdfdom's raw output: " << run.err;
+  EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
+  EXPECT_TRUE(nothingWritten());
+}
