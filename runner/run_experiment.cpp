@@ -211,6 +211,32 @@ RunResult runExperiment(const RunOptions& options) {
   }
 }
 
+namespace {
+
+// summary.json as runExperiment writes it; anything else (a hand-edited or
+// foreign file) is bad input at the file, never a raw JSON library error.
+void requireShape(bool ok, const fs::path& path, const std::string& what) {
+  if (!ok) throw InputError({path.string(), 0, 0}, "not a run summary: " + what);
+}
+
+Verdict verdictOf(const nlohmann::ordered_json& e, const fs::path& path, std::size_t i) {
+  const std::string at = "expectations[" + std::to_string(i) + "]";
+  requireShape(e.is_object(), path, at + " is not an object");
+  const auto text = [&](const char* key) {
+    requireShape(!e.contains(key) || e[key].is_string(), path, at + "." + key + " is not a string");
+    return e.value(key, std::string());
+  };
+  const auto number = [&](const char* key) {
+    requireShape(!e.contains(key) || e[key].is_number() || e[key].is_null(), path,
+                 at + "." + key + " is not a number or null");
+    return e.contains(key) && e[key].is_number() ? e[key].get<double>() : kNoData;
+  };
+  requireShape(!e.contains("passed") || e["passed"].is_boolean(), path, at + ".passed is not true or false");
+  return {text("key"), text("metric"), text("relation"), number("limit"), number("value"), e.value("passed", false)};
+}
+
+}  // namespace
+
 RunSummary readSummary(const fs::path& directory) {
   const fs::path path = directory / "summary.json";
   std::ifstream in(path);
@@ -221,19 +247,23 @@ RunSummary readSummary(const fs::path& directory) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError({path.string(), 0, 0}, std::string("unreadable summary: ") + e.what());
   }
+  requireShape(j.is_object(), path, "it is not a JSON object");
+  requireShape(!j.contains("experiment") || j["experiment"].is_string(), path, "\"experiment\" is not a string");
+  for (const char* flag : {"passed", "complete"})
+    requireShape(!j.contains(flag) || j[flag].is_boolean(), path, std::string("\"") + flag + "\" is not true or false");
+  requireShape(!j.contains("metrics") || j["metrics"].is_object(), path, "\"metrics\" is not an object");
+  requireShape(!j.contains("expectations") || j["expectations"].is_array(), path, "\"expectations\" is not a list");
   RunSummary s;
   s.directory = directory;
   s.experiment = j.value("experiment", directory.filename().string());
   s.passed = j.value("passed", false);
   s.complete = j.value("complete", false);
-  const auto number = [](const nlohmann::ordered_json& v) { return v.is_number() ? v.get<double>() : kNoData; };
   if (j.contains("metrics"))
     for (const auto& [name, value] : j["metrics"].items())
-      if (value.is_number() || value.is_null()) s.metrics.set(name, number(value));  // NaN is written as null
+      if (value.is_number() || value.is_null())  // NaN is written as null
+        s.metrics.set(name, value.is_number() ? value.get<double>() : kNoData);
   if (j.contains("expectations"))
-    for (const auto& e : j["expectations"])
-      s.verdicts.push_back({e.value("key", ""), e.value("metric", ""), e.value("relation", ""), number(e["limit"]),
-                            number(e["value"]), e.value("passed", false)});
+    for (std::size_t i = 0; i < j["expectations"].size(); ++i) s.verdicts.push_back(verdictOf(j["expectations"][i], path, i));
   return s;
 }
 

@@ -111,3 +111,23 @@ TEST_F(PabErrors, UrdfValueUrdfdomSkipsIsAnErrorAtItsLine) {
   EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
   EXPECT_TRUE(nothingWritten());
 }
+
+// A summary.json of the wrong shape is bad input at the file, not a raw
+// JSON library error.
+TEST_F(PabErrors, CompareOnAMisshapenSummaryNamesTheFile) {
+  const struct {
+    std::string summary, what;
+  } cases[] = {{R"({"metrics": 5, "expectations": 3})", "\"metrics\" is not an object"},
+               {R"({"metrics": {}, "expectations": 3})", "\"expectations\" is not a list"},
+               {R"([1, 2])", "it is not a JSON object"},
+               {R"({"expectations": [{"limit": "x"}]})", "expectations[0].limit is not a number or null"},
+               {R"({"passed": "yes"})", "\"passed\" is not true or false"}};
+  for (const auto& c : cases) {
+    fs::create_directories(dir_ / "bad2");
+    write("bad2/summary.json", c.summary);
+    const auto r = pab("compare bad2 bad2 --no-figures --out c");
+    EXPECT_EQ(r.code, 2) << c.summary << ": " << r.err;
+    EXPECT_EQ(r.err, "pab: bad2/summary.json: not a run summary: " + c.what + "\n") << c.summary;
+    EXPECT_FALSE(fs::exists(dir_ / "c"));
+  }
+}
