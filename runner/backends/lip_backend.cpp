@@ -8,12 +8,11 @@
 #include <string_view>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "backends/expectation_scope.hpp"
 #include "backends/phase_path_window.hpp"
 #include "backends/sim_backend_config.hpp"  // originOf
 #include "backends/sim_seed_stats.hpp"
+#include "backends/unread_sections.hpp"
 #include "common/no_data.hpp"
 #include "config/yaml_writer.hpp"
 #include "planner/uncertainty.hpp"
@@ -28,46 +27,18 @@ constexpr std::string_view kLipExpectations[] = {"min_steps",    "min_survival_r
                                                  "max_lateral_velocity", "max_lateral_position", "max_step",
                                                  "ball_inside_feasible"};
 
-// The dotted path of the first leaf where two YAML documents of one schema
-// differ, if any.
-std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node& b, const std::string& path) {
-  if (a.IsMap() && b.IsMap()) {
-    for (const auto& entry : a) {
-      const std::string key = entry.first.as<std::string>();
-      const std::string at = path.empty() ? key : path + "." + key;
-      const YAML::Node other = b[key];
-      if (!other.IsDefined()) return at;
-      if (auto d = firstDifference(entry.second, other, at)) return d;
-    }
-    return std::nullopt;
-  }
-  if (YAML::Dump(a) != YAML::Dump(b)) return path;
-  return std::nullopt;
-}
-
-std::optional<std::string> firstDifference(const std::string& a, const std::string& b) {
-  if (a == b) return std::nullopt;
-  // The texts differ: some leaf does, or (a key only b has) the section does.
-  return firstDifference(YAML::Load(a), YAML::Load(b), "").value_or("");
-}
-
 }  // namespace
 
 void validateLipExperiment(const Experiment& e, const std::map<std::string, SourceLocation>& origins) {
   requireCheckableExpectations(e, origins, "lip", kLipExpectations,
                                "a closed-loop claim, which needs backend sim");
   // A closed-loop value given to the LIP would change nothing: say so rather
-  // than run as if it had. (Defaults are fine: a fully resolved experiment,
-  // `pab show`'s, writes every section.)
+  // than run as if it had.
   const Experiment defaults;
-  for (const auto& [section, differs] :
-       {std::pair{"sim", firstDifference(config::toYaml(e.sim, false), config::toYaml(defaults.sim, false))},
-        std::pair{"hardware", firstDifference(config::toYaml(e.hardware, false), config::toYaml(defaults.hardware, false))}}) {
-    if (!differs) continue;
-    const std::string key = differs->empty() ? std::string(section) : std::string(section) + "." + *differs;
-    throw InputError(originOf(origins, key, originOf(origins, section, {})),
-                     "backend lip does not read " + key + " (section " + section + " is backend " + section + "'s)");
-  }
+  rejectUnreadSections("lip",
+                       {{"sim", config::toYaml(e.sim, false), config::toYaml(defaults.sim, false)},
+                        {"hardware", config::toYaml(e.hardware, false), config::toYaml(defaults.hardware, false)}},
+                       origins);
 }
 
 LipBackend::LipBackend(const Experiment& e)

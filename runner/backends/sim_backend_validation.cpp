@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "backends/sim_backend.hpp"
+#include "backends/unread_sections.hpp"
+#include "config/yaml_writer.hpp"
 #include "config/did_you_mean.hpp"
 #include "control/biped.hpp"
 #include "estimation/estimator.hpp"
@@ -143,6 +145,17 @@ void checkTerrain(const SimTerrainConfig& terrain, const std::map<std::string, S
   }
 }
 
+// The LIP's sections and the link's, which the closed loop never reads (its
+// planner is the robot's planner section). lip.step_period defaults to the
+// robot's timing.swing, as the loader sets it.
+std::vector<UnreadSection> unreadSections(const LoadedRobot& robot, const Experiment& e) {
+  Experiment defaults;
+  defaults.lip.step_period = robot.config.timing.swing;
+  return {{"lip", config::toYaml(e.lip, false), config::toYaml(defaults.lip, false)},
+          {"noise", config::toYaml(e.noise, false), config::toYaml(defaults.noise, false)},
+          {"hardware", config::toYaml(e.hardware, false), config::toYaml(defaults.hardware, false)}};
+}
+
 }  // namespace
 
 // The robot file's controller section drives joints and feet by name: they
@@ -260,6 +273,7 @@ estimation::EstimatorParams estimatorParams(const RobotConfig& robot) {
 
 void validateSimExperiment(const LoadedRobot& robot, const Experiment& experiment,
                            const std::map<std::string, SourceLocation>& origins) {
+  rejectUnreadSections("sim", unreadSections(robot, experiment), origins);
   const SimBackendParams params = simBackendParams(robot.config);
   checkSimSection(robot, params);
   checkRobotController(robot);

@@ -131,3 +131,41 @@ TEST_F(PabErrors, CompareOnAMisshapenSummaryNamesTheFile) {
     EXPECT_FALSE(fs::exists(dir_ / "c"));
   }
 }
+
+// Backend sim never reads the LIP's sections (lip, noise) or the link's
+// (hardware): a value there is an error at its key, as backend lip's is for sim.
+TEST_F(PabErrors, SimBackendRefusesKeysItDoesNotRead) {
+  for (const std::string key : {"noise.delta_max=0.1", "hardware.port=9", "lip.skip_steps=1", "lip.step_period=0.5"}) {
+    const auto r = pab("run case2 --set steps=3 --set sim.skip_steps=0 --set " + key + " --out out");
+    EXPECT_EQ(r.code, 2) << key << ": " << r.err;
+    const std::string name = key.substr(0, key.find('='));
+    EXPECT_NE(r.err.find("pab: --set " + key + ": backend sim does not read " + name), std::string::npos) << r.err;
+    EXPECT_TRUE(nothingWritten()) << key;
+  }
+  write("noisy.yaml", "extends: case2\nnoise:\n  eta_max: 0.01\n");
+  const auto r = pab("show noisy.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("noisy.yaml:3:"), std::string::npos) << r.err;
+}
+
+// The defaults are no value given: every embedded experiment, and its fully
+// resolved `pab show` output read back as a file, still loads.
+TEST_F(PabErrors, EveryEmbeddedExperimentAndItsShownFileLoad) {
+  std::istringstream list(pab("list").out);
+  int shown = 0;
+  bool in_experiments = false;
+  for (std::string line; std::getline(list, line);) {
+    if (line.starts_with("Experiments")) in_experiments = true;
+    else if (!line.starts_with("  ")) in_experiments = false;
+    else if (in_experiments) {
+      const std::string name = line.substr(2, line.find(' ', 2) - 2);
+      const auto show = pab("show " + name);
+      ASSERT_EQ(show.code, 0) << name << ": " << show.err;
+      write(name + ".yaml", show.out);
+      const auto again = pab("show " + name + ".yaml");
+      EXPECT_EQ(again.code, 0) << name << ": " << again.err;
+      ++shown;
+    }
+  }
+  EXPECT_GT(shown, 20);
+}
