@@ -22,4 +22,10 @@ void requireCheckableExpectations(const Experiment& experiment, const std::map<s
                                   std::string_view backend, std::span<const std::string_view> checkable,
                                   std::string_view why);
 
+// Statistics start after `skip_key` (sim.skip_steps, lip.skip_steps) =
+// `skip_steps`: an expectation on them needs steps left. Throws InputError at
+// the skip key (or at steps when only a typed --set steps made it too few).
+void requireStepsAfterSkip(const Experiment& experiment, const std::map<std::string, SourceLocation>& origins,
+                           const std::string& skip_key, int skip_steps);
+
 }  // namespace pab::runner

@@ -32,6 +32,7 @@ constexpr std::string_view kLipExpectations[] = {"min_steps",    "min_survival_r
 void validateLipExperiment(const Experiment& e, const std::map<std::string, SourceLocation>& origins) {
   requireCheckableExpectations(e, origins, "lip", kLipExpectations,
                                "a closed-loop claim, which needs backend sim");
+  requireStepsAfterSkip(e, origins, "lip.skip_steps", e.lip.skip_steps);
   // A closed-loop value given to the LIP would change nothing: say so rather
   // than run as if it had.
   const Experiment defaults;

@@ -95,32 +95,6 @@ void checkFootBoxes(const LoadedRobot& robot, const sim::RobotDescription& descr
   }
 }
 
-// Statistics start after sim.skip_steps; an expectation on them needs steps left.
-void checkSkipSteps(const Experiment& e, const std::map<std::string, SourceLocation>& origins) {
-  if (e.sim.skip_steps < e.steps) return;
-  const char* checked = e.expect.max_lateral_velocity       ? "expect.max_lateral_velocity"
-                        : e.expect.max_typical_window_lateral_velocity ? "expect.max_typical_window_lateral_velocity"
-                        : e.expect.max_lateral_position     ? "expect.max_lateral_position"
-                        : e.expect.max_step                 ? "expect.max_step"
-                        : e.expect.min_median_landing_error ? "expect.min_median_landing_error"
-                        : e.expect.max_median_landing_error ? "expect.max_median_landing_error"
-                        : e.expect.min_median_landing_error_within_reach ? "expect.min_median_landing_error_within_reach"
-                        : e.expect.max_median_landing_error_within_reach ? "expect.max_median_landing_error_within_reach"
-                        : e.expect.min_median_seed_landing_error_within_reach ? "expect.min_median_seed_landing_error_within_reach"
-                        : e.expect.max_median_seed_landing_error_within_reach ? "expect.max_median_seed_landing_error_within_reach"
-                        : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
-                                                            : nullptr;
-  if (!checked) return;
-  // At sim.skip_steps, unless only steps came from a --set the user typed.
-  const SourceLocation steps_at = originOf(origins, "steps", {});
-  const SourceLocation skip_at = originOf(origins, "sim.skip_steps", originOf(origins, "steps", originOf(origins, checked, {})));
-  const bool steps_typed = steps_at.file.starts_with("--set") && !skip_at.file.starts_with("--set");
-  throw InputError(steps_typed ? steps_at : skip_at,
-                   "sim.skip_steps = " + std::to_string(e.sim.skip_steps) + " leaves none of the " +
-                       std::to_string(e.steps) + " steps for the statistics " + checked +
-                       " checks: sim.skip_steps must be < steps");
-}
-
 // sim.terrain: bumps whose tile or height is not whole voxels, kind file
 // without a file, a file that is not an OctoMap; each at the key at fault (or
 // the deepest part of its path the experiment sets).
@@ -277,7 +251,7 @@ void validateSimExperiment(const LoadedRobot& robot, const Experiment& experimen
   const SimBackendParams params = simBackendParams(robot.config);
   checkSimSection(robot, params);
   checkRobotController(robot);
-  checkSkipSteps(experiment, origins);
+  requireStepsAfterSkip(experiment, origins, "sim.skip_steps", experiment.sim.skip_steps);
   checkTerrain(experiment.sim.terrain, origins);
 
   constexpr const char* kCannot = "backend sim cannot use this robot: ";

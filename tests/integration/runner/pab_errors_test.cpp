@@ -169,3 +169,15 @@ TEST_F(PabErrors, EveryEmbeddedExperimentAndItsShownFileLoad) {
   }
   EXPECT_GT(shown, 20);
 }
+
+// lip.skip_steps, as sim.skip_steps, must leave steps for the statistics an
+// expectation checks.
+TEST_F(PabErrors, LipSkipStepsMustLeaveStepsForTheStatistics) {
+  const auto r = pab("run lip-case2 --set steps=2 --set lip.skip_steps=2 --out out");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "pab: --set lip.skip_steps=2: lip.skip_steps = 2 leaves none of the 2 steps for the statistics "
+                   "expect.max_lateral_velocity checks: lip.skip_steps must be < steps\n");
+  EXPECT_TRUE(nothingWritten());
+  // One step left: accepted (its expect.min_steps of 100 then fails, exit 1).
+  EXPECT_EQ(pab("run lip-case2 --set steps=3 --set lip.skip_steps=2 --no-figures -q --out out").code, 1);
+}
