@@ -1,6 +1,11 @@
 #include "expectations.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <type_traits>
+
+#include "config/describe.hpp"
+#include "markdown_table.hpp"
 
 namespace pab::runner {
 
@@ -78,6 +83,46 @@ bool allPassed(const std::vector<Verdict>& verdicts) {
   for (const auto& v : verdicts)
     if (!v.passed) return false;
   return true;
+}
+
+namespace {
+
+// The numeric expectations set, by name (true/false ones have no bounds).
+struct SetBounds {
+  std::map<std::string, double> values;
+  template <class T>
+  void field(const char* name, std::optional<T>& value, const config::FieldMeta&) {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
+      if (value) values[name] = static_cast<double>(*value);
+  }
+};
+
+std::string locationText(const SourceLocation& at) {
+  std::string text = at.file;
+  if (at.line > 0 && !at.file.starts_with("--set")) text += ":" + std::to_string(at.line);
+  return text;
+}
+
+}  // namespace
+
+void requireConsistentBounds(const Expectations& expect, const std::map<std::string, SourceLocation>& origins) {
+  SetBounds set;
+  Expectations copy = expect;  // describe() takes its fields by reference
+  copy.describe(set);
+  for (const auto& [name, low] : set.values) {
+    if (!name.starts_with("min_")) continue;
+    const auto high = set.values.find("max_" + name.substr(4));
+    if (high == set.values.end() || low <= high->second) continue;
+    const std::string min_key = "expect." + name, max_key = "expect." + high->first;
+    const SourceLocation min_at = origins.contains(min_key) ? origins.at(min_key) : SourceLocation{};
+    const SourceLocation max_at = origins.contains(max_key) ? origins.at(max_key) : SourceLocation{};
+    // Blame the --set if one of them is (the file's value is the older one).
+    const bool blame_max = max_at.file.starts_with("--set") && !min_at.file.starts_with("--set");
+    const SourceLocation& other = blame_max ? min_at : max_at;
+    throw InputError(blame_max ? max_at : min_at,
+                     min_key + " = " + metricText(low) + " is above " + max_key + " = " + metricText(high->second) +
+                         (other.file.empty() ? "" : " (" + locationText(other) + ")") + ": no run can meet both");
+  }
 }
 
 }  // namespace pab::runner

@@ -12,6 +12,7 @@
 #include "config/schema.hpp"
 #include "config/yaml_writer.hpp"
 #include "embedded_files.hpp"
+#include "expectations.hpp"
 #include "extends_key.hpp"
 
 namespace pab::runner {
@@ -246,6 +247,7 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
     throw InputError(where("backend"), why + "; this pab has: " + config::joinNames(names));
   }
   planner::validate(out.config.planner, where("planner"));
+  requireConsistentBounds(out.config.expect, out.origins);
   // A name is the file's own, not inherited: a file that extends a run
   // directory's experiment.yaml is another experiment.
   if (const SourceLocation at = where("name"); at.file != file_top.file && !at.file.starts_with("--set"))

@@ -181,3 +181,19 @@ TEST_F(PabErrors, LipSkipStepsMustLeaveStepsForTheStatistics) {
   // One step left: accepted (its expect.min_steps of 100 then fails, exit 1).
   EXPECT_EQ(pab("run lip-case2 --set steps=3 --set lip.skip_steps=2 --no-figures -q --out out").code, 1);
 }
+
+// expect.min_X above expect.max_X: no run can meet both, so the experiment
+// is refused at the key given last.
+TEST_F(PabErrors, ContradictoryExpectationsAreRefused) {
+  const auto r = pab("run lip-case2 --set expect.min_survival_rate=0.9 --set expect.max_survival_rate=0.1 --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pab: --set expect.min_survival_rate=0.9: expect.min_survival_rate = 0.9 is above "
+                   "expect.max_survival_rate = 0.1 (--set expect.max_survival_rate=0.1): no run can meet both\n");
+  EXPECT_TRUE(nothingWritten());
+  write("ex.yaml", "extends: case2\nexpect:\n  min_median_landing_error: 0.5\n");
+  const auto file = pab("show ex.yaml");
+  EXPECT_EQ(file.code, 2);
+  EXPECT_NE(file.err.find("pab: ex.yaml:3:"), std::string::npos) << file.err;
+  EXPECT_NE(file.err.find("expect.max_median_landing_error = 0.015"), std::string::npos) << file.err;
+  EXPECT_EQ(pab("show lip-case2 --set expect.min_survival_rate=0.5 --set expect.max_survival_rate=0.5").code, 0);
+}
