@@ -236,6 +236,24 @@ void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::
   }
 }
 
+// A key both set for every point and swept: the axis would silently win.
+void requireSetKeysNotSwept(const SweepOptions& options) {
+  for (const std::string& set : options.overrides) {
+    const std::string key = set.substr(0, set.find('='));
+    for (const SweepAxis& axis : options.axes) {
+      if (axis.robot || axis.key != key) continue;
+      const auto origin = options.override_origins.find(set);
+      const SourceLocation where =
+          origin != options.override_origins.end() ? origin->second : SourceLocation{"--set " + set, 0, 0};
+      const std::string swept_at = axis.origin.file.empty()
+                                       ? "--vary"
+                                       : "vary at " + axis.origin.file + ":" + std::to_string(axis.origin.line);
+      throw InputError(where, "'" + key + "' is both set and swept (" + swept_at +
+                                  "): every point would take the swept value; drop one of them");
+    }
+  }
+}
+
 // The grid's points, each resolved as the run it will be.
 struct SweepPlan {
   std::vector<PlannedPoint> points;
@@ -253,6 +271,7 @@ SweepPlan planSweep(const SweepOptions& options) {
       if (options.axes[a].label() == options.axes[b].label())
         throw InputError({options.axes[a].robot ? "--vary-robot" : "--vary", 0, 0},
                          "'" + options.axes[a].key + "' is swept twice");
+  requireSetKeysNotSwept(options);
 
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   SweepPlan plan;

@@ -197,3 +197,18 @@ TEST_F(PabErrors, ContradictoryExpectationsAreRefused) {
   EXPECT_NE(file.err.find("expect.max_median_landing_error = 0.015"), std::string::npos) << file.err;
   EXPECT_EQ(pab("show lip-case2 --set expect.min_survival_rate=0.5 --set expect.max_survival_rate=0.5").code, 0);
 }
+
+// A key both --set and swept: the axis would silently win, so it is refused
+// at the set (the command line's or the sweep file's).
+TEST_F(PabErrors, SweepRefusesAKeyBothSetAndSwept) {
+  const auto r = pab("sweep lip-case2 --vary 'steps=[3,4]' --set steps=5 --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pab: --set steps=5: 'steps' is both set and swept (--vary): every point would take the swept "
+                   "value; drop one of them\n");
+  write("sw.yaml", "description: d\nexperiment: lip-case2\nvary:\n  steps: [3, 4]\nset:\n  steps: 5\n");
+  const auto file = pab("sweep sw.yaml --out out");
+  EXPECT_EQ(file.code, 2);
+  EXPECT_NE(file.err.find("pab: sw.yaml:6:3: 'steps' is both set and swept (vary at sw.yaml:4)"), std::string::npos)
+      << file.err;
+  EXPECT_TRUE(nothingWritten());
+}
