@@ -80,6 +80,11 @@ ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std
   } catch (const InputError& e) {
     // One --set layer's errors all come from it (one reader per layer).
     const std::string& file = e.where().file;
+    // The experiment a sweep file names is unknown or missing: at its line.
+    const bool experiment_itself = file == "<command line>" || (file == options.experiment && e.where().line == 0);
+    if (experiment_itself && !options.experiment_origin.file.empty())
+      throw e.relocatedTo(options.experiment_origin,
+                          file == options.experiment ? "experiment " + options.experiment + ": " : "experiment: ");
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (file != "--set " + overrides[i]) continue;
       if (i < options.overrides.size()) {
@@ -265,7 +270,12 @@ struct SweepPlan {
 // variants are resolved from a scratch directory; an error in one names its
 // --vary-robot.
 SweepPlan planSweep(const SweepOptions& options) {
-  if (options.axes.empty()) throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
+  if (options.axes.empty()) {
+    if (!options.experiment_origin.file.empty())
+      throw InputError({options.experiment_origin.file, 0, 0},
+                       "nothing to sweep: the sweep file has no vary: or vary_robot: (or give --vary)");
+    throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
+  }
   for (std::size_t a = 0; a < options.axes.size(); ++a)
     for (std::size_t b = 0; b < a; ++b)
       if (options.axes[a].label() == options.axes[b].label())
@@ -329,10 +339,12 @@ SweepPlan planSweep(const SweepOptions& options) {
   }
   if (lip) requireRobotAxesReachTheLip(options.axes, grid, values, base);
   if (metric_names)
-    for (const std::string& name : options.metrics) {
+    for (std::size_t i = 0; i < options.metrics.size(); ++i) {
+      const std::string& name = options.metrics[i];
       if (std::find(metric_names->begin(), metric_names->end(), name) != metric_names->end()) continue;
       const auto match = config::closestMatch(name, *metric_names);
-      throw InputError({"--metrics", 0, 0},
+      const bool in_file = i < options.metric_origins.size();
+      throw InputError(in_file ? options.metric_origins[i] : SourceLocation{"--metrics", 0, 0},
                        "unknown metric '" + name + "'" + (match ? " (did you mean '" + *match + "'?)" : "") +
                            "; this experiment reports: " + config::joinNames(*metric_names));
     }

@@ -32,6 +32,10 @@ struct SweepOptions {
   std::map<std::string, SourceLocation> override_origins;  // of the overrides a sweep file sets
   std::vector<SweepAxis> axes;
   std::vector<std::string> metrics;     // table columns; empty: what the expectations read
+  // Where a sweep file gives the experiment and each of its metrics (file
+  // empty: the command line's), so an error in them names the file's line.
+  SourceLocation experiment_origin;
+  std::vector<SourceLocation> metric_origins;  // one per metric, or none (--metrics)
   std::filesystem::path root = "results/sweeps";
   std::optional<std::filesystem::path> out;
   bool quiet = false;    // no per-point progress lines

@@ -56,6 +56,7 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
   };
   file.description = required("description");
   file.options.experiment = required("experiment");
+  file.options.experiment_origin = config::locate(label, doc["experiment"]);
   if (namesAFile(file.options.experiment) && !directory.empty() && fs::path(file.options.experiment).is_relative())
     file.options.experiment = (fs::path(directory) / file.options.experiment).lexically_normal().string();
 
@@ -63,7 +64,9 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
   for (const auto& [key, robot] : {std::pair{"vary", false}, std::pair{"vary_robot", true}}) {
     const YAML::Node axes = doc[key];
     if (!axes) continue;
-    for (const auto& entry : requireMap(axes, label, key)) {
+    if (requireMap(axes, label, key).size() == 0)
+      throw InputError(config::locate(label, axes), std::string(key) + ": names no key to sweep (KEY: [v1, v2, ...])");
+    for (const auto& entry : axes) {
       const std::string keys = scalarKey(entry.first, label);
       const std::string values = entry.second.IsScalar() ? entry.second.Scalar() : yamlFlowText(entry.second);
       try {
@@ -87,7 +90,10 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
     if (!metrics.IsSequence())
       throw InputError(config::locate(label, metrics), "metrics: expected a list of metric names, got " +
                                                            config::nodeKind(metrics));
-    for (const YAML::Node& m : metrics) file.options.metrics.push_back(config::readString({label, "metrics"}, m));
+    for (const YAML::Node& m : metrics) {
+      file.options.metrics.push_back(config::readString({label, "metrics"}, m));
+      file.options.metric_origins.push_back(config::locate(label, m));
+    }
   }
   return file;
 }

@@ -79,7 +79,10 @@ void addSweepCommand(CLI::App& app) {
     for (const auto& list : {std::pair{&args->vary, false}, std::pair{&args->vary_robot, true}})
       for (const auto& v : *list.first)
         for (auto& axis : pab::runner::parseSweepAxes(v, list.second, group++)) options.axes.push_back(std::move(axis));
-    if (!args->metrics.empty()) options.metrics = args->metrics;
+    if (!args->metrics.empty()) {
+      options.metrics = args->metrics;
+      options.metric_origins.clear();  // the command line's, not the file's
+    }
     if (*out) options.out = args->out;
     options.quiet = args->quiet;
     options.figures = !args->no_figures;

@@ -212,3 +212,28 @@ TEST_F(PabErrors, SweepRefusesAKeyBothSetAndSwept) {
       << file.err;
   EXPECT_TRUE(nothingWritten());
 }
+
+// An error in what a sweep file gives names the file and the line it came
+// from, not the command line.
+TEST_F(PabErrors, SweepFileErrorsNameTheFileAndLine) {
+  const struct {
+    std::string body, error;
+  } cases[] = {
+      {"experiment: lip-case3\nvary:\n  steps: [3, 4]\n", "pab: s.yaml:2:13: experiment: unknown experiment 'lip-case3'"},
+      {"experiment: nosuch.yaml\nvary:\n  steps: [3, 4]\n", "pab: s.yaml:2:13: experiment nosuch.yaml: no such experiment file"},
+      {"experiment: lip-case2\nvary:\n  steps: [3, 4]\nmetrics: [survival_rate, nosuch]\n",
+       "pab: s.yaml:5:26: unknown metric 'nosuch'"},
+      {"experiment: lip-case2\nvary: {}\n", "pab: s.yaml:3:7: vary: names no key to sweep"},
+      {"experiment: lip-case2\nset:\n  steps: 3\n", "pab: s.yaml: nothing to sweep: the sweep file has no vary:"},
+  };
+  for (const auto& c : cases) {
+    write("s.yaml", "description: d\n" + c.body);
+    const auto r = pab("sweep s.yaml --out out");
+    EXPECT_EQ(r.code, 2) << c.body;
+    EXPECT_EQ(r.err.find(c.error), 0u) << r.err;
+    EXPECT_TRUE(nothingWritten());
+  }
+  // --metrics on the command line is the command line's.
+  const auto r = pab("sweep s.yaml --vary 'seed=[1,2]' --metrics nosuch --out out");
+  EXPECT_EQ(r.err.find("pab: --metrics: unknown metric 'nosuch'"), 0u) << r.err;
+}
