@@ -19,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,6 +36,9 @@ struct LogColumn {
   std::string name;
   std::string unit;  // SI, "" for dimensionless / flags
   std::string doc;
+  // A whole number a double cannot hold (a seed up to 2^63 - 1): the row
+  // carries a small offset (seed index k), written as integer_base + k.
+  std::optional<std::uint64_t> integer_base;
 };
 
 class LogSink {

@@ -12,6 +12,7 @@ CsvLog::CsvLog(const std::filesystem::path& path, const std::vector<LogColumn>& 
     : path_(path), out_(path, std::ios::binary) {
   if (!out_) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
   for (std::size_t i = 0; i < columns.size(); ++i) {
+    integer_bases_.push_back(columns[i].integer_base);
     if (i) out_ << ',';
     out_ << columns[i].name;
     if (!columns[i].unit.empty()) out_ << " [" << columns[i].unit << ']';
@@ -24,7 +25,9 @@ void CsvLog::row(std::span<const double> values) {
   line_.clear();
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) line_ += ',';
-    line_ += config::formatDouble(values[i]);
+    const bool offset = i < integer_bases_.size() && integer_bases_[i] && values[i] >= 0.0;
+    line_ += offset ? std::to_string(*integer_bases_[i] + static_cast<std::uint64_t>(values[i]))
+                    : config::formatDouble(values[i]);
   }
   line_ += '\n';
   out_ << line_;

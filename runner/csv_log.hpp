@@ -1,12 +1,14 @@
 #pragma once
 // log.csv and trace.csv: header "name [unit]", then one line per row,
-// shortest round-trip numbers. A write that fails (a full disk) throws at
+// shortest round-trip numbers (a seed column exactly, as an integer). A write that fails (a full disk) throws at
 // the row or the close that sees it, naming the file and the cause, so a run
 // never ends "completed" over a truncated log.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@ class CsvLog final : public LogSink {
  private:
   void throwIfFailed();
   std::filesystem::path path_;
+  std::vector<std::optional<std::uint64_t>> integer_bases_;  // per column, LogColumn::integer_base
   std::ofstream out_;
   std::string line_;
   std::size_t rows_ = 0;

@@ -2,7 +2,9 @@
 #include "file_name.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "backend.hpp"
@@ -248,6 +250,13 @@ ResolvedExperiment resolveLayers(const std::string& name, std::vector<Layer> lay
   }
   planner::validate(out.config.planner, where("planner"));
   requireConsistentBounds(out.config.expect, out.origins);
+  // Seed k of M is seed + k: the last one too is at most 2^63 - 1, as documented.
+  constexpr auto kMaxSeed = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  if (out.config.seeds > 1 && out.config.seed > kMaxSeed - static_cast<std::uint64_t>(out.config.seeds - 1))
+    throw InputError(where("seed"), "seed = " + std::to_string(out.config.seed) + " with seeds = " +
+                                        std::to_string(out.config.seeds) + " runs seeds past 2^63 - 1 (" +
+                                        std::to_string(kMaxSeed) + "): seed must be at most " +
+                                        std::to_string(kMaxSeed - static_cast<std::uint64_t>(out.config.seeds - 1)));
   // A name is the file's own, not inherited: a file that extends a run
   // directory's experiment.yaml is another experiment.
   if (const SourceLocation at = where("name"); at.file != file_top.file && !at.file.starts_with("--set"))

@@ -52,7 +52,7 @@ LipBackend::LipBackend(const Experiment& e)
 
 std::vector<LogColumn> LipBackend::columns() const {
   return {
-      {"seed", "", "random seed of this realisation"},
+      {"seed", "", "random seed of this realisation", first_seed_},
       {"step", "", "foot switch index k"},
       {"time", "s", "k T"},
       {"x", "m", "CoM x at the switch (world)"},
@@ -95,7 +95,7 @@ Metrics LipBackend::run(LogSink& log, const RunControl& control) {
     abs_ydot.clear();
     const LipSeedOutcome outcome = simulateLipSeed(sim_, seed, [&](const LipStepRecord& r) {
       if (logged) {
-        row = {static_cast<double>(seed), static_cast<double>(r.index), r.time,
+        row = {static_cast<double>(s), static_cast<double>(r.index), r.time,  // the seed column: first_seed_ + s
                r.state.position.x(), r.state.velocity.x(), r.state.position.y(), r.state.velocity.y(),
                r.delta_position.x(), r.delta_velocity.x(), r.delta_position.y(), r.delta_velocity.y(),
                r.eta.x(), r.eta.y(), r.foot.x(), r.foot.y(), r.step.x(), r.step.y(), r.fell ? 1.0 : 0.0};

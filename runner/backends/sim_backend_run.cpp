@@ -54,7 +54,7 @@ SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_
 SimStepBackend::~SimStepBackend() = default;
 
 std::vector<LogColumn> SimStepBackend::columns() const {
-  return {{"seed", "", "seed of this row"},
+  return {{"seed", "", "seed of this row", setup_->experiment.seed},
           {"step", "", "completed step, 1, 2, ..."},
           {"t", "s", "touch-down time"},
           {"swing", "", "swing leg: 0 right, 1 left"},
@@ -74,7 +74,7 @@ std::vector<LogColumn> SimStepBackend::columns() const {
 
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
   if (setup_->experiment.log.trace_every <= 0) return {};
-  std::vector<LogColumn> columns = {{"seed", "", "seed of this row"},
+  std::vector<LogColumn> columns = {{"seed", "", "seed of this row", setup_->experiment.seed},
                                     {"t", "s", "time since start"},
                                     {"phase", "", "walking phase (control::WalkPhase)"}};
   // Fig. 6's quantities, each as x, y, z: the true base, what the planner
@@ -201,7 +201,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
     if (sensors.time >= release) stats.tick(before.q[1], before.v[1], est.q[1], est.v[1]);
     if (traced && tick++ % e.log.trace_every == 0) {
       std::vector<double>& row = out.trace_rows.emplace_back(
-          std::initializer_list<double>{static_cast<double>(e.seed) + k, sensors.time,
+          std::initializer_list<double>{static_cast<double>(k), sensors.time,
                                         static_cast<double>(controller.phase().phase)});
       // The model CoM sits at the same offset from the kinematics-only base
       // as from the estimate: every estimator computes it on its joints.
@@ -229,7 +229,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                   truth.v.head<2>());
       const control::StepSample& m = metrics.samples().back();
       if (k < e.log.seeds) {
-        out.log_rows.push_back({static_cast<double>(e.seed) + k, static_cast<double>(r.step), r.time,
+        out.log_rows.push_back({static_cast<double>(k), static_cast<double>(r.step), r.time,
                                 static_cast<double>(control::index(r.swing)), r.planned_landing.x(),
                                 r.planned_landing.y(), m.actual_foot.x(), m.actual_foot.y(), m.landing_error,
                                 m.actual_com_position.x(), m.actual_com_position.y(), m.actual_com_velocity.x(),

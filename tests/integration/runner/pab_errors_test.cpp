@@ -237,3 +237,19 @@ TEST_F(PabErrors, SweepFileErrorsNameTheFileAndLine) {
   const auto r = pab("sweep s.yaml --vary 'seed=[1,2]' --metrics nosuch --out out");
   EXPECT_EQ(r.err.find("pab: --metrics: unknown metric 'nosuch'"), 0u) << r.err;
 }
+
+// log.csv's seed column holds the seed itself, above 2^53 too; a seed range
+// that would pass 2^63 - 1 (the documented largest) is refused.
+TEST_F(PabErrors, SeedsAreWrittenExactlyAndTheLastStaysInRange) {
+  const auto r = pab("run lip-case2 --set seed=9007199254740993 --set seeds=2 --set log.seeds=2 --set steps=2 "
+                     "--set lip.skip_steps=0 --no-figures -q --out big");
+  ASSERT_LE(r.code, 1) << r.err;
+  const auto rows = readCsv(dir_ / "big" / "log.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[1][0], "9007199254740993");
+  EXPECT_EQ(rows[3][0], "9007199254740994");
+  const auto past = pab("show lip-case2 --set seed=9223372036854775807 --set seeds=2");
+  EXPECT_EQ(past.code, 2);
+  EXPECT_NE(past.err.find("seed must be at most 9223372036854775806"), std::string::npos) << past.err;
+  EXPECT_EQ(pab("show lip-case2 --set seed=9223372036854775806 --set seeds=2").code, 0);
+}

@@ -3,6 +3,7 @@
 // ENOSPC, as a full disk does.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,25 @@ TEST(CsvLog, WritesHeaderAndRows) {
     EXPECT_EQ(log.rows(), 1u);
   }
   EXPECT_EQ(pab::test::readFile(tmp.path() / "log.csv"), "t [s],n\n0.5,2\n");
+}
+
+}  // namespace
+
+namespace {
+
+// A seed column above 2^53 (no double holds it) is written exactly: the row
+// carries the seed index, the column its first seed.
+TEST(CsvLog, IntegerColumnIsWrittenExactlyAboveTwoToThe53) {
+  pab::test::TempDir tmp;
+  const std::uint64_t first = (std::uint64_t{1} << 53) + 1;  // 9007199254740993
+  {
+    CsvLog log(tmp.path() / "log.csv", {{"seed", "", "", first}, {"t", "s", ""}});
+    log.row(std::vector<double>{0.0, 0.5});
+    log.row(std::vector<double>{2.0, 1.5});
+    log.close();
+  }
+  EXPECT_EQ(pab::test::readFile(tmp.path() / "log.csv"),
+            "seed,t [s]\n9007199254740993,0.5\n9007199254740995,1.5\n");
 }
 
 }  // namespace
