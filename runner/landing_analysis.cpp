@@ -7,6 +7,7 @@
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 #include "common/no_data.hpp"
+#include "markdown_table.hpp"
 
 namespace pab::runner {
 
@@ -21,9 +22,13 @@ struct StepSample {
 
 LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, const LandingAnalysisOptions& o,
                                 const std::string& log_source, const std::string& trace_source) {
+  // The edges are the command line's (--edges), not the log's.
   for (std::size_t i = 0; i < o.edges.size(); ++i)
-    if (!std::isfinite(o.edges[i]) || (i > 0 && o.edges[i] <= o.edges[i - 1]))
-      throw InputError({log_source, 0, 0}, "bin edges must be finite and increasing");
+    if (!std::isfinite(o.edges[i]) || (i > 0 && o.edges[i] <= o.edges[i - 1])) {
+      std::string given;
+      for (const double edge : o.edges) given += (given.empty() ? "" : ",") + metricText(edge);
+      throw InputError({"--edges", 0, 0}, "bin edges must be finite and increasing, got " + given);
+    }
   const std::size_t l_seed = log.column("seed", log_source), l_step = log.column("step", log_source),
                     l_t = log.column("t", log_source), l_swing = log.column("swing", log_source),
                     l_planned = log.column("planned_y", log_source), l_foot = log.column("foot_y", log_source);

@@ -41,8 +41,8 @@ struct LandingAnalysis {
 };
 
 // log: the run's log.csv; trace: its trace.csv. Throws pab::InputError
-// (naming the files) when a needed column is missing, the trace has no swing,
-// or the edges are not increasing.
+// (naming the files) when a needed column is missing or the trace has no
+// swing, and at --edges when the edges are not increasing.
 LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, const LandingAnalysisOptions& options,
                                 const std::string& log_source, const std::string& trace_source);
 

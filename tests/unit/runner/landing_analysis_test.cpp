@@ -79,7 +79,12 @@ TEST(LandingAnalysis, SkippedStepsAndEmptyBins) {
 TEST(LandingAnalysis, BadInputNamesTheFile) {
   LandingAnalysisOptions o;
   o.edges = {0.2, 0.1};
-  EXPECT_THROW(analyzeLandings(logTable(), traceTable(), o, "log.csv", "trace.csv"), pab::InputError);
+  try {  // the edges are the command line's, not the log's
+    analyzeLandings(logTable(), traceTable(), o, "log.csv", "trace.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const pab::InputError& e) {
+    EXPECT_STREQ(e.what(), "--edges: bin edges must be finite and increasing, got 0.2,0.1");
+  }
   o.edges = {0.1};
   o.skip_steps = 3;  // nothing left
   EXPECT_THROW(analyzeLandings(logTable(), traceTable(), o, "log.csv", "trace.csv"), pab::InputError);
