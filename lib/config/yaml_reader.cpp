@@ -119,6 +119,14 @@ void YamlReader::rejectUnknownKeys() {
   }
 }
 
+SourceLocation YamlReader::keyLocation(const YAML::Node& mapping, std::string_view name) const {
+  for (auto it = mapping.begin(); it != mapping.end(); ++it) {
+    const YAML::Node key = it->first;  // a copy, as in rejectUnknownKeys
+    if (key.IsScalar() && key.Scalar() == name) return locate(file_, key);
+  }
+  return locate(file_, mapping);
+}
+
 void YamlReader::collectAt(const YAML::Node& node, const std::string& why) {
   errors_.push_back({locate(file_, node), why});
 }

@@ -74,8 +74,13 @@ class YamlReader {
         record(e);
       }
     }
+    // An empty value ("steps:") is a null node marked where the next token
+    // starts, often the next line: its errors and origin are at its key.
+    const SourceLocation at = child.IsNull() ? keyLocation(mapping, name) : locate(file_, child);
+    if (child.IsNull())
+      for (std::size_t i = errors_before; i < errors_.size(); ++i) errors_[i].where = at;
     // A key in error is not in force: it records no origin.
-    if (origins_ && errors_.size() == errors_before) (*origins_)[path] = locate(file_, child);
+    if (origins_ && errors_.size() == errors_before) (*origins_)[path] = at;
   }
 
   const std::string& file() const { return file_; }
@@ -136,6 +141,8 @@ class YamlReader {
   // Records an error (each of its entries), or one at `node`, and goes on.
   void record(const InputError& e);
   void collectAt(const YAML::Node& node, const std::string& why);
+  // Where `name` is written as a key of `mapping`.
+  SourceLocation keyLocation(const YAML::Node& mapping, std::string_view name) const;
   // At the end of the outermost read: every recorded error in one InputError.
   void throwCollected();
 

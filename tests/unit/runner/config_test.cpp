@@ -83,6 +83,18 @@ TEST(ConfigReader, AppliesNamedKeysAndKeepsTheRest) {
   EXPECT_EQ(*p.limit, 0.25);
 }
 
+// "count:" with nothing after it is a null node that yaml-cpp marks where
+// the next token starts: the error is at the key's line, not the next one.
+TEST(ConfigReader, EmptyValueIsReportedAtItsKey) {
+  const auto e = errorOf([] { load("name: x\ncount:\nrate: 5\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 1);
+  EXPECT_EQ(e.reason(), "count: expected an integer, got nothing (null)");
+  const auto nested = errorOf([] { load("name: x\ninner:\n  gain:\n\nrate: 5\n"); });
+  EXPECT_EQ(nested.where().line, 3);
+  EXPECT_EQ(nested.where().column, 3);
+}
+
 TEST(ConfigReader, SyntaxErrorHasLineAndColumn) {
   const auto e = errorOf([] { load("name: x\ncount: [1, 2\n"); });
   EXPECT_EQ(e.where().file, "t.yaml");
