@@ -86,15 +86,30 @@ fs::path outDirectory(const fs::path& out) {
   return dir;
 }
 
+// What stands at the name (not what a link there points to: a dangling
+// link also takes the name).
+std::string whatTakes(const fs::path& dir) {
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(dir, error);
+  if (status.type() == fs::file_type::directory) return "output directory exists";
+  if (status.type() == fs::file_type::symlink) {
+    const fs::path target = fs::read_symlink(dir, error);
+    return "a symbolic link of that name exists (to " + target.string() +
+           (fs::exists(dir, error) ? "" : ", which does not exist") + ")";
+  }
+  return "a file of that name exists, not a directory";
+}
+
 InputError outTaken(const fs::path& out) {
-  const char* what = fs::is_directory(out) || !fs::exists(out) ? "output directory exists" : "a file of that name exists";
-  return InputError({out.string(), 0, 0}, std::string(what) + "; runs are never overwritten (choose another --out)");
+  return InputError({out.string(), 0, 0},
+                    whatTakes(outDirectory(out)) + "; runs are never overwritten (choose another --out)");
 }
 
 }  // namespace
 
 void RunDirectory::requireFree(const std::optional<fs::path>& out) {
-  if (out && fs::exists(outDirectory(*out))) throw outTaken(*out);
+  std::error_code error;
+  if (out && fs::symlink_status(outDirectory(*out), error).type() != fs::file_type::not_found) throw outTaken(*out);
 }
 
 RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& base,

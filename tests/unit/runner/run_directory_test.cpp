@@ -91,3 +91,27 @@ TEST(RunDirectory, BestEffortRecordMarksTheRunFailed) {
   EXPECT_EQ(j["exit_code"], 1);
   EXPECT_EQ(j["message"], record.message);
 }
+
+// --out taken by something else than a directory says what takes it.
+TEST(RunDirectory, TakenOutSaysWhatTakesTheName) {
+  pab::test::TempDir tmp;
+  const auto t = std::chrono::system_clock::now();
+  const auto reason = [&](const fs::path& out) {
+    try {
+      RunDirectory::create(tmp.path(), "x", 1, t, out);
+    } catch (const pab::InputError& e) {
+      return e.reason();
+    }
+    return std::string("no error");
+  };
+  tmp.write("afile", "x");
+  fs::create_symlink(tmp.path() / "nowhere", tmp.path() / "dangling");
+  EXPECT_EQ(reason(tmp.path() / "afile" / "").find("a file of that name exists, not a directory"), 0u);
+  EXPECT_EQ(reason(tmp.path() / "afile").find("a file of that name exists, not a directory"), 0u);
+  EXPECT_EQ(reason(tmp.path() / "dangling").find("a symbolic link of that name exists (to " +
+                                                 (tmp.path() / "nowhere").string() + ", which does not exist)"),
+            0u);
+  EXPECT_THROW(RunDirectory::requireFree(tmp.path() / "dangling"), pab::InputError);
+  fs::create_directories(tmp.path() / "adir");
+  EXPECT_EQ(reason(tmp.path() / "adir").find("output directory exists"), 0u);
+}
