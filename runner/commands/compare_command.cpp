@@ -23,8 +23,8 @@ void addCompareCommand(CLI::App& app) {
   cmd->footer(
       "An experiment named here runs first, as `pab run NAME` would, into results/runs/ (--out names the directory of "
       "compare.md and its figures only).\n"
-      "Exit status: 0 the comparison is written (the runs' own verdicts are its table's last row), 2 bad input, "
-      "130 interrupted.");
+      "Exit status: 0 the comparison is written (the runs' own verdicts are its table's last row); 1 an experiment "
+      "named here could not run (its backend failed to start, a write failed); 2 bad input; 130 interrupted.");
   cmd->callback([args, out] {
     pab::runner::CompareOptions options;
     options.inputs = args->inputs;

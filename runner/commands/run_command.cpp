@@ -32,7 +32,10 @@ void addRunCommand(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress and no summary on the terminal");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
-  cmd->footer("Exit status: 0 all expectations hold, 1 an expectation failed, 2 bad input, 130 interrupted.");
+  cmd->footer(
+      "Exit status: 0 all expectations hold; 1 an expectation failed, the run failed (a lost link, a failed write: "
+      "run.json's status and message say which) or could not start (no robot answered); 2 bad input (nothing "
+      "written); 130 interrupted.");
   cmd->callback([args, seed, out] {
     pab::runner::RunOptions options;
     options.experiment = args->experiment;

@@ -185,6 +185,22 @@ TEST_F(HardwareCommand, SilentRobotFailsBeforeAnythingIsWritten) {
   EXPECT_GT(silent.drain(), 0);  // it did say hello
 }
 
+// A robot that never answers is exit 1 for run and compare alike, and each
+// command's help says what its exit 1 means.
+TEST_F(HardwareCommand, HelpSaysAFailedConnectionExitsOne) {
+  pab::hardware::UdpLink silent(0, std::nullopt);
+  write("hw.yaml", "extends: mercury-hardware\nhardware:\n  connect_timeout: 0.3\n  port: " +
+                       std::to_string(silent.localPort()) + "\n");
+  EXPECT_EQ(pab("compare hw.yaml --no-figures -q --out c").code, 1);
+  EXPECT_FALSE(fs::exists(dir_ / "c"));
+  const auto compare_help = pab("compare --help").out;
+  EXPECT_NE(compare_help.find("1 an experiment named here could not run (its backend failed to start"),
+            std::string::npos) << compare_help;
+  const auto run_help = pab("run --help").out;
+  EXPECT_NE(run_help.find("or could not start (no robot answered)"), std::string::npos) << run_help;
+  EXPECT_NE(run_help.find("the run failed (a lost link, a failed write"), std::string::npos) << run_help;
+}
+
 // The bridge's watchdog: a controller that says hello and then goes silent
 // ends the session (exit 1), after the bridge answered with a well-formed
 // sensor packet of the robot's shape.
