@@ -4,6 +4,7 @@
 // map's eigenvalues and, per error setting, a, b, c, the Eq. 30 radius and
 // whether the ball fits in the feasible set; writes uncertainty.json, run.json
 // and Fig. 5 (data, gnuplot script, PNGs) into a new run directory.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -15,6 +16,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "analyze_subcommands.hpp"
@@ -46,8 +48,9 @@ struct UncertaintyOptions {
   // Experiments (names or files) whose planner and noise settings drive the
   // analysis instead of the flags: one error setting per experiment.
   std::vector<std::string> experiments;
-  bool errors_given = false;  // --delta or --eta on the command line
-  bool params_given = false;  // any planner flag on the command line
+  // The planner and error flags given on the command line, "--delta", ...
+  std::vector<std::string> given;
+  bool isGiven(const std::string& flag) const { return std::find(given.begin(), given.end(), flag) != given.end(); }
 };
 
 bool sameParams(const planner::UncertaintyParams& a, const planner::UncertaintyParams& b) {
@@ -59,10 +62,12 @@ bool sameParams(const planner::UncertaintyParams& a, const planner::UncertaintyP
 // experiments' LIP backend reports). All must share one planner: the analysis
 // compares error settings on one step map.
 UncertaintyOptions fromExperiments(const UncertaintyOptions& flags) {
-  if (flags.errors_given || flags.params_given)
+  if (!flags.given.empty()) {
+    std::string named;
+    for (const std::string& flag : flags.given) named += (named.empty() ? "" : ", ") + flag;
     throw InputError({"--experiment", 0, 0},
-                     "takes the planner and error bounds from the experiments; drop the "
-                     "planner, --delta and --eta flags");
+                     "takes the planner and error bounds from the experiments; drop " + named);
+  }
   UncertaintyOptions o = flags;
   o.axis = "y";
   o.delta.clear();
@@ -106,6 +111,17 @@ planner::UncertaintyParams resolve(const UncertaintyOptions& o,
             "error bounds must be >= 0 (got " + number(d) + ")");
   for (double e : o.eta)
     require(std::isfinite(e) && e >= 0.0, "--eta", "error bounds must be >= 0 m (got " + number(e) + ")");
+  // The defaults are the paper's two settings, in pairs: a flag's own values
+  // do not pair with the other's defaults.
+  const UncertaintyOptions defaults;
+  for (const auto& [alone, missing, missing_default] :
+       {std::tuple{"--delta", "--eta", &defaults.eta}, std::tuple{"--eta", "--delta", &defaults.delta}}) {
+    std::string paper;
+    for (double v : *missing_default) paper += (paper.empty() ? "" : ",") + number(v);
+    require(!o.isGiven(alone) || o.isGiven(missing), missing,
+            std::string("not given, but ") + alone + " is: give one " + missing + " value per " + alone +
+                " value (the default " + missing + " " + paper + " goes with the default " + alone + " only)");
+  }
   require(o.delta.size() == o.eta.size(), "--eta",
           "needs one value per --delta value (got " + std::to_string(o.delta.size()) +
               " delta, " + std::to_string(o.eta.size()) + " eta)");
@@ -276,7 +292,7 @@ void addAnalyzeCommand(CLI::App& app) {
                   "observation error bounds delta_M [m, m/s], one per setting (repeat or a,b)")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--eta", o->eta, "landing error bounds eta_M [m], one per --delta")
+  cmd->add_option("--eta", o->eta, "landing error bounds eta_M [m], one per --delta (give both or neither)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--t-prime", o->params.t_prime, "velocity-reversal time t' [s] (Table I)")
@@ -301,10 +317,9 @@ void addAnalyzeCommand(CLI::App& app) {
                   "take planner and error bounds from experiments (names or files, e.g. "
                   "lip-case1 lip-case2): one error setting each, lateral axis");
   cmd->callback([o, cmd] {
-    o->errors_given = cmd->count("--delta") + cmd->count("--eta") > 0;
-    o->params_given = cmd->count("--t-prime") + cmd->count("--kappa") + cmd->count("--height") +
-                          cmd->count("--gravity") + cmd->count("--step-period") +
-                          cmd->count("--step-limit") + cmd->count("--axis") > 0;
+    for (const char* flag : {"--axis", "--delta", "--eta", "--t-prime", "--kappa", "--height", "--gravity",
+                             "--step-period", "--step-limit"})
+      if (cmd->count(flag) > 0) o->given.emplace_back(flag);
     runUncertainty(*o);
   });
   pab::cli::addAnalyzeLipCommand(*analyze);

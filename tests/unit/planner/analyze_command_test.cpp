@@ -122,6 +122,21 @@ TEST_F(AnalyzeCommand, DefaultRunReproducesThePaperAndMatchesTheLibrary) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
 }
 
+// The error names the flag at fault: the one that cannot go with
+// --experiment, or the partner a lone --delta or --eta needs (its default is
+// the paper's pair, not one value per given setting).
+TEST_F(AnalyzeCommand, FlagErrorsNameTheFlag) {
+  EXPECT_EQ(run("--experiment lip-case1 --axis y --out out"), 2);
+  EXPECT_EQ(read("stderr.txt"),
+            "pab: --experiment: takes the planner and error bounds from the experiments; drop --axis\n");
+  EXPECT_EQ(run("--delta 0.1 --out out"), 2);
+  EXPECT_EQ(read("stderr.txt"), "pab: --eta: not given, but --delta is: give one --eta value per --delta value "
+                                "(the default --eta 0.045,0.015 goes with the default --delta only)\n");
+  EXPECT_EQ(run("--eta 0.1,0.2 --out out"), 2);
+  EXPECT_EQ(read("stderr.txt").find("pab: --delta: not given, but --eta is"), 0u) << read("stderr.txt");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 // An experiment file drives the analysis: its planner and error bounds, one
 // setting per experiment, the same numbers as the flags that spell them out.
 TEST_F(AnalyzeCommand, ExperimentsDriveTheAnalysisLikeTheEquivalentFlags) {
