@@ -21,6 +21,24 @@ struct SweepArgs {
   int jobs = 1;
 };
 
+// Each --metrics word is comma-separated names; an empty one is a typo.
+std::vector<std::string> metricNames(const std::vector<std::string>& words) {
+  std::vector<std::string> names;
+  for (const std::string& word : words) {
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = word.find(',', start);
+      const std::string name = word.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (name.empty())
+        throw pab::InputError({"--metrics", 0, 0}, "'" + word + "' has an empty metric name (give NAME,NAME,...)");
+      names.push_back(name);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return names;
+}
+
 void addSweepCommand(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of key values, one table of every point's metrics");
@@ -40,7 +58,7 @@ void addSweepCommand(CLI::App& app) {
   cmd->add_option("--metrics", args->metrics,
                   "metrics the table shows, comma-separated (default: those the expectations read); "
                   "sweep.csv has every metric")
-      ->delimiter(',')->type_name("NAME,...");
+      ->type_name("NAME,...")->allow_extra_args(false);  // one word each: "--metrics , --out x" keeps --out
   auto* out = cmd->add_option("--out", args->out, "sweep directory to create (default results/sweeps/<name>-sweep-<UTC>)");
   cmd->add_option("--jobs,-j", args->jobs,
                   "processes: each point's seeds in this many when the experiment has several seeds, otherwise "
@@ -80,7 +98,7 @@ void addSweepCommand(CLI::App& app) {
       for (const auto& v : *list.first)
         for (auto& axis : pab::runner::parseSweepAxes(v, list.second, group++)) options.axes.push_back(std::move(axis));
     if (!args->metrics.empty()) {
-      options.metrics = args->metrics;
+      options.metrics = metricNames(args->metrics);
       options.metric_origins.clear();  // the command line's, not the file's
     }
     if (*out) options.out = args->out;

@@ -253,3 +253,16 @@ TEST_F(PabErrors, SeedsAreWrittenExactlyAndTheLastStaysInRange) {
   EXPECT_NE(past.err.find("seed must be at most 9223372036854775806"), std::string::npos) << past.err;
   EXPECT_EQ(pab("show lip-case2 --set seed=9223372036854775806 --set seeds=2").code, 0);
 }
+
+// "--metrics ," names no metric: an error at --metrics, and the next flag is
+// not taken for one.
+TEST_F(PabErrors, EmptyMetricNameIsRefusedWithoutSwallowingTheNextFlag) {
+  const auto r = pab("sweep lip-case2 --vary 'steps=[3,4]' --metrics , --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pab: --metrics: ',' has an empty metric name (give NAME,NAME,...)\n");
+  EXPECT_EQ(pab("sweep lip-case2 --vary 'steps=[3,4]' --metrics survival_rate,,seeds_run --out out").code, 2);
+  EXPECT_TRUE(nothingWritten());
+  const auto two = pab("sweep lip-case2 --vary 'steps=[3,4]' --metrics survival_rate,seeds_run --metrics max_step "
+                       "-q --no-figures --out out");
+  EXPECT_NE(two.out.find("| survival_rate | seeds_run | max_step"), std::string::npos) << two.out << two.err;
+}
