@@ -1,6 +1,8 @@
 // `pab bridge [NAME|FILE] [--port N] [--idle-timeout S] [--set key=value]...`:
 // the simulated robot of an experiment behind backend hardware's UDP protocol,
 // standing in for a real robot's bridge (runner/backends/bridge_emulator.hpp).
+#include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 
@@ -31,6 +33,18 @@ const char* endName(pab::runner::BridgeOutcome::End end) {
   return "";
 }
 
+// CLI::PositiveNumber's error prints its range's upper end, DBL_MAX.
+const CLI::Validator kPositiveSeconds(
+    [](std::string& text) {
+      double seconds = 0.0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seconds);
+      const bool number = error == std::errc() && end == text.data() + text.size();
+      return number && std::isfinite(seconds) && seconds > 0.0
+                 ? std::string()
+                 : "'" + text + "' is not a number of seconds > 0";
+    },
+    "SECONDS");
+
 void addBridgeCommand(CLI::App& app) {
   auto args = std::make_shared<BridgeArgs>();
   auto* cmd = app.add_subcommand(
@@ -41,7 +55,7 @@ void addBridgeCommand(CLI::App& app) {
       ->check(CLI::Range(0, 65535));
   cmd->add_option("--idle-timeout", args->idle_timeout,
                   "seconds without a command that end the session (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveSeconds);
   auto* seed = cmd->add_option("--seed", args->seed, "simulator seed (overrides the experiment's `seed`)")
                    ->check(pab::cli::kWholeNumber);
   cmd->add_option("--set", args->overrides, "override a key of the experiment, e.g. --set sim.terrain.kind=bumps")

@@ -266,3 +266,14 @@ TEST_F(PabErrors, EmptyMetricNameIsRefusedWithoutSwallowingTheNextFlag) {
                        "-q --no-figures --out out");
   EXPECT_NE(two.out.find("| survival_rate | seeds_run | max_step"), std::string::npos) << two.out << two.err;
 }
+
+// A bad --idle-timeout says what is wanted, not a range up to DBL_MAX.
+TEST_F(PabErrors, BridgeIdleTimeoutErrorIsReadable) {
+  for (const std::string value : {"0", "-1", "abc"}) {
+    const auto r = pab("bridge --idle-timeout " + value);
+    EXPECT_EQ(r.code, 2) << value;
+    EXPECT_NE(r.err.find("--idle-timeout: '" + value + "' is not a number of seconds > 0"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find("1.79769"), std::string::npos) << r.err;
+  }
+}
