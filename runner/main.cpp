@@ -49,6 +49,16 @@ int main(int argc, char** argv) {
   std::sort(entries.begin(), entries.end(),
             [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& entry : entries) entry.add(app);
+  // Before a command, CLI11 would only say that one is required.
+  if (argc > 1 && argv[1][0] == '-') {
+    const std::string given = argv[1];
+    const std::string flag = given.substr(0, given.find('='));
+    const auto options = app.get_options();
+    if (std::none_of(options.begin(), options.end(), [&](const CLI::Option* o) { return o->check_name(flag); })) {
+      std::cerr << "pab: unknown option '" << flag << "'\nRun 'pab --help' for the options and commands.\n";
+      return 2;
+    }
+  }
   // CLI11 would call an unknown command an "extra argument"; say what it is.
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;

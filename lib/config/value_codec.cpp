@@ -1,5 +1,6 @@
 #include "config/value_codec.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -15,10 +16,19 @@ void throwAt(const ReadContext& ctx, const YAML::Node& node, const std::string& 
   throw InputError(locate(ctx.file, node), why);
 }
 
+// A scalar as an error quotes it: whole if short, else its start and its
+// length (a whole file read as one string must not fill the terminal).
+static std::string quotedExcerpt(const std::string& text) {
+  constexpr std::size_t kShown = 60;
+  if (text.size() <= kShown && text.find('\n') == std::string::npos) return "'" + text + "'";
+  std::string start = text.substr(0, std::min(kShown, text.find('\n')));
+  return "'" + start + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string nodeKind(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Scalar: return quotedExcerpt(node.Scalar());
     case YAML::NodeType::Sequence: return "a sequence of " + std::to_string(node.size());
     case YAML::NodeType::Map: return "a mapping";
     default: return "an undefined node";

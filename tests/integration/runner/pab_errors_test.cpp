@@ -277,3 +277,20 @@ TEST_F(PabErrors, BridgeIdleTimeoutErrorIsReadable) {
     EXPECT_EQ(r.err.find("1.79769"), std::string::npos) << r.err;
   }
 }
+
+// An unknown option before any command is named as such; a file that is not
+// YAML of keys is quoted in part, not printed whole.
+TEST_F(PabErrors, UnknownTopLevelOptionIsNamedAndLongValuesAreCut) {
+  const auto bogus = pab("--bogus");
+  EXPECT_EQ(bogus.code, 2);
+  EXPECT_EQ(bogus.err.find("pab: unknown option '--bogus'"), 0u) << bogus.err;
+  EXPECT_EQ(pab("--version").code, 0);
+  std::string text;
+  for (int i = 0; i < 100; ++i) text += "line" + std::to_string(i) + ":x:0:0:a long line of a file that is not YAML\n";
+  write("notes", text);  // a path, not .urdf: read as a robot file
+  const auto model = pab("model ./notes");
+  EXPECT_EQ(model.code, 2);
+  EXPECT_LT(model.err.size(), 300u) << model.err;
+  EXPECT_NE(model.err.find("...' (" + std::to_string(text.size() - 1) + " characters)"), std::string::npos)
+      << model.err;
+}
