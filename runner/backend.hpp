@@ -19,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,6 +36,9 @@ struct LogColumn {
   std::string name;
   std::string unit;  // SI, "" for dimensionless / flags
   std::string doc;
+  // A whole number a double cannot hold (a seed up to 2^63 - 1): the row
+  // carries a small offset (seed index k), written as integer_base + k.
+  std::optional<std::uint64_t> integer_base;
 };
 
 class LogSink {
@@ -80,6 +84,10 @@ class StepBackend {
   // Runs the whole experiment (all seeds), streaming rows to `log`. Returns
   // the metrics; a stopped run returns the metrics of what was done.
   virtual Metrics run(LogSink& log, const RunControl& control) = 0;
+  // Why the last run() ended before its steps for a reason other than a stop
+  // request (a lost link): the run is then recorded as failed, not complete.
+  // Empty when it ran to its end (a fall is an end).
+  virtual std::string cutShort() const { return {}; }
 };
 
 // The backends this binary knows, by the name experiment files use.

@@ -80,6 +80,11 @@ ResolvedExperiment resolveSweptExperiment(const SweepOptions& options, const std
   } catch (const InputError& e) {
     // One --set layer's errors all come from it (one reader per layer).
     const std::string& file = e.where().file;
+    // The experiment a sweep file names is unknown or missing: at its line.
+    const bool experiment_itself = file == "<command line>" || (file == options.experiment && e.where().line == 0);
+    if (experiment_itself && !options.experiment_origin.file.empty())
+      throw e.relocatedTo(options.experiment_origin,
+                          file == options.experiment ? "experiment " + options.experiment + ": " : "experiment: ");
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (file != "--set " + overrides[i]) continue;
       if (i < options.overrides.size()) {
@@ -145,6 +150,8 @@ RunResult readPointResult(const fs::path& directory, int exit_code) {
     return run;
   }
   RunSummary summary = readSummary(directory);
+  // Exit 1 is also a run cut short (a lost link), which is not complete.
+  if (run.status == RunStatus::expectations_failed && !summary.complete) run.status = RunStatus::failed;
   run.metrics = std::move(summary.metrics);
   run.verdicts = std::move(summary.verdicts);
   return run;
@@ -234,6 +241,24 @@ void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::
   }
 }
 
+// A key both set for every point and swept: the axis would silently win.
+void requireSetKeysNotSwept(const SweepOptions& options) {
+  for (const std::string& set : options.overrides) {
+    const std::string key = set.substr(0, set.find('='));
+    for (const SweepAxis& axis : options.axes) {
+      if (axis.robot || axis.key != key) continue;
+      const auto origin = options.override_origins.find(set);
+      const SourceLocation where =
+          origin != options.override_origins.end() ? origin->second : SourceLocation{"--set " + set, 0, 0};
+      const std::string swept_at = axis.origin.file.empty()
+                                       ? "--vary"
+                                       : "vary at " + axis.origin.file + ":" + std::to_string(axis.origin.line);
+      throw InputError(where, "'" + key + "' is both set and swept (" + swept_at +
+                                  "): every point would take the swept value; drop one of them");
+    }
+  }
+}
+
 // The grid's points, each resolved as the run it will be.
 struct SweepPlan {
   std::vector<PlannedPoint> points;
@@ -245,12 +270,18 @@ struct SweepPlan {
 // variants are resolved from a scratch directory; an error in one names its
 // --vary-robot.
 SweepPlan planSweep(const SweepOptions& options) {
-  if (options.axes.empty()) throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
+  if (options.axes.empty()) {
+    if (!options.experiment_origin.file.empty())
+      throw InputError({options.experiment_origin.file, 0, 0},
+                       "nothing to sweep: the sweep file has no vary: or vary_robot: (or give --vary)");
+    throw InputError({"sweep", 0, 0}, "nothing to sweep: give --vary or --vary-robot");
+  }
   for (std::size_t a = 0; a < options.axes.size(); ++a)
     for (std::size_t b = 0; b < a; ++b)
       if (options.axes[a].label() == options.axes[b].label())
         throw InputError({options.axes[a].robot ? "--vary-robot" : "--vary", 0, 0},
                          "'" + options.axes[a].key + "' is swept twice");
+  requireSetKeysNotSwept(options);
 
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   SweepPlan plan;
@@ -308,10 +339,12 @@ SweepPlan planSweep(const SweepOptions& options) {
   }
   if (lip) requireRobotAxesReachTheLip(options.axes, grid, values, base);
   if (metric_names)
-    for (const std::string& name : options.metrics) {
+    for (std::size_t i = 0; i < options.metrics.size(); ++i) {
+      const std::string& name = options.metrics[i];
       if (std::find(metric_names->begin(), metric_names->end(), name) != metric_names->end()) continue;
       const auto match = config::closestMatch(name, *metric_names);
-      throw InputError({"--metrics", 0, 0},
+      const bool in_file = i < options.metric_origins.size();
+      throw InputError(in_file ? options.metric_origins[i] : SourceLocation{"--metrics", 0, 0},
                        "unknown metric '" + name + "'" + (match ? " (did you mean '" + *match + "'?)" : "") +
                            "; this experiment reports: " + config::joinNames(*metric_names));
     }

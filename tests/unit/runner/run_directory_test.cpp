@@ -60,3 +60,58 @@ TEST(RunDirectory, RunRecordHasTheBuildAndTheOutcome) {
 }
 
 }  // namespace
+
+// A write that fails (here the rename onto a directory in the way) names the
+// file and the cause, and leaves no temporary behind.
+TEST(RunDirectory, FailedAtomicWriteRemovesItsTemporary) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  fs::create_directories(dir.path() / "summary.json" / "in-the-way");
+  try {
+    dir.writeAtomic("summary.json", "{}\n");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir.path() / "summary.json").string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / ".summary.json.tmp"));
+}
+
+// After a failed write the run is marked failed, with its reason.
+TEST(RunDirectory, BestEffortRecordMarksTheRunFailed) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  RunRecord record;
+  record.start = std::chrono::system_clock::now();
+  dir.writeRecord(record);
+  record.status = RunStatus::failed;
+  record.message = "cannot write log.csv: No space left on device";
+  dir.writeRecordBestEffort(record);
+  const auto j = nlohmann::json::parse(pab::test::readFile(dir.path() / "run.json"));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["exit_code"], 1);
+  EXPECT_EQ(j["message"], record.message);
+}
+
+// --out taken by something else than a directory says what takes it.
+TEST(RunDirectory, TakenOutSaysWhatTakesTheName) {
+  pab::test::TempDir tmp;
+  const auto t = std::chrono::system_clock::now();
+  const auto reason = [&](const fs::path& out) {
+    try {
+      RunDirectory::create(tmp.path(), "x", 1, t, out);
+    } catch (const pab::InputError& e) {
+      return e.reason();
+    }
+    return std::string("no error");
+  };
+  tmp.write("afile", "x");
+  fs::create_symlink(tmp.path() / "nowhere", tmp.path() / "dangling");
+  EXPECT_EQ(reason(tmp.path() / "afile" / "").find("a file of that name exists, not a directory"), 0u);
+  EXPECT_EQ(reason(tmp.path() / "afile").find("a file of that name exists, not a directory"), 0u);
+  EXPECT_EQ(reason(tmp.path() / "dangling").find("a symbolic link of that name exists (to " +
+                                                 (tmp.path() / "nowhere").string() + ", which does not exist)"),
+            0u);
+  EXPECT_THROW(RunDirectory::requireFree(tmp.path() / "dangling"), pab::InputError);
+  fs::create_directories(tmp.path() / "adir");
+  EXPECT_EQ(reason(tmp.path() / "adir").find("output directory exists"), 0u);
+}
