@@ -38,7 +38,7 @@ struct LogColumn {
   std::string doc;
   // A whole number a double cannot hold (a seed up to 2^63 - 1): the row
   // carries a small offset (seed index k), written as integer_base + k.
-  std::optional<std::uint64_t> integer_base;
+  std::optional<std::uint64_t> integer_base = std::nullopt;
 };
 
 class LogSink {
