@@ -80,7 +80,7 @@ controller:  # the walking controller (defaults: Mercury, control/walking_contro
       kp: 250  # [1/s^2] joint task stiffness (Eq. 9)
       kd: 8  # [1/s] joint task damping (Eq. 9)
   wbdc:  # whole-body dynamic controller QP (Eq. 9-10)
-    relaxation_weight: 100  # cost R on the task relaxation (facts: 100)
+    relaxation_weight: 100  # [1/(m/s^2 or rad/s^2)^2] cost R on the task relaxation (facts: 100)
     tangential_force_weight: 1  # [1/N^2] cost on Fx, Fy (facts: 1)
     normal_force_weight: 0.001  # [1/N^2] cost on Fz (facts: 0.001)
     moment_weight: 1  # [1/(N m)^2] cost on surface-contact moments (facts: 1)
@@ -122,7 +122,7 @@ estimator:  # state estimators (defaults: lib/estimation/estimator_params.hpp)
   initial_yaw: 0  # [rad] heading put on the world x axis at the start
   mocap:  # MoCap fusion Kalman filter (paper Sec. V-B)
     led_sigma: 0.002  # [m] LED noise per axis the filter assumes (paper: 2 mm)
-    orientation_sigma: 0.002  # [rad] tilt error mapping an LED to the IMU point (chosen)
+    orientation_sigma: 0.002  # [rad] tilt error of the orientation that maps an LED to the base (chosen)
     kinematic_velocity_sigma: 2  # [m/s] per-tick noise of the kinematic velocity (chosen, coloured-error equivalent)
     acceleration_psd: 0.003  # [m^2/s^3] error density of the accelerometer prediction (chosen, measured range 0.001-0.01)
     initial_position_sigma: 1  # [m] kinematic start vs the MoCap frame (chosen)
@@ -135,7 +135,7 @@ sim:  # the simulated robot and world (backend sim; defaults: Mercury, lib/sim/s
     quick_iterations: 20  # quick solver iterations (ODE default 20)
     quick_sor: 1.3  # quick solver over-relaxation (ODE default 1.3)
     joint_erp: 0.2  # joint error reduction per step (ODE's recommended 0.2)
-    joint_cfm: 1e-09  # joint constraint force mixing, keeps the LCP regular
+    joint_cfm: 1e-09  # [m/(N s) or rad/(N m s)] joint constraint force mixing, keeps the LCP regular
   contact:  # foot-ground contact and the contact switches
     friction: 1.8  # Coulomb coefficient (facts: 1.8)
     restitution: 0  # bounce (facts: 0)
