@@ -139,6 +139,9 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
     char at[48];
     std::snprintf(at, sizeof at, " at t = %.4f s", last_time);
     cut_short_ = "link lost" + std::string(at) + ": " + lost.what();
+  } catch (...) {  // a failed log write, say: the robot is let go now, not at destruction
+    link.goodbye();
+    throw;
   }
   link.goodbye();
 

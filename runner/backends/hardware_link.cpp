@@ -84,6 +84,7 @@ void HardwareLink::connect() {
     link_.send(std::span<const std::uint8_t>(out_.data(), bytes));
     if (receiveNext(pending_, std::min(left, params_.hello_period))) {
       has_pending_ = true;
+      connected_ = true;
       return;
     }
   }
@@ -115,7 +116,16 @@ void HardwareLink::write(const JointCommand& command) {
   if (bytes > 0 && link_.send(std::span<const std::uint8_t>(out_.data(), bytes))) ++stats_.sent;
 }
 
+HardwareLink::~HardwareLink() {
+  try {
+    goodbye();
+  } catch (...) {  // a destructor must not throw; the robot's watchdog remains
+  }
+}
+
 void HardwareLink::goodbye() {
+  if (!connected_) return;
+  connected_ = false;
   ++command_sequence_;
   const std::size_t bytes = hardware::encodeCommand(idle_command_, {command_sequence_, hardware::kCommandGoodbye}, out_);
   if (bytes > 0) link_.send(std::span<const std::uint8_t>(out_.data(), bytes));

@@ -62,8 +62,11 @@ class HardwareLink final : public TickBackend {
   void read(SensorData& sensors) override;
   void write(const JointCommand& command) override;
   void advance() override {}
-  // Tells the robot the run is over (it goes to its safe state). Best effort.
+  // Tells the robot the run is over (it goes to its safe state). Best effort,
+  // once per connection; the destructor says it if nobody did (a run ended
+  // by an exception still lets the robot go).
   void goodbye();
+  ~HardwareLink() override;
 
   const LinkStats& stats() const { return stats_; }
   SensorData makeSensorData() const;
@@ -84,6 +87,7 @@ class HardwareLink final : public TickBackend {
   JointCommand idle_command_;  // the hello's payload: zeros, never applied
   SensorData pending_;         // connect()'s first packet, returned by the first read()
   bool has_pending_ = false;
+  bool connected_ = false;  // connect() succeeded and no goodbye since
   LinkStats stats_;
 };
 

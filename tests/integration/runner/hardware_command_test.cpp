@@ -169,6 +169,27 @@ TEST_F(HardwareCommand, RunCutShortByALostLinkIsRecordedAsFailed) {
   EXPECT_NE(record["message"].get<std::string>().find("sent no sensor packet for"), std::string::npos) << record;
 }
 
+// A run that fails by an exception after the robot answered (here recording
+// its inputs past a 10 KiB file limit, as on a full disk) still says goodbye,
+// so the robot goes to its safe state at once instead of at its watchdog.
+TEST_F(HardwareCommand, RunEndedByAFailedWriteStillSaysGoodbye) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  // ulimit -f counts 512-byte blocks in sh; SIGXFSZ ignored, so the write fails with EFBIG.
+  const std::string cmd = "cd '" + dir_.string() + "' && trap '' XFSZ && ulimit -f 20 && '" PAB_BINARY
+                          "' run mercury-hardware --no-figures -q --out hw --set hardware.port=" +
+                          std::to_string(bridge.port) + " 2>hw.stderr";
+  const int status = std::system(cmd.c_str());
+  const std::string err = readFile(dir_ / "hw.stderr");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  EXPECT_NE(err.find("hardware: the robot answered"), std::string::npos) << err;
+  EXPECT_NE(err.find("robot.yaml: File too large"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "hw"));  // no half-made run directory
+  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  EXPECT_NE(readFile(bridge.err).find("said goodbye after 0 ticks"), std::string::npos) << readFile(bridge.err);
+}
+
 // Nobody answers (a silent socket): the run gives up after connect_timeout,
 // says where it looked and what would answer, and writes nothing.
 TEST_F(HardwareCommand, SilentRobotFailsBeforeAnythingIsWritten) {
