@@ -120,11 +120,13 @@ void checkTerrain(const SimTerrainConfig& terrain, const std::map<std::string, S
 }
 
 // The LIP's sections and the link's, which the closed loop never reads (its
-// planner is the robot's planner section). lip.step_period defaults to the
-// robot's timing.swing, as the loader sets it.
-std::vector<UnreadSection> unreadSections(const LoadedRobot& robot, const Experiment& e) {
+// planner is the robot's planner section). lip.step_period is not compared:
+// the loader derives it from the robot's timing.swing and `pab show` and run
+// directories write it out, so a recorded experiment run on another robot (or
+// swept over timing.swing) would otherwise be refused for a value it never set.
+std::vector<UnreadSection> unreadSections(const LoadedRobot&, const Experiment& e) {
   Experiment defaults;
-  defaults.lip.step_period = robot.config.timing.swing;
+  defaults.lip.step_period = e.lip.step_period;
   return {{"lip", config::toYaml(e.lip, false), config::toYaml(defaults.lip, false)},
           {"noise", config::toYaml(e.noise, false), config::toYaml(defaults.noise, false)},
           {"hardware", config::toYaml(e.hardware, false), config::toYaml(defaults.hardware, false)}};

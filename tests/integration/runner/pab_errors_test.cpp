@@ -135,7 +135,7 @@ TEST_F(PabErrors, CompareOnAMisshapenSummaryNamesTheFile) {
 // Backend sim never reads the LIP's sections (lip, noise) or the link's
 // (hardware): a value there is an error at its key, as backend lip's is for sim.
 TEST_F(PabErrors, SimBackendRefusesKeysItDoesNotRead) {
-  for (const std::string key : {"noise.delta_max=0.1", "hardware.port=9", "lip.skip_steps=1", "lip.step_period=0.5"}) {
+  for (const std::string key : {"noise.delta_max=0.1", "hardware.port=9", "lip.skip_steps=1"}) {
     const auto r = pab("run case2 --set steps=3 --set sim.skip_steps=0 --set " + key + " --out out");
     EXPECT_EQ(r.code, 2) << key << ": " << r.err;
     const std::string name = key.substr(0, key.find('='));
@@ -146,6 +146,17 @@ TEST_F(PabErrors, SimBackendRefusesKeysItDoesNotRead) {
   const auto r = pab("show noisy.yaml");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("noisy.yaml:3:"), std::string::npos) << r.err;
+}
+
+// lip.step_period is derived from the robot's swing and written out by `pab
+// show` (and into run directories): such a file runs on a robot of another
+// swing, and the value is not taken for one the user set.
+TEST_F(PabErrors, ShownExperimentRunsOnARobotOfAnotherSwing) {
+  write("case2.yaml", pab("show case2").out);
+  write("slow.yaml", "extends: mercury\nname: slow\ntiming:\n  swing: 0.36\n");
+  const auto r = pab("show case2.yaml --set robot=slow.yaml");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("step_period: 0.33"), std::string::npos) << r.out;  // the file's, unread by sim
 }
 
 // The defaults are no value given: every embedded experiment, and its fully
