@@ -108,8 +108,13 @@ InputError outTaken(const fs::path& out) {
 }  // namespace
 
 void RunDirectory::requireFree(const std::optional<fs::path>& out) {
+  if (!out) return;
   std::error_code error;
-  if (out && fs::symlink_status(outDirectory(*out), error).type() != fs::file_type::not_found) throw outTaken(*out);
+  const fs::file_status status = fs::symlink_status(outDirectory(*out), error);
+  if (status.type() == fs::file_type::not_found) return;
+  if (error)  // EACCES, ELOOP, ...: nothing is known to stand there
+    throw InputError({out->string(), 0, 0}, "cannot look at the output directory: " + error.message());
+  throw outTaken(*out);
 }
 
 RunDirectory RunDirectory::createNamed(const fs::path& root, const std::string& base,
@@ -217,12 +222,31 @@ void RunDirectory::writeRecordBestEffort(const RunRecord& record) const noexcept
     return;
   } catch (const std::exception&) {
   }
-  // No room for a temporary: truncating run.json frees its own block to reuse.
-  const std::string text = recordJson(record).dump(2) + "\n";
-  const int fd = ::open((path_ / "run.json").c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-  if (fd < 0) return;
-  (void)writeAll(fd, text);
-  ::close(fd);
+  // No room for a temporary: the record overwrites run.json in place, within
+  // the length it has (compact, its message shortened to fit, padded with
+  // blanks), so a full disk can neither empty it nor cut it half-way.
+  const fs::path file = path_ / "run.json";
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(file, error);
+  if (error) return;
+  try {
+    nlohmann::ordered_json j = recordJson(record);
+    std::string text = j.dump();
+    for (std::string message = record.message; text.size() >= size && !message.empty();) {
+      message.resize(message.size() > text.size() - size + 4 ? message.size() - (text.size() - size + 4) : 0);
+      j["message"] = message + "...";
+      text = j.dump();
+    }
+    if (text.size() >= size) text = R"({"status":"failed"})";
+    if (text.size() >= size) return;
+    text.append(size - text.size() - 1, ' ');
+    text += '\n';
+    const int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    (void)writeAll(fd, text);
+    ::close(fd);
+  } catch (...) {  // noexcept: the run's own error is what the caller reports
+  }
 }
 
 }  // namespace pab::runner

@@ -97,10 +97,11 @@ std::runtime_error cannotWrite(const std::filesystem::path& path, const std::err
   return std::runtime_error("cannot write terrain file '" + path.string() + "': " + error.message());
 }
 
-// `bytes` to a new file beside `path`, flushed to disk; removed on failure.
-void writeTemporary(const std::filesystem::path& tmp, const std::string& bytes) {
+// `bytes` to the new file `tmp` beside `target`, flushed to disk; removed on
+// failure. Errors name the target, the file the user asked for.
+void writeTemporary(const std::filesystem::path& tmp, const std::filesystem::path& target, const std::string& bytes) {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw cannotWrite(tmp, {errno, std::generic_category()});
+  if (fd < 0) throw cannotWrite(target, {errno, std::generic_category()});
   std::size_t done = 0;
   int error = 0;
   while (done < bytes.size() && error == 0) {
@@ -112,7 +113,7 @@ void writeTemporary(const std::filesystem::path& tmp, const std::string& bytes) 
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) {
     ::unlink(tmp.c_str());
-    throw cannotWrite(tmp, {error, std::generic_category()});
+    throw cannotWrite(target, {error, std::generic_category()});
   }
 }
 
@@ -133,7 +134,7 @@ void writeTerrainFile(const octomap::OcTree& tree, const std::string& path) {
   const std::filesystem::path target(path);
   const std::filesystem::path tmp =
       target.parent_path() / ("." + target.filename().string() + "." + std::to_string(::getpid()) + ".tmp");
-  writeTemporary(tmp, bytes.str());
+  writeTemporary(tmp, target, bytes.str());
   const bool linked = ::link(tmp.c_str(), target.c_str()) == 0;
   const std::error_code error(linked ? 0 : errno, std::generic_category());
   ::unlink(tmp.c_str());

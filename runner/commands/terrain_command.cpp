@@ -25,12 +25,17 @@ void requireNewMapFile(const std::string& out) {
   if (out.empty() || fs::path(out).filename().empty())
     throw pab::InputError(where, "'" + out + "' names no file (give a path like maps/rough.bt)");
   std::error_code error;
-  if (fs::symlink_status(out, error).type() != fs::file_type::not_found)
+  const fs::file_status status = fs::symlink_status(out, error);
+  if (error && status.type() != fs::file_type::not_found)  // EACCES, ELOOP, ...: nothing said to exist
+    throw pab::InputError(where, "cannot look at '" + out + "': " + error.message());
+  if (status.type() != fs::file_type::not_found)
     throw pab::InputError({out, 0, 0}, "exists; maps are never overwritten (choose another --out)");
   const fs::path parent = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
   if (!fs::is_directory(parent, error))
     throw pab::InputError(where, "directory '" + parent.string() + "' does not exist (create it first)");
-  const fs::path probe = parent / ("." + fs::path(out).filename().string() + ".probe");
+  // The process id keeps a concurrent pab terrain's probe (or a killed one's) out of the way.
+  const fs::path probe =
+      parent / ("." + fs::path(out).filename().string() + "." + std::to_string(::getpid()) + ".probe");
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0)
     throw pab::InputError(where, "cannot create a file in '" + parent.string() + "': " + std::strerror(errno));

@@ -14,11 +14,11 @@ namespace {
 
 class PabErrors : public PabCommand {
  protected:
-  // `pab args` with files limited to `kib` KiB (ulimit -f): a write past it
-  // fails with EFBIG, as one on a full disk fails with ENOSPC.
-  // SIGXFSZ ignored, so the write returns the error instead of killing pab.
-  Result pabWithFileLimit(const std::string& args, int kib) {
-    const std::string cmd = "cd '" + dir_.string() + "' && trap '' XFSZ && ulimit -f " + std::to_string(kib) +
+  // `pab args` with files limited to `blocks` 512-byte blocks (ulimit -f in
+  // sh): a write past it fails with EFBIG, as one on a full disk fails with
+  // ENOSPC. SIGXFSZ ignored, so the write returns the error instead of killing pab.
+  Result pabWithFileLimit(const std::string& args, int blocks) {
+    const std::string cmd = "cd '" + dir_.string() + "' && trap '' XFSZ && ulimit -f " + std::to_string(blocks) +
                             " && '" PAB_BINARY "' " + args + " >../" + dir_.filename().string() +
                             ".out 2>../" + dir_.filename().string() + ".err";
     const int status = std::system(cmd.c_str());
@@ -63,7 +63,7 @@ TEST_F(PabErrors, FailedInputRecordLeavesNoRunDirectory) {
 TEST_F(PabErrors, TerrainWriteFailureLeavesNoPartialMap) {
   const auto failed = pabWithFileLimit("terrain mercury-rough --out map.bt", 1);
   EXPECT_EQ(failed.code, 1) << failed.err;
-  EXPECT_NE(failed.err.find("map.bt"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("cannot write terrain file 'map.bt'"), std::string::npos) << failed.err;
   EXPECT_NE(failed.err.find("File too large"), std::string::npos) << failed.err;
   EXPECT_FALSE(fs::exists(dir_ / "map.bt"));
   for (const auto& entry : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << entry.path();

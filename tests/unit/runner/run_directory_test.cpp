@@ -92,6 +92,31 @@ TEST(RunDirectory, BestEffortRecordMarksTheRunFailed) {
   EXPECT_EQ(j["message"], record.message);
 }
 
+// With no room for a temporary (here a directory stands at its name), the
+// record overwrites run.json in place, within its length: whole JSON, status
+// failed, the message shortened to fit.
+TEST(RunDirectory, BestEffortRecordWithoutATemporaryStaysWholeJson) {
+  pab::test::TempDir tmp;
+  const auto dir = RunDirectory::create(tmp.path(), "x", 3, std::chrono::system_clock::now(), tmp.path() / "out");
+  RunRecord record;
+  record.start = std::chrono::system_clock::now();
+  dir.writeRecord(record);
+  const auto size = fs::file_size(dir.path() / "run.json");
+  fs::create_directory(dir.path() / ".run.json.tmp");
+  record.status = RunStatus::failed;
+  for (const std::size_t length : {2u, 4000u}) {
+    record.message = "cannot write log.csv: " + std::string(length, 'x');
+    dir.writeRecordBestEffort(record);
+    EXPECT_EQ(fs::file_size(dir.path() / "run.json"), size) << length;
+    const auto j = nlohmann::json::parse(pab::test::readFile(dir.path() / "run.json"));
+    EXPECT_EQ(j["status"], "failed") << length;
+    const std::string message = j["message"];
+    EXPECT_EQ(message.find("cannot write log.csv: xx"), 0u) << message;
+    if (length == 2u) EXPECT_EQ(message, record.message);
+    else EXPECT_TRUE(message.ends_with("...")) << message;
+  }
+}
+
 // --out taken by something else than a directory says what takes it.
 TEST(RunDirectory, TakenOutSaysWhatTakesTheName) {
   pab::test::TempDir tmp;
@@ -114,4 +139,13 @@ TEST(RunDirectory, TakenOutSaysWhatTakesTheName) {
   EXPECT_THROW(RunDirectory::requireFree(tmp.path() / "dangling"), pab::InputError);
   fs::create_directories(tmp.path() / "adir");
   EXPECT_EQ(reason(tmp.path() / "adir").find("output directory exists"), 0u);
+  // A name that cannot be looked at (here through a symbolic-link loop) is
+  // said so, not taken for an existing file.
+  fs::create_symlink(tmp.path() / "loop", tmp.path() / "loop");
+  try {
+    RunDirectory::requireFree(tmp.path() / "loop" / "run");
+    ADD_FAILURE() << "no error";
+  } catch (const pab::InputError& e) {
+    EXPECT_EQ(e.reason().find("cannot look at the output directory: "), 0u) << e.reason();
+  }
 }
