@@ -78,7 +78,7 @@ void describe(V& v, WbdcParams& w) {
   v.field("normal_force_weight", w.normal_force_weight, {.unit = "1/N^2", .doc = "cost on Fz (facts: 0.001)", .min = 0.0, .max = 1e12});
   v.field("moment_weight", w.moment_weight, {.unit = "1/(N m)^2", .doc = "cost on surface-contact moments (facts: 1)", .min = 0.0, .max = 1e12});
   v.field("friction_coefficient", w.friction_coefficient, {.unit = "-", .doc = "friction pyramid (facts: 0.3)", .min = 0.0, .max = 10.0, .min_exclusive = true});
-  v.field("transition_friction_coefficient", w.transition_friction_coefficient, {.unit = "-", .doc = "the pyramid's in the lift-off and touch-down transitions, both feet (facts: 0.5)", .min = 0.0, .max = 10.0, .min_exclusive = true});
+  v.field("transition_friction_coefficient", w.transition_friction_coefficient, {.unit = "-", .doc = "the pyramid's in the lift-off and touch-down transitions, both feet (facts: Mercury 0.5; the humanoids' mu 0.3)", .min = 0.0, .max = 10.0, .min_exclusive = true});
   v.field("sole_half_length", w.sole_half_length, {.unit = "m", .doc = "surface contacts (facts: 0.08)", .min = 0.0, .max = 1.0, .min_exclusive = true});
   v.field("sole_half_width", w.sole_half_width, {.unit = "m", .doc = "surface contacts (facts: 0.05)", .min = 0.0, .max = 1.0, .min_exclusive = true});
   v.field("torque_limits", w.torque_limits, {.unit = "-", .doc = "ablation: controller.joint_limits' torques as QP rows (the paper's Eq. 9-10 has none; false: clipped after the QP)"});

@@ -19,8 +19,9 @@ enum class ContactType {
 struct WbdcContact {
   int frame = -1;  // model frame index
   ContactType type = ContactType::kPoint;
-  // Upper bound on the normal force, N. Contact transitions change only this
-  // (the caller ramps it; facts: 90 <-> 10 N over 0.03 s, 10 -> 200 N at lift-up).
+  // Upper bound on the normal force, N. Contact transitions ramp it (the
+  // caller; facts: 90 <-> 10 N over 0.03 s, 10 -> 200 N at lift-up) and
+  // flag the contacts in_transition below.
   double max_normal_force = 0.0;
   // In a contact transition (lift-off or touch-down): the pyramid takes
   // WbdcParams::transition_friction_coefficient.
