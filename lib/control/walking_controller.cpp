@@ -229,6 +229,7 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   const auto v_joints = state.v.tail(nj);
   step_completed_ = false;
   wbdc_solution_ = nullptr;
+  contact_count_ = 0;
 
   if (!started_) {
     init_from_ = q_joints;
@@ -331,16 +332,16 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   fillGains(out);
   const bool in_transition =
       out.phase == WalkPhase::LiftOffTransition || out.phase == WalkPhase::TouchDownTransition;
-  int contact_count = 0;
+  contact_count_ = 0;
   for (Side s : kSides) {
     const FootContact& foot = out.feet[at(s)];
     if (!foot.active) continue;
-    contacts_[static_cast<std::size_t>(contact_count++)] = {biped_.leg(s).foot_frame, biped_.leg(s).type,
-                                                            foot.normal_force_max, in_transition};
+    contacts_[static_cast<std::size_t>(contact_count_++)] = {biped_.leg(s).foot_frame, biped_.leg(s).type,
+                                                             foot.normal_force_max, in_transition};
   }
   const WbdcResult result =
       wbdc_.step({state.q, state.v, q_des_full_, v_des_full_, a_des_full_,
-                  std::span<const WbdcContact>(contacts_.data(), static_cast<std::size_t>(contact_count)), &kp_, &kd_},
+                  wbdcContacts(), &kp_, &kd_},
                   data_);
   switch (result.status) {
     case WbdcStatus::kOk:

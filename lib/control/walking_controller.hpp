@@ -20,6 +20,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -96,6 +97,10 @@ class WalkingController {
   const Eigen::VectorXd& taskError() const { return kinematics_.taskError(); }
   double heightTarget() const { return height_target_; }
   const WbdcSolution* wbdcSolution() const { return wbdc_solution_; }
+  // The contacts this tick gave the WBDC (none on ticks without one).
+  std::span<const WbdcContact> wbdcContacts() const {
+    return {contacts_.data(), static_cast<std::size_t>(contact_count_)};
+  }
   const planner::LipPlannerParams& plannerParams() const { return planner_; }
   double expectedSwingDuration() const { return expected_swing_duration_; }
 
@@ -145,6 +150,7 @@ class WalkingController {
   std::vector<int> held_;            // actuated indices of params.held_joints
   Eigen::VectorXd zero_nj_;
   std::array<WbdcContact, 2> contacts_{};
+  int contact_count_ = 0;  // of contacts_, this tick's
   const WbdcSolution* wbdc_solution_ = nullptr;
   QpCounts qp_counts_;
   JointCommand command_;

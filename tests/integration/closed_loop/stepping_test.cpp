@@ -63,6 +63,36 @@ TEST(ClosedLoopStepping, OracleEstimatorStepsInPlace) {
   EXPECT_LT(r.summary.cadence, 3.0);
 }
 
+// The contact transitions (lift-off and touch-down) give the WBDC both feet
+// flagged in_transition, so their pyramids take the transition's friction
+// coefficient (facts: 0.5); every other phase flags none.
+TEST(ClosedLoopStepping, TransitionsFlagTheirContactsForTheTransitionFriction) {
+  control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  ClosedLoop loop(params, mercurySimParams(), estimation::EstimatorMode::Oracle);
+  int transition_ticks = 0, other_ticks = 0;
+  for (long tick = 0; loop.controller().phase().steps < 4 && tick < 20000; ++tick) {
+    loop.tick();
+    const control::WalkPhase phase = loop.controller().phase().phase;
+    const bool transition =
+        phase == control::WalkPhase::LiftOffTransition || phase == control::WalkPhase::TouchDownTransition;
+    const auto contacts = loop.controller().wbdcContacts();
+    if (phase == control::WalkPhase::JointInit) {
+      EXPECT_TRUE(contacts.empty());  // PD only, no WBDC
+      continue;
+    }
+    ASSERT_FALSE(contacts.empty()) << "tick " << tick;
+    if (transition) {
+      EXPECT_EQ(contacts.size(), 2u) << "tick " << tick;
+    }
+    for (const control::WbdcContact& c : contacts) EXPECT_EQ(c.in_transition, transition) << "tick " << tick;
+    (transition ? transition_ticks : other_ticks)++;
+  }
+  // Two 0.03 s transitions a step at 1500 Hz, 45 ticks each; the loop ends at
+  // the fourth touch-down, before its transition.
+  EXPECT_GT(transition_ticks, 3 * 2 * 40);
+  EXPECT_GT(other_ticks, transition_ticks);
+}
+
 // Ablation: perfect state but no Eq. 31. The joint-space swing then lands
 // wherever the tilted body carries it, and the robot falls within a few steps
 // (measured: step 4 at 6.06 s), which is the paper's point of Sec. V-C.
