@@ -85,7 +85,7 @@ controller:  # the walking controller (defaults: Mercury, control/walking_contro
     normal_force_weight: 0.001  # [1/N^2] cost on Fz (facts: 0.001)
     moment_weight: 1  # [1/(N m)^2] cost on surface-contact moments (facts: 1)
     friction_coefficient: 0.3  # friction pyramid (facts: 0.3)
-    transition_friction_coefficient: 0.5  # the pyramid's in the lift-off and touch-down transitions, both feet (facts: 0.5)
+    transition_friction_coefficient: 0.5  # the pyramid's in the lift-off and touch-down transitions, both feet (facts: Mercury 0.5; the humanoids' mu 0.3)
     sole_half_length: 0.08  # [m] surface contacts (facts: 0.08)
     sole_half_width: 0.05  # [m] surface contacts (facts: 0.05)
     torque_limits: false  # ablation: controller.joint_limits' torques as QP rows (the paper's Eq. 9-10 has none; false: clipped after the QP)
