@@ -1,6 +1,7 @@
 #include "csv_log.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -25,7 +26,9 @@ void CsvLog::row(std::span<const double> values) {
   line_.clear();
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) line_ += ',';
-    const bool offset = i < integer_bases_.size() && integer_bases_[i] && values[i] >= 0.0;
+    // The offset is a seed index: a small whole number (else written as it is).
+    const bool offset = i < integer_bases_.size() && integer_bases_[i] && values[i] >= 0.0 &&
+                        values[i] < 9007199254740992.0 && values[i] == std::floor(values[i]);
     line_ += offset ? std::to_string(*integer_bases_[i] + static_cast<std::uint64_t>(values[i]))
                     : config::formatDouble(values[i]);
   }

@@ -46,10 +46,6 @@ TEST(CsvLog, WritesHeaderAndRows) {
   EXPECT_EQ(pab::test::readFile(tmp.path() / "log.csv"), "t [s],n\n0.5,2\n");
 }
 
-}  // namespace
-
-namespace {
-
 // A seed column above 2^53 (no double holds it) is written exactly: the row
 // carries the seed index, the column its first seed.
 TEST(CsvLog, IntegerColumnIsWrittenExactlyAboveTwoToThe53) {
@@ -63,6 +59,21 @@ TEST(CsvLog, IntegerColumnIsWrittenExactlyAboveTwoToThe53) {
   }
   EXPECT_EQ(pab::test::readFile(tmp.path() / "log.csv"),
             "seed,t [s]\n9007199254740993,0.5\n9007199254740995,1.5\n");
+}
+
+// An offset that is no small whole number is written as the value it is,
+// never cast (a fraction would be cut, 2^64 and above undefined).
+TEST(CsvLog, IntegerColumnWritesAnythingButAWholeOffsetAsItIs) {
+  pab::test::TempDir tmp;
+  {
+    CsvLog log(tmp.path() / "log.csv", {{"seed", "", "", std::uint64_t{10}}});
+    log.row(std::vector<double>{1.0});
+    log.row(std::vector<double>{0.5});
+    log.row(std::vector<double>{1e30});
+    log.row(std::vector<double>{-1.0});
+    log.close();
+  }
+  EXPECT_EQ(pab::test::readFile(tmp.path() / "log.csv"), "seed\n11\n0.5\n1e+30\n-1\n");
 }
 
 }  // namespace
