@@ -27,6 +27,10 @@ struct RobotTiming {
   double release_time = 4.5;      // [s]
   double double_support = 0.01;   // [s]
   double transition = 0.03;       // [s]
+  // [s] after touch-down. Facts: 0.03 (the release's script). The paper's
+  // phase list (Sec. VI) has none: double support -> contact transition ->
+  // swing -> double support, 0.37 s a step, its 2.7 steps/s.
+  double touchdown_transition = 0.03;
   double swing = 0.33;            // [s]
 
   template <class V>
@@ -38,7 +42,8 @@ struct RobotTiming {
     v.field("lift_duration", lift_duration, {.unit = "s", .doc = "lift-up (contact transition) to body height", .min = 0.0, .max = 60.0, .min_exclusive = true});
     v.field("release_time", release_time, {.unit = "s", .doc = "base released from the virtual spring", .min = 0.0, .max = 600.0});
     v.field("double_support", double_support, {.unit = "s", .doc = "double-support phase of the walking loop", .min = 0.0, .max = 5.0});
-    v.field("transition", transition, {.unit = "s", .doc = "contact transition before lift-off and after touch-down", .min = 0.0, .max = 5.0});
+    v.field("transition", transition, {.unit = "s", .doc = "contact transition before lift-off", .min = 0.0, .max = 5.0});
+    v.field("touchdown_transition", touchdown_transition, {.unit = "s", .doc = "contact transition after touch-down (facts: 0.03; the paper's phase list: none)", .min = 0.0, .max = 5.0});
     v.field("swing", swing, {.unit = "s", .doc = "swing phase; the LIP step period", .min = 0.0, .max = 5.0, .min_exclusive = true});
   }
 };

@@ -34,7 +34,8 @@ timing:
   lift_duration: 2.0          # [s] (facts, Mercury)
   release_time: 4.5           # [s] (facts, Mercury)
   double_support: 0.01        # [s] (facts, Mercury)
-  transition: 0.03            # [s] (facts, Mercury)
+  transition: 0.03            # [s] before lift-off (facts, Mercury)
+  touchdown_transition: 0.03  # [s] after touch-down (facts, Mercury); the paper's Sec. VI phase list has none
   swing: 0.33                 # [s] (facts, Mercury)
 controller:
   base_frame: pelvis

@@ -24,7 +24,8 @@ timing:
   lift_duration: 2.0          # [s] lift-up to body height (facts)
   release_time: 4.5           # [s] virtual-spring release (facts)
   double_support: 0.01        # [s] (facts)
-  transition: 0.03            # [s] (facts)
+  transition: 0.03            # [s] before lift-off (facts)
+  touchdown_transition: 0.03  # [s] after touch-down (facts); the paper's Sec. VI phase list has none
   swing: 0.33                 # [s] (facts); the nominal cycle 0.01 + 0.03 + 0.33 + 0.03 s is 2.5 steps/s
                               # (paper: 2.7); swings ending at touch-down make it 2.7-2.8 in the closed loop
 # The walking controller (paper Sec. III; the same code serves every robot).

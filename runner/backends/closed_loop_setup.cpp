@@ -21,7 +21,7 @@ ClosedLoopSetup makeClosedLoopSetup(const Experiment& experiment, bool swing_adj
   control::WalkParams& walk = s.controller.state_machine.walk;
   walk.double_support_duration = timing.double_support;
   walk.liftoff_transition_duration = timing.transition;
-  walk.touchdown_transition_duration = timing.transition;
+  walk.touchdown_transition_duration = timing.touchdown_transition;
   walk.swing_duration = timing.swing;
   s.sim = simBackendParams(s.robot.config);  // the same parameters validateSimExperiment checks
   return s;

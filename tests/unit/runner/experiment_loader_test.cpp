@@ -4,6 +4,7 @@
 
 #include "config/schema.hpp"
 #include "config/yaml_writer.hpp"
+#include "backends/closed_loop_setup.hpp"
 #include "experiment_loader.hpp"
 #include "robot_config.hpp"
 #include "test_files.hpp"
@@ -32,6 +33,23 @@ TEST(ExperimentLoader, RobotFileSuppliesDefaultsTheFileOverrides) {
   EXPECT_EQ(e.config.lip.step_period, 0.33);  // robot timing.swing
   EXPECT_EQ(e.robot.config.actuated_joints,
             (std::vector<std::string>{"r_abduction", "r_hip", "r_knee", "l_abduction", "l_hip", "l_knee"}));
+}
+
+// The two contact transitions are separate robot-file keys: the lift-off's
+// (timing.transition) and the touch-down's, which the paper's phase list
+// drops (timing.touchdown_transition: 0).
+TEST(ExperimentLoader, TouchDownTransitionIsItsOwnKey) {
+  const auto facts = resolveExperimentText("description: d\nrobot: mercury\nbackend: sim\n", "x.yaml");
+  const pab::control::WalkParams& both = makeClosedLoopSetup(facts.config, true).controller.state_machine.walk;
+  EXPECT_EQ(both.liftoff_transition_duration, 0.03);
+  EXPECT_EQ(both.touchdown_transition_duration, 0.03);
+  TempDir dir;
+  dir.write("paper.yaml", "extends: mercury\nname: paper\ntiming:\n  touchdown_transition: 0\n");
+  const auto paper = resolveExperimentText(
+      "description: d\nrobot: " + (dir.path() / "paper.yaml").string() + "\nbackend: sim\n", "x.yaml");
+  const pab::control::WalkParams& one = makeClosedLoopSetup(paper.config, true).controller.state_machine.walk;
+  EXPECT_EQ(one.liftoff_transition_duration, 0.03);
+  EXPECT_EQ(one.touchdown_transition_duration, 0.0);
 }
 
 TEST(ExperimentLoader, ExtendsInheritsAndOverrides) {
