@@ -23,7 +23,8 @@ timing:  # walking state machine timings
   lift_duration: 2  # [s] lift-up (contact transition) to body height
   release_time: 4.5  # [s] base released from the virtual spring
   double_support: 0.01  # [s] double-support phase of the walking loop
-  transition: 0.03  # [s] contact transition before lift-off and after touch-down
+  transition: 0.03  # [s] contact transition before lift-off
+  touchdown_transition: 0.03  # [s] contact transition after touch-down (facts: 0.03; the paper's phase list: none)
   swing: 0.33  # [s] swing phase; the LIP step period
 controller:  # the walking controller (defaults: Mercury, control/walking_controller_params.cpp)
   base_frame: body  # URDF frame of the floating base
