@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "common/input_error.hpp"
+#include "common/write_all.hpp"
 #include "git_identity.hpp"
 
 #ifndef PAB_VERSION
@@ -147,16 +148,7 @@ fs::path RunDirectory::figures() const {
 namespace {
 
 // Writes all of `content` to `fd`; false with errno set if a write failed.
-bool writeAll(int fd, std::string_view content) {
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return false;
-    written += static_cast<std::size_t>(n);
-  }
-  return true;
-}
+bool writeAll(int fd, std::string_view content) { return pab::writeAll(fd, content.data(), content.size()); }
 
 std::runtime_error writeError(const fs::path& path, int error) {
   return std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));

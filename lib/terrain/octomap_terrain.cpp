@@ -14,6 +14,8 @@
 #include <system_error>
 #include <stdexcept>
 
+#include "common/write_all.hpp"
+
 namespace pab::terrain {
 namespace {
 
@@ -102,13 +104,7 @@ std::runtime_error cannotWrite(const std::filesystem::path& path, const std::err
 void writeTemporary(const std::filesystem::path& tmp, const std::filesystem::path& target, const std::string& bytes) {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw cannotWrite(target, {errno, std::generic_category()});
-  std::size_t done = 0;
-  int error = 0;
-  while (done < bytes.size() && error == 0) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno != EINTR) error = errno;
-    if (n > 0) done += static_cast<std::size_t>(n);
-  }
+  int error = pab::writeAll(fd, bytes.data(), bytes.size()) ? 0 : errno;
   if (error == 0 && ::fsync(fd) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) {

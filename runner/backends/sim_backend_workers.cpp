@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "backends/sim_backend.hpp"
+#include "common/write_all.hpp"
 #include "backends/sim_seed_outcome.hpp"
 #include "experiment.hpp"
 
@@ -28,18 +29,6 @@ void appendRows(std::vector<double>& msg, const std::vector<std::vector<double>>
     msg.push_back(static_cast<double>(r.size()));
     msg.insert(msg.end(), r.begin(), r.end());
   }
-}
-
-bool writeAll(int fd, const void* data, std::size_t bytes) {
-  const char* p = static_cast<const char*>(data);
-  while (bytes > 0) {
-    const ssize_t n = ::write(fd, p, bytes);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    bytes -= static_cast<std::size_t>(n);
-  }
-  return true;
 }
 
 }  // namespace
@@ -99,7 +88,7 @@ void SimStepBackend::runSeedsInWorkers(const model::Model& model, int workers, c
         for (int k = j; k < e.seeds && !control.stopRequested(); k += workers) {
           const std::vector<double> msg = encodeSeedOutcome(static_cast<std::size_t>(k), runSeed(model, k, control, {}));
           const std::uint64_t count = msg.size();
-          if (!writeAll(fd[1], &count, sizeof count) || !writeAll(fd[1], msg.data(), count * sizeof(double)))
+          if (!pab::writeAll(fd[1], &count, sizeof count) || !pab::writeAll(fd[1], msg.data(), count * sizeof(double)))
             ::_exit(3);
         }
       } catch (const std::exception& ex) {
