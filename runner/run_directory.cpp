@@ -147,9 +147,6 @@ fs::path RunDirectory::figures() const {
 
 namespace {
 
-// Writes all of `content` to `fd`; false with errno set if a write failed.
-bool writeAll(int fd, std::string_view content) { return pab::writeAll(fd, content.data(), content.size()); }
-
 std::runtime_error writeError(const fs::path& path, int error) {
   return std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));
 }
@@ -161,7 +158,7 @@ void writeFileAtomic(const fs::path& path, std::string_view content) {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) throw writeError(tmp, errno);
   // fsync and close report a full disk too (delayed allocation, NFS).
-  const bool written = writeAll(fd, content) && ::fsync(fd) == 0;
+  const bool written = pab::writeAll(fd, content.data(), content.size()) && ::fsync(fd) == 0;
   const int error = errno;
   const bool closed = ::close(fd) == 0;
   if (!written || !closed) {
@@ -235,7 +232,7 @@ void RunDirectory::writeRecordBestEffort(const RunRecord& record) const noexcept
     text += '\n';
     const int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) return;
-    (void)writeAll(fd, text);
+    (void)pab::writeAll(fd, text.data(), text.size());
     ::close(fd);
   } catch (...) {  // noexcept: the run's own error is what the caller reports
   }

@@ -332,7 +332,6 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   fillGains(out);
   const bool in_transition =
       out.phase == WalkPhase::LiftOffTransition || out.phase == WalkPhase::TouchDownTransition;
-  contact_count_ = 0;
   for (Side s : kSides) {
     const FootContact& foot = out.feet[at(s)];
     if (!foot.active) continue;
