@@ -67,7 +67,8 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
       biped_(resolve(model, params.biped)),
       planner_(params.planner),
       swing_traj_{SwingJointTrajectory(static_cast<int>(biped_.legs[0].joints.size())),
-                  SwingJointTrajectory(static_cast<int>(biped_.legs[1].joints.size()))} {
+                  SwingJointTrajectory(static_cast<int>(biped_.legs[1].joints.size()))},
+      landing_error_parts_(model) {
   const int nj = model.nj;
   if (params.limits.position_min.size() != nj) throw std::invalid_argument("WalkingController: limits need nj entries");
   for (Side s : kSides) {
@@ -80,6 +81,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
   leg_qd_.setZero(n);
   leg_qdd_.setZero(n);
   leg_scratch_.setZero(n);
+  leg_tilt_correction_.setZero(n);
   q_des_full_.setZero(model.nq);
   v_des_full_.setZero(model.nv);
   a_des_full_.setZero(model.nv);
@@ -290,6 +292,7 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     if (out.swing_started) startSwing(state, out);
     if (out.plan_now) planLanding(state, out);
     swing_traj_[at(sw)].evaluate(out.swing_time, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
+    leg_tilt_correction_.head(n) = leg_q_.head(n);  // the trajectory's, until corrected below
     if (current_step_.planned) {
       const Eigen::Matrix3d R = baseRotation(state.q);
       const Eigen::Matrix3d R_d(Eigen::AngleAxisd(yawOf(R), Eigen::Vector3d::UnitZ()));
@@ -306,6 +309,7 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
         applySwingAdjustment(params_.swing_adjustment, bodyTiltError(R, R_d), abduction_in_leg_[at(sw)],
                              hip_in_leg_[at(sw)], leg_q_.head(n));
     }
+    leg_tilt_correction_.head(n) = leg_q_.head(n) - leg_tilt_correction_.head(n);
     kinematics_.setSwingLeg(sw, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
   }
   if (out.touched_down) {
@@ -315,6 +319,12 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     current_step_.com_position = state.com_position.head<2>();
     current_step_.com_velocity = state.com_velocity.head<2>();
     current_step_.foot_position = footWorld(out.swing);
+    if (current_step_.planned) {
+      const auto n = static_cast<Eigen::Index>(biped_.leg(out.swing).joints.size());
+      current_step_.landing_error_parts = landing_error_parts_.compute(
+          biped_.leg(out.swing), state.q, current_step_.planned_landing,
+          swing_traj_[at(out.swing)].finalConfiguration(), leg_tilt_correction_.head(n), leg_q_.head(n));
+    }
     const double measured = std::min(sensors.time - swing_start_time_, out.swing_duration);
     expected_swing_duration_ += params_.swing_duration_adaptation * (measured - expected_swing_duration_);
     last_step_ = current_step_;

@@ -27,6 +27,7 @@
 #include "common/signals.hpp"
 #include "control/ground_map.hpp"
 #include "control/kinematics_controller.hpp"
+#include "control/landing_error_parts.hpp"
 #include "control/leg_ik.hpp"
 #include "control/safety.hpp"
 #include "control/swing_trajectory.hpp"
@@ -54,6 +55,8 @@ struct StepRecord {
   Eigen::Vector2d com_position = Eigen::Vector2d::Zero();  // m, estimated base at the switch
   Eigen::Vector2d com_velocity = Eigen::Vector2d::Zero();  // m/s
   Eigen::Vector3d foot_position = Eigen::Vector3d::Zero();  // m, estimated swing foot at the switch
+  // planned_landing - foot_position split by cause (when planned; zero otherwise).
+  LandingErrorParts landing_error_parts;
 };
 
 // QP outcomes since construction (WbdcStatus, and qp::Status of failures).
@@ -145,6 +148,8 @@ class WalkingController {
   Eigen::VectorXd init_from_;        // nj, measured joints at the first tick
   Eigen::VectorXd target_, target_rate_;  // task rows: m or rad, m/s or rad/s
   Eigen::VectorXd leg_q_, leg_qd_, leg_qdd_, leg_scratch_;
+  Eigen::VectorXd leg_tilt_correction_;  // what the tilt correction added to leg_q_ this swing tick
+  LandingErrorDecomposition landing_error_parts_;
   Eigen::VectorXd q_des_full_, v_des_full_, a_des_full_;  // nq, nv, nv
   Eigen::VectorXd kp_, kd_;          // nj
   std::vector<int> held_;            // actuated indices of params.held_joints

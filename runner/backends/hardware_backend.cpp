@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "backends/closed_loop_setup.hpp"
+#include "backends/landing_error_columns.hpp"
 #include "backends/hardware_link.hpp"
 #include "backends/sim_seed_stats.hpp"
 #include "control/fall_detector.hpp"
@@ -85,7 +86,11 @@ std::vector<LogColumn> HardwareStepBackend::columns() const {
           {"com_vx", "m/s", "estimated base x velocity at the switch"},
           {"com_vy", "m/s", "estimated base y velocity at the switch"},
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
-          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"},
+          {"y_error_base_prediction", "m", "of planned_y - foot_y, the part from the base not being where the planner predicted (control/landing_error_parts.hpp; the four y_error_ columns add up to planned_y - foot_y; nan when the swing ended before the mid-swing plan)"},
+          {"y_error_tilt", "m", "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left"},
+          {"y_error_unfinished_swing", "m", "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did"},
+          {"y_error_tracking", "m", "of planned_y - foot_y, the part from the joints not following their command"}};
 }
 
 Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
@@ -121,11 +126,13 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
         const control::StepRecord& r = controller.lastStep();
         metrics.add(r, r.foot_position, est.q.head<2>(), est.v.head<2>());
         const control::StepSample& m = metrics.samples().back();
-        log.row(std::vector<double>{static_cast<double>(r.step), r.time, static_cast<double>(control::index(r.swing)),
-                                    r.planned_landing.x(), r.planned_landing.y(), r.foot_position.x(),
-                                    r.foot_position.y(), m.landing_error, r.com_position.x(), r.com_position.y(),
-                                    r.com_velocity.x(), r.com_velocity.y(), r.predicted_com_velocity.y(),
-                                    r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0});
+        std::vector<double> row{static_cast<double>(r.step), r.time, static_cast<double>(control::index(r.swing)),
+                                r.planned_landing.x(), r.planned_landing.y(), r.foot_position.x(),
+                                r.foot_position.y(), m.landing_error, r.com_position.x(), r.com_position.y(),
+                                r.com_velocity.x(), r.com_velocity.y(), r.predicted_com_velocity.y(),
+                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0};
+        appendLateralErrorParts(r, std::nullopt, row);
+        log.row(row);
         if (control.progress) control.progress(++done, static_cast<std::uint64_t>(e.steps));
       }
       if (fall.check(est.q, sensors.time, controller.phase().steps)) break;

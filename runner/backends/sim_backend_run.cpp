@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "backends/closed_loop_setup.hpp"
+#include "backends/landing_error_columns.hpp"
 #include "backends/phase_path_window.hpp"
 #include "backends/sim_backend.hpp"
 #include "backends/sim_terrain.hpp"
@@ -69,7 +70,12 @@ std::vector<LogColumn> SimStepBackend::columns() const {
           {"com_vy", "m/s", "base y velocity at the switch"},
           {"est_com_vy", "m/s", "estimated base y velocity at the switch"},
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
-          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"},
+          {"y_error_base_prediction", "m", "of planned_y - foot_y, the part from the base not being where the planner predicted (control/landing_error_parts.hpp; the five y_error_ columns add up to planned_y - foot_y; nan when the swing ended before the mid-swing plan)"},
+          {"y_error_tilt", "m", "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left"},
+          {"y_error_unfinished_swing", "m", "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did"},
+          {"y_error_tracking", "m", "of planned_y - foot_y, the part from the joints not following their command"},
+          {"y_error_estimation", "m", "of planned_y - foot_y, the estimated swing foot y less the true one"}};
 }
 
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
@@ -235,6 +241,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                                 m.actual_com_position.x(), m.actual_com_position.y(), m.actual_com_velocity.x(),
                                 m.actual_com_velocity.y(), r.com_velocity.y(), r.predicted_com_velocity.y(),
                                 r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0});
+        appendLateralErrorParts(r, r.foot_position.y() - m.actual_foot.y(), out.log_rows.back());
       }
       if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {
         out.n.max_y = std::max(out.n.max_y, std::abs(m.actual_com_position.y() - controller.plannerParams().target.y()));
