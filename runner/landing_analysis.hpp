@@ -10,6 +10,11 @@
 // both measured outward (away from the stance foot, the step's direction), so
 // negative is short. Steps are binned by the planned lateral step, the
 // target's lateral distance from the stance foot.
+// A log with the controller's split (its y_error_ columns,
+// control/landing_error_parts.hpp) also gives, per step and without a trace,
+//   base prediction, tilt, unfinished swing, joint tracking and estimation,
+// signed the same way; they add up to `landed`. Without a trace the
+// trace's columns are NaN.
 
 #include <string>
 #include <vector>
@@ -33,6 +38,12 @@ struct LandingBin {
   double command = 0.0;        // [m] commanded foot at the touch-down minus target, lateral, + outward
   double tracking = 0.0;       // [m] true minus commanded foot at the touch-down, lateral, + outward
   double command_height = 0.0;  // [m] commanded minus true foot height at the touch-down
+  // The log's split of `landed` (NaN when the log has no y_error_ columns):
+  double base_prediction = 0.0;   // [m] the base not where the planner predicted
+  double tilt = 0.0;              // [m] the base's tilt, less Eq. 31's correction
+  double unfinished_swing = 0.0;  // [m] the contact before the trajectory's end
+  double joint_tracking = 0.0;    // [m] the joints short of their command (estimated kinematics)
+  double estimation = 0.0;        // [m] the estimated foot's error
 };
 
 struct LandingAnalysis {
@@ -40,10 +51,15 @@ struct LandingAnalysis {
   std::vector<LandingBin> bins;  // edges.size() + 1 bins; empty ones have steps 0 and NaN medians
 };
 
-// log: the run's log.csv; trace: its trace.csv. Throws pab::InputError
-// (naming the files) when a needed column is missing or the trace has no
-// swing, and at --edges when the edges are not increasing.
-LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable& trace, const LandingAnalysisOptions& options,
+// log: the run's log.csv; trace: its trace.csv when it has the
+// log.trace_dynamics columns (usesLandingTrace), else null (then the log must
+// have the y_error_ columns). Throws pab::InputError
+// (naming the files) when a needed column is missing or no step can be
+// analysed, and at --edges when the edges are not increasing.
+// Whether a trace has what the trace's columns need (log.trace_dynamics).
+bool usesLandingTrace(const TraceTable& trace);
+
+LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable* trace, const LandingAnalysisOptions& options,
                                 const std::string& log_source, const std::string& trace_source);
 
 }  // namespace pab::runner

@@ -11,6 +11,7 @@
 // angular momentum instead of accelerating the CoM. Both are reported per bin
 // of time since the swing began, along one horizontal axis.
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct TraceTable {
   std::vector<std::vector<double>> rows;
   // Index of a column; throws pab::InputError naming `source` when absent.
   std::size_t column(const std::string& name, const std::string& source) const;
+  bool has(const std::string& name) const { return std::find(names.begin(), names.end(), name) != names.end(); }
 };
 
 // Reads trace.csv (header + numeric rows). Throws pab::InputError at the

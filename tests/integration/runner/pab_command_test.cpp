@@ -598,10 +598,53 @@ TEST_F(PabCommand, AnalyzeLandingSplitsTheLandingsOfATracedRun) {
   EXPECT_EQ(table.code, 0) << table.err;
   EXPECT_NE(table.out.find("after the first 10"), std::string::npos) << table.out;  // the run's sim.skip_steps
 
+  // The log's split of every planned step adds up to its lateral landing error.
+  const auto rows = readCsv(dir_ / "traced" / "log.csv");
+  ASSERT_GT(rows.size(), 10u);
+  const auto col = [&](const std::string& name) {
+    const std::size_t i = std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin();
+    EXPECT_LT(i, rows[0].size()) << name;
+    return i;
+  };
+  const std::size_t planned = col("planned_y [m]"), foot = col("foot_y [m]"), base = col("y_error_base_prediction [m]"),
+                    estimation = col("y_error_estimation [m]");
+  int split = 0;
+  for (std::size_t i = 2; i < rows.size(); ++i) {  // step 1 may end before its plan
+    double sum = 0.0;
+    for (std::size_t k = base; k <= estimation; ++k) sum += std::stod(rows[i][k]);
+    EXPECT_NEAR(sum, std::stod(rows[i][planned]) - std::stod(rows[i][foot]), 1e-9) << "step " << rows[i][1];
+    // The oracle's base is the true one; its joints are the encoders' (the
+    // springs' deflection ignored): measured -3 to +8 mm over 20 steps.
+    EXPECT_LT(std::abs(std::stod(rows[i][estimation])), 0.02) << "step " << rows[i][1];
+    ++split;
+  }
+  EXPECT_GE(split, 15);
+  EXPECT_NE(j["bins"][0]["base_prediction_m"], nullptr);
+
+  // Without a trace: the log's split alone.
   ASSERT_EQ(pab("run mercury-oracle --set steps=12 --quiet --no-figures --out untraced").code, 1);
-  const auto untraced = pab("analyze landing untraced");
-  EXPECT_EQ(untraced.code, 2);
-  EXPECT_NE(untraced.err.find("log.trace_dynamics"), std::string::npos) << untraced.err;
+  const auto untraced = pab("analyze landing untraced --skip 2 --json");
+  ASSERT_EQ(untraced.code, 0) << untraced.err;
+  const auto u = nlohmann::json::parse(untraced.out);
+  EXPECT_EQ(u["steps"], 10);
+  for (const auto& b : u["bins"]) {
+    EXPECT_EQ(b["swing_time_s"], nullptr);
+    if (b["steps"].get<int>() > 0) {
+      EXPECT_NE(b["joint_tracking_m"], nullptr);
+    }
+  }
+  {  // a log from before the split: its columns up to beyond_reach
+    const auto old_rows = readCsv(dir_ / "untraced" / "log.csv");
+    std::ofstream old_log(dir_ / "untraced" / "log.csv");
+    for (const auto& row : old_rows) {
+      const std::size_t keep = std::find(old_rows[0].begin(), old_rows[0].end(), "beyond_reach") - old_rows[0].begin() + 1;
+      for (std::size_t k = 0; k < keep && k < row.size(); ++k) old_log << (k ? "," : "") << row[k];
+      old_log << "\n";
+    }
+  }
+  const auto nothing = pab("analyze landing untraced");
+  EXPECT_EQ(nothing.code, 2);
+  EXPECT_NE(nothing.err.find("log.trace_dynamics"), std::string::npos) << nothing.err;
   const auto lip_untraced = pab("analyze lip untraced");  // no trace.csv: the same hint
   EXPECT_EQ(lip_untraced.code, 2);
   EXPECT_NE(lip_untraced.err.find("log.trace_every > 0"), std::string::npos) << lip_untraced.err;
