@@ -313,17 +313,20 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     kinematics_.setSwingLeg(sw, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
   }
   if (out.touched_down) {
+    // The leg that swung: a zero-length touch-down transition hands the
+    // swing to the other leg within this tick, so out.swing may be the next.
+    const Side landed = current_step_.swing;
     current_step_.step = out.steps;
     current_step_.time = sensors.time;
     current_step_.ended_early = out.swing_ended_early;
     current_step_.com_position = state.com_position.head<2>();
     current_step_.com_velocity = state.com_velocity.head<2>();
-    current_step_.foot_position = footWorld(out.swing);
+    current_step_.foot_position = footWorld(landed);
     if (current_step_.planned) {
-      const auto n = static_cast<Eigen::Index>(biped_.leg(out.swing).joints.size());
+      const auto n = static_cast<Eigen::Index>(biped_.leg(landed).joints.size());
       current_step_.landing_error_parts = landing_error_parts_.compute(
-          biped_.leg(out.swing), state.q, current_step_.planned_landing,
-          swing_traj_[at(out.swing)].finalConfiguration(), leg_tilt_correction_.head(n), leg_q_.head(n));
+          biped_.leg(landed), state.q, current_step_.planned_landing, swing_traj_[at(landed)].finalConfiguration(),
+          leg_tilt_correction_.head(n), leg_q_.head(n));
     }
     const double measured = std::min(sensors.time - swing_start_time_, out.swing_duration);
     expected_swing_duration_ += params_.swing_duration_adaptation * (measured - expected_swing_duration_);

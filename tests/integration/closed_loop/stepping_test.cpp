@@ -103,6 +103,29 @@ TEST(ClosedLoopStepping, OracleWithoutSwingAdjustmentFalls) {
   EXPECT_LE(r.fall.step, 15);  // within a few steps: case 1's band (3-15, paper: 6)
 }
 
+// The paper's phase list (no touch-down transition, robot key
+// timing.touchdown_transition: 0): the swing passes to the other leg within
+// the touch-down's tick, and each step's record still describes the foot
+// that landed: its estimated position within the encoders' error of the true
+// one (the oracle's base is true; measured up to 8 mm), and the landing
+// error's parts adding up to planned - estimated foot.
+TEST(ClosedLoopStepping, WithoutTheTouchDownTransitionTheRecordIsOfTheFootThatLanded) {
+  control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+  params.state_machine.walk.touchdown_transition_duration = 0.0;
+  ClosedLoop loop(params, mercurySimParams(), estimation::EstimatorMode::Oracle);
+  const LoopResult r = loop.run(params.state_machine.startup.release_time + 0.4 * 15, 10);
+  ASSERT_GE(r.steps, 10);
+  int planned = 0;
+  for (const auto& s : loop.metrics().samples()) {
+    EXPECT_LT((s.record.foot_position.head<2>() - s.actual_foot.head<2>()).norm(), 0.02) << "step " << s.record.step;
+    if (!s.record.planned) continue;
+    ++planned;
+    const Eigen::Vector2d error = s.record.planned_landing - s.record.foot_position.head<2>();
+    EXPECT_LT((s.record.landing_error_parts.sum() - error).norm(), 1e-9) << "step " << s.record.step;
+  }
+  EXPECT_GE(planned, 9);
+}
+
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
 // robot fell after six steps this way (case 1, kinematic errors of 0.05-0.1 m
 // on the real robot). The simulated kinematics is cleaner (rigid links, no
