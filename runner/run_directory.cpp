@@ -36,6 +36,13 @@ std::string_view statusName(RunStatus status) {
   return "unknown";
 }
 
+std::optional<RunStatus> statusFromName(std::string_view name) {
+  for (const RunStatus status : {RunStatus::running, RunStatus::completed, RunStatus::expectations_failed,
+                                 RunStatus::interrupted, RunStatus::failed})
+    if (statusName(status) == name) return status;
+  return std::nullopt;
+}
+
 static std::tm utcTm(std::chrono::system_clock::time_point t) {
   const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
   std::tm tm{};

@@ -19,6 +19,8 @@ namespace pab::runner {
 // What run.json records besides the results: which binary, when, how it ended.
 enum class RunStatus { running, completed, expectations_failed, interrupted, failed };
 std::string_view statusName(RunStatus status);
+// The status statusName names; nullopt for any other text.
+std::optional<RunStatus> statusFromName(std::string_view name);
 
 struct RunRecord {
   std::string experiment;  // name or file as given on the command line

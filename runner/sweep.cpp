@@ -16,6 +16,7 @@
 #include "config/yaml_writer.hpp"
 #include "experiment_loader.hpp"
 #include "sweep_figures.hpp"
+#include "sweep_point_result.hpp"
 #include "sweep_tables.hpp"
 
 namespace pab::runner {
@@ -133,28 +134,6 @@ std::vector<std::string> tableMetrics(const SweepOptions& options, const std::ve
     for (const SweepPoint& p : points)
       for (const auto& [name, value] : p.run.metrics.values) add(name);
   return names;
-}
-
-// What a point's child process did, read back from its run directory: the
-// exit code says how it ended, summary.json what it measured.
-RunResult readPointResult(const fs::path& directory, int exit_code) {
-  RunResult run;
-  run.directory = directory;
-  run.exit_code = exit_code;
-  run.status = exit_code == 0 ? RunStatus::completed
-               : exit_code == 1 ? RunStatus::expectations_failed
-               : exit_code == 130 ? RunStatus::interrupted
-                                  : RunStatus::failed;
-  if (!fs::exists(directory / "summary.json")) {  // the child died before its run wrote a summary
-    run.status = RunStatus::failed;
-    return run;
-  }
-  RunSummary summary = readSummary(directory);
-  // Exit 1 is also a run cut short (a lost link), which is not complete.
-  if (run.status == RunStatus::expectations_failed && !summary.complete) run.status = RunStatus::failed;
-  run.metrics = std::move(summary.metrics);
-  run.verdicts = std::move(summary.verdicts);
-  return run;
 }
 
 // Runs the points `workers` at a time, each in a forked child that runs it as
