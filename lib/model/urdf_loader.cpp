@@ -2,9 +2,11 @@
 #include "model/urdf_parse.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -43,12 +45,58 @@ class ConsoleCapture final : public console_bridge::OutputHandler {
   std::vector<std::string> errors_;
 };
 
-// Line of the first `name="NAME"` in the text (0 when absent), so errors about
-// a link or joint point at its element.
-int lineOfName(const std::string& xml, const std::string& name) {
-  const std::size_t at = xml.find("name=\"" + name + "\"");
-  if (at == std::string::npos) return 0;
+// 1-based line of offset `at` in the text.
+int lineAt(const std::string& xml, std::size_t at) {
   return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'));
+}
+
+bool isNameChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == ':' || c == '.';
+}
+
+// The element whose start tag holds offset `at` (an attribute value holds no
+// '<', so the last '<' before it opens that tag).
+std::string tagAt(const std::string& xml, std::size_t at) {
+  const std::size_t open = xml.rfind('<', at);
+  if (open == std::string::npos) return {};
+  std::size_t end = open + 1;
+  while (end < xml.size() && isNameChar(xml[end])) ++end;
+  return xml.substr(open + 1, end - open - 1);
+}
+
+// The attribute whose `="value"` starts at offset `at`.
+std::string attributeAt(const std::string& xml, std::size_t at) {
+  std::size_t begin = at;
+  while (begin > 0 && isNameChar(xml[begin - 1])) --begin;
+  return xml.substr(begin, at - begin);
+}
+
+// What an error is about: a quoted `value` in the file, and the element or
+// attribute `word` it belongs to ("joint", "mass", "lower"), with the word
+// before that (urdfdom's "origin xyz": the <origin>'s xyz).
+struct Subject {
+  std::string value;
+  std::string word;
+  std::string before = {};
+};
+
+// Among the occurrences of `="value"`, the one the subject names: a <word>
+// named so (a link and a joint may share a name), else the attribute or
+// element `word` (an unrelated element may hold the same text), else
+// anything named so, else the first. Its line; 0 when the text is absent.
+int lineOfSubject(const std::string& xml, const Subject& subject) {
+  const std::string needle = "=\"" + subject.value + "\"";
+  int best_score = -1, best_line = 0;
+  for (std::size_t at = xml.find(needle); at != std::string::npos; at = xml.find(needle, at + 1)) {
+    const std::string tag = tagAt(xml, at), attribute = attributeAt(xml, at);
+    const bool about_word = attribute == subject.word || tag == subject.word;
+    const int score = attribute == "name" && tag == subject.word ? 4
+                      : about_word                               ? 2 + (tag == subject.before)
+                      : attribute == "name"                      ? 1
+                                                                 : 0;
+    if (score > best_score) best_score = score, best_line = lineAt(xml, at);
+  }
+  return best_line;
 }
 
 Placement toPlacement(const urdf::Pose& pose) {
@@ -77,8 +125,10 @@ class Builder {
  public:
   Builder(const std::string& xml, const std::string& source) : xml_(xml), source_(source) {}
 
-  [[noreturn]] void fail(const std::string& what, const std::string& name = {}) const {
-    throw InputError(SourceLocation{source_, name.empty() ? 0 : lineOfName(xml_, name), 0}, what);
+  // At the <element> named `name` ("link" or "joint") when given.
+  [[noreturn]] void fail(const std::string& what, const std::string& element = {},
+                         const std::string& name = {}) const {
+    throw InputError(SourceLocation{source_, name.empty() ? 0 : lineOfSubject(xml_, {name, element}), 0}, what);
   }
 
   void walk(const urdf::ModelInterface& urdf, const urdf::LinkConstSharedPtr& link, int owner,
@@ -103,7 +153,7 @@ class Builder {
           fail("joint '" + joint->name +
                    "' has a type PAB does not support (only revolute, continuous, prismatic, fixed; "
                    "the root link is the floating base)",
-               joint->name);
+               "joint", joint->name);
       }
     }
   }
@@ -150,11 +200,11 @@ class Builder {
     if (!std::isfinite(in.mass) || in.mass < 0.0) {
       std::ostringstream what;
       what << "link '" << link.name << "' has mass " << in.mass << " kg; mass must be >= 0";
-      fail(what.str(), link.name);
+      fail(what.str(), "link", link.name);
     }
     Eigen::Matrix3d I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    if (!I.allFinite()) fail("link '" + link.name + "' has a non-finite inertia", link.name);
+    if (!I.allFinite()) fail("link '" + link.name + "' has a non-finite inertia", "link", link.name);
     if (in.mass > 0.0) {
       const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
       if (moments.minCoeff() <= 0.0) {
@@ -162,10 +212,10 @@ class Builder {
         what << "link '" << link.name
              << "' inertia is not positive definite (principal moments " << moments[0] << ", "
              << moments[1] << ", " << moments[2] << " kg m^2)";
-        fail(what.str(), link.name);
+        fail(what.str(), "link", link.name);
       }
     } else if (!I.isZero(0.0)) {
-      fail("link '" + link.name + "' has zero mass but a non-zero inertia", link.name);
+      fail("link '" + link.name + "' has zero mass but a non-zero inertia", "link", link.name);
     }
     const Placement frame = toPlacement(in.origin);  // inertial frame in the link frame
     return SpatialInertia::fromMassCom(in.mass, frame.translation,
@@ -181,7 +231,7 @@ class Builder {
                                                    : JointType::Continuous;
     joint.placementInParent = record.placementInOwner;
     const Eigen::Vector3d axis(u.axis.x, u.axis.y, u.axis.z);
-    if (!(axis.norm() > 1e-9)) fail("joint '" + u.name + "' has a zero axis", u.name);
+    if (!(axis.norm() > 1e-9)) fail("joint '" + u.name + "' has a zero axis", "joint", u.name);
     joint.axis = axis.normalized();
     constexpr double inf = std::numeric_limits<double>::infinity();
     joint.lowerLimit = -inf;
@@ -191,7 +241,7 @@ class Builder {
         joint.lowerLimit = u.limits->lower;
         joint.upperLimit = u.limits->upper;
         if (joint.lowerLimit > joint.upperLimit) {
-          fail("joint '" + u.name + "' has lower limit above upper limit", u.name);
+          fail("joint '" + u.name + "' has lower limit above upper limit", "joint", u.name);
         }
       }
       joint.effortLimit = u.limits->effort;
@@ -266,15 +316,38 @@ class Builder {
   std::vector<MovableRecord> movables_;
 };
 
-// The line urdfdom's message points at: it brackets a name ("Joint [knee]
-// is of type ...") or a bad value ("mass [8.0x] is not a float").
+// A message's word at `end` (exclusive), lower case, without punctuation:
+// "Joint" of "Joint [knee]", "inertial" of "Inertial: mass".
+std::string wordBefore(const std::string& message, std::size_t& end) {
+  while (end > 0 && !std::isalnum(static_cast<unsigned char>(message[end - 1]))) --end;
+  const std::size_t last = end;
+  while (end > 0 && isNameChar(message[end - 1])) --end;
+  std::string word = message.substr(end, last - end);
+  for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return word;
+}
+
+// What urdfdom's message is about: it brackets a name ("Joint [knee] is of
+// type ...") or a bad value ("mass [8.0x] is not a float"), or gives a value
+// in parentheses ("lower value (x) is not a valid float").
+std::optional<Subject> subjectOf(const std::string& message) {
+  std::size_t open = message.find('['), close = message.find(']', open);
+  std::size_t end = open;
+  if (open == std::string::npos || close == std::string::npos) {
+    end = message.find(" value (");
+    open = end == std::string::npos ? end : end + 7;
+    close = message.find(')', open);
+    if (open == std::string::npos || close == std::string::npos) return std::nullopt;
+  }
+  Subject subject{message.substr(open + 1, close - open - 1), wordBefore(message, end)};
+  subject.before = wordBefore(message, end);
+  return subject;
+}
+
+// The line urdfdom's message points at (0 when it cannot be told).
 int lineOfMessage(const std::string& xml, const std::string& message) {
-  const std::size_t open = message.find('['), close = message.find(']', open);
-  if (open == std::string::npos || close == std::string::npos) return 0;
-  const std::string bracketed = message.substr(open + 1, close - open - 1);
-  if (const int line = lineOfName(xml, bracketed); line > 0) return line;
-  const std::size_t at = xml.find("=\"" + bracketed + "\"");
-  return at == std::string::npos ? 0 : 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'));
+  const std::optional<Subject> subject = subjectOf(message);
+  return subject ? lineOfSubject(xml, *subject) : 0;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // one test per kind of bad input (each a single clear line naming the file).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +124,59 @@ TEST(BadUrdf, MissingFileNamesTheFile) {
     EXPECT_EQ(e.where().file, "/nonexistent/robot.urdf");
     EXPECT_EQ(std::string(e.what()), "/nonexistent/robot.urdf: cannot open the URDF file");
   }
+}
+
+// The line an error is placed at, or -1 when the text is accepted.
+int errorLine(const std::string& urdf) {
+  try {
+    buildModel(urdf, "<test>");
+  } catch (const InputError& e) {
+    return e.where().line;
+  }
+  return -1;
+}
+
+// 1-based line of the first `needle` in `text`.
+int lineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// The same text or name earlier in an unrelated place does not take the error.
+TEST(BadUrdfLine, ABadValueIsAtTheAttributeUrdfdomNames) {
+  // urdfdom: "Inertial: mass [8.0x] is not a float", after an extension that
+  // urdfdom ignores holds the same text.
+  const std::string mass =
+      "<robot name=\"r\">\n<gazebo reference=\"a\"><mu1 value=\"8.0x\"/></gazebo>\n" + testing::goodLink("base") +
+      "\n<link name=\"a\"><inertial>\n<mass value=\"8.0x\"/>\n"
+      "<inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>\n" +
+      testing::joint("j", "base", "a") + "\n</robot>\n";
+  EXPECT_EQ(errorLine(mass), lineOf(mass, "<mass value=\"8.0x\""));
+  // urdfdom: "lower value (-1x) is not a valid float".
+  const std::string lower =
+      "<robot name=\"r\">\n<gazebo><offset value=\"-1x\"/></gazebo>\n" + testing::goodLink("base") + "\n" +
+      testing::goodLink("a") + "\n" +
+      testing::joint("j", "base", "a", "revolute", "\n<limit lower=\"-1x\" upper=\"1\" effort=\"1\" velocity=\"1\"/>") +
+      "\n</robot>\n";
+  EXPECT_EQ(errorLine(lower), lineOf(lower, "<limit lower="));
+}
+
+TEST(BadUrdfLine, AJointErrorIsAtTheJointNotALinkOfTheSameName) {
+  // urdfdom: "Joint [knee] is of type REVOLUTE but it does not specify limits".
+  const std::string urdf = "<robot name=\"r\">\n" + testing::goodLink("base") + "\n" + testing::goodLink("knee") +
+                           "\n" + testing::joint("knee", "base", "knee", "revolute") + "\n</robot>\n";
+  EXPECT_EQ(errorLine(urdf), lineOf(urdf, "<joint name=\"knee\""));
+}
+
+TEST(BadUrdfLine, ALinkErrorIsAtTheLinkNotAJointOfTheSameName) {
+  // PAB's own check: "link 'a' has mass -2 kg".
+  const std::string urdf = "<robot name=\"r\">\n" + testing::goodLink("base") + "\n" +
+                           testing::joint("a", "base", "a") +
+                           "\n<link name=\"a\"><inertial><mass value=\"-2\"/>"
+                           "<inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial>"
+                           "</link>\n</robot>\n";
+  EXPECT_EQ(errorLine(urdf), lineOf(urdf, "<link name=\"a\""));
 }
 
 class BadUrdfFile : public ::testing::TestWithParam<testing::BadUrdf> {};
