@@ -108,23 +108,23 @@ struct Expectations {
     v.field("min_steps", min_steps, {.unit = "", .doc = "every seed completes at least this many steps", .min = 0.0, .max = 1e9});
     v.field("min_survival_rate", min_survival_rate, {.unit = "", .doc = "fraction of seeds that never exceed the step limit, at least", .min = 0.0, .max = 1.0});
     v.field("max_survival_rate", max_survival_rate, {.unit = "", .doc = "fraction of seeds that survive, at most (a case that must fail)", .min = 0.0, .max = 1.0});
-    v.field("max_lateral_velocity", max_lateral_velocity, {.unit = "m/s", .doc = "max |y velocity| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
-    v.field("max_typical_window_lateral_velocity", max_typical_window_lateral_velocity, {.unit = "m/s", .doc = "sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)", .min = 0.0, .max = 100.0});
-    v.field("max_lateral_position", max_lateral_position, {.unit = "m", .doc = "max |y| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0});
-    v.field("max_step", max_step, {.unit = "m", .doc = "largest |p - x| over all steps and axes, at most", .min = 0.0, .max = 100.0});
+    v.field("max_lateral_velocity", max_lateral_velocity, {.unit = "m/s", .doc = "max |y velocity| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("max_typical_window_lateral_velocity", max_typical_window_lateral_velocity, {.unit = "m/s", .doc = "sim: the typical four-step phase path (Fig. 7b): median over every four consecutive switches after sim.skip_steps of their max |y velocity|, at most (worst seed)", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("max_lateral_position", max_lateral_position, {.unit = "m", .doc = "max |y| at the switches of surviving steps, at most", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("max_step", max_step, {.unit = "m", .doc = "largest |p - x| over all steps and axes, at most", .min = 0.0, .max = 100.0, .after_skip = true});
     v.field("ball_inside_feasible", ball_inside_feasible, {.unit = "-", .doc = "the Eq. 30 uncertainty ball (lateral axis) lies inside the feasible set: true or false"});
     v.field("min_fall_step", min_fall_step, {.unit = "", .doc = "sim: every seed that fell did so at this step or later (fails if none fell)", .min = 0.0, .max = 1e9});
     v.field("max_fall_step", max_fall_step, {.unit = "", .doc = "sim: every seed that fell did so by this step (fails if none fell)", .min = 0.0, .max = 1e9});
     v.field("min_peak_lateral_velocity", min_peak_lateral_velocity, {.unit = "m/s", .doc = "sim: peak |y velocity| through the completed steps, at least (worst seed: smallest)", .min = 0.0, .max = 100.0});
     v.field("min_lateral_estimation_error", min_lateral_estimation_error, {.unit = "m", .doc = "sim: max |estimated - true base y| through the completed steps, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
     v.field("max_lateral_estimation_error", max_lateral_estimation_error, {.unit = "m", .doc = "sim: max |estimated - true base y| through the completed steps, at most (largest over seeds)", .min = 0.0, .max = 100.0});
-    v.field("min_median_landing_error", min_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
-    v.field("max_median_landing_error", max_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at most (largest over seeds)", .min = 0.0, .max = 100.0});
-    v.field("min_median_landing_error_within_reach", min_median_landing_error_within_reach, {.unit = "m", .doc = "sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)", .min = 0.0, .max = 100.0});
-    v.field("max_median_landing_error_within_reach", max_median_landing_error_within_reach, {.unit = "m", .doc = "sim: the same median, at most (largest over seeds)", .min = 0.0, .max = 100.0});
-    v.field("min_median_seed_landing_error_within_reach", min_median_seed_landing_error_within_reach, {.unit = "m", .doc = "sim: the median seed's median landing error of the steps before the first target beyond reach, at least", .min = 0.0, .max = 100.0});
-    v.field("max_median_seed_landing_error_within_reach", max_median_seed_landing_error_within_reach, {.unit = "m", .doc = "sim: the median seed's same median, at most", .min = 0.0, .max = 100.0});
-    v.field("min_touchdown_height_range", min_touchdown_height_range, {.unit = "m", .doc = "sim: spread of the true foot heights at the touch-downs, at least (largest over seeds): the feet met the terrain", .min = 0.0, .max = 100.0});
+    v.field("min_median_landing_error", min_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at least (smallest over seeds)", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("max_median_landing_error", max_median_landing_error, {.unit = "m", .doc = "sim: median landing error, at most (largest over seeds)", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("min_median_landing_error_within_reach", min_median_landing_error_within_reach, {.unit = "m", .doc = "sim: median landing error of the steps before the first target beyond the leg's reach, at least (smallest over seeds)", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("max_median_landing_error_within_reach", max_median_landing_error_within_reach, {.unit = "m", .doc = "sim: the same median, at most (largest over seeds)", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("min_median_seed_landing_error_within_reach", min_median_seed_landing_error_within_reach, {.unit = "m", .doc = "sim: the median seed's median landing error of the steps before the first target beyond reach, at least", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("max_median_seed_landing_error_within_reach", max_median_seed_landing_error_within_reach, {.unit = "m", .doc = "sim: the median seed's same median, at most", .min = 0.0, .max = 100.0, .after_skip = true});
+    v.field("min_touchdown_height_range", min_touchdown_height_range, {.unit = "m", .doc = "sim: spread of the true foot heights at the touch-downs, at least (largest over seeds): the feet met the terrain", .min = 0.0, .max = 100.0, .after_skip = true});
   }
 };
 

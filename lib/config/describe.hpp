@@ -39,6 +39,9 @@ struct FieldMeta {
   std::optional<double> max{};  // inclusive upper bound
   bool min_exclusive = false;  // makes `min` a strict bound (e.g. a positive time)
   bool required = false;       // must be given by some layer (file, parent, --set)
+  // A statistic over the steps after the first skip_steps (an expectation
+  // on it needs steps left after the skip).
+  bool after_skip = false;
 };
 
 // Enums are written as names. Provide, in the enum's namespace:

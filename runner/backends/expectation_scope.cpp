@@ -8,24 +8,29 @@ namespace pab::runner {
 
 namespace {
 
-// The expect: keys an experiment sets, in schema order.
+// The expect: keys an experiment sets, in schema order; with `after_skip`,
+// only those whose statistic counts the steps after the skip.
 struct SetExpectations {
+  bool after_skip = false;
   std::vector<std::string> keys;
   template <class T>
-  void field(const char* name, std::optional<T>& value, const config::FieldMeta&) {
-    if (value) keys.emplace_back(name);
+  void field(const char* name, std::optional<T>& value, const config::FieldMeta& meta) {
+    if (value && (!after_skip || meta.after_skip)) keys.emplace_back(name);
   }
 };
+
+std::vector<std::string> setExpectations(Expectations expect, bool after_skip) {
+  SetExpectations set{after_skip, {}};
+  expect.describe(set);
+  return set.keys;
+}
 
 }  // namespace
 
 void requireCheckableExpectations(const Experiment& experiment, const std::map<std::string, SourceLocation>& origins,
                                   std::string_view backend, std::span<const std::string_view> checkable,
                                   std::string_view why) {
-  SetExpectations set;
-  Expectations expect = experiment.expect;
-  expect.describe(set);
-  for (const std::string& key : set.keys) {
+  for (const std::string& key : setExpectations(experiment.expect, false)) {
     if (std::find(checkable.begin(), checkable.end(), key) != checkable.end()) continue;
     std::string list;
     for (std::string_view ok : checkable) list += (list.empty() ? "expect." : ", expect.") + std::string(ok);
@@ -39,19 +44,9 @@ void requireCheckableExpectations(const Experiment& experiment, const std::map<s
 void requireStepsAfterSkip(const Experiment& e, const std::map<std::string, SourceLocation>& origins,
                            const std::string& skip_key, int skip_steps) {
   if (skip_steps < e.steps) return;
-  const char* checked = e.expect.max_lateral_velocity       ? "expect.max_lateral_velocity"
-                        : e.expect.max_typical_window_lateral_velocity ? "expect.max_typical_window_lateral_velocity"
-                        : e.expect.max_lateral_position     ? "expect.max_lateral_position"
-                        : e.expect.max_step                 ? "expect.max_step"
-                        : e.expect.min_median_landing_error ? "expect.min_median_landing_error"
-                        : e.expect.max_median_landing_error ? "expect.max_median_landing_error"
-                        : e.expect.min_median_landing_error_within_reach ? "expect.min_median_landing_error_within_reach"
-                        : e.expect.max_median_landing_error_within_reach ? "expect.max_median_landing_error_within_reach"
-                        : e.expect.min_median_seed_landing_error_within_reach ? "expect.min_median_seed_landing_error_within_reach"
-                        : e.expect.max_median_seed_landing_error_within_reach ? "expect.max_median_seed_landing_error_within_reach"
-                        : e.expect.min_touchdown_height_range ? "expect.min_touchdown_height_range"
-                                                            : nullptr;
-  if (!checked) return;
+  const std::vector<std::string> after_skip = setExpectations(e.expect, true);
+  if (after_skip.empty()) return;
+  const std::string checked = "expect." + after_skip.front();
   // At the skip key, unless only steps came from a --set the user typed.
   const SourceLocation steps_at = originOf(origins, "steps", {});
   const SourceLocation skip_at = originOf(origins, skip_key, originOf(origins, "steps", originOf(origins, checked, {})));
