@@ -19,7 +19,9 @@
 
 #include "common/no_data.hpp"
 #include "control/walking_state_machine.hpp"
+#include "experiment_loader.hpp"
 #include "figures.hpp"
+#include "landing_analysis.hpp"
 #include "run_directory.hpp"
 
 extern char** environ;
@@ -186,6 +188,25 @@ std::string format(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
+}
+
+// Where a run's lateral landing errors come from: its log's split by cause
+// (pab analyze landing on the run, after its sim.skip_steps), as Markdown.
+std::string landingSplitTable(const fs::path& run) {
+  LandingAnalysisOptions options;
+  options.skip_steps = resolveExperiment((run / "experiment.yaml").string()).config.sim.skip_steps;
+  const fs::path log = run / "log.csv";
+  const LandingAnalysis a = analyzeLandings(readTraceCsv(log), nullptr, options, log.string(), "");
+  std::ostringstream out;
+  out << "| planned lateral step [m] | steps | landed | base prediction | tilt | unfinished swing | joint tracking | "
+         "estimation |\n|---|---|---|---|---|---|---|---|\n";
+  for (const LandingBin& b : a.bins) {
+    out << "| " << format(b.low) << (std::isinf(b.high) ? " -" : " - " + format(b.high)) << " | " << b.steps;
+    for (const double v : {b.landed, b.base_prediction, b.tilt, b.unfinished_swing, b.joint_tracking, b.estimation})
+      out << " | " << format(v);
+    out << " |\n";
+  }
+  return out.str();
 }
 
 // A number of a summary object: `fallback` when the key is absent, NaN when
@@ -537,7 +558,12 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   report << "# PAB reproduction of Kim et al. 2018\n\n"
          << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << (o.jobs == 1 ? " job). " : " jobs). ")
          << "Every run is in `runs/`; `summary.json` has the numbers.\n\n## Claims\n\n"
-         << result.table << "\n## The 2 x 2 and the oracle\n\n" << ablation.str() << "\n## Figures\n\n";
+         << result.table << "\n## The 2 x 2 and the oracle\n\n" << ablation.str()
+         << "\n## Where case 2's landing errors come from\n\n"
+         << "Its log's split of each lateral landing error by cause (`pab analyze landing runs/case2`, the steps after "
+            "its sim.skip_steps): medians per bin of the planned lateral step [m], + outward, - short "
+            "(docs/case1-case2.md).\n\n"
+         << landingSplitTable(runs / "case2") << "\n## Figures\n\n";
   for (const char* f : {"fig5a_phase", "fig5b_uncertainty", "fig6a_base_position", "fig6b_base_velocity",
                         "fig7a_case1_phase", "fig7b_case2_phase", "fig7c_estimation_error", "fig7d_case2_position"})
     report << "![" << f << "](figures/" << f << ".png)\n";

@@ -76,6 +76,24 @@ TEST(PaperReproduction, ClaimsHoldAndMatchTheCommittedReference) {
                         "figures/fig7c_estimation_error.png", "figures/fig7d_case2_position.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
 
+  // The report's split of case 2's landing errors: a row per bin, whose
+  // steps are every one after case 2's 10 skipped (it balances its 100).
+  {
+    std::ifstream in(dir / "report.md");
+    std::string line;
+    bool in_section = false;
+    int rows = 0, steps = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind("## ", 0) == 0) in_section = line == "## Where case 2's landing errors come from";
+      if (!in_section || line.rfind("| ", 0) != 0 || line.rfind("| planned", 0) == 0) continue;
+      const std::size_t second = line.find(" | ") + 3;
+      steps += std::stoi(line.substr(second, line.find(" | ", second) - second));
+      ++rows;
+    }
+    EXPECT_EQ(rows, 5);  // the default bins of pab analyze landing
+    EXPECT_EQ(steps, 90);
+  }
+
   const fs::path reference_path = PAB_SOURCE_DIR "/results/paper/summary.json";
   ASSERT_TRUE(fs::exists(reference_path)) << "no committed reference; create it with pab reproduce --out results/paper";
   const Json reference = readJson(reference_path);
