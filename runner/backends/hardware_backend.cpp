@@ -73,7 +73,7 @@ HardwareStepBackend::HardwareStepBackend(const Experiment& experiment)
 HardwareStepBackend::~HardwareStepBackend() = default;
 
 std::vector<LogColumn> HardwareStepBackend::columns() const {
-  return {{"step", "", "completed step, 1, 2, ..."},
+  std::vector<LogColumn> columns{{"step", "", "completed step, 1, 2, ..."},
           {"t", "s", "touch-down time (robot clock)"},
           {"swing", "", "swing leg: 0 right, 1 left"},
           {"planned_x", "m", "planner's landing location x (world, estimated frame)"},
@@ -86,11 +86,9 @@ std::vector<LogColumn> HardwareStepBackend::columns() const {
           {"com_vx", "m/s", "estimated base x velocity at the switch"},
           {"com_vy", "m/s", "estimated base y velocity at the switch"},
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
-          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"},
-          {"y_error_base_prediction", "m", "of planned_y - foot_y, the part from the base not being where the planner predicted (control/landing_error_parts.hpp; the four y_error_ columns add up to planned_y - foot_y; nan when the swing ended before the mid-swing plan)"},
-          {"y_error_tilt", "m", "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left"},
-          {"y_error_unfinished_swing", "m", "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did"},
-          {"y_error_tracking", "m", "of planned_y - foot_y, the part from the joints not following their command"}};
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
+  for (LogColumn& c : lateralErrorPartColumns(false)) columns.push_back(std::move(c));
+  return columns;
 }
 
 Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {

@@ -6,9 +6,27 @@
 #include <optional>
 #include <vector>
 
+#include "backend.hpp"
 #include "control/walking_controller.hpp"
 
 namespace pab::runner {
+
+// The columns' descriptions, in appendLateralErrorParts' order; the
+// estimation part only for a backend that knows the true foot.
+inline std::vector<LogColumn> lateralErrorPartColumns(bool with_estimation) {
+  std::vector<LogColumn> columns = {
+      {"y_error_base_prediction", "m",
+       "of planned_y - foot_y, the part from the base not being where the planner predicted "
+       "(control/landing_error_parts.hpp; the y_error_ columns add up to planned_y - foot_y; nan when the swing "
+       "ended before the mid-swing plan)"},
+      {"y_error_tilt", "m", "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left"},
+      {"y_error_unfinished_swing", "m",
+       "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did"},
+      {"y_error_tracking", "m", "of planned_y - foot_y, the part from the joints not following their command"}};
+  if (with_estimation)
+    columns.push_back({"y_error_estimation", "m", "of planned_y - foot_y, the estimated swing foot y less the true one"});
+  return columns;
+}
 
 // Appends base prediction, tilt, unfinished swing and tracking, then the
 // estimation part when the backend knows the true foot (estimated minus true

@@ -55,7 +55,7 @@ SimStepBackend::SimStepBackend(const Experiment& experiment) : setup_(std::make_
 SimStepBackend::~SimStepBackend() = default;
 
 std::vector<LogColumn> SimStepBackend::columns() const {
-  return {{"seed", "", "seed of this row", setup_->experiment.seed},
+  std::vector<LogColumn> columns{{"seed", "", "seed of this row", setup_->experiment.seed},
           {"step", "", "completed step, 1, 2, ..."},
           {"t", "s", "touch-down time"},
           {"swing", "", "swing leg: 0 right, 1 left"},
@@ -70,12 +70,9 @@ std::vector<LogColumn> SimStepBackend::columns() const {
           {"com_vy", "m/s", "base y velocity at the switch"},
           {"est_com_vy", "m/s", "estimated base y velocity at the switch"},
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
-          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"},
-          {"y_error_base_prediction", "m", "of planned_y - foot_y, the part from the base not being where the planner predicted (control/landing_error_parts.hpp; the five y_error_ columns add up to planned_y - foot_y; nan when the swing ended before the mid-swing plan)"},
-          {"y_error_tilt", "m", "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left"},
-          {"y_error_unfinished_swing", "m", "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did"},
-          {"y_error_tracking", "m", "of planned_y - foot_y, the part from the joints not following their command"},
-          {"y_error_estimation", "m", "of planned_y - foot_y, the estimated swing foot y less the true one"}};
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
+  for (LogColumn& c : lateralErrorPartColumns(true)) columns.push_back(std::move(c));
+  return columns;
 }
 
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
