@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "backends/landing_error_columns.hpp"
 #include "backends/sim_seed_stats.hpp"
 #include "common/input_error.hpp"
 #include "common/no_data.hpp"
@@ -14,9 +15,8 @@ namespace pab::runner {
 
 namespace {
 
-constexpr int kParts = 5;  // the log's y_error_ columns, in log order
-const char* const kPartColumns[kParts] = {"y_error_base_prediction", "y_error_tilt", "y_error_unfinished_swing",
-                                          "y_error_tracking", "y_error_estimation"};
+constexpr int kParts = static_cast<int>(kLateralErrorPartNames.size());  // the log's y_error_ columns
+
 
 struct StepSample {
   double step = 0.0;  // [m] planned lateral step
@@ -96,7 +96,7 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable* trace, 
   std::size_t l_parts[kParts];
   bool any_part = false;
   for (int k = 0; k < kParts; ++k) {
-    l_parts[k] = log.has(kPartColumns[k]) ? log.column(kPartColumns[k], log_source) : kAbsent;
+    l_parts[k] = log.has(kLateralErrorPartNames[static_cast<std::size_t>(k)]) ? log.column(kLateralErrorPartNames[static_cast<std::size_t>(k)], log_source) : kAbsent;
     any_part = any_part || l_parts[k] != kAbsent;
   }
   if (!trace && !any_part)
@@ -120,11 +120,13 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable* trace, 
     s.landed = (row[l_foot] - target) * outward;
     // Each part is planned - reached: short of the target outward is negative.
     for (int k = 0; k < kParts; ++k) s.parts[k] = l_parts[k] != kAbsent ? -row[l_parts[k]] * outward : nan;
+    // With the log's split, only the steps it splits (the swing reached the
+    // mid-swing plan), so `landed` and its parts are over the same steps.
+    if (any_part && std::isnan(s.parts[0])) continue;
     if (traced) {
       if (!traced->sample(seedOf(row), before[l_t], row[l_t], side, target, outward, s)) continue;
     } else {
       s.swing_time = s.command = s.tracking = s.command_height = nan;
-      if (std::isnan(s.parts[0])) continue;  // the swing ended before the mid-swing plan
     }
     samples.push_back(s);
   }

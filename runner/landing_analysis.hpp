@@ -47,17 +47,18 @@ struct LandingBin {
 };
 
 struct LandingAnalysis {
-  int steps = 0;  // steps analysed (with a stance foot before them, after skip_steps, traced)
+  int steps = 0;  // steps analysed (a stance foot before them, after skip_steps; split by the log or traced)
   std::vector<LandingBin> bins;  // edges.size() + 1 bins; empty ones have steps 0 and NaN medians
 };
 
-// log: the run's log.csv; trace: its trace.csv when it has the
-// log.trace_dynamics columns (usesLandingTrace), else null (then the log must
-// have the y_error_ columns). Throws pab::InputError
-// (naming the files) when a needed column is missing or no step can be
-// analysed, and at --edges when the edges are not increasing.
 // Whether a trace has what the trace's columns need (log.trace_dynamics).
 bool usesLandingTrace(const TraceTable& trace);
+
+// log: the run's log.csv; trace: its trace.csv when it has the
+// log.trace_dynamics columns (usesLandingTrace), else null (then the log must
+// have the y_error_ columns). Throws pab::InputError (naming the files) when
+// a needed column is missing or no step can be analysed, and at --edges when
+// the edges are not increasing.
 
 LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable* trace, const LandingAnalysisOptions& options,
                                 const std::string& log_source, const std::string& trace_source);

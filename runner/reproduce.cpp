@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/input_error.hpp"
 #include "common/no_data.hpp"
 #include "control/walking_state_machine.hpp"
 #include "experiment_loader.hpp"
@@ -194,9 +195,14 @@ std::string format(double v) {
 // (pab analyze landing on the run, after its sim.skip_steps), as Markdown.
 std::string landingSplitTable(const fs::path& run) {
   LandingAnalysisOptions options;
-  options.skip_steps = resolveExperiment((run / "experiment.yaml").string()).config.sim.skip_steps;
   const fs::path log = run / "log.csv";
-  const LandingAnalysis a = analyzeLandings(readTraceCsv(log), nullptr, options, log.string(), "");
+  LandingAnalysis a;
+  try {
+    options.skip_steps = resolveExperiment((run / "experiment.yaml").string()).config.sim.skip_steps;
+    a = analyzeLandings(readTraceCsv(log), nullptr, options, log.string(), "");
+  } catch (const InputError& e) {  // e.g. case 2 fell before the skip: a result, not bad input
+    return std::string("No step to split: ") + e.what() + "\n";
+  }
   std::ostringstream out;
   out << "| planned lateral step [m] | steps | landed | base prediction | tilt | unfinished swing | joint tracking | "
          "estimation |\n|---|---|---|---|---|---|---|---|\n";
@@ -552,6 +558,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   summary["claims"] = claims;
   summary["runs"] = rows;
   for (const char* run : {"case1-seeds", "case2-seeds", "lip-case1", "lip-case2", "lip-case2-run"}) summary["runs"][run] = summaries[run]["metrics"];
+  const std::string landing_split = landingSplitTable(runs / "case2");  // before any write: it reads case 2's files
   dir.writeJson("summary.json", summary);
 
   std::ostringstream report;
@@ -563,7 +570,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
          << "Its log's split of each lateral landing error by cause (`pab analyze landing runs/case2`, the steps after "
             "its sim.skip_steps): medians per bin of the planned lateral step [m], + outward, - short "
             "(docs/case1-case2.md).\n\n"
-         << landingSplitTable(runs / "case2") << "\n## Figures\n\n";
+         << landing_split << "\n## Figures\n\n";
   for (const char* f : {"fig5a_phase", "fig5b_uncertainty", "fig6a_base_position", "fig6b_base_velocity",
                         "fig7a_case1_phase", "fig7b_case2_phase", "fig7c_estimation_error", "fig7d_case2_position"})
     report << "![" << f << "](figures/" << f << ".png)\n";

@@ -1,17 +1,24 @@
 #pragma once
-// Where a step's landing error comes from. The swing foot goes from the
-// planner's target to where it came down in four stages, each a foot position
-// the forward kinematics gives on the estimated base at touch-down:
-//   the target (the IK placed the final joints there from the predicted base,
-//     upright, Sec. III-A's assumption);
+// Where a step's landing error comes from. Five foot positions, each the
+// forward kinematics on the estimated base at touch-down, lead from the
+// planner's target to where the foot came down:
+//   the target (the IK placed the final joints there from the base it was
+//     given, upright, Sec. III-A's assumption: by default the planner's
+//     predicted base at the switch);
 //   the final joints on the base where it is, upright;
-//   the final joints with the swing's last tilt correction (Eq. 31), on the
-//     base as it is tilted;
-//   the last commanded joints (short of the final ones when the contact
-//     switch ended the swing early);
+//   the final joints with the swing's last tilt correction, on the base as it
+//     is tilted;
+//   the last command sent (short of the final joints when the contact switch
+//     ended the swing early);
 //   the measured joints (the estimated foot).
-// Each part is the move between two consecutive stages, target side minus
+// Each part is the move between two consecutive positions, target side minus
 // foot side (x-y, world), so the four add up to planned - estimated foot.
+// The base part also holds what else changed since the plan: the IK's own
+// residual (1e-6 m when it converged), the heading's turn, and, without
+// landing_ik_at_predicted_base, the base's motion since the plan. The tilt
+// part is exact for Eq. 31 (constant joint offsets for a tilt); the LegIk
+// ablation's correction depends on the joints it was solved at, so for a
+// swing cut short part of its tilt lands in the unfinished swing.
 
 #include <Eigen/Core>
 
@@ -37,7 +44,7 @@ class LandingErrorDecomposition {
   // q_estimate: the estimated configuration at touch-down (nq). Leg vectors in
   // the leg's joint order: final_joints, the swing trajectory's end;
   // tilt_correction, what the last command added to its trajectory for the
-  // tilt (zero without Eq. 31); commanded, the last command.
+  // tilt (zero without Eq. 31); commanded, the last command sent.
   LandingErrorParts compute(const ResolvedLeg& leg, const Eigen::VectorXd& q_estimate,
                             const Eigen::Vector2d& planned, const Eigen::Ref<const Eigen::VectorXd>& final_joints,
                             const Eigen::Ref<const Eigen::VectorXd>& tilt_correction,
@@ -45,7 +52,8 @@ class LandingErrorDecomposition {
 
  private:
   // The foot (x-y) with the leg's joints set to `joints` on the estimated base
-  // (its orientation replaced by its heading alone when `upright`).
+  // (its orientation replaced by its heading alone when `upright`, which
+  // stays in q_: compute() takes the upright position last).
   Eigen::Vector2d footWith(const ResolvedLeg& leg, const Eigen::Ref<const Eigen::VectorXd>& joints, bool upright);
 
   const model::Model& model_;

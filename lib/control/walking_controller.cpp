@@ -68,7 +68,7 @@ WalkingController::WalkingController(const model::Model& model, const WalkingCon
       planner_(params.planner),
       swing_traj_{SwingJointTrajectory(static_cast<int>(biped_.legs[0].joints.size())),
                   SwingJointTrajectory(static_cast<int>(biped_.legs[1].joints.size()))},
-      landing_error_parts_(model) {
+      landing_error_split_(model) {
   const int nj = model.nj;
   if (params.limits.position_min.size() != nj) throw std::invalid_argument("WalkingController: limits need nj entries");
   for (Side s : kSides) {
@@ -193,6 +193,33 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   current_step_.predicted_com_velocity = plan.predicted_switch_vel;
 }
 
+void WalkingController::recordTouchDown(const SensorData& sensors, const estimation::RobotState& state,
+                                        const StateMachineOutput& out) {
+  // The leg that swung: a zero-length touch-down transition hands the swing
+  // to the other leg within this tick, so out.swing may be the next.
+  const Side landed = current_step_.swing;
+  const ResolvedLeg& leg = biped_.leg(landed);
+  current_step_.step = out.steps;
+  current_step_.time = sensors.time;
+  current_step_.ended_early = out.swing_ended_early;
+  current_step_.com_position = state.com_position.head<2>();
+  current_step_.com_velocity = state.com_velocity.head<2>();
+  current_step_.foot_position = footWorld(landed);
+  if (current_step_.planned) {
+    // The last command as sent (after the safety layer): the previous tick's.
+    const auto n = static_cast<Eigen::Index>(leg.joints.size());
+    for (Eigen::Index k = 0; k < n; ++k) leg_scratch_[k] = command_.q_desired[leg.joints[static_cast<std::size_t>(k)]];
+    current_step_.landing_error_parts =
+        landing_error_split_.compute(leg, state.q, current_step_.planned_landing,
+                                     swing_traj_[at(landed)].finalConfiguration(), leg_tilt_correction_.head(n),
+                                     leg_scratch_.head(n));
+  }
+  const double measured = std::min(sensors.time - swing_start_time_, out.swing_duration);
+  expected_swing_duration_ += params_.swing_duration_adaptation * (measured - expected_swing_duration_);
+  last_step_ = current_step_;
+  step_completed_ = true;
+}
+
 void WalkingController::planningState(const estimation::RobotState& state, Eigen::Vector2d& position,
                                       Eigen::Vector2d& velocity) {
   if (params_.planner_state == PlannerState::Base) {
@@ -286,6 +313,11 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   const std::array<bool, 2> in_contact{out.feet[0].active, out.feet[1].active};
   kinematics_.solveStance(data_, state.q, in_contact, target_, target_rate_);
 
+  // Before the swing branch: with every phase between two swings of zero
+  // length, the next swing starts in this tick, and its start resets the
+  // record and the swing leg's buffers.
+  if (out.touched_down) recordTouchDown(sensors, state, out);
+
   if (out.phase == WalkPhase::Swing) {
     const Side sw = out.swing;
     const auto n = static_cast<Eigen::Index>(biped_.leg(sw).joints.size());
@@ -312,28 +344,6 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
     leg_tilt_correction_.head(n) = leg_q_.head(n) - leg_tilt_correction_.head(n);
     kinematics_.setSwingLeg(sw, leg_q_.head(n), leg_qd_.head(n), leg_qdd_.head(n));
   }
-  if (out.touched_down) {
-    // The leg that swung: a zero-length touch-down transition hands the
-    // swing to the other leg within this tick, so out.swing may be the next.
-    const Side landed = current_step_.swing;
-    current_step_.step = out.steps;
-    current_step_.time = sensors.time;
-    current_step_.ended_early = out.swing_ended_early;
-    current_step_.com_position = state.com_position.head<2>();
-    current_step_.com_velocity = state.com_velocity.head<2>();
-    current_step_.foot_position = footWorld(landed);
-    if (current_step_.planned) {
-      const auto n = static_cast<Eigen::Index>(biped_.leg(landed).joints.size());
-      current_step_.landing_error_parts = landing_error_parts_.compute(
-          biped_.leg(landed), state.q, current_step_.planned_landing, swing_traj_[at(landed)].finalConfiguration(),
-          leg_tilt_correction_.head(n), leg_q_.head(n));
-    }
-    const double measured = std::min(sensors.time - swing_start_time_, out.swing_duration);
-    expected_swing_duration_ += params_.swing_duration_adaptation * (measured - expected_swing_duration_);
-    last_step_ = current_step_;
-    step_completed_ = true;
-  }
-
   // WBDC: joint tasks on every joint, the base rows only make the QP solvable.
   q_des_full_.head<7>() = state.q.head<7>();
   q_des_full_.tail(nj) = kinematics_.qDesired();

@@ -112,6 +112,8 @@ class WalkingController {
   void holdJoints();
   void startSwing(const estimation::RobotState& state, const StateMachineOutput& out);
   void planLanding(const estimation::RobotState& state, const StateMachineOutput& out);
+  // The step record of the swing that just ended (lastStep()).
+  void recordTouchDown(const SensorData& sensors, const estimation::RobotState& state, const StateMachineOutput& out);
   // The planner's CoM position and velocity (world x-y) per params.planner_state.
   void planningState(const estimation::RobotState& state, Eigen::Vector2d& position, Eigen::Vector2d& velocity);
   void fillGains(const StateMachineOutput& out);
@@ -149,7 +151,7 @@ class WalkingController {
   Eigen::VectorXd target_, target_rate_;  // task rows: m or rad, m/s or rad/s
   Eigen::VectorXd leg_q_, leg_qd_, leg_qdd_, leg_scratch_;
   Eigen::VectorXd leg_tilt_correction_;  // what the tilt correction added to leg_q_ this swing tick
-  LandingErrorDecomposition landing_error_parts_;
+  LandingErrorDecomposition landing_error_split_;
   Eigen::VectorXd q_des_full_, v_des_full_, a_des_full_;  // nq, nv, nv
   Eigen::VectorXd kp_, kd_;          // nj
   std::vector<int> held_;            // actuated indices of params.held_joints

@@ -2,6 +2,7 @@
 // The log's y_error_ columns: a step's lateral landing error split by cause
 // (control/landing_error_parts.hpp), shared by the backends that log steps.
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -13,18 +14,27 @@ namespace pab::runner {
 
 // The columns' descriptions, in appendLateralErrorParts' order; the
 // estimation part only for a backend that knows the true foot.
+// The columns' names, in appendLateralErrorParts' order (pab analyze landing
+// reads them back); the last only where the backend knows the true foot.
+inline constexpr std::array<const char*, 5> kLateralErrorPartNames = {
+    "y_error_base_prediction", "y_error_tilt", "y_error_unfinished_swing", "y_error_joint_tracking",
+    "y_error_estimation"};
+
+// Their descriptions; the estimation part only for a backend that knows the
+// true foot.
 inline std::vector<LogColumn> lateralErrorPartColumns(bool with_estimation) {
-  std::vector<LogColumn> columns = {
-      {"y_error_base_prediction", "m",
-       "of planned_y - foot_y, the part from the base not being where the planner predicted "
-       "(control/landing_error_parts.hpp; the y_error_ columns add up to planned_y - foot_y; nan when the swing "
-       "ended before the mid-swing plan)"},
-      {"y_error_tilt", "m", "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left"},
-      {"y_error_unfinished_swing", "m",
-       "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did"},
-      {"y_error_tracking", "m", "of planned_y - foot_y, the part from the joints not following their command"}};
-  if (with_estimation)
-    columns.push_back({"y_error_estimation", "m", "of planned_y - foot_y, the estimated swing foot y less the true one"});
+  const char* const what[5] = {
+      "of planned_y - foot_y, the part from the base not being where the swing's IK placed it, by default the "
+      "planner's predicted base (control/landing_error_parts.hpp; the y_error_ columns add up to planned_y - foot_y; "
+      "nan when the swing ended before the mid-swing plan)",
+      "of planned_y - foot_y, the part from the base's tilt that the swing adjustment (Eq. 31) left",
+      "of planned_y - foot_y, the part from the contact switch ending the swing before its trajectory did",
+      "of planned_y - foot_y, the part from the joints not following their last command",
+      "of planned_y - foot_y, the estimated swing foot y less the true one (the truth a tick later, after the "
+      "simulator's step)"};
+  std::vector<LogColumn> columns;
+  for (std::size_t k = 0; k < (with_estimation ? 5u : 4u); ++k)
+    columns.push_back({kLateralErrorPartNames[k], "m", what[k]});
   return columns;
 }
 

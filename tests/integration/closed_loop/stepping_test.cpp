@@ -104,19 +104,28 @@ TEST(ClosedLoopStepping, OracleWithoutSwingAdjustmentFalls) {
 }
 
 // The paper's phase list (no touch-down transition, robot key
-// timing.touchdown_transition: 0): the swing passes to the other leg within
-// the touch-down's tick, and each step's record still describes the foot
-// that landed: its estimated position within the encoders' error of the true
-// one (the oracle's base is true; measured up to 8 mm), and the landing
-// error's parts adding up to planned - estimated foot.
-TEST(ClosedLoopStepping, WithoutTheTouchDownTransitionTheRecordIsOfTheFootThatLanded) {
+// timing.touchdown_transition: 0), and every phase between two swings of zero
+// length: the swing passes to the other leg within the touch-down's tick (and
+// with no phase between, the next swing starts in it), and each step's record
+// still describes the swing that ended: the leg that swung, the foot that
+// landed within the encoders' error of the true one (the oracle's base is
+// true; measured up to 8 mm), the landing error's parts adding up to planned
+// - estimated foot, and the swing's duration measured (the planner's
+// expected duration would otherwise decay).
+void expectRecordsOfTheSwingsThatEnded(double double_support, double liftoff, double touchdown) {
   control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
-  params.state_machine.walk.touchdown_transition_duration = 0.0;
+  params.state_machine.walk.double_support_duration = double_support;
+  params.state_machine.walk.liftoff_transition_duration = liftoff;
+  params.state_machine.walk.touchdown_transition_duration = touchdown;
+  params.swing_duration_adaptation = 0.5;  // a measured duration of 0 would show within a step
   ClosedLoop loop(params, mercurySimParams(), estimation::EstimatorMode::Oracle);
   const LoopResult r = loop.run(params.state_machine.startup.release_time + 0.4 * 15, 10);
   ASSERT_GE(r.steps, 10);
   int planned = 0;
+  control::Side expected = control::Side::Right;  // the first swing
   for (const auto& s : loop.metrics().samples()) {
+    EXPECT_EQ(s.record.swing, expected) << "step " << s.record.step;
+    expected = expected == control::Side::Right ? control::Side::Left : control::Side::Right;
     EXPECT_LT((s.record.foot_position.head<2>() - s.actual_foot.head<2>()).norm(), 0.02) << "step " << s.record.step;
     if (!s.record.planned) continue;
     ++planned;
@@ -124,6 +133,15 @@ TEST(ClosedLoopStepping, WithoutTheTouchDownTransitionTheRecordIsOfTheFootThatLa
     EXPECT_LT((s.record.landing_error_parts.sum() - error).norm(), 1e-9) << "step " << s.record.step;
   }
   EXPECT_GE(planned, 9);
+  EXPECT_GT(loop.controller().expectedSwingDuration(), 0.2);  // s, of the 0.33 s swings
+}
+
+TEST(ClosedLoopStepping, WithoutTheTouchDownTransitionTheRecordIsOfTheFootThatLanded) {
+  expectRecordsOfTheSwingsThatEnded(0.01, 0.03, 0.0);
+}
+
+TEST(ClosedLoopStepping, WithNoPhaseBetweenTwoSwingsTheRecordIsOfTheSwingThatEnded) {
+  expectRecordsOfTheSwingsThatEnded(0.0, 0.0, 0.0);
 }
 
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's

@@ -72,7 +72,7 @@ TEST(LandingAnalysis, SplitsEachLandingIntoCommandAndTracking) {
 // negative. Step 2 steps toward +y, step 3 toward -y.
 TraceTable logWithParts() {
   TraceTable log = logTable();
-  for (const char* name : {"y_error_base_prediction", "y_error_tilt", "y_error_unfinished_swing", "y_error_tracking",
+  for (const char* name : {"y_error_base_prediction", "y_error_tilt", "y_error_unfinished_swing", "y_error_joint_tracking",
                            "y_error_estimation"})
     log.names.emplace_back(name);
   const double nan = std::nan("");
