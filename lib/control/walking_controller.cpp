@@ -164,6 +164,7 @@ void WalkingController::startSwing(const estimation::RobotState& state, const St
   current_step_ = StepRecord{};
   current_step_.swing = sw;
   current_step_.planned_landing = landing.head<2>();
+  current_step_.planned_landing_height = landing.z();
 }
 
 void WalkingController::planLanding(const estimation::RobotState& state, const StateMachineOutput& out) {
@@ -187,6 +188,7 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
 
   current_step_.planned = true;
   current_step_.planned_landing = plan.position;
+  current_step_.planned_landing_height = landing.z();
   current_step_.clipped = plan.clipped;
   current_step_.beyond_reach = plan.beyond_reach;
   current_step_.predicted_com_position = plan.predicted_switch_pos;

@@ -48,6 +48,7 @@ struct StepRecord {
   bool planned = false;           // the planner ran in this swing
   bool ended_early = false;       // contact switch closed before the nominal end
   Eigen::Vector2d planned_landing = Eigen::Vector2d::Zero();  // m, world, planner output (after limits)
+  double planned_landing_height = 0.0;  // m, world, the foot frame's height the swing IK aimed at (the stance foot's)
   std::array<bool, 2> clipped{false, false};                   // step limits active (x, y)
   std::array<bool, 2> beyond_reach{false, false};              // past the outer limits (planner::LandingPlan)
   Eigen::Vector2d predicted_com_position = Eigen::Vector2d::Zero();  // m, planner's switch prediction

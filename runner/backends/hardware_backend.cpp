@@ -86,7 +86,9 @@ std::vector<LogColumn> HardwareStepBackend::columns() const {
           {"com_vx", "m/s", "estimated base x velocity at the switch"},
           {"com_vy", "m/s", "estimated base y velocity at the switch"},
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
-          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"},
+          {"planned_z", "m", "foot frame height the swing's IK aimed at: the stance foot's, as estimated"},
+          {"foot_z", "m", "estimated swing foot frame height at touch-down"}};
   for (LogColumn& c : lateralErrorPartColumns(false)) columns.push_back(std::move(c));
   return columns;
 }
@@ -128,7 +130,8 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
                                 r.planned_landing.x(), r.planned_landing.y(), r.foot_position.x(),
                                 r.foot_position.y(), m.landing_error, r.com_position.x(), r.com_position.y(),
                                 r.com_velocity.x(), r.com_velocity.y(), r.predicted_com_velocity.y(),
-                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0};
+                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0, r.planned_landing_height,
+                                r.foot_position.z()};
         appendLateralErrorParts(r, std::nullopt, row);
         log.row(row);
         if (control.progress) control.progress(++done, static_cast<std::uint64_t>(e.steps));

@@ -70,7 +70,9 @@ std::vector<LogColumn> SimStepBackend::columns() const {
           {"com_vy", "m/s", "base y velocity at the switch"},
           {"est_com_vy", "m/s", "estimated base y velocity at the switch"},
           {"predicted_vy", "m/s", "planner's mid-swing prediction of the switch y velocity"},
-          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"}};
+          {"beyond_reach", "", "1 when the planner's step went past the outer step limits (x or y), else 0"},
+          {"planned_z", "m", "foot frame height the swing's IK aimed at: the stance foot's, as estimated"},
+          {"foot_z", "m", "actual swing foot frame height at touch-down (ground truth)"}};
   for (LogColumn& c : lateralErrorPartColumns(true)) columns.push_back(std::move(c));
   return columns;
 }
@@ -237,7 +239,8 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                                 r.planned_landing.y(), m.actual_foot.x(), m.actual_foot.y(), m.landing_error,
                                 m.actual_com_position.x(), m.actual_com_position.y(), m.actual_com_velocity.x(),
                                 m.actual_com_velocity.y(), r.com_velocity.y(), r.predicted_com_velocity.y(),
-                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0});
+                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0, r.planned_landing_height,
+                                m.actual_foot.z()});
         appendLateralErrorParts(r, r.foot_position.y() - m.actual_foot.y(), out.log_rows.back());
       }
       if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {

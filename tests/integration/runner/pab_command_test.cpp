@@ -619,6 +619,15 @@ TEST_F(PabCommand, AnalyzeLandingSplitsTheLandingsOfATracedRun) {
     ++split;
   }
   EXPECT_GE(split, 15);
+  // The landing's target height is the stance foot's as estimated: the last
+  // landing's true height (the floor) less the springs' deflection the
+  // encoders miss (case 2: 4-7 mm).
+  const std::size_t planned_z = col("planned_z [m]"), foot_z = col("foot_z [m]");
+  for (std::size_t i = 2; i < rows.size(); ++i) {
+    const double target = std::stod(rows[i][planned_z]), floor = std::stod(rows[i - 1][foot_z]);
+    EXPECT_LT(target, floor) << "step " << rows[i][1];
+    EXPECT_GT(target, floor - 0.01) << "step " << rows[i][1];
+  }
   EXPECT_NE(j["bins"][0]["base_prediction_m"], nullptr);
 
   // Without a trace: the log's split alone.
