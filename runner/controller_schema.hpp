@@ -22,6 +22,9 @@ constexpr std::span<const config::EnumEntry<Side>> enumEntries(Side) { return kS
 constexpr std::array<config::EnumEntry<ContactType>, 2> kContactTypeNames{
     {{ContactType::kPoint, "point"}, {ContactType::kSurface, "surface"}}};
 constexpr std::span<const config::EnumEntry<ContactType>> enumEntries(ContactType) { return kContactTypeNames; }
+constexpr std::array<config::EnumEntry<LandingHeight>, 2> kLandingHeightNames{
+    {{LandingHeight::StanceFoot, "stance_foot"}, {LandingHeight::StanceTouchDown, "stance_touchdown"}}};
+constexpr std::span<const config::EnumEntry<LandingHeight>> enumEntries(LandingHeight) { return kLandingHeightNames; }
 constexpr std::array<config::EnumEntry<PlannerState>, 2> kPlannerStateNames{
     {{PlannerState::Base, "base"}, {PlannerState::Alip, "alip"}}};
 constexpr std::span<const config::EnumEntry<PlannerState>> enumEntries(PlannerState) { return kPlannerStateNames; }
@@ -98,6 +101,7 @@ void describe(V& v, SwingTargetParams& p) {
   v.field("landing_offset_x", p.landing_offset_x, {.unit = "m", .doc = "default landing point from the base, forward (facts: -0.07)", .min = -2.0, .max = 2.0});
   v.field("landing_offset_y", p.landing_offset_y, {.unit = "m", .doc = "and outward (facts: 0.13)", .min = 0.0, .max = 2.0});
   v.field("swing_height", p.swing_height, {.unit = "m", .doc = "above the ground at mid swing (facts: 0.1)", .min = 0.0, .max = 2.0, .min_exclusive = true});
+  v.field("landing_height", p.landing_height, {.unit = "-", .doc = "the landing's height: stance_foot (the paper: the stance foot frame as estimated now, on its loaded leg) or stance_touchdown (an ablation: the stance foot's estimated height at its own touch-down, its leg unloaded)"});
 }
 
 template <class V>

@@ -9,14 +9,28 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+
 #include "control/side.hpp"
 
 namespace pab::control {
+
+// Where the swing's landing height comes from.
+enum class LandingHeight : std::uint8_t {
+  // The paper's (Sec. III-A, a landing "a fixed offset from the stance foot
+  // frame"): the stance foot frame as the estimate puts it now, on its loaded
+  // leg, whose spring deflection the encoders do not see.
+  StanceFoot,
+  // An ablation: the stance foot's estimated height at its own touch-down,
+  // when its leg was still unloaded (the stance foot's until its first one).
+  StanceTouchDown,
+};
 
 struct SwingTargetParams {
   double landing_offset_x = -0.07;  // m, from the base, forward [facts]
   double landing_offset_y = 0.13;   // m, from the base, outward (+y left, -y right) [facts]
   double swing_height = 0.1;        // m, above the ground at mid swing [facts]
+  LandingHeight landing_height = LandingHeight::StanceFoot;  // the paper's
 };
 
 // Default landing point: base x-y + Rz(yaw) (dx, +-dy), at height ground_z.

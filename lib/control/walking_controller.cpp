@@ -134,12 +134,18 @@ Eigen::Vector3d WalkingController::footWorld(Side side) const {
   return footPosition(data_, biped_.leg(side));  // this tick's kinematics pass
 }
 
-double WalkingController::groundHeight(Side stance) { return footWorld(stance).z(); }
+double WalkingController::groundHeight(Side stance) {
+  const double at_touch_down = touchdown_height_[at(stance)];
+  if (params_.swing_targets.landing_height == LandingHeight::StanceTouchDown && !std::isnan(at_touch_down))
+    return at_touch_down;
+  return footWorld(stance).z();
+}
 
 double WalkingController::landingHeight(Side stance, const Eigen::Vector2d& xy) {
   const Eigen::Vector3d foot = footWorld(stance);
-  if (!ground_map_) return foot.z();
-  return foot.z() + ground_map_->heightAt(xy.x(), xy.y()) - ground_map_->heightAt(foot.x(), foot.y());
+  const double ground = groundHeight(stance);
+  if (!ground_map_) return ground;
+  return ground + ground_map_->heightAt(xy.x(), xy.y()) - ground_map_->heightAt(foot.x(), foot.y());
 }
 
 void WalkingController::startSwing(const estimation::RobotState& state, const StateMachineOutput& out) {
@@ -207,6 +213,7 @@ void WalkingController::recordTouchDown(const SensorData& sensors, const estimat
   current_step_.com_position = state.com_position.head<2>();
   current_step_.com_velocity = state.com_velocity.head<2>();
   current_step_.foot_position = footWorld(landed);
+  touchdown_height_[at(landed)] = current_step_.foot_position.z();
   if (current_step_.planned) {
     // The last command as sent (after the safety layer): the previous tick's.
     const auto n = static_cast<Eigen::Index>(leg.joints.size());

@@ -19,6 +19,7 @@
 // StateMachineOutput::base_held says when.
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <span>
 
@@ -144,6 +145,10 @@ class WalkingController {
   bool target_set_ = false;
   bool estimator_restarted_ = false;
   double swing_start_time_ = 0.0;        // s
+  // m, each foot's estimated height at its last touch-down (NaN before its
+  // first): SwingTargetParams::landing_height's ablation.
+  std::array<double, 2> touchdown_height_{std::numeric_limits<double>::quiet_NaN(),
+                                          std::numeric_limits<double>::quiet_NaN()};
   double expected_swing_duration_ = 0.0;  // s, see WalkingControllerParams::swing_duration_adaptation
   double lift_start_height_ = 0.0;
   double height_target_ = 0.0;

@@ -67,6 +67,7 @@ controller:
     landing_offset_x: -0.07   # [m] facts: from the base (the paper's text: from the stance foot;
     landing_offset_y: 0.13    # [m] facts   so placed, case 2 and the oracle fall at step 5, docs/case1-case2.md)
     swing_height: 0.1         # [m] facts
+    landing_height: stance_foot  # [-] the paper's (stance_touchdown: an ablation, docs/case1-case2.md)
   swing_adjustment:           # Eq. 31, per radian of tilt (facts: -2.0 / -3.0 on quaternion parts)
     mode: eq31                # [-] the paper's Eq. 31 (leg_ik: an ablation, robots/mercury-leg-ik)
     k_roll: -1.0              # [-] the release's gain per radian

@@ -144,6 +144,31 @@ TEST(ClosedLoopStepping, WithNoPhaseBetweenTwoSwingsTheRecordIsOfTheSwingThatEnd
   expectRecordsOfTheSwingsThatEnded(0.0, 0.0, 0.0);
 }
 
+// Where the landing's height comes from: the paper's stance foot frame as
+// estimated at the plan, on its loaded leg (below where that foot touched
+// down: the springs' deflection the encoders miss), or the ablation's height
+// of the stance foot at its own touch-down, exactly.
+TEST(ClosedLoopStepping, TheLandingHeightIsTheStanceFootsNowOrAtItsTouchDown) {
+  for (const auto source : {control::LandingHeight::StanceFoot, control::LandingHeight::StanceTouchDown}) {
+    control::WalkingControllerParams params = control::mercuryWalkingControllerParams();
+    params.swing_targets.landing_height = source;
+    ClosedLoop loop(params, mercurySimParams(), estimation::EstimatorMode::Oracle);
+    const LoopResult r = loop.run(params.state_machine.startup.release_time + 0.4 * 10, 6);
+    ASSERT_GE(r.steps, 6);
+    const auto& samples = loop.metrics().samples();
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      const double target = samples[i].record.planned_landing_height;
+      const double stance_at_touch_down = samples[i - 1].record.foot_position.z();
+      if (source == control::LandingHeight::StanceTouchDown) {
+        EXPECT_EQ(target, stance_at_touch_down) << "step " << samples[i].record.step;
+      } else {
+        EXPECT_LT(target, stance_at_touch_down - 0.002) << "step " << samples[i].record.step;  // m
+        EXPECT_GT(target, stance_at_touch_down - 0.015) << "step " << samples[i].record.step;
+      }
+    }
+  }
+}
+
 // On-board sensing only: encoders, gyro, stance-leg kinematics. The paper's
 // robot fell after six steps this way (case 1, kinematic errors of 0.05-0.1 m
 // on the real robot). The simulated kinematics is cleaner (rigid links, no
