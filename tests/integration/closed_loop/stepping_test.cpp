@@ -119,8 +119,10 @@ void expectRecordsOfTheSwingsThatEnded(double double_support, double liftoff, do
   params.state_machine.walk.touchdown_transition_duration = touchdown;
   params.swing_duration_adaptation = 0.5;  // a measured duration of 0 would show within a step
   ClosedLoop loop(params, mercurySimParams(), estimation::EstimatorMode::Oracle);
-  const LoopResult r = loop.run(params.state_machine.startup.release_time + 0.4 * 15, 10);
-  ASSERT_GE(r.steps, 10);
+  // Six steps: enough swings of each leg, few enough that these unpaper-like
+  // timings do not make the test about balance.
+  const LoopResult r = loop.run(params.state_machine.startup.release_time + 0.4 * 10, 6);
+  ASSERT_GE(r.steps, 6);
   int planned = 0;
   control::Side expected = control::Side::Right;  // the first swing
   for (const auto& s : loop.metrics().samples()) {
@@ -132,7 +134,7 @@ void expectRecordsOfTheSwingsThatEnded(double double_support, double liftoff, do
     const Eigen::Vector2d error = s.record.planned_landing - s.record.foot_position.head<2>();
     EXPECT_LT((s.record.landing_error_parts.sum() - error).norm(), 1e-9) << "step " << s.record.step;
   }
-  EXPECT_GE(planned, 9);
+  EXPECT_GE(planned, 5);
   EXPECT_GT(loop.controller().expectedSwingDuration(), 0.2);  // s, of the 0.33 s swings
 }
 
