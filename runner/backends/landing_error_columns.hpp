@@ -3,11 +3,13 @@
 // (control/landing_error_parts.hpp), shared by the backends that log steps.
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
 
 #include "backend.hpp"
+#include "control/step_metrics.hpp"
 #include "control/walking_controller.hpp"
 
 namespace pab::runner {
@@ -48,6 +50,25 @@ inline void appendLateralErrorParts(const control::StepRecord& record, std::opti
   for (const Eigen::Vector2d& part : {p.base_prediction, p.tilt, p.unfinished_swing, p.tracking})
     row.push_back(record.planned ? part.y() : nan);
   if (estimation_y) row.push_back(record.planned ? *estimation_y : nan);
+}
+
+// RMS of each part over the planned steps from `first` (the estimation part
+// from each sample's true foot); no data for a part without a step.
+inline void rmsLateralErrorParts(const std::vector<control::StepSample>& samples, std::size_t first,
+                                 double (&rms)[5]) {
+  double sum[5] = {};
+  int count = 0;
+  for (std::size_t i = first; i < samples.size(); ++i) {
+    const control::StepSample& s = samples[i];
+    if (!s.record.planned) continue;
+    const control::LandingErrorParts& p = s.record.landing_error_parts;
+    const double part[5] = {p.base_prediction.y(), p.tilt.y(), p.unfinished_swing.y(), p.tracking.y(),
+                            s.record.foot_position.y() - s.actual_foot.y()};
+    for (int k = 0; k < 5; ++k) sum[k] += part[k] * part[k];
+    ++count;
+  }
+  for (int k = 0; k < 5; ++k)
+    rms[k] = count > 0 ? std::sqrt(sum[k] / count) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace pab::runner

@@ -285,6 +285,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
     highest = std::max(highest, metrics.samples()[i].actual_foot.z());
   }
   n.touchdown_height_range = landing.empty() ? kNoData : highest - lowest;
+  rmsLateralErrorParts(metrics.samples(), static_cast<std::size_t>(e.sim.skip_steps), n.rms_y_error_parts);
   n.high_landing = quantile(landing, kHighQuantile);
   n.max_ydot = summary.max_lateral_velocity;
   n.typical_window_ydot = typicalWindowPeak(abs_ydot);
@@ -340,6 +341,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
   double high_landing = 0.0;
   double qp_failures = 0, qp_solved = 0, qp_condensed = 0;
+  double rms_y_error_parts[5] = {};
   std::vector<double> seed_typical_window_ydot;  // per seed, for the median seed
   std::vector<double> seed_median_within_reach;   // per seed, for the median seed
   const auto worst = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::max(acc, v); };
@@ -389,6 +391,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(worst_median_estimated, n.median_landing_estimated);
     worst(max_landing, n.max_landing);
     worst(touchdown_height_range, n.touchdown_height_range);
+    for (int p = 0; p < 5; ++p) worst(rms_y_error_parts[p], n.rms_y_error_parts[p]);
     cadence += n.cadence;
     qp_solved += n.qp_solved;
     qp_condensed += n.qp_condensed;
@@ -400,6 +403,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
                       &max_estimation, &min_estimation, &min_median, &nominal_observation, &high_observation,
                       &max_observation, &high_landing})
       *v = kNoData;
+    for (double& v : rms_y_error_parts) v = kNoData;
   }
   Metrics m;
   m.set("seeds_run", seeds_run);
@@ -427,6 +431,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   // The terrain under the feet: spread of the true foot-frame heights at the
   // touch-downs after sim.skip_steps (0.1 mm on the floor, the bumps on terrain).
   m.set("touchdown_height_range", touchdown_height_range);
+  // The lateral landing error's parts (log.csv's y_error_ columns), each the
+  // RMS over the planned steps after sim.skip_steps: worst seed.
+  for (std::size_t p = 0; p < kLateralErrorPartNames.size(); ++p)
+    m.set(std::string("rms_") + kLateralErrorPartNames[p], rms_y_error_parts[p]);
   m.set("wbdc_solved", static_cast<double>(qp_solved));
   m.set("wbdc_condensed", static_cast<double>(qp_condensed));
   m.set("wbdc_failures", static_cast<double>(qp_failures));

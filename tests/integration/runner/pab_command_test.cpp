@@ -619,6 +619,23 @@ TEST_F(PabCommand, AnalyzeLandingSplitsTheLandingsOfATracedRun) {
     ++split;
   }
   EXPECT_GE(split, 15);
+  // The summary's RMS of each part over the steps after the run's 10 skipped,
+  // recomputed from the log's rows.
+  const nlohmann::json traced_summary = nlohmann::json::parse(readFile(dir_ / "traced" / "summary.json"));
+  const std::size_t step_column = col("step");
+  for (std::size_t k = base; k <= estimation; ++k) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      if (std::stoi(rows[i][step_column]) <= 10) continue;
+      const double v = std::stod(rows[i][k]);
+      sum += v * v;
+      ++n;
+    }
+    ASSERT_EQ(n, 10);
+    std::string name = rows[0][k].substr(0, rows[0][k].find(' '));  // "y_error_tilt [m]" -> "y_error_tilt"
+    EXPECT_NEAR(traced_summary["metrics"]["rms_" + name].get<double>(), std::sqrt(sum / n), 1e-12) << name;
+  }
   // The landing's target height is the stance foot's as estimated: the last
   // landing's true height (the floor) less the springs' deflection the
   // encoders miss (case 2: 4-7 mm).
