@@ -575,6 +575,21 @@ TEST_F(PabCommand, LegIkSwingAdjustmentAblationMeetsCase2sExpectationsButTheTypi
   EXPECT_EQ((*window)["limit"], 0.13);
 }
 
+// The swing-height variant (robots/mercury-low-swing, 6 cm instead of the
+// facts' 10): case 2's expectations hold with its typical four steps at the
+// paper's 0.1 m/s (seeds 1-20: 0.062-0.089), its servos following a
+// smaller swing more closely (RMS joint tracking part, seed 1: 5.0 mm against
+// case 2's 9.0; the unfinished swing's is the same, 6.7) and its largest
+// landing error half case 2's (0.034 m against 0.072; 2026-12-21).
+TEST_F(PabCommand, LowSwingVariantBalancesWithTheTypicalFourStepsWithinThePapersFigure) {
+  const nlohmann::json summary = passingRunSummary("case2-low-swing");
+  EXPECT_EQ(summary["robot"], "mercury-low-swing");
+  EXPECT_EQ(summary["metrics"]["min_steps_completed"], 100.0);
+  EXPECT_LE(summary["metrics"]["typical_window_abs_ydot"].get<double>(), 0.1);
+  EXPECT_LT(summary["metrics"]["rms_y_error_joint_tracking"].get<double>(), 0.009);
+  EXPECT_LT(summary["metrics"]["max_landing_error"].get<double>(), 0.072);  // case 2's, seed 1
+}
+
 // `pab analyze landing` on a traced run: every analysed step sits in one bin,
 // swings end within their 0.33 s, and bad input exits 2 naming what is wrong.
 TEST_F(PabCommand, AnalyzeLandingSplitsTheLandingsOfATracedRun) {
