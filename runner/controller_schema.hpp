@@ -101,7 +101,7 @@ void describe(V& v, SwingTargetParams& p) {
   v.field("landing_offset_x", p.landing_offset_x, {.unit = "m", .doc = "default landing point from the base, forward (facts: -0.07)", .min = -2.0, .max = 2.0});
   v.field("landing_offset_y", p.landing_offset_y, {.unit = "m", .doc = "and outward (facts: 0.13)", .min = 0.0, .max = 2.0});
   v.field("swing_height", p.swing_height, {.unit = "m", .doc = "above the ground at mid swing (facts: 0.1)", .min = 0.0, .max = 2.0, .min_exclusive = true});
-  v.field("landing_height", p.landing_height, {.unit = "-", .doc = "the landing's height: stance_foot (the paper: the stance foot frame as estimated now, on its loaded leg) or stance_touchdown (an ablation: the stance foot's estimated height at its own touch-down, its leg unloaded)"});
+  v.field("landing_height", p.landing_height, {.unit = "-", .doc = "the ground height the swing's landing aims at and its apex rises from: stance_foot (the paper: the stance foot frame as estimated now, on its loaded leg) or stance_touchdown (an ablation: the stance foot's estimated height when its contact switch closed, its leg unloaded; the current estimate before that)"});
 }
 
 template <class V>

@@ -15,14 +15,16 @@
 
 namespace pab::control {
 
-// Where the swing's landing height comes from.
+// Where the swing's ground height comes from: the height its landing aims
+// at and its mid-swing apex rises from.
 enum class LandingHeight : std::uint8_t {
   // The paper's (Sec. III-A, a landing "a fixed offset from the stance foot
   // frame"): the stance foot frame as the estimate puts it now, on its loaded
-  // leg, whose spring deflection the encoders do not see.
+  // leg, whose spring deflection the encoders do not see (with the kinematics
+  // estimator, the frame it anchored at the contact switch).
   StanceFoot,
-  // An ablation: the stance foot's estimated height at its own touch-down,
-  // when its leg was still unloaded (the stance foot's until its first one).
+  // An ablation: the stance foot's estimated height when its contact switch
+  // closed, its leg still unloaded (the current estimate until its first).
   StanceTouchDown,
 };
 

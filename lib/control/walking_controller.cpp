@@ -213,7 +213,9 @@ void WalkingController::recordTouchDown(const SensorData& sensors, const estimat
   current_step_.com_position = state.com_position.head<2>();
   current_step_.com_velocity = state.com_velocity.head<2>();
   current_step_.foot_position = footWorld(landed);
-  touchdown_height_[at(landed)] = current_step_.foot_position.z();
+  // Only a contact's height is the floor's: a swing that ran its time out
+  // may end with the foot in the air.
+  if (out.swing_ended_early) touchdown_height_[at(landed)] = current_step_.foot_position.z();
   if (current_step_.planned) {
     // The last command as sent (after the safety layer): the previous tick's.
     const auto n = static_cast<Eigen::Index>(leg.joints.size());

@@ -49,7 +49,7 @@ struct StepRecord {
   bool planned = false;           // the planner ran in this swing
   bool ended_early = false;       // contact switch closed before the nominal end
   Eigen::Vector2d planned_landing = Eigen::Vector2d::Zero();  // m, world, planner output (after limits)
-  double planned_landing_height = 0.0;  // m, world, the foot frame's height the swing IK aimed at (the stance foot's)
+  double planned_landing_height = 0.0;  // m, world, the foot frame's height the swing IK aimed at (landingHeight)
   std::array<bool, 2> clipped{false, false};                   // step limits active (x, y)
   std::array<bool, 2> beyond_reach{false, false};              // past the outer limits (planner::LandingPlan)
   Eigen::Vector2d predicted_com_position = Eigen::Vector2d::Zero();  // m, planner's switch prediction
@@ -119,8 +119,10 @@ class WalkingController {
   // The planner's CoM position and velocity (world x-y) per params.planner_state.
   void planningState(const estimation::RobotState& state, Eigen::Vector2d& position, Eigen::Vector2d& velocity);
   void fillGains(const StateMachineOutput& out);
+  // Foot-frame height of the ground under the stance foot, per
+  // SwingTargetParams::landing_height: the base of the swing's apex and landing.
   double groundHeight(Side stance);
-  // Foot-frame height of a landing at `xy` (world): the stance foot's, plus the
+  // Foot-frame height of a landing at `xy` (world): groundHeight, plus the
   // ground map's step from under the stance foot to `xy` when there is a map.
   double landingHeight(Side stance, const Eigen::Vector2d& xy);
   Eigen::Vector3d footWorld(Side side) const;
@@ -145,8 +147,8 @@ class WalkingController {
   bool target_set_ = false;
   bool estimator_restarted_ = false;
   double swing_start_time_ = 0.0;        // s
-  // m, each foot's estimated height at its last touch-down (NaN before its
-  // first): SwingTargetParams::landing_height's ablation.
+  // m, each foot's estimated height at its last touch-down by contact (NaN
+  // before its first): SwingTargetParams::landing_height's ablation.
   std::array<double, 2> touchdown_height_{std::numeric_limits<double>::quiet_NaN(),
                                           std::numeric_limits<double>::quiet_NaN()};
   double expected_swing_duration_ = 0.0;  // s, see WalkingControllerParams::swing_duration_adaptation

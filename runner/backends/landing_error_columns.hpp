@@ -55,7 +55,8 @@ inline void appendLateralErrorParts(const control::StepRecord& record, std::opti
 // RMS of each part over the planned steps from `first` (the estimation part
 // from each sample's true foot); no data for a part without a step.
 inline void rmsLateralErrorParts(const std::vector<control::StepSample>& samples, std::size_t first,
-                                 double (&rms)[5]) {
+                                 double (&rms)[kLateralErrorPartNames.size()]) {
+  static_assert(kLateralErrorPartNames.size() == 5, "the parts below, in the names' order");
   double sum[5] = {};
   int count = 0;
   for (std::size_t i = first; i < samples.size(); ++i) {

@@ -341,7 +341,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   double nominal_observation = 0.0, high_observation = 0.0, max_observation = 0.0;
   double high_landing = 0.0;
   double qp_failures = 0, qp_solved = 0, qp_condensed = 0;
-  double rms_y_error_parts[5] = {};
+  double rms_y_error_parts[kLateralErrorPartNames.size()] = {};
   std::vector<double> seed_typical_window_ydot;  // per seed, for the median seed
   std::vector<double> seed_median_within_reach;   // per seed, for the median seed
   const auto worst = [](double& acc, double v) { acc = std::isnan(acc) || std::isnan(v) ? kNoData : std::max(acc, v); };
@@ -391,7 +391,7 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     worst(worst_median_estimated, n.median_landing_estimated);
     worst(max_landing, n.max_landing);
     worst(touchdown_height_range, n.touchdown_height_range);
-    for (int p = 0; p < 5; ++p) worst(rms_y_error_parts[p], n.rms_y_error_parts[p]);
+    for (std::size_t p = 0; p < kLateralErrorPartNames.size(); ++p) worst(rms_y_error_parts[p], n.rms_y_error_parts[p]);
     cadence += n.cadence;
     qp_solved += n.qp_solved;
     qp_condensed += n.qp_condensed;

@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "backends/landing_error_columns.hpp"
 #include "backends/sim_backend.hpp"
 
 namespace pab::runner {
@@ -23,7 +24,7 @@ struct SimStepBackend::SeedOutcome {
     double max_ydot = 0, max_landing = 0, cadence = 0, qp_solved = 0, qp_condensed = 0, qp_failures = 0, max_y = 0, max_step = 0;
     double touchdown_height_range = 0, typical_window_ydot = 0;
     double max_ydot_ticks = 0, typical_window_ydot_ticks = 0;  // the true base at every tick, not the switches
-    double rms_y_error_parts[5] = {};  // the log's y_error_ parts after the skip, RMS (landing_error_columns.hpp order)
+    double rms_y_error_parts[kLateralErrorPartNames.size()] = {};  // the log's y_error_ parts after the skip, RMS
   } n;
   static_assert(std::is_standard_layout_v<Numbers> && sizeof(Numbers) % sizeof(double) == 0,
                 "Numbers travels between processes as raw doubles");

@@ -3,6 +3,8 @@
 // kinematics estimator (on-board sensing only).
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -158,15 +160,27 @@ TEST(ClosedLoopStepping, TheLandingHeightIsTheStanceFootsNowOrAtItsTouchDown) {
     const LoopResult r = loop.run(params.state_machine.startup.release_time + 0.4 * 10, 6);
     ASSERT_GE(r.steps, 6);
     const auto& samples = loop.metrics().samples();
+    // Each foot's height when its contact switch last closed (a swing that
+    // ran its time out leaves it as it was).
+    std::array<double, 2> at_contact{std::nan(""), std::nan("")};
+    int compared = 0;
     for (std::size_t i = 1; i < samples.size(); ++i) {
+      const auto& before = samples[i - 1].record;  // the landing that made this step's stance foot
+      if (before.ended_early) at_contact[control::index(before.swing)] = before.foot_position.z();
       const double target = samples[i].record.planned_landing_height;
-      const double stance_at_touch_down = samples[i - 1].record.foot_position.z();
+      const double stance_at_touch_down = before.foot_position.z();
       if (source == control::LandingHeight::StanceTouchDown) {
-        EXPECT_EQ(target, stance_at_touch_down) << "step " << samples[i].record.step;
+        const double expected = at_contact[control::index(before.swing)];
+        if (std::isnan(expected)) continue;  // no contact of that foot yet: the current estimate
+        EXPECT_EQ(target, expected) << "step " << samples[i].record.step;
+        ++compared;
       } else {
         EXPECT_LT(target, stance_at_touch_down - 0.002) << "step " << samples[i].record.step;  // m
         EXPECT_GT(target, stance_at_touch_down - 0.015) << "step " << samples[i].record.step;
       }
+    }
+    if (source == control::LandingHeight::StanceTouchDown) {
+      EXPECT_GE(compared, 4);
     }
   }
 }

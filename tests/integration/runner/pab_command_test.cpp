@@ -585,9 +585,9 @@ TEST_F(PabCommand, LowSwingVariantBalancesWithTheTypicalFourStepsWithinThePapers
   const nlohmann::json summary = passingRunSummary("case2-low-swing");
   EXPECT_EQ(summary["robot"], "mercury-low-swing");
   EXPECT_EQ(summary["metrics"]["min_steps_completed"], 100.0);
-  EXPECT_LE(summary["metrics"]["typical_window_abs_ydot"].get<double>(), 0.1);
-  EXPECT_LT(summary["metrics"]["rms_y_error_joint_tracking"].get<double>(), 0.009);
-  EXPECT_LT(summary["metrics"]["max_landing_error"].get<double>(), 0.072);  // case 2's, seed 1
+  // (Its typical four steps within 0.1 are the experiment's own expectation.)
+  EXPECT_LT(summary["metrics"]["rms_y_error_joint_tracking"].get<double>(), 0.007);  // case 2's: 0.009
+  EXPECT_LT(summary["metrics"]["max_landing_error"].get<double>(), 0.05);  // case 2's: 0.072
 }
 
 // `pab analyze landing` on a traced run: every analysed step sits in one bin,
