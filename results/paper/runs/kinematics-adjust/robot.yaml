@@ -66,7 +66,7 @@ controller:  # the walking controller (defaults: Mercury, control/walking_contro
     landing_offset_x: -0.07  # [m] default landing point from the base, forward (facts: -0.07)
     landing_offset_y: 0.13  # [m] and outward (facts: 0.13)
     swing_height: 0.1  # [m] above the ground at mid swing (facts: 0.1)
-    landing_height: stance_foot  # the landing's height: stance_foot (the paper: the stance foot frame as estimated now, on its loaded leg) or stance_touchdown (an ablation: the stance foot's estimated height at its own touch-down, its leg unloaded)
+    landing_height: stance_foot  # the ground height the swing's landing aims at and its apex rises from: stance_foot (the paper: the stance foot frame as estimated now, on its loaded leg) or stance_touchdown (an ablation: the stance foot's estimated height when its contact switch closed, its leg unloaded; the current estimate before that)
   swing_adjustment:  # Eq. 31: how the swing leg follows the body's tilt
     mode: eq31  # eq31: the paper's gains on abduction and hip; leg_ik: the swing leg re-solved each tick so the foot stays where the upright-base trajectory puts it, height included (an ablation)
     k_roll: -1  # Eq. 31 K_phi, rad of abduction per rad of roll
