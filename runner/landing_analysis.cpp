@@ -133,8 +133,8 @@ LandingAnalysis analyzeLandings(const TraceTable& log, const TraceTable* trace, 
   if (samples.empty())
     throw InputError({trace ? trace_source : log_source, 0, 0},
                      "no step to analyse: log.csv has " + std::to_string(log.rows.size()) +
-                         " steps, and a step counts after the first " + std::to_string(o.skip_steps) +
-                         " (--skip) when the step before it gives its stance foot" +
+                         " steps (rows, of every seed), and a step counts after each seed's first " +
+                         std::to_string(o.skip_steps) + " (--skip) when the step before it gives its stance foot" +
                          (trace ? " and trace.csv holds its swing" : " and the mid-swing plan ran"));
 
   LandingAnalysis out;
