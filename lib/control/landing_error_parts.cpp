@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "model/configuration.hpp"
 #include "model/kinematics.hpp"
 
 namespace pab::control {
@@ -16,7 +17,7 @@ Eigen::Vector2d LandingErrorDecomposition::footWith(const ResolvedLeg& leg,
   for (std::size_t k = 0; k < leg.joints.size(); ++k) q_[7 + leg.joints[k]] = joints[static_cast<Eigen::Index>(k)];
   if (upright) {
     // q = [p, quat w x y z, joints]: keep the heading, drop roll and pitch.
-    const Eigen::Matrix3d R = Eigen::Quaterniond(q_[3], q_[4], q_[5], q_[6]).normalized().toRotationMatrix();
+    const Eigen::Matrix3d R = model::baseOrientation(q_).toRotationMatrix();
     const Eigen::Quaterniond heading(Eigen::AngleAxisd(std::atan2(R(1, 0), R(0, 0)), Eigen::Vector3d::UnitZ()));
     q_.segment<4>(3) << heading.w(), heading.x(), heading.y(), heading.z();
   }
@@ -26,13 +27,12 @@ Eigen::Vector2d LandingErrorDecomposition::footWith(const ResolvedLeg& leg,
 
 LandingErrorParts LandingErrorDecomposition::compute(const ResolvedLeg& leg, const Eigen::VectorXd& q_estimate,
                                                      const Eigen::Vector2d& planned,
+                                                     const Eigen::Vector2d& estimated_foot,
                                                      const Eigen::Ref<const Eigen::VectorXd>& final_joints,
                                                      const Eigen::Ref<const Eigen::VectorXd>& tilt_correction,
                                                      const Eigen::Ref<const Eigen::VectorXd>& commanded) {
   const auto n = static_cast<Eigen::Index>(leg.joints.size());
   q_ = q_estimate;
-  model::forwardKinematics(model_, data_, q_);
-  const Eigen::Vector2d measured = footPosition(data_, leg).head<2>();
   const Eigen::Vector2d last_command = footWith(leg, commanded, false);
   leg_.head(n) = final_joints + tilt_correction;
   const Eigen::Vector2d final_corrected = footWith(leg, leg_.head(n), false);
@@ -41,7 +41,7 @@ LandingErrorParts LandingErrorDecomposition::compute(const ResolvedLeg& leg, con
   parts.base_prediction = planned - final_upright;
   parts.tilt = final_upright - final_corrected;
   parts.unfinished_swing = final_corrected - last_command;
-  parts.tracking = last_command - measured;
+  parts.tracking = last_command - estimated_foot;
   return parts;
 }
 

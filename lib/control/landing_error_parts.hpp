@@ -41,12 +41,14 @@ class LandingErrorDecomposition {
  public:
   explicit LandingErrorDecomposition(const model::Model& model);
 
-  // q_estimate: the estimated configuration at touch-down (nq). Leg vectors in
-  // the leg's joint order: final_joints, the swing trajectory's end;
-  // tilt_correction, what the last command added to its trajectory for the
-  // tilt (zero without Eq. 31); commanded, the last command sent.
+  // q_estimate: the estimated configuration at touch-down (nq), whose foot
+  // (x-y, the forward kinematics of q_estimate) is estimated_foot. Leg
+  // vectors in the leg's joint order: final_joints, the swing trajectory's
+  // end; tilt_correction, what the last command added to its trajectory for
+  // the tilt (zero without Eq. 31); commanded, the last command sent.
   LandingErrorParts compute(const ResolvedLeg& leg, const Eigen::VectorXd& q_estimate,
-                            const Eigen::Vector2d& planned, const Eigen::Ref<const Eigen::VectorXd>& final_joints,
+                            const Eigen::Vector2d& planned, const Eigen::Vector2d& estimated_foot,
+                            const Eigen::Ref<const Eigen::VectorXd>& final_joints,
                             const Eigen::Ref<const Eigen::VectorXd>& tilt_correction,
                             const Eigen::Ref<const Eigen::VectorXd>& commanded);
 

@@ -222,6 +222,7 @@ void WalkingController::recordTouchDown(const SensorData& sensors, const estimat
     for (Eigen::Index k = 0; k < n; ++k) leg_scratch_[k] = command_.q_desired[leg.joints[static_cast<std::size_t>(k)]];
     current_step_.landing_error_parts =
         landing_error_split_.compute(leg, state.q, current_step_.planned_landing,
+                                     current_step_.foot_position.head<2>(),
                                      swing_traj_[at(landed)].finalConfiguration(), leg_tilt_correction_.head(n),
                                      leg_scratch_.head(n));
   }

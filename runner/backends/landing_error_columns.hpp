@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <vector>
 
@@ -40,36 +39,43 @@ inline std::vector<LogColumn> lateralErrorPartColumns(bool with_estimation) {
   return columns;
 }
 
-// Appends base prediction, tilt, unfinished swing and tracking, then the
-// estimation part when the backend knows the true foot (estimated minus true
-// foot y). NaN for a swing that ended before the mid-swing plan.
-inline void appendLateralErrorParts(const control::StepRecord& record, std::optional<double> estimation_y,
-                                    std::vector<double>& row) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+// A step's parts, in the names' order: the record's four and the
+// estimation part given (estimated minus true foot y).
+inline std::array<double, kLateralErrorPartNames.size()> lateralErrorParts(const control::StepRecord& record,
+                                                                           double estimation_y) {
   const control::LandingErrorParts& p = record.landing_error_parts;
-  for (const Eigen::Vector2d& part : {p.base_prediction, p.tilt, p.unfinished_swing, p.tracking})
-    row.push_back(record.planned ? part.y() : nan);
-  if (estimation_y) row.push_back(record.planned ? *estimation_y : nan);
+  return {p.base_prediction.y(), p.tilt.y(), p.unfinished_swing.y(), p.tracking.y(), estimation_y};
 }
 
-// RMS of each part over the planned steps from `first` (the estimation part
-// from each sample's true foot); no data for a part without a step.
+// The estimation part of a simulated step, which knows the true foot.
+inline double estimationPartY(const control::StepSample& sample) {
+  return sample.record.foot_position.y() - sample.actual_foot.y();
+}
+
+// Appends the parts to a log row: all five when the backend knows the true
+// foot (estimation_y), else the first four. NaN for a swing that ended before
+// the mid-swing plan.
+inline void appendLateralErrorParts(const control::StepRecord& record, std::optional<double> estimation_y,
+                                    std::vector<double>& row) {
+  const auto parts = lateralErrorParts(record, estimation_y.value_or(0.0));
+  const std::size_t count = estimation_y ? parts.size() : parts.size() - 1;
+  for (std::size_t k = 0; k < count; ++k) row.push_back(record.planned ? parts[k] : std::nan(""));
+}
+
+// RMS of each part over the planned steps from `first`; no data for a part
+// without a step.
 inline void rmsLateralErrorParts(const std::vector<control::StepSample>& samples, std::size_t first,
                                  double (&rms)[kLateralErrorPartNames.size()]) {
-  static_assert(kLateralErrorPartNames.size() == 5, "the parts below, in the names' order");
-  double sum[5] = {};
+  double sum[kLateralErrorPartNames.size()] = {};
   int count = 0;
   for (std::size_t i = first; i < samples.size(); ++i) {
-    const control::StepSample& s = samples[i];
-    if (!s.record.planned) continue;
-    const control::LandingErrorParts& p = s.record.landing_error_parts;
-    const double part[5] = {p.base_prediction.y(), p.tilt.y(), p.unfinished_swing.y(), p.tracking.y(),
-                            s.record.foot_position.y() - s.actual_foot.y()};
-    for (int k = 0; k < 5; ++k) sum[k] += part[k] * part[k];
+    if (!samples[i].record.planned) continue;
+    const auto parts = lateralErrorParts(samples[i].record, estimationPartY(samples[i]));
+    for (std::size_t k = 0; k < parts.size(); ++k) sum[k] += parts[k] * parts[k];
     ++count;
   }
-  for (int k = 0; k < 5; ++k)
-    rms[k] = count > 0 ? std::sqrt(sum[k] / count) : std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < kLateralErrorPartNames.size(); ++k)
+    rms[k] = count > 0 ? std::sqrt(sum[k] / count) : std::nan("");
 }
 
 }  // namespace pab::runner

@@ -241,7 +241,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
                                 m.actual_com_velocity.y(), r.com_velocity.y(), r.predicted_com_velocity.y(),
                                 r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0, r.planned_landing_height,
                                 m.actual_foot.z()});
-        appendLateralErrorParts(r, r.foot_position.y() - m.actual_foot.y(), out.log_rows.back());
+        appendLateralErrorParts(r, estimationPartY(m), out.log_rows.back());
       }
       if (static_cast<int>(metrics.samples().size()) > e.sim.skip_steps) {
         out.n.max_y = std::max(out.n.max_y, std::abs(m.actual_com_position.y() - controller.plannerParams().target.y()));

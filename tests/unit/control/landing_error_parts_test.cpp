@@ -61,7 +61,7 @@ TEST(LandingErrorParts, AStepThatWentAsPlannedHasNone) {
   Mercury m;
   LandingErrorDecomposition split(m.model);
   const auto q = m.estimate(m.ik_base, Eigen::Matrix3d::Identity(), m.final_joints);
-  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.final_joints, kNone, m.final_joints);
+  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.foot(q).head<2>(), m.final_joints, kNone, m.final_joints);
   EXPECT_LT(parts.base_prediction.norm(), 1e-6);  // the IK's tolerance
   EXPECT_LT(parts.tilt.norm(), 1e-12);
   EXPECT_LT(parts.unfinished_swing.norm(), 1e-12);
@@ -73,7 +73,7 @@ TEST(LandingErrorParts, ABaseShortOfThePredictionMovesTheFootByAsMuch) {
   LandingErrorDecomposition split(m.model);
   const Eigen::Vector3d offset(-0.012, 0.023, -0.004);  // m, the base short of where the planner said
   const auto q = m.estimate(m.ik_base + offset, Eigen::Matrix3d::Identity(), m.final_joints);
-  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.final_joints, kNone, m.final_joints);
+  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.foot(q).head<2>(), m.final_joints, kNone, m.final_joints);
   EXPECT_NEAR(parts.base_prediction.x(), -offset.x(), 1e-6);
   EXPECT_NEAR(parts.base_prediction.y(), -offset.y(), 1e-6);
   EXPECT_LT((parts.tilt + parts.unfinished_swing + parts.tracking).norm(), 1e-12);
@@ -85,7 +85,7 @@ TEST(LandingErrorParts, ARolledBaseSwingsTheFootAboutItsOrigin) {
   const double roll = 0.044;  // rad, case 2's largest at a touch-down (step 57, seed 1)
   const Eigen::Matrix3d R = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const auto q = m.estimate(m.ik_base, R, m.final_joints);
-  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.final_joints, kNone, m.final_joints);
+  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.foot(q).head<2>(), m.final_joints, kNone, m.final_joints);
   // The upright foot, rotated rigidly about the base origin.
   const Eigen::Vector3d upright = m.foot(m.estimate(m.ik_base, Eigen::Matrix3d::Identity(), m.final_joints));
   const Eigen::Vector3d rolled = m.ik_base + R * (upright - m.ik_base);
@@ -107,7 +107,7 @@ TEST(LandingErrorParts, TheAbductionCounterRollLeavesOnlyTheJointsOwnMove) {
   const Eigen::VectorXd corrected = m.final_joints + correction;
   const auto q = m.estimate(m.ik_base, R, corrected);
   const LandingErrorParts parts =
-      split.compute(m.right, q, m.target.head<2>(), m.final_joints, correction, corrected);
+      split.compute(m.right, q, m.target.head<2>(), m.foot(q).head<2>(), m.final_joints, correction, corrected);
   const Eigen::Vector3d r_abduction = m.model.joints[static_cast<std::size_t>(m.model.jointIndex("r_abduction"))]
                                           .placementInParent.translation;
   const Eigen::Vector3d moved = (R - Eigen::Matrix3d::Identity()) * r_abduction;
@@ -131,7 +131,7 @@ TEST(LandingErrorParts, ThePartsAddUpToTheEstimatedLandingError) {
   const Eigen::VectorXd commanded = m.final_joints + correction + Eigen::Vector3d(0.04, -0.05, 0.08);
   const Eigen::VectorXd measured = commanded + Eigen::Vector3d(-0.01, 0.015, -0.02);
   const auto q = m.estimate(base, R, measured);
-  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.final_joints, correction, commanded);
+  const LandingErrorParts parts = split.compute(m.right, q, m.target.head<2>(), m.foot(q).head<2>(), m.final_joints, correction, commanded);
   const Eigen::Vector2d foot = m.foot(q).head<2>();
   EXPECT_NEAR((parts.sum() - (m.target.head<2>() - foot)).norm(), 0.0, 1e-12);
   const Eigen::Vector2d at_command = m.foot(m.estimate(base, R, commanded)).head<2>();
@@ -147,9 +147,9 @@ TEST(LandingErrorParts, ComputeDoesNotAllocate) {
   LandingErrorDecomposition split(m.model);
   const Eigen::VectorXd correction = Eigen::Vector3d(-0.03, 0.02, 0.0);
   const auto q = m.estimate(m.ik_base, Eigen::Matrix3d::Identity(), m.final_joints);
-  const Eigen::Vector2d planned = m.target.head<2>();
+  const Eigen::Vector2d planned = m.target.head<2>(), foot = m.foot(q).head<2>();
   const long before = test::allocationCount();
-  const LandingErrorParts parts = split.compute(m.right, q, planned, m.final_joints, correction, m.final_joints);
+  const LandingErrorParts parts = split.compute(m.right, q, planned, foot, m.final_joints, correction, m.final_joints);
   EXPECT_EQ(test::allocationCount() - before, 0);
   EXPECT_GT(parts.tilt.norm() + parts.unfinished_swing.norm(), 0.0);
 }
