@@ -75,8 +75,11 @@ const StateMachineOutput& WalkingStateMachine::update(const StateMachineInput& i
   const WalkParams& w = params_.walk;
   out_.swing_started = out_.plan_now = out_.touched_down = out_.swing_ended_early = false;
 
-  // Several phases may end within one tick (zero-length phases, coarse ticks).
-  for (int guard = 0; guard < 16; ++guard) {
+  // Several phases may end within one tick (zero-length phases, coarse ticks),
+  // but a swing entered in this tick is not also ended in it: the controller
+  // builds its trajectory on the swing's first tick, and each touch-down it
+  // sees is of the swing that was under way (at most one per tick).
+  for (int guard = 0; guard < 16 && !(out_.swing_started && phase_ == WalkPhase::Swing); ++guard) {
     const double end = phase_start_ + nominalDuration(phase_);
     if (phase_ == WalkPhase::Swing) {
       const double swing_time = t - phase_start_;

@@ -96,7 +96,7 @@ struct StateMachineOutput {
   double swing_duration = 0.0;  // s, nominal
   bool swing_started = false;   // first tick of a swing: build the trajectory
   bool plan_now = false;        // first tick at or past half swing: run the planner
-  bool touched_down = false;    // the swing ended this tick
+  bool touched_down = false;    // the swing under way at the tick's start ended (every swing lasts at least one tick)
   bool swing_ended_early = false;  // ... because of the contact switch
   double lift_fraction = 0.0;   // cosine lift-up profile, 0 -> 1 (1 after lift-up)
   bool base_held = true;        // virtual x-y spring on the base (before release)

@@ -125,19 +125,23 @@ TEST(WalkingStateMachine, TransitionRampsOnlyTheMovingFoot) {
   struct Probe {
     double t, moving, support;
   };
-  const Probe probes[] = {
-      {t_lo, 90.0, 200.0},          {t_lo + 0.015, 50.0, 200.0}, {t_lo + 0.0225, 30.0, 200.0},
-      {t_sw - 1e-9, 10.0, 200.0},   {t_td, 10.0, 200.0},         {t_td + 0.015, 50.0, 200.0},
-      {t_td + 0.03 - 1e-9, 90.0, 200.0},
-  };
+  const Probe lift_off[] = {
+      {t_lo, 90.0, 200.0}, {t_lo + 0.015, 50.0, 200.0}, {t_lo + 0.0225, 30.0, 200.0}, {t_sw - 1e-9, 10.0, 200.0}};
+  const Probe touch_down[] = {{t_td, 10.0, 200.0}, {t_td + 0.015, 50.0, 200.0}, {t_td + 0.03 - 1e-9, 90.0, 200.0}};
   WalkingStateMachine sm;
-  for (const Probe& p : probes) {
+  const auto check = [&sm](const Probe& p) {
     const StateMachineOutput& o = sm.update({p.t, {true, true}});
     ASSERT_NE(o.phase, WalkPhase::Swing) << p.t;
     EXPECT_NEAR(o.feet[index(o.swing)].normal_force_max, p.moving, 1e-5) << p.t;
     EXPECT_NEAR(o.feet[index(o.stance)].normal_force_max, p.support, 1e-12) << p.t;
     EXPECT_EQ(o.contact_count, 2);
-  }
+  };
+  for (const Probe& p : lift_off) check(p);
+  // A tick in the swing (every swing has one): only the support foot is listed.
+  const StateMachineOutput& o = sm.update({t_sw + 0.1, {false, false}});
+  ASSERT_EQ(o.phase, WalkPhase::Swing);
+  EXPECT_EQ(o.contact_count, 1);
+  for (const Probe& p : touch_down) check(p);
 }
 
 TEST(WalkingStateMachine, PlanSignalOnceAtHalfSwing) {
@@ -181,6 +185,43 @@ TEST(WalkingStateMachine, SwingEndsEarlyOnContactOnlyAfterTheMinimumFraction) {
   o = sm.update({t_sw + 0.25 + 0.03, {true, true}});
   EXPECT_EQ(o.phase, WalkPhase::DoubleSupport);
   EXPECT_EQ(o.swing, Side::Left);  // next step swings the other leg
+}
+
+// Ticks longer than a whole step (every phase but the swing of zero length,
+// a swing shorter than a tick): each swing still has a tick of its own, so
+// the controller builds every trajectory it records a touch-down of, and the
+// touch-downs alternate legs and count one step each.
+TEST(WalkingStateMachine, EverySwingHasATickOfItsOwnWhenTicksAreLongerThanSwings) {
+  StateMachineParams p;
+  p.walk.double_support_duration = 0.0;
+  p.walk.liftoff_transition_duration = 0.0;
+  p.walk.touchdown_transition_duration = 0.0;
+  p.walk.swing_duration = 0.002;  // [s] a third of the 0.006 s tick below
+  WalkingStateMachine sm(p);
+  StateMachineInput in;
+  Side swinging = Side::Left;
+  bool under_way = false;
+  long touch_downs = 0, starts = 0;
+  for (long k = 0; k * 0.006 < 4.5 + 0.6; ++k) {
+    in.time = k * 0.006;
+    const StateMachineOutput& o = sm.update(in);
+    if (o.touched_down) {
+      EXPECT_TRUE(under_way) << "a touch-down of a swing that never had a tick, at " << in.time;
+      ++touch_downs;
+      under_way = false;
+    }
+    if (o.swing_started) {
+      EXPECT_EQ(o.phase, WalkPhase::Swing) << "a swing that started and ended within the tick at " << in.time;
+      if (starts > 0) {
+        EXPECT_NE(o.swing, swinging);  // legs alternate
+      }
+      swinging = o.swing;
+      under_way = true;
+      ++starts;
+    }
+    EXPECT_EQ(o.steps, touch_downs);
+  }
+  EXPECT_GE(touch_downs, 90);  // 0.6 s of one swing per 6 ms tick, less the release's tick
 }
 
 double cadence(const StateMachineParams& params, double contact_after) {
