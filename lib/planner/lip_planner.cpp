@@ -54,7 +54,10 @@ LandingPlan planLanding(const LipPlannerParams& params, const Eigen::Vector2d& c
 
   const StepLimits& lim = params.limits;
   // Lateral limits are magnitudes toward the swing side: side = +1 maps them to
-  // [y_min, y_max], side = -1 to [-y_max, -y_min].
+  // [y_min, y_max], side = -1 to [-y_max, -y_min]. Along the world axes, as
+  // the paper plans x and y apart: they are the leg's range while the heading
+  // stays near world x (case 2's yaw stays within 4 mrad over 50 steps).
+  // A robot that turns would need them in its heading frame.
   const double side = swing_side == SwingSide::Left ? 1.0 : -1.0;
   const std::array<double, 2> lo{lim.x_min, lim.y_min};
   const std::array<double, 2> hi{lim.x_max, lim.y_max};

@@ -25,11 +25,11 @@ struct StepMapParams {
 };
 
 struct StepMap {
-  Eigen::Matrix2d A;     // Eq. 13: free LIP flow over T around a foot at the origin
-  Eigen::Vector2d B;     // Eq. 14: effect of the foot location
-  Eigen::RowVector2d K;  // Eq. 18: [1 + kappa, coth(w t') / w]
-  Eigen::Matrix2d A_c;   // Eq. 17: one-step closed loop A + B K
-  Eigen::Matrix2d A_cc;  // Eq. 25: two-step closed loop A_c^2
+  Eigen::Matrix2d A = Eigen::Matrix2d::Zero();     // Eq. 13: free LIP flow over T around a foot at the origin
+  Eigen::Vector2d B = Eigen::Vector2d::Zero();     // Eq. 14: effect of the foot location
+  Eigen::RowVector2d K = Eigen::RowVector2d::Zero();  // Eq. 18: [1 + kappa, coth(w t') / w]
+  Eigen::Matrix2d A_c = Eigen::Matrix2d::Zero();   // Eq. 17: one-step closed loop A + B K
+  Eigen::Matrix2d A_cc = Eigen::Matrix2d::Zero();  // Eq. 25: two-step closed loop A_c^2
 };
 
 StepMap makeStepMap(const StepMapParams& params);

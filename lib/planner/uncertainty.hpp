@@ -60,9 +60,15 @@ inline constexpr ErrorBounds kPaperErrorsAfter{0.002, 0.015};
 // the planned foot relative to the CoM at the switch is
 //   p - x = kappa x + coth(w t') / w * xdot = s x,
 // and the step is kinematically feasible when |s x| <= L: a strip around the
-// line s x = 0 in the phase plane. (Eq. 16 is written in target coordinates,
-// so "the step" is the leg's reach from the CoM, the only step length that is a
-// function of the state alone.)
+// line s x = 0 in the phase plane. "The step" is read as the leg's reach from
+// the CoM (Sec. IV-B: a limit "approximating the robot's kinematic limits",
+// which bound the hip-to-foot distance). The foot-to-foot step is a function
+// of the state too in the error-free loop, p_k - p_{k-1} = K (I - A_c^-1) x_k,
+// and its strip is narrower: with Table I's lateral kappa 0.09 its inscribed
+// radius is 0.323 m against 0.702, under the 0.467 ball of the paper's
+// 0.002 / 0.015 errors, so Fig. 5(b)'s "embedded within the feasible set"
+// holds only in the reach reading, the one PAB takes. (The planner's own
+// step limits, StepLimits, are the release's, relative to the stance foot.)
 struct FeasibleSet {
   Eigen::RowVector2d step_row = Eigen::RowVector2d::Zero();  // s
   double step_limit = 0.0;                                   // [m] L
@@ -78,7 +84,7 @@ struct UncertaintyAnalysis {
   UncertaintyParams params;
   StepMap map;
   Eigen::Matrix2d P = Eigen::Matrix2d::Zero();  // A_cc' P A_cc - P = -I
-  Eigen::Vector2cd eigenvalues;                 // of A_c (one step), Eq. 17
+  Eigen::Vector2cd eigenvalues = Eigen::Vector2cd::Zero();  // of A_c (one step), Eq. 17
   double spectral_radius = 0.0;                 // max |eigenvalue of A_c|
   bool P_positive_definite = false;
   double a = 0.0;  // Eq. 27

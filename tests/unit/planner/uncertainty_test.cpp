@@ -67,6 +67,27 @@ TEST(Uncertainty, PaperResultLargeErrorsBallOutsideSmallErrorsBallInside) {
   }
 }
 
+// Eq. 28-30's values at Table I's lateral kappa (0.09), computed apart from
+// this library from the paper's equations (plain Python, 2026-12-21: P as the
+// series sum over k of (A_cc')^k A_cc^k, 2000 terms; b and c from the induced
+// 2-norms of Eq. 28 and of every term of zeta' P zeta, Eq. 29). The Monte
+// Carlo test below only shows the bounds hold, which an overestimate passes.
+TEST(Uncertainty, BallTermsMatchAnIndependentEvaluationOfEq28To30) {
+  const UncertaintyAnalysis an = analyzeUncertainty(tableI(0.09));
+  struct Expected {
+    ErrorBounds errors;
+    double b, c, radius;
+  };
+  for (const Expected& e : {Expected{kPaperErrorsBefore, 0.9078301, 0.8128528, 2.187286},
+                            Expected{kPaperErrorsAfter, 0.193701, 0.03700551, 0.4666947}}) {
+    const BallBounds ball = ballBounds(an, e.errors);
+    EXPECT_NEAR(ball.a, 1.0, 1e-9);
+    EXPECT_NEAR(ball.b, e.b, 1e-6 * e.b) << e.errors.delta_max;
+    EXPECT_NEAR(ball.c, e.c, 1e-6 * e.c) << e.errors.delta_max;
+    EXPECT_NEAR(ball.radius, e.radius, 1e-6 * e.radius) << e.errors.delta_max;
+  }
+}
+
 // Uniform in the disc of radius r (boundary included with probability `edge`).
 Eigen::Vector2d sampleDisc(std::mt19937_64& rng, double r, double edge) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
