@@ -49,19 +49,25 @@ struct MocapFusionParams {
   // [m/s] noise of the stance-leg kinematic base velocity, per tick. Its
   // errors are coloured: bursts of 0.2-0.5 m/s while the load moves between
   // the legs (the ignored SEA deflection changes at ~1 rad/s through the 0.03 s
-  // transition) and a gait-following fluctuation (Fig. 6(b)). A coloured error
-  // of std s and correlation time tau carries the information of white samples
-  // with sigma^2 dt = s^2 tau: s = 0.3 m/s, tau = 0.03 s at dt = 1/1500 s give
-  // sigma = 2.0. Chosen 2.0.
+  // transition) and a gait-following fluctuation (Fig. 6(b)). A first-order
+  // Markov error of std s and correlation time tau has the low-frequency
+  // density of white samples with sigma^2 dt = 2 s^2 tau: s = 0.3 m/s,
+  // tau = 0.03 s at dt = 1/1500 s give sigma = 2.85. Chosen 2.0 (first
+  // derived without the 2; case 2 over seeds 1-20 is the same with 2.85:
+  // all balance, typical four steps 0.100 against 0.1025 m/s in the median,
+  // largest observation error 23 mm(/s) either way; 2026-12-21).
   double kinematic_velocity_sigma = 2.0;
   // [m^2/s^3] spectral density of the error of the accelerometer-predicted
   // acceleration. White noise alone is 1.4e-6 (sim::ImuParams, STIM-300
   // class); it is dominated by slow errors: the tilt error leaks gravity
   // (orientation_sigma 2 mrad x 9.81 = 0.02 m/s^2) plus the 1 mg bias,
   // ~0.03 m/s^2 that decorrelates over ~3 s (the gyro drift and the MoCap
-  // corrections): q = 0.03^2 x 3 = 0.003. Measured in the closed loop
+  // corrections): as a first-order Markov error, q = 2 x 0.03^2 x 3 = 0.0054.
+  // Chosen 0.003 (first derived without the 2). Measured in the closed loop
   // (100 steps, Mercury): q 0.001-0.01 balance with 4-9 mm/s velocity error;
-  // 1 (white-noise tracker scale) fell.
+  // 1 (white-noise tracker scale) fell; over case 2's seeds 1-20 0.0054 gives
+  // the same outcome with a larger largest observation error (29 against
+  // 23 mm(/s) in the median; 2026-12-21), so 0.003 stays.
   double acceleration_psd = 0.003;
   double initial_position_sigma = 1.0;  // [m] kinematic start vs MoCap frame: unknown to ~1 m (chosen)
   double initial_velocity_sigma = 0.1;  // [m/s] the robot starts still (chosen)

@@ -101,6 +101,9 @@ struct Scenario {
   static Eigen::Vector3d trueVelocity(double t) {
     return {0.6 * std::cos(6.0 * t), 0.4 * std::cos(8.0 * t), 0.1 * std::cos(10.0 * t)};
   }
+  static Eigen::Vector3d trueAcceleration(double t) {
+    return {-3.6 * std::sin(6.0 * t), -3.2 * std::sin(8.0 * t), -1.0 * std::sin(10.0 * t)};
+  }
   explicit Scenario(double capture_offset = 0.0) {
     std::mt19937 rng(11);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -116,7 +119,8 @@ constexpr double kVelocityVariance = 0.05 * 0.05;
 constexpr double kPositionVariance = 0.002 * 0.002;
 
 // Latency L ticks: the packet captured at tick k is fused at tick k + L with
-// capture time t_k. Must equal fusing it at tick k (capture on a tick: exact).
+// capture time t_k. Must equal fusing it at tick k (capture on a tick: exact),
+// the re-filtered ticks predicting with the accelerations they recorded.
 TEST(DelayedBaseFilter, DelayedPacketEqualsUndelayedOnTheTickGrid) {
   const Scenario s;
   for (int latency : {0, 1, 6, 20}) {
@@ -128,7 +132,9 @@ TEST(DelayedBaseFilter, DelayedPacketEqualsUndelayedOnTheTickGrid) {
     int compared = 0;
     for (int k = 1; k <= s.ticks; ++k) {
       const double t = k * s.dt;
-      for (DelayedBaseFilter* f : {&undelayed, &delayed}) f->advance(t, Eigen::Vector3d::Zero(), s.velocity[k], kVelocityVariance, Eigen::Matrix3d::Identity());
+      const Eigen::Vector3d acceleration = Scenario::trueAcceleration(t - 0.5 * s.dt);  // over the interval
+      for (DelayedBaseFilter* f : {&undelayed, &delayed})
+        f->advance(t, acceleration, s.velocity[k], kVelocityVariance, Eigen::Matrix3d::Identity());
       if (k % s.packet_ticks == 0) {
         const PositionMeasurement m{s.position[k], kPositionVariance};
         ASSERT_TRUE(undelayed.correct(t, std::span(&m, 1)));

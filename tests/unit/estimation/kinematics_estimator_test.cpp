@@ -31,6 +31,7 @@ double rotationError(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 TEST(KinematicsEstimator, RecoversBasePoseAndVelocityFromExactData) {
   SyntheticRobot robot(testing::swayPose, {0});
+  robot.imu_lever_arm = false;  // an exact alignment on the turning base
   const BasePose start = testing::swayPose(0.0);
   KinematicsEstimator estimator(robot.model(), exactStart(robot, start, 0));
   SensorData sensors;
@@ -170,6 +171,7 @@ TEST(KinematicsEstimator, AlignmentAveragesAccelerometerNoise) {
 TEST(KinematicsEstimator, StanceSwitchKeepsTheBaseContinuous) {
   for (double left_hip_bias : {0.0, 0.01}) {
     SyntheticRobot robot(testing::swayPose, {0, 1});
+    robot.imu_lever_arm = false;  // an exact alignment on the turning base
     const BasePose start = testing::swayPose(0.0);
     KinematicsEstimator estimator(robot.model(), exactStart(robot, start, 0));
     SensorData sensors;

@@ -80,6 +80,13 @@ class SyntheticRobot {
   }
 
   const model::Model& model() const { return model_; }
+
+  // The accelerometer reads the IMU point's specific force. False: the base
+  // origin's, for tests whose gravity alignment must be exact on a base that
+  // turns from t = 0 (swayPose's 0.14 rad/s puts 4 mm/s^2 of centripetal
+  // acceleration at the IMU, 0.4 mrad of tilt for an alignment that assumes
+  // a still robot).
+  bool imu_lever_arm = true;
   const Eigen::Vector3d& footAnchor(int side) const { return anchors_[side]; }
 
   // q at time t: base from the pose, fixed legs by IK (warm-started), free legs swinging.
@@ -105,8 +112,17 @@ class SyntheticRobot {
     sensors.motor_velocity = (q_plus.tail(6) - q_minus.tail(6)) / (2.0 * h);
     sensors.joint_position = sensors.motor_position;
     sensors.imu.angular_velocity = pose.body_rate;  // IMU frame = base rotation-wise (URDF)
-    // Specific force at the IMU ignoring its lever arm: only alignment reads it.
-    sensors.imu.linear_acceleration = pose.rotation.transpose() * (pose.acceleration - model_.gravity);
+    // Specific force at the IMU point (the MoCap fusion predicts with it):
+    // the base's acceleration plus the lever arm's, alpha x r + w x (w x r),
+    // in world, with the body rate's derivative by the same central difference.
+    const model::Frame& imu = model_.frames[static_cast<std::size_t>(model_.frameIndex("imu"))];
+    const Eigen::Vector3d r = pose.rotation * imu.placementInBody.translation;
+    const Eigen::Vector3d w = pose.rotation * pose.body_rate;
+    const Eigen::Vector3d alpha = pose.rotation * (pose_(t + h).body_rate - pose_(t - h).body_rate) / (2.0 * h);
+    const Eigen::Vector3d imu_acceleration =
+        pose.acceleration + (imu_lever_arm ? Eigen::Vector3d(alpha.cross(r) + w.cross(w.cross(r))) : Eigen::Vector3d::Zero());
+    sensors.imu.linear_acceleration =
+        (pose.rotation * imu.placementInBody.rotation).transpose() * (imu_acceleration - model_.gravity);
     for (int side = 0; side < 2; ++side) sensors.foot_contact[static_cast<std::size_t>(side)] = isFixed(side);
     truth.resize(6);
     truth.q = q;
