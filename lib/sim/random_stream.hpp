@@ -1,6 +1,12 @@
 #pragma once
 // Deterministic Gaussian noise: one independent stream per sensor, all derived
 // from the run's seed, so enabling one sensor never changes another's noise.
+// std::mt19937_64's output is fixed by the standard, but std::normal_distribution
+// (and the std::uniform_real_distribution of runner's releasePush) are
+// implementation-defined: a seed means the same noise with one standard
+// library (libstdc++ here), not across them. Kept as is: other draws would
+// move every documented figure. (The LIP backend's runner/backends/
+// seeded_errors.hpp converts the bits itself and is portable.)
 
 #include <cstdint>
 #include <random>
@@ -25,7 +31,8 @@ class NormalStream {
   std::normal_distribution<double> unit_{0.0, 1.0};
 };
 
-// Stream identifiers; fixed forever so a seed always means the same noise.
+// Stream identifiers; fixed forever so a seed keeps its noise (with one
+// standard library, above).
 enum SensorStream : std::uint64_t { kImuStream = 1, kMocapStream = 2, kReleasePushStream = 3 };
 
 }  // namespace pab::sim

@@ -40,6 +40,8 @@ SimBackend::SimBackend(sim::RobotDescription description, const SimBackendParams
 BasePush releasePush(double impulse, double duration, double release_time, std::uint64_t seed) {
   BasePush push;
   if (!(impulse > 0.0)) return push;
+  // std::uniform_real_distribution is implementation-defined: the same push
+  // per seed with one standard library only (sim/random_stream.hpp).
   std::mt19937_64 rng(sim::deriveSeed(seed, sim::kReleasePushStream));
   const double direction = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
   const double magnitude = std::uniform_real_distribution<double>(0.0, impulse)(rng);
