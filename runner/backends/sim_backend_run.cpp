@@ -361,7 +361,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     ++seeds_run;
     min_steps = std::min(min_steps, static_cast<int>(n.steps));
     if (n.survived > 0.0) ++survived;
-    if (n.fallen > 0.0 && first_fall_time < 0.0) {
+    // The earliest fall in time (ties: the lower step), not the first seed
+    // in order that fell: the worst seed, as every statistic here.
+    if (n.fallen > 0.0 && (first_fall_time < 0.0 || n.fall_time < first_fall_time ||
+                           (n.fall_time == first_fall_time && n.fall_step < first_fall_step))) {
       first_fall_time = n.fall_time;
       first_fall_step = n.fall_step;
     }

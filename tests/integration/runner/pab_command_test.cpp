@@ -889,6 +889,28 @@ TEST_F(PabCommand, FallBoundsComeFromTheRobotFile) {
   EXPECT_EQ(metric("stiff", "first_fall_step"), 0.0);  // a start-up tilt of 1 mrad
 }
 
+// first_fall_step / first_fall_time are the seed that fell earliest, not the
+// first seed in order that fell: with a random release push (sim.release_push),
+// seed 1 falls at step 10 and seed 2, run after it, at step 4 (each run alone).
+TEST_F(PabCommand, FirstFallIsTheEarliestFallOverTheSeeds) {
+  const std::string push = " --set sim.release_push.impulse=15 --set sim.release_push.duration=0.1"
+                           " --set log.trace_every=0 --quiet --no-figures --out ";
+  ASSERT_LE(pab("run case1 --seed 1 --set seeds=2 --jobs 2" + push + "both").code, 1);
+  ASSERT_LE(pab("run case1 --seed 1" + push + "seed1").code, 1);
+  ASSERT_LE(pab("run case1 --seed 2" + push + "seed2").code, 1);
+  const auto metrics = [&](const char* dir) {
+    return nlohmann::json::parse(readFile(dir_ / dir / "summary.json"))["metrics"];
+  };
+  const auto both = metrics("both"), first = metrics("seed1"), second = metrics("seed2");
+  ASSERT_GT(first["first_fall_time"].get<double>(), second["first_fall_time"].get<double>())
+      << "the second seed must fall first for this test to mean anything";
+  ASSERT_GT(second["first_fall_time"].get<double>(), 0.0);
+  EXPECT_EQ(both["first_fall_time"], second["first_fall_time"]);
+  EXPECT_EQ(both["first_fall_step"], second["first_fall_step"]);
+  EXPECT_EQ(both["first_fall_step"], both["min_fall_step"]);
+  EXPECT_EQ(both["max_fall_step"], first["first_fall_step"]);
+}
+
 // sim.hold_base: the start-up's spring keeps the base in x-y after the
 // release. Case 1, which falls at step 4 released, steps 20 times held, its
 // base within a few cm of where the spring holds it.
