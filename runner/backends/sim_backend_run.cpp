@@ -229,6 +229,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
       if (static_cast<int>(metrics.samples().size()) >= e.sim.skip_steps && r.planned &&
           (r.beyond_reach[0] || r.beyond_reach[1]))
         stats.reachLost();
+      stats.switchSample(truth.v[1]);  // the switch sample ends this step's phase path
       stats.stepCompleted();
       metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
                   truth.v.head<2>());
@@ -422,7 +423,8 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("median_seed_typical_window_abs_ydot", median(seed_typical_window_ydot));
   // Both from the true base at every tick after sim.skip_steps rather than at
   // the switches: the continuous phase path (Fig. 7(b) draws it), whose
-  // velocity between the switches the samples miss; worst seed.
+  // velocity between the switches the samples miss; the switch samples are
+  // among its ticks, so neither is below its switch-sampled twin. Worst seed.
   m.set("max_abs_ydot_ticks", max_ydot_ticks);
   m.set("typical_window_abs_ydot_ticks", typical_window_ydot_ticks);
   m.set("max_abs_y", max_y);

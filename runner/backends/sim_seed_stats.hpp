@@ -62,6 +62,12 @@ class SeedStats {
   void reachLost() {
     if (!within_reach_ticks_) within_reach_ticks_ = observation_.size();
   }
+  // The true |ydot| of the switch sample (the base after the tick that
+  // completed the step, what the switch-sampled metrics read): the end of the
+  // step it closes. tick() sees each state before its step, so without this
+  // a step's peak would miss its own switch, which would count only as the
+  // next step's first tick (lost at a fall). Call before stepCompleted().
+  void switchSample(double ydot) { pending_peak_velocity_ = std::max(pending_peak_velocity_, std::abs(ydot)); }
   // A step completed: the ticks since the last one count.
   void stepCompleted() {
     peak_velocity_ = std::max(peak_velocity_, pending_peak_velocity_);
@@ -83,8 +89,9 @@ class SeedStats {
     return median({observation_.begin(), observation_.begin() + static_cast<std::ptrdiff_t>(*within_reach_ticks_)});
   }
   // The largest |ydot| of the true base over each completed step's ticks (from
-  // the previous touch-down, or the release, to its own), in step order: the
-  // continuous phase path that Fig. 7(b) draws, not its samples at the switches.
+  // the previous touch-down, or the release, to its own, its switch sample
+  // included), in step order: the continuous phase path that Fig. 7(b) draws,
+  // not only its samples at the switches, so never below them.
   const std::vector<double>& stepPeakLateralVelocities() const { return step_peak_velocity_; }
   double maxObservationError() const {
     return observation_.empty() ? kNoData : *std::max_element(observation_.begin(), observation_.end());

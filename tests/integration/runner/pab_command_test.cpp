@@ -953,15 +953,22 @@ TEST_F(PabCommand, TypicalFourStepWindowFollowsFromTheLog) {
 
 // The same statistics of the continuous phase path (Fig. 7(b)): the true base
 // at every tick, from a trace of every tick, each step from the touch-down
-// before it to its own (log.csv's touch-down times).
+// before it to its own (log.csv's touch-down times), and the state it ended
+// in, its switch sample (log.csv's com_vy: the tick after the touch-down,
+// which the trace has as the next step's first row).
 TEST_F(PabCommand, PhasePathAtEveryTickFollowsFromTheTrace) {
   const auto r = pab("run case2 --set steps=30 --set log.trace_every=1 --quiet --no-figures --out c2");
   ASSERT_LE(r.code, 1) << r.err;
-  std::vector<double> touchdowns;  // log.csv: t [s] of steps 1, 2, ...
-  for (const auto& row : readCsv(dir_ / "c2" / "log.csv"))
-    if (row[0] != "seed") touchdowns.push_back(std::stod(row[2]));
+  std::vector<double> touchdowns, step_peaks;  // log.csv: t [s] of steps 1, 2, ...; |com_vy| [m/s]
+  const auto log = readCsv(dir_ / "c2" / "log.csv");
+  const auto com_vy_column = std::find(log[0].begin(), log[0].end(), "com_vy [m/s]") - log[0].begin();
+  ASSERT_LT(com_vy_column, static_cast<long>(log[0].size()));
+  for (const auto& row : log)
+    if (row[0] != "seed") {
+      touchdowns.push_back(std::stod(row[2]));
+      step_peaks.push_back(std::abs(std::stod(row[static_cast<std::size_t>(com_vy_column)])));
+    }
   ASSERT_EQ(touchdowns.size(), 30u);
-  std::vector<double> step_peaks(touchdowns.size(), 0.0);
   const auto trace = readCsv(dir_ / "c2" / "trace.csv");
   const auto vy_column = std::find(trace[0].begin(), trace[0].end(), "vy [m/s]") - trace[0].begin();  // true base
   ASSERT_LT(vy_column, static_cast<long>(trace[0].size()));
@@ -983,6 +990,21 @@ TEST_F(PabCommand, PhasePathAtEveryTickFollowsFromTheTrace) {
   EXPECT_NEAR(m["typical_window_abs_ydot_ticks"].get<double>(), windows[windows.size() / 2], 1e-12);
   // Between the switches the base moves faster than at them.
   EXPECT_GE(m["max_abs_ydot_ticks"].get<double>(), m["max_abs_ydot"].get<double>());
+  EXPECT_GE(m["typical_window_abs_ydot_ticks"].get<double>(), m["typical_window_abs_ydot"].get<double>());
+}
+
+// The every-tick path holds the switch samples, so it is never below them,
+// also when the largest velocity is a switch's: case 1's, at the last
+// touch-downs before its fall (before the every-tick path took each switch
+// sample as the next step's first tick only, and case 1 read 1.2175 m/s
+// against 1.2189 at the switches). min_peak_abs_ydot (the peak through all
+// completed steps, the skipped ones too) is not below them either.
+TEST_F(PabCommand, PhasePathAtEveryTickCoversTheSwitchSamples) {
+  ASSERT_LE(pab("run case1 --set log.trace_every=0 --quiet --no-figures --out c1").code, 1);
+  const auto m = nlohmann::json::parse(readFile(dir_ / "c1" / "summary.json"))["metrics"];
+  ASSERT_GE(m["first_fall_step"].get<double>(), 0.0);  // the fall this is about
+  EXPECT_GE(m["max_abs_ydot_ticks"].get<double>(), m["max_abs_ydot"].get<double>());
+  EXPECT_GE(m["min_peak_abs_ydot"].get<double>(), m["max_abs_ydot"].get<double>());
 }
 
 // Fig. 6(a)'s kinematics-only CoM: the controller's model on the encoders'

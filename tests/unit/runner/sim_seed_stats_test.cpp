@@ -63,6 +63,27 @@ TEST(SimSeedStats, OnlyTicksOfCompletedStepsCount) {
   EXPECT_NEAR(s.observationErrorQuantile(0.5), 0.01, 1e-15);
 }
 
+// The switch sample (the state after the completing tick) ends the step it
+// closes: its step's peak covers it, whatever the ticks before it read. The
+// next step's first tick is that same state; the estimate-based statistics
+// have no estimate of it and do not change.
+TEST(SimSeedStats, ASwitchSampleIsTheEndOfTheStepItCloses) {
+  SeedStats s(16);
+  s.tick(0.0, 0.2, 0.01, 0.2);
+  s.switchSample(-0.5);  // faster than every tick of step 1
+  s.stepCompleted();
+  s.tick(0.0, -0.5, 0.0, -0.5);  // step 2 starts where step 1 ended
+  s.tick(0.0, 0.1, 0.0, 0.1);
+  s.switchSample(0.3);
+  s.stepCompleted();
+  s.tick(0.0, 0.3, 0.0, 0.3);
+  s.switchSample(0.9);  // a fall: the step never completes
+  EXPECT_EQ(s.stepPeakLateralVelocities(), (std::vector<double>{0.5, 0.5}));
+  EXPECT_DOUBLE_EQ(s.peakLateralVelocity(), 0.5);
+  EXPECT_DOUBLE_EQ(s.maxLateralEstimationError(), 0.01);
+  EXPECT_NEAR(s.maxObservationError(), 0.01, 1e-15);
+}
+
 TEST(SimSeedStats, WithinReachKeepsTheTicksBeforeTheFirstStepBeyondReach) {
   SeedStats s(16);
   s.tick(0.0, 0.0, 0.01, 0.0);  // step 1: error 0.01
