@@ -1,9 +1,11 @@
-// Sensor models: encoder quantisation, IMU noise and bias statistics, MoCap
-// timing, noise, latency and occlusion windows, determinism per seed.
+// Sensor models: encoder quantisation, IMU noise and bias statistics, the
+// IMU's frame, MoCap timing, noise, latency and occlusion windows,
+// determinism per seed.
 // Statistical bounds are 5 standard errors (false alarm ~ 6e-7 per check).
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -103,6 +105,74 @@ TEST(Imu, BiasRandomWalkGrowsWithTheSquareRootOfTime) {
   }
   const double expected = params.gyro_bias_walk * std::sqrt(duration);
   EXPECT_NEAR(std::sqrt(sq / runs), expected, 5 * expected / std::sqrt(2.0 * runs));
+}
+
+// A 2 kg, 0.2 m cube (isotropic inertia: a free spin keeps its world rate)
+// with the IMU on a child link, offset and rotated by URDF rpy, so that the
+// IMU frame is neither the world's nor the base's.
+const Eigen::Vector3d kImuRpy(0.3, -0.5, 1.1);  // rad, roll pitch yaw of the IMU link on the cube
+
+std::string cubeWithTiltedImu() {
+  std::string urdf = test::boxUrdf(2.0, 0.2, 0.2, 0.2);
+  urdf.insert(urdf.rfind("</robot>"),
+              "<link name='imu'/><joint name='imu_fixed' type='fixed'><parent link='block'/><child link='imu'/>"
+              "<origin xyz='0.05 -0.03 0.02' rpy='0.3 -0.5 1.1'/></joint>");
+  return urdf;
+}
+
+// World-to-IMU rotation's transpose R_imu = R_base R_rpy (URDF: Rz(yaw) Ry(pitch) Rx(roll)).
+Eigen::Matrix3d imuRotation(const Eigen::VectorXd& q) {
+  const Eigen::Matrix3d base = Eigen::Quaterniond(q(3), q(4), q(5), q(6)).normalized().toRotationMatrix();
+  const Eigen::Matrix3d rpy = (Eigen::AngleAxisd(kImuRpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(kImuRpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(kImuRpy.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+  return base * rpy;
+}
+
+// A tilted base welded to the world (2 m up, out of contact): the
+// accelerometer reads the support against gravity, R_imu^T (0, 0, g), in its own frame.
+TEST(Imu, SpecificForceOnATiltedFixedBaseIsGravityInTheImuFrame) {
+  SimParams params = test::smallRobotParams("imu");  // noise-free IMU
+  params.world.fixed_base = true;
+  params.world.joint_cfm = 0.0;  // a rigid weld: CFM's give would read as 3e-5 m/s^2 of acceleration
+  Simulator sim(parseRobotDescription(cubeWithTiltedImu(), "<cube>", params.ankles, params.model_mismatch), params);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  q(2) = 2.0;
+  q.segment<4>(3) = Eigen::Vector4d(0.9, 0.3, -0.25, 0.2).normalized();  // wxyz: tilted about all axes
+  sim.setState(q, Eigen::VectorXd::Zero(6));
+  const Eigen::Vector3d expected = imuRotation(q).transpose() * Eigen::Vector3d(0.0, 0.0, params.world.gravity);
+  ASSERT_GT((expected - Eigen::Vector3d(0.0, 0.0, params.world.gravity)).norm(), 5.0);  // m/s^2: truly tilted
+  const ActuatorCommand command = sim.makeCommand();
+  for (int i = 0; i < 150; ++i) {
+    sim.step(command);
+    ASSERT_LT((sim.sensors().imu.specific_force - expected).norm(), 1e-6) << "step " << i;
+    ASSERT_LT(sim.sensors().imu.angular_velocity.norm(), 1e-9);
+  }
+}
+
+// A free base spinning at a known world rate omega (zero gravity): the gyro
+// reads R_imu^T omega, the rotation taken from the true pose at each step.
+TEST(Imu, GyroOnASpinningBaseReadsTheRateInTheImuFrame) {
+  SimParams params = test::exactParams();
+  params.imu.frame = "imu";
+  params.ankles.joints.clear();
+  params.foot_order.clear();
+  Simulator sim(parseRobotDescription(cubeWithTiltedImu(), "<cube>", params.ankles, params.model_mismatch), params);
+  const Eigen::Vector3d omega(0.7, -1.3, 2.1);  // rad/s, world frame
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7), v = Eigen::VectorXd::Zero(6);
+  q(2) = 2.0;
+  q.segment<4>(3) = Eigen::Vector4d(0.9, 0.3, -0.25, 0.2).normalized();
+  v.tail<3>() = omega;
+  sim.setState(q, v);
+  const ActuatorCommand command = sim.makeCommand();
+  for (int i = 0; i < 750; ++i) {  // 0.5 s: 1.3 rad turned
+    sim.step(command);
+    const GroundTruth truth = sim.groundTruth();
+    ASSERT_LT((truth.v.tail<3>() - omega).norm(), 1e-9) << "the cube keeps its rate, step " << i;
+    const Eigen::Vector3d expected = imuRotation(truth.q).transpose() * omega;
+    ASSERT_LT((sim.sensors().imu.angular_velocity - expected).norm(), 1e-9) << "step " << i;
+  }
 }
 
 TEST(Mocap, PacketsEveryTwoMillisecondsWithLatencyNoiseAndOcclusions) {
