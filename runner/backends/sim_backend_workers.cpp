@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +23,9 @@ namespace pab::runner {
 namespace {
 
 constexpr std::size_t kNumbers = sizeof(SimStepBackend::SeedOutcome::Numbers) / sizeof(double);
+// 2^53: the integers up to it are exact in a double, and any real seed, count
+// or width is far below it.
+constexpr double kMaxExactIndex = 9007199254740992.0;
 
 void appendRows(std::vector<double>& msg, const std::vector<std::vector<double>>& rows) {
   msg.push_back(static_cast<double>(rows.size()));
@@ -50,13 +54,22 @@ std::size_t decodeSeedOutcome(const std::vector<double>& msg, SimStepBackend::Se
     at += count;
     return msg.begin() + static_cast<std::ptrdiff_t>(from);
   };
-  const auto seed = static_cast<std::size_t>(*take(1));
+  // A seed, count or width: casting a NaN, negative or too large double to
+  // size_t is undefined, so such a value is refused before the cast (a count
+  // past the message's end is take()'s to refuse).
+  const auto index = [&] {
+    const double v = *take(1);
+    if (!(std::isfinite(v) && v >= 0.0 && v <= kMaxExactIndex && v == std::floor(v)))
+      throw std::runtime_error("sim backend: a worker's message has a corrupt seed, count or width");
+    return static_cast<std::size_t>(v);
+  };
+  const std::size_t seed = index();
   std::copy_n(take(kNumbers), kNumbers, reinterpret_cast<double*>(&outcome.n));
   for (auto* rows : {&outcome.log_rows, &outcome.trace_rows}) {
     rows->clear();
-    const auto count = static_cast<std::size_t>(*take(1));
+    const std::size_t count = index();
     for (std::size_t r = 0; r < count; ++r) {
-      const auto width = static_cast<std::size_t>(*take(1));
+      const std::size_t width = index();
       const auto first = take(width);
       rows->emplace_back(first, first + static_cast<std::ptrdiff_t>(width));
     }

@@ -1,6 +1,6 @@
 // The message a `--jobs` worker sends per seed: decoding an encoded outcome
 // gives it back exactly (ragged rows, empty tables, NaN included), and a
-// truncated or padded message is refused rather than misread.
+// truncated, padded or corrupt message is refused rather than misread.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,6 +49,24 @@ TEST(SeedOutcomeMessage, RefusesATruncatedOrPaddedMessage) {
   std::vector<double> padded = msg;
   padded.push_back(0.0);
   EXPECT_THROW(decodeSeedOutcome(padded, out), std::runtime_error);
+}
+
+// A seed, row count or row width that is no index (NaN, negative, huge, a
+// fraction) is refused before its cast to size_t, which would be undefined.
+TEST(SeedOutcomeMessage, RefusesACorruptSeedCountOrWidth) {
+  const std::vector<double> msg = encodeSeedOutcome(3, sample());
+  const std::size_t numbers = sizeof(Outcome::Numbers) / sizeof(double);
+  const std::size_t seed = 0, log_count = 1 + numbers, first_width = log_count + 1;
+  ASSERT_EQ(msg[log_count], 3.0);  // sample()'s three log rows
+  ASSERT_EQ(msg[first_width], 3.0);
+  Outcome out;
+  for (const std::size_t at : {seed, log_count, first_width})
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), -1.0, -0.5, 1e300,
+                             std::numeric_limits<double>::infinity(), 2.5}) {
+      std::vector<double> corrupt = msg;
+      corrupt[at] = bad;
+      EXPECT_THROW(decodeSeedOutcome(corrupt, out), std::runtime_error) << "value " << bad << " at " << at;
+    }
 }
 
 }  // namespace
