@@ -1,8 +1,12 @@
-// The control tick (estimator + state machine + planner + kinematics
-// controller + swing IK + WBDC + safety) allocates nothing: a replaced global
-// operator new / malloc counts every allocation between the markers, over the
-// whole start-up and ten steps of walking (every phase, swing start, the
-// mid-swing plan, touch-downs), with each estimator (oracle, kinematics, MoCap).
+// The control tick allocates nothing: the backend's read, the controller's
+// update (estimator + state machine + planner + kinematics controller + swing
+// IK + WBDC + safety), the backend's write and advance (servos + simulator
+// step; sim_backend.hpp says so). A replaced global operator new / malloc
+// counts every allocation between the markers, over the whole start-up and
+// ten steps of walking (every phase, swing start, the mid-swing plan,
+// touch-downs), with each estimator (oracle, kinematics, MoCap). Tick 0 is
+// left out: ODE sizes its step memory on the first step (reserved once,
+// sim/simulator.hpp).
 #include <gtest/gtest.h>
 
 #include "closed_loop_harness.hpp"
@@ -23,13 +27,13 @@ long countTickAllocations(estimation::EstimatorMode mode, long* ticks, long* ste
   control::FallDetector fall;  // steps are time-scripted: a fallen robot would still count them
   while (loop.backend().simulator().time() < until && loop.controller().phase().steps < 10 &&
          !fall.check(loop.backend().simTruth().q, loop.backend().simulator().time(), loop.controller().phase().steps)) {
-    loop.backend().read(loop.sensors());
     const long before = allocationCount();
+    loop.backend().read(loop.sensors());
     const JointCommand& command = loop.controller().update(loop.sensors());
-    allocations += allocationCount() - before;
-    if (loop.controller().phase().plan_now) ++*plans;
     loop.backend().write(command);
     loop.backend().advance();
+    if (*ticks > 0) allocations += allocationCount() - before;
+    if (loop.controller().phase().plan_now) ++*plans;
     ++*ticks;
   }
   *steps = loop.controller().phase().steps;

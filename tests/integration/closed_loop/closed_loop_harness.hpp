@@ -54,8 +54,8 @@ class ClosedLoop {
   const model::Model& model() const { return model_; }
   const control::StepMetrics& metrics() const { return metrics_; }
   SensorData& sensors() { return sensors_; }
-  // One tick: read, update, write, advance (what the allocation test counts
-  // is update() alone).
+  // One tick: read, update, write, advance (the allocation test counts the
+  // same four, written out).
   void tick();
 
  private:
