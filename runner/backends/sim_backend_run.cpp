@@ -229,6 +229,7 @@ SimStepBackend::SeedOutcome SimStepBackend::runSeed(const model::Model& model, i
       if (static_cast<int>(metrics.samples().size()) >= e.sim.skip_steps && r.planned &&
           (r.beyond_reach[0] || r.beyond_reach[1]))
         stats.reachLost();
+      stats.switchSample(truth.v[1]);  // the switch sample ends this step's phase path
       stats.stepCompleted();
       metrics.add(r, truth.foot_position.col(backend.footColumn(control::index(r.swing))), truth.q.head<2>(),
                   truth.v.head<2>());
@@ -361,7 +362,10 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
     ++seeds_run;
     min_steps = std::min(min_steps, static_cast<int>(n.steps));
     if (n.survived > 0.0) ++survived;
-    if (n.fallen > 0.0 && first_fall_time < 0.0) {
+    // The earliest fall in time (ties: the lower step), not the first seed
+    // in order that fell: the worst seed, as every statistic here.
+    if (n.fallen > 0.0 && (first_fall_time < 0.0 || n.fall_time < first_fall_time ||
+                           (n.fall_time == first_fall_time && n.fall_step < first_fall_step))) {
       first_fall_time = n.fall_time;
       first_fall_step = n.fall_step;
     }
@@ -419,7 +423,8 @@ Metrics SimStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("median_seed_typical_window_abs_ydot", median(seed_typical_window_ydot));
   // Both from the true base at every tick after sim.skip_steps rather than at
   // the switches: the continuous phase path (Fig. 7(b) draws it), whose
-  // velocity between the switches the samples miss; worst seed.
+  // velocity between the switches the samples miss; the switch samples are
+  // among its ticks, so neither is below its switch-sampled twin. Worst seed.
   m.set("max_abs_ydot_ticks", max_ydot_ticks);
   m.set("typical_window_abs_ydot_ticks", typical_window_ydot_ticks);
   m.set("max_abs_y", max_y);
