@@ -3,8 +3,10 @@
 //   q_abd^d = s_abd(t) + K_phi * phi,   q_hip^d = s_hip(t) + K_psi * psi,
 // applied after the landing target is planned (second half of the swing).
 // phi and psi are the roll and pitch angles of the body's orientation error:
-// the x and y components of the rotation vector log(R R_d^T) (world frame), so
-// phi > 0 means the body is rolled about +x beyond its target. The release used
+// the x and y components of the rotation vector log(R_d^T R), in the target's
+// frame (the walking controller's target is the heading, so these are roll
+// about the heading's x and pitch about its y, the axes the abduction and hip
+// turn about), so phi > 0 means the body is rolled about +x beyond its target. The release used
 // the quaternion's x and y components instead, which are sin(angle / 2): its
 // gains (-2.0, -3.0) acted as about (-1.0, -1.5) per radian. A leg hanging from
 // a body rolled by phi moves its foot by about L * phi; an abduction change of
@@ -39,14 +41,14 @@ struct SwingAdjustmentParams {
   double k_pitch = -1.5;      // K_psi, rad of hip per rad of pitch [facts: -3.0 per quaternion y]
 };
 
-// Roll (about world x) and pitch (about world y) of the body relative to its
-// target orientation.
+// Roll (about the target's x) and pitch (about its y) of the body relative to
+// its target orientation.
 struct BodyTilt {
   double roll = 0.0;   // rad
   double pitch = 0.0;  // rad
 };
 
-// x and y components of log(R R_d^T): the body's roll and pitch error.
+// x and y components of log(R_d^T R): the body's roll and pitch error.
 BodyTilt bodyTiltError(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_desired);
 
 // Adds K_phi * roll to q[abduction] and K_psi * pitch to q[hip] when enabled.

@@ -370,8 +370,9 @@ const JointCommand& WalkingController::update(const SensorData& sensors) {
   for (Side s : kSides) {
     const FootContact& foot = out.feet[at(s)];
     if (!foot.active) continue;
-    contacts_[static_cast<std::size_t>(contact_count_++)] = {biped_.leg(s).foot_frame, biped_.leg(s).type,
-                                                             foot.normal_force_max, in_transition};
+    const ResolvedLeg& leg = biped_.leg(s);
+    contacts_[static_cast<std::size_t>(contact_count_++)] = {leg.foot_frame, leg.type, foot.normal_force_max,
+                                                             in_transition, leg.point_in_frame};
   }
   const WbdcResult result =
       wbdc_.step({state.q, state.v, q_des_full_, v_des_full_, a_des_full_,

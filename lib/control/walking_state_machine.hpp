@@ -13,6 +13,15 @@
 // and the planner has not yet chosen the landing point (half swing).
 // In the transitions only the moving foot's normal-force upper bound changes,
 // linearly 90 -> 10 N before lift-off and 10 -> 90 N after touch-down.
+// Between them a foot's bound is support_force_bound, so it steps to 90 N at
+// a lift-off transition's start and back at a touch-down transition's end.
+// A foot carries about 100 N in double support, so the QP's force on it steps
+// too (Mercury: about 13 N, 6.5 N m of feed-forward torque; a swing's start
+// steps it by 17-19 N m): the paper ramps the bounds "to avoid QP solution
+// discontinuities", and the facts' 90 N end sits just below that load.
+// Measured mild (a review's probe, 2026-12-21): with a continuous 400 -> 10 N
+// ramp instead, 100 steps barely change (median landing error 0.0068 against
+// 0.0074 m with the oracle, 0.0121 against 0.0113 with MoCap).
 //
 // Cadence. With the facts' script a step takes 0.01 + 0.03 + 0.33 + 0.03 =
 // 0.40 s, 2.5 steps/s, not the paper's 2.7. The paper's own phase list

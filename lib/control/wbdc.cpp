@@ -143,8 +143,8 @@ void Wbdc::build_contacts(const WbdcInput& input, const model::Data& kinematics)
     const int rows = contact_variables(c.type);
     auto J = Jc_.middleRows(nf_, rows);
     if (c.type == ContactType::kPoint) {
-      model::pointJacobian(model_, kinematics, c.frame, Eigen::Vector3d::Zero(), J);
-      Jcdot_v_.segment<3>(nf_) = model::pointJdotV(model_, kinematics, c.frame, Eigen::Vector3d::Zero());
+      model::pointJacobian(model_, kinematics, c.frame, c.point, J);
+      Jcdot_v_.segment<3>(nf_) = model::pointJdotV(model_, kinematics, c.frame, c.point);
     } else {
       model::frameJacobian(model_, kinematics, c.frame, J);
       Jcdot_v_.segment<6>(nf_) = model::frameJdotV(model_, kinematics, c.frame);

@@ -26,11 +26,18 @@ struct WbdcContact {
   // In a contact transition (lift-off or touch-down): the pyramid takes
   // WbdcParams::transition_friction_coefficient.
   bool in_transition = false;
+  // [m] a point contact's point in the frame (the robot file's contact_point,
+  // which the stance IK and the feet use too); surfaces take the frame origin.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
 struct WbdcParams {
   // R, cost on the task relaxation rho, per (m/s^2 or rad/s^2)^2, all nv rows
-  // including the floating base (facts: 100).
+  // including the floating base (facts: 100). The paper's text asks for
+  // "small weights" on the floating-base rows; PAB keeps the facts' 100 on
+  // every row: with Fz's weight at 0.001, a cheaper base relaxation lets the
+  // QP stop carrying the weight (base rows at 10, 1 or 0.01: Mercury falls
+  // within 3-5 steps; a review's probe, 2026-12-21).
   double relaxation_weight = 100.0;
   // W on the tangential force components Fx, Fy, per N^2 (facts: 1.0).
   double tangential_force_weight = 1.0;

@@ -37,6 +37,16 @@ TEST(SwingAdjustment, TiltOfKnownRotations) {
   // The release's quaternion x is sin(roll / 2): half the angle.
   const Eigen::Quaterniond q(rotation(0, 0, 0.04));
   EXPECT_NEAR(roll.roll / q.x(), 2.0, 1e-3);
+  // Turned to a heading (the walking controller's target): a roll about the
+  // heading's x stays roll, whatever the yaw (its abduction axis turned too).
+  for (double yaw : {0.5, -1.2, 3.0}) {
+    const BodyTilt turned = bodyTiltError(rotation(yaw, 0.0, 0.04), rotation(yaw, 0, 0));
+    EXPECT_NEAR(turned.roll, 0.04, 1e-15) << yaw;
+    EXPECT_NEAR(turned.pitch, 0.0, 1e-15) << yaw;
+    const BodyTilt pitched = bodyTiltError(rotation(yaw, -0.03, 0.0), rotation(yaw, 0, 0));
+    EXPECT_NEAR(pitched.pitch, -0.03, 1e-15) << yaw;
+    EXPECT_NEAR(pitched.roll, 0.0, 1e-15) << yaw;
+  }
 }
 
 // The gains per radian: the facts' -2.0 / -3.0 on the release's quaternion
@@ -80,7 +90,8 @@ TEST(SwingAdjustment, MovesAbductionAndHipByExactlyTheGainTimesTheTilt) {
   applySwingAdjustment(params, tilt, 3, 4, all);
   EXPECT_DOUBLE_EQ(all[3], -0.042);
   EXPECT_DOUBLE_EQ(all[4], 0.039);
-  EXPECT_EQ(all.head<3>().norm() + all[5], 0.0);
+  EXPECT_EQ(all.head<3>(), Eigen::Vector3d::Zero());  // the other leg
+  EXPECT_EQ(all[5], 0.0);                             // this leg's knee
 }
 
 TEST(SwingAdjustment, DoesNotAllocate) {

@@ -142,9 +142,9 @@ class WbdcTest : public ::testing::Test {
     for (std::size_t c = 0; c < s.contacts.size(); ++c) {
       const int r = 3 * static_cast<int>(c);
       MatrixXd J(3, model_.nv);
-      model::pointJacobian(model_, data, s.contacts[c].frame, Eigen::Vector3d::Zero(), J);
+      model::pointJacobian(model_, data, s.contacts[c].frame, s.contacts[c].point, J);
       Jc.middleRows(r, 3) = J;
-      Jcdot_v.segment<3>(r) = model::pointJdotV(model_, data, s.contacts[c].frame, Eigen::Vector3d::Zero());
+      Jcdot_v.segment<3>(r) = model::pointJdotV(model_, data, s.contacts[c].frame, s.contacts[c].point);
     }
     // A qdd + b + g = S' tau + Jc' F.
     VectorXd generalized = model::rnea(model_, data, s.q, s.v, qdd);
@@ -192,6 +192,22 @@ TEST_F(WbdcTest, SingleStanceAndTransitionMeetDynamicsContactsAndCone) {
     const WbdcResult t = wbdc.step(input_of(transition));
     ASSERT_TRUE(t.ok()) << to_string(t.status);
     expect_consistent(transition, *t.solution, wbdc.params());
+  }
+}
+
+// A point contact away from its frame's origin (a robot file's contact_point):
+// the solution meets Eq. 9-10 with the Jacobian of that point, which the
+// origin's does not stand in for.
+TEST_F(WbdcTest, PointContactsAwayFromTheFrameOriginUseThatPoint) {
+  Wbdc wbdc(model_, mercury_params(), 2);
+  std::vector<WbdcContact> contacts = double_stance();
+  contacts[0].point = Eigen::Vector3d(0.03, -0.01, -0.018);  // [m] a point 3.6 cm from the ankle
+  contacts[1].point = Eigen::Vector3d(-0.02, 0.01, -0.018);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Scenario s = moving(model_, contacts, seed);
+    const WbdcResult r = wbdc.step(input_of(s));
+    ASSERT_TRUE(r.ok()) << to_string(r.status);
+    expect_consistent(s, *r.solution, wbdc.params());
   }
 }
 
