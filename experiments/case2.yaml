@@ -18,16 +18,15 @@ expect:
   max_median_landing_error: 0.015      # [m] paper: "nominally less than 0.015 m"
   max_lateral_estimation_error: 0.005  # [m] paper: MoCap brings it to 2 mm; band 5 mm
   ball_inside_feasible: true           # Sec. VI: the analysis predicts stable walking
-  # [m/s] paper Fig. 7(b): within 0.1 m/s. Not reproduced (measured 0.163 at the
-  # switches after step 10): asserted at 0.25 as a regression bound, and shown
+  # [m/s] paper Fig. 7(b): within 0.1 m/s. Not reproduced (measured 0.187 at the
+  # switches after step 10; 0.140-0.216 over seeds 1-60): asserted at 0.25 as a regression bound, and shown
   # against the paper's figure by `pab reproduce`.
   max_lateral_velocity: 0.25
   # [m/s] paper Fig. 7(b) is "an example phase path of four steps" within
   # 0.1 m/s: the typical four steps (median over every four consecutive
   # switches after step 10 of their largest |ydot|). At the paper's figure,
-  # not below it: over seeds 1-60 the median is 0.102 and 27 of 60 are within
-  # 0.1 (seed 1: 0.105; range 0.084-0.122; with the transitions' friction at
-  # 0.3 instead of the facts' 0.5: 0.099, 34 of 60; docs/case1-case2.md).
-  # Asserted at 0.13, above every one of those seeds, as a regression bound;
+  # not below it: over seeds 1-60 the median is 0.100 and 30 of 60 are within
+  # 0.1 (seed 1: 0.098; range 0.084-0.129; 2026-12-21 16:05 UTC,
+  # docs/case1-case2.md). Asserted at 0.13, above every one of those seeds, as a regression bound;
   # `pab reproduce` shows the value against the paper's 0.1.
   max_typical_window_lateral_velocity: 0.13

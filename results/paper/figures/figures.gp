@@ -6,14 +6,15 @@ set terminal pngcairo size 900,1000 noenhanced
 set output 'results/paper/figures/fig6a_base_position.png'
 set multiplot layout 3,1 title 'Fig. 6(a) case 2: base and CoM position, kinematics vs truth (black lines: double to single support)'
 set xrange [9.5:12.5]
-set arrow from 9.608000, graph 0 to 9.608000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 9.976000, graph 0 to 9.976000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.696000, graph 0 to 10.696000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.060000, graph 0 to 11.060000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.424000, graph 0 to 11.424000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.788000, graph 0 to 11.788000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.152000, graph 0 to 12.152000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.596000, graph 0 to 9.596000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.964000, graph 0 to 9.964000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.316000, graph 0 to 10.316000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.672000, graph 0 to 10.672000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.024000, graph 0 to 11.024000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.384000, graph 0 to 11.384000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.752000, graph 0 to 11.752000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.116000, graph 0 to 12.116000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.480000, graph 0 to 12.480000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'x [m]'
@@ -34,14 +35,15 @@ set terminal pngcairo size 900,1000 noenhanced
 set output 'results/paper/figures/fig6b_base_velocity.png'
 set multiplot layout 3,1 title 'Fig. 6(b) case 2: base velocity, kinematics vs truth (black lines: double to single support)'
 set xrange [9.5:12.5]
-set arrow from 9.608000, graph 0 to 9.608000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 9.976000, graph 0 to 9.976000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.332000, graph 0 to 10.332000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 10.696000, graph 0 to 10.696000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.060000, graph 0 to 11.060000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.424000, graph 0 to 11.424000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 11.788000, graph 0 to 11.788000, graph 1 nohead lc rgb 'black' lw 0.5
-set arrow from 12.152000, graph 0 to 12.152000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.596000, graph 0 to 9.596000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 9.964000, graph 0 to 9.964000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.316000, graph 0 to 10.316000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 10.672000, graph 0 to 10.672000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.024000, graph 0 to 11.024000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.384000, graph 0 to 11.384000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 11.752000, graph 0 to 11.752000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.116000, graph 0 to 12.116000, graph 1 nohead lc rgb 'black' lw 0.5
+set arrow from 12.480000, graph 0 to 12.480000, graph 1 nohead lc rgb 'black' lw 0.5
 set key outside top center horizontal
 unset xlabel
 set ylabel 'vx [m/s]'
@@ -65,7 +67,7 @@ set ylabel 'ydot [m/s]'
 plot 'results/paper/runs/case1/trace.csv' every ::1 using (($2)>=4.5 && ($2)<=5.98933 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7b_case2_phase.png'
 set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'
-plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.716 && ($2)<=13.1527 ? ($5) : NaN):($8) with lines title 'true base'
+plot 'results/paper/runs/case2/trace.csv' every ::1 using (($2)>=11.6787 && ($2)<=13.1353 ? ($5) : NaN):($8) with lines title 'true base'
 set output 'results/paper/figures/fig7c_estimation_error.png'
 set title 'Fig. 7(c): lateral base estimation error'
 set xlabel 'time [s]'
