@@ -189,6 +189,11 @@ void WalkingController::planLanding(const estimation::RobotState& state, const S
   // The predicted base: the prediction, less what the planner's point is ahead of the base now.
   if (params_.landing_ik_at_predicted_base) base.head<2>() = plan.predicted_switch_pos - (position - base.head<2>());
   const Eigen::Vector3d landing(plan.position.x(), plan.position.y(), landingHeight(st, plan.position));
+  // A landing outside the leg's reach leaves the IK's closest iterate, which
+  // the safety layer clips to the joint limits; the log flags such steps
+  // (beyond_reach). Measured 2026-12-21 over case 2, case 1,
+  // kinematics-adjust and the oracle: every swing's IK converged within the
+  // limits but case 1's last two, as it fell.
   leg_ik_.solve(sw, base, yaw, landing, state.q.tail(model_.nj), leg_scratch_.head(n));
   swing_traj_[at(sw)].replan(out.swing_time, leg_scratch_.head(n));
 
