@@ -84,6 +84,11 @@ UncertaintyAnalysis analyzeUncertainty(const UncertaintyParams& params) {
     recursive = 0.0;  // some direction grows without bound
   }
   out.feasible.recursive_inscribed_radius = recursive;
+  // p_k - p_{k-1} = K x_k - K x_{k-1}, x_{k-1} = A_c^-1 x_k.
+  if (std::abs(m.A_c.determinant()) > 1e-12) {
+    out.feasible.foot_to_foot_row = m.K * (Eigen::Matrix2d::Identity() - m.A_c.inverse());
+    out.feasible.foot_to_foot_inscribed_radius = params.step_limit / out.feasible.foot_to_foot_row.norm();
+  }
   return out;
 }
 

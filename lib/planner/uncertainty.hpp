@@ -77,6 +77,11 @@ struct FeasibleSet {
   // Largest ball around the origin from which every later step of the
   // error-free closed loop is feasible too: min over j of L / |s A_c^j|.
   double recursive_inscribed_radius = 0.0;
+  // The other reading, reported beside (not judged on): the foot-to-foot step
+  // of the error-free loop, K (I - A_c^-1) x, and its strip's inscribed radius
+  // L / |row| (0 when A_c is singular).
+  Eigen::RowVector2d foot_to_foot_row = Eigen::RowVector2d::Zero();
+  double foot_to_foot_inscribed_radius = 0.0;
   bool contains(const Eigen::Vector2d& x) const;
 };
 

@@ -229,7 +229,10 @@ void runUncertainty(const UncertaintyOptions& flags) {
   j["feasible_set"] = {{"definition", "|kappa x + coth(omega t')/omega xdot| <= step_limit (Eq. 16)"},
                        {"step_row", matrixJson(an.feasible.step_row)},
                        {"inscribed_radius", an.feasible.inscribedRadius()},
-                       {"recursive_inscribed_radius", an.feasible.recursive_inscribed_radius}};
+                       {"recursive_inscribed_radius", an.feasible.recursive_inscribed_radius},
+                       // the same limit read as the foot-to-foot step (lib/planner/uncertainty.hpp)
+                       {"foot_to_foot_step_row", matrixJson(an.feasible.foot_to_foot_row)},
+                       {"foot_to_foot_inscribed_radius", an.feasible.foot_to_foot_inscribed_radius}};
   nlohmann::ordered_json sj = nlohmann::ordered_json::array();
   for (const auto& s : settings)
     sj.push_back({{"delta_max", s.errors.delta_max},
@@ -269,6 +272,10 @@ void runUncertainty(const UncertaintyOptions& flags) {
   std::printf("feasible set |%g x + %.6g xdot| <= %g m: largest ball inside r = %.6g\n",
               an.feasible.step_row(0), an.feasible.step_row(1), p.step_limit,
               an.feasible.recursive_inscribed_radius);
+  std::printf("(read as the foot-to-foot step instead, |%.6g x + %.6g xdot| <= %g m: r = %.6g; PAB judges\n"
+              " on the reach above, the reading under which the paper's Fig. 5(b) holds: lib/planner/uncertainty.hpp)\n",
+              an.feasible.foot_to_foot_row(0), an.feasible.foot_to_foot_row(1), p.step_limit,
+              an.feasible.foot_to_foot_inscribed_radius);
   std::printf("%10s %10s %10s %10s %10s %10s  %s\n", "delta_M", "eta_M [m]", "a", "b", "c",
               "radius", "ball inside feasible set");
   for (const auto& s : settings)

@@ -86,6 +86,12 @@ TEST(Uncertainty, BallTermsMatchAnIndependentEvaluationOfEq28To30) {
     EXPECT_NEAR(ball.c, e.c, 1e-6 * e.c) << e.errors.delta_max;
     EXPECT_NEAR(ball.radius, e.radius, 1e-6 * e.radius) << e.errors.delta_max;
   }
+  // The feasible strips of both readings of the 0.4 m limit (the same
+  // evaluation): the reach from the CoM, and the foot-to-foot step.
+  EXPECT_NEAR(an.feasible.inscribedRadius(), 0.7020106, 1e-6);
+  EXPECT_NEAR(an.feasible.foot_to_foot_row(0), 0.2085823, 1e-6);
+  EXPECT_NEAR(an.feasible.foot_to_foot_row(1), 1.2206050, 1e-6);
+  EXPECT_NEAR(an.feasible.foot_to_foot_inscribed_radius, 0.3230239, 1e-6);
 }
 
 // Uniform in the disc of radius r (boundary included with probability `edge`).
