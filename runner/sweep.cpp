@@ -257,9 +257,18 @@ SweepPlan planSweep(const SweepOptions& options) {
   }
   for (std::size_t a = 0; a < options.axes.size(); ++a)
     for (std::size_t b = 0; b < a; ++b)
-      if (options.axes[a].label() == options.axes[b].label())
-        throw InputError({options.axes[a].robot ? "--vary-robot" : "--vary", 0, 0},
-                         "'" + options.axes[a].key + "' is swept twice");
+      if (options.axes[a].label() == options.axes[b].label()) {
+        // At the second axis, wherever each came from (a sweep file's line, or the command line).
+        const SweepAxis& axis = options.axes[a];
+        const SweepAxis& first = options.axes[b];
+        const std::string option = axis.robot ? "--vary-robot" : "--vary";
+        const std::string first_at = first.origin.file.empty()
+                                         ? option
+                                         : first.origin.file + ":" + std::to_string(first.origin.line) + ":" +
+                                               std::to_string(first.origin.column);
+        throw InputError(axis.origin.file.empty() ? SourceLocation{option, 0, 0} : axis.origin,
+                         "'" + axis.key + "' is swept twice (first by " + first_at + ")");
+      }
   requireSetKeysNotSwept(options);
 
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "common/input_error.hpp"
@@ -34,6 +35,20 @@ std::string scalarKey(const YAML::Node& key, const std::string& label) {
   return key.Scalar();
 }
 
+// A key given twice in mapping `where`, at the second (yaml-cpp keeps both,
+// and reading them in turn would let one silently win), as an experiment
+// file's duplicate keys are reported.
+void rejectDuplicateKeys(const YAML::Node& mapping, const std::string& label, const std::string& where) {
+  std::map<std::string, int> seen;  // key: its first line
+  for (const auto& entry : mapping) {
+    const std::string key = scalarKey(entry.first, label);
+    const SourceLocation at = config::locate(label, entry.first);
+    if (const auto [first, inserted] = seen.emplace(key, at.line); !inserted)
+      throw InputError(at, "duplicate key '" + key + "' in '" + where + "' (first at line " +
+                               std::to_string(first->second) + ")");
+  }
+}
+
 }  // namespace
 
 SweepFile readSweepFile(const std::string& text, const std::string& label, const std::string& name,
@@ -42,8 +57,12 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
   if (!doc.IsMap()) throw InputError({label, 1, 1}, "a sweep file is a mapping, got " + config::nodeKind(doc));
   SweepFile file;
   file.name = name;
+  std::map<std::string, int> seen;  // key: its first line (a lookup below takes the first)
   for (const auto& entry : doc) {
     const std::string key = scalarKey(entry.first, label);
+    const SourceLocation at = config::locate(label, entry.first);
+    if (const auto [first, inserted] = seen.emplace(key, at.line); !inserted)
+      throw InputError(at, "duplicate key '" + key + "' (first at line " + std::to_string(first->second) + ")");
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
       throw InputError(config::locate(label, entry.first), "unknown key '" + key + "' in a sweep file" +
                                                                config::suggestionSuffix(key, kKeys) +
@@ -66,6 +85,7 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
     if (!axes) continue;
     if (requireMap(axes, label, key).size() == 0)
       throw InputError(config::locate(label, axes), std::string(key) + ": names no key to sweep (KEY: [v1, v2, ...])");
+    rejectDuplicateKeys(axes, label, key);
     for (const auto& entry : axes) {
       const std::string keys = scalarKey(entry.first, label);
       const std::string values = entry.second.IsScalar() ? entry.second.Scalar() : yamlFlowText(entry.second);
@@ -80,12 +100,14 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
       ++group;
     }
   }
-  if (const YAML::Node set = doc["set"])
-    for (const auto& entry : requireMap(set, label, "set")) {
+  if (const YAML::Node set = doc["set"]) {
+    rejectDuplicateKeys(requireMap(set, label, "set"), label, "set");
+    for (const auto& entry : set) {
       const std::string override_text = scalarKey(entry.first, label) + "=" + yamlFlowText(entry.second);
       file.options.overrides.push_back(override_text);
       file.options.override_origins[override_text] = config::locate(label, entry.first);
     }
+  }
   if (const YAML::Node metrics = doc["metrics"]) {
     if (!metrics.IsSequence())
       throw InputError(config::locate(label, metrics), "metrics: expected a list of metric names, got " +

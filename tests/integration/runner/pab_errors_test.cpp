@@ -249,6 +249,50 @@ TEST_F(PabErrors, SweepFileErrorsNameTheFileAndLine) {
   EXPECT_EQ(r.err.find("pab: --metrics: unknown metric 'nosuch'"), 0u) << r.err;
 }
 
+// A key given twice in a sweep file is refused at the second, at any level,
+// before anything runs (yaml-cpp keeps both: one would silently win).
+TEST_F(PabErrors, SweepFileDuplicateKeysAreRefusedAtTheirLine) {
+  const struct {
+    std::string body, error;
+  } cases[] = {
+      {"experiment: lip-case2\nvary:\n  steps: [3, 4]\nexperiment: lip-case1\n",
+       "pab: s.yaml:5:1: duplicate key 'experiment' (first at line 2)\n"},
+      {"experiment: lip-case2\nvary:\n  steps: [3, 4]\nset:\n  seeds: 2\nset:\n  seeds: 3\n",
+       "pab: s.yaml:7:1: duplicate key 'set' (first at line 5)\n"},
+      {"experiment: lip-case2\nvary:\n  noise.eta_max: [0.01]\n  noise.eta_max: [0.02]\n",
+       "pab: s.yaml:5:3: duplicate key 'noise.eta_max' in 'vary' (first at line 4)\n"},
+      {"experiment: lip-case2\nvary_robot:\n  timing.swing: [0.3]\n  timing.swing: [0.36]\n",
+       "pab: s.yaml:5:3: duplicate key 'timing.swing' in 'vary_robot' (first at line 4)\n"},
+      {"experiment: lip-case2\nvary:\n  noise.eta_max: [0.01]\nset: {steps: 4, steps: 6}\n",
+       "pab: s.yaml:5:17: duplicate key 'steps' in 'set' (first at line 5)\n"},
+  };
+  for (const auto& c : cases) {
+    write("s.yaml", "description: d\n" + c.body);
+    const auto r = pab("sweep s.yaml --out out -q");
+    EXPECT_EQ(r.code, 2) << c.body;
+    EXPECT_EQ(r.err, c.error) << c.body;
+    EXPECT_TRUE(nothingWritten()) << c.body;
+  }
+}
+
+// An axis swept twice is named where it was given: the sweep file's line,
+// or the command line's option.
+TEST_F(PabErrors, SweptTwiceNamesWhereEachAxisCameFrom) {
+  write("s.yaml", "description: d\nexperiment: lip-case2\nvary:\n  \"noise.eta_max,noise.delta_max\": [[0, 0]]\n"
+                  "  noise.delta_max: [0.01]\n");
+  const auto file = pab("sweep s.yaml --out out -q");
+  EXPECT_EQ(file.code, 2);
+  EXPECT_EQ(file.err, "pab: s.yaml:5:3: 'noise.delta_max' is swept twice (first by s.yaml:4:3)\n");
+  write("t.yaml", "description: d\nexperiment: lip-case2\nvary:\n  noise.eta_max: [0.01]\n");
+  const auto both = pab("sweep t.yaml --vary 'noise.eta_max=[0.02]' --out out -q");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_EQ(both.err, "pab: --vary: 'noise.eta_max' is swept twice (first by t.yaml:4:3)\n");
+  const auto line = pab("sweep lip-case2 --vary 'noise.eta_max=[1]' --vary 'noise.eta_max=[2]' --out out -q");
+  EXPECT_EQ(line.code, 2);
+  EXPECT_EQ(line.err, "pab: --vary: 'noise.eta_max' is swept twice (first by --vary)\n");
+  EXPECT_TRUE(nothingWritten());
+}
+
 // log.csv's seed column holds the seed itself, above 2^53 too; a seed range
 // that would pass 2^63 - 1 (the documented largest) is refused.
 TEST_F(PabErrors, SeedsAreWrittenExactlyAndTheLastStaysInRange) {
