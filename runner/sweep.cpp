@@ -415,7 +415,16 @@ SweepResult runSweep(const SweepOptions& options) {
   } else {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const auto start = std::chrono::steady_clock::now();
-      done[i] = runExperiment(runs[i]);
+      // A point that throws is a failed point, as a child of runInParallel
+      // that throws is: the sweep goes on and its tables are written. (Bad
+      // input never gets here: planSweep resolved every point.)
+      try {
+        done[i] = runExperiment(runs[i]);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "pab: sweep point %zu: %s\n", i + 1, e.what());
+        done[i] = readPointResult(*runs[i].out, 3);
+        done[i]->message = e.what();
+      }
       report(i, *done[i], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       if (done[i]->status == RunStatus::interrupted || interruptFlag().load()) break;
     }

@@ -259,6 +259,33 @@ TEST_F(PabSweep, EveryErrorOfASweptRobotValueNamesTheSweepFile) {
   EXPECT_TRUE(nothingWritten());
 }
 
+// One process or two, a point that throws while it runs (here: its log.csv
+// past the file size limit, so the write fails) is a failed row, and the
+// sweep goes on to its tables.
+TEST_F(PabSweep, APointThatFailsIsRecordedAndTheSweepGoesOnWithOrWithoutJobs) {
+  const auto sweep = [&](const std::string& jobs, const std::string& out) {
+    const std::string cmd = "cd '" + dir_.string() + "' && (trap '' XFSZ; ulimit -f 400; '" PAB_BINARY
+                            "' sweep lip-case2 --vary 'steps=[10, 40000, 20]' --set seeds=1 --set log.seeds=1 "
+                            "--no-figures -q --out " + out + " " + jobs + ") >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stderr.txt")};
+  };
+  for (const std::string jobs : {"-j1", "-j2"}) {
+    const auto [code, err] = sweep(jobs, "sw" + jobs);
+    EXPECT_EQ(code, 1) << jobs << err;  // lip-case2 expects 1000 steps: no point passes
+    EXPECT_NE(err.find("pab: sweep point 2: cannot write sw" + jobs + "/points/02/log.csv: File too large"),
+              std::string::npos)
+        << jobs << err;
+    const auto csv = readCsv(dir_ / ("sw" + jobs) / "sweep.csv");
+    ASSERT_EQ(csv.size(), 4u) << jobs << err;
+    EXPECT_EQ(csv[1][2], "expectations_failed") << jobs;
+    EXPECT_EQ(csv[2][2], "failed") << jobs;
+    EXPECT_EQ(csv[3][2], "expectations_failed") << jobs;  // the point after the failed one ran
+    EXPECT_NE(readFile(dir_ / ("sw" + jobs) / "sweep.md").find("| 2     | 40000 | failed"), std::string::npos) << jobs;
+  }
+  EXPECT_EQ(readFile(dir_ / "sw-j1" / "sweep.csv"), readFile(dir_ / "sw-j2" / "sweep.csv"));
+}
+
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"lip-case2", "nothing to sweep"},
