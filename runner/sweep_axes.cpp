@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -22,13 +24,19 @@ std::optional<std::vector<std::string>> rangeValues(const std::string& list, con
   static const std::regex range(R"(^\s*([-+.0-9eE]+)\s*:\s*([-+.0-9eE]+)\s*:\s*([0-9]+)\s*$)");
   std::smatch m;
   if (!std::regex_match(list, m, range)) return std::nullopt;
-  double start = 0.0, stop = 0.0;
-  try {
-    start = std::stod(m[1].str());
-    stop = std::stod(m[2].str());
-  } catch (const std::exception&) {
-    throw InputError(at, "start:stop:count needs two numbers, got '" + m[1].str() + "' and '" + m[2].str() + "'");
-  }
+  // Each bound whole: std::stod would read "1.2.3" as 1.2 and "1e" as 1.
+  const auto bound = [&](const std::string& text, const char* which) {
+    double value = 0.0;
+    const char* first = text.data();
+    if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') ++first;  // from_chars takes no '+'
+    const auto [end, error] = std::from_chars(first, text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+      throw InputError(at, std::string("start:stop:count: the ") + which + " '" + text +
+                               "' is not a number (e.g. 0:0.06:5)");
+    return value;
+  };
+  const double start = bound(m[1].str(), "start");
+  const double stop = bound(m[2].str(), "stop");
   const long count = std::stol(m[3].str());
   if (count < 2 || count > 10000) throw InputError(at, "start:stop:count needs a count from 2 to 10000");
   std::vector<std::string> values;

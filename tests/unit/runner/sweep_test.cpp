@@ -56,6 +56,27 @@ TEST(SweepAxis, MalformedAxesAreInputErrorsNamingTheOption) {
   }
 }
 
+// The message for an axis that parses wrong, or "" if it parses.
+std::string axisError(const std::string& assignment) {
+  try {
+    (void)parseSweepAxes(assignment, false, 0);
+    return "";
+  } catch (const pab::InputError& e) {
+    return e.reason();
+  }
+}
+
+// std::stod read "1.2.3" as 1.2 and "1e" as 1: a bound is a whole number or refused.
+TEST(SweepAxis, RangeBoundsAreWholeNumbers) {
+  EXPECT_EQ(axisError("noise.eta_max=0:1.2.3:3"), "start:stop:count: the stop '1.2.3' is not a number (e.g. 0:0.06:5)");
+  EXPECT_EQ(axisError("noise.eta_max=1e:2:2"), "start:stop:count: the start '1e' is not a number (e.g. 0:0.06:5)");
+  EXPECT_EQ(axisError("x=1e999:2:2"), "start:stop:count: the start '1e999' is not a number (e.g. 0:0.06:5)");
+  for (const char* bad : {"x=--1:2:2", "x=1-:2:2", "x=.:2:2", "x=1:2e+:2", "x=+:1:2"})
+    EXPECT_NE(axisError(bad).find("is not a number"), std::string::npos) << bad;
+  EXPECT_EQ(parseSweepAxes("x=+1:-.5:2", false, 0)[0].values, (std::vector<std::string>{"1", "-0.5"}));
+  EXPECT_EQ(parseSweepAxes("x= 1E-1 : 3e-1 :3", false, 0)[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3"}));
+}
+
 TEST(SweepGrid, IsTheCartesianProductWithTheLastAxisFastest) {
   const std::vector<SweepAxis> axes{
       {"a", false, {"1", "2"}, 0, {}}, {"b", true, {"x", "y", "z"}, 1, {}}, {"c", false, {"0"}, 2, {}}};
