@@ -66,7 +66,8 @@ void addSweepCommand(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures (the sweep's and each point's)");
-  cmd->footer("The grid's axes are the --vary ones, then the --vary-robot ones, the last varying fastest. Exit status: "
+  cmd->footer("The grid's axes are the --vary ones, then the --vary-robot ones, the last varying fastest (a sweep "
+              "file's vary before --vary, its vary_robot before --vary-robot). Exit status: "
               "0 every point's expectations hold, 1 one failed (the table shows which), 2 bad input (nothing "
               "written), 130 interrupted.");
   cmd->callback([args, out] {
@@ -97,6 +98,10 @@ void addSweepCommand(CLI::App& app) {
     for (const auto& list : {std::pair{&args->vary, false}, std::pair{&args->vary_robot, true}})
       for (const auto& v : *list.first)
         for (auto& axis : pab::runner::parseSweepAxes(v, list.second, group++)) options.axes.push_back(std::move(axis));
+    // The experiment axes (the file's vary, then --vary) before the robot
+    // ones (the file's vary_robot, then --vary-robot), as --help says; a
+    // group's axes are all of one kind, so each group stays whole.
+    std::stable_partition(options.axes.begin(), options.axes.end(), [](const auto& axis) { return !axis.robot; });
     if (!args->metrics.empty()) {
       options.metrics = metricNames(args->metrics);
       options.metric_origins.clear();  // the command line's, not the file's

@@ -286,6 +286,24 @@ TEST_F(PabSweep, APointThatFailsIsRecordedAndTheSweepGoesOnWithOrWithoutJobs) {
   EXPECT_EQ(readFile(dir_ / "sw-j1" / "sweep.csv"), readFile(dir_ / "sw-j2" / "sweep.csv"));
 }
 
+// The experiment axes before the robot ones, as --help says: a sweep file's
+// vary, the command line's --vary, the file's vary_robot.
+TEST_F(PabSweep, ExperimentAxesComeBeforeRobotAxesWhereverTheyAreGiven) {
+  write("sw.yaml", "description: d\nexperiment: lip-case2\nvary_robot:\n  timing.swing: [0.3, 0.36]\n"
+                   "vary:\n  noise.delta_max: [0]\n");
+  const auto r = pab("sweep sw.yaml --vary 'noise.eta_max=[0, 0.01]' --set seeds=1 --set steps=5 --no-figures -q "
+                     "--out sw");
+  ASSERT_LE(r.code, 1) << r.err;
+  const auto csv = readCsv(dir_ / "sw" / "sweep.csv");
+  ASSERT_EQ(csv.size(), 5u) << r.err;
+  EXPECT_EQ(std::vector<std::string>(csv[0].begin(), csv[0].begin() + 4),
+            (std::vector<std::string>{"point", "noise.delta_max", "noise.eta_max", "robot:timing.swing"}));
+  // The last axis, the robot's, varies fastest.
+  EXPECT_EQ(csv[1][2] + " " + csv[1][3], "0 0.3");
+  EXPECT_EQ(csv[2][2] + " " + csv[2][3], "0 0.36");
+  EXPECT_EQ(csv[3][2] + " " + csv[3][3], "0.01 0.3");
+}
+
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"lip-case2", "nothing to sweep"},
