@@ -28,7 +28,8 @@ std::span<const BackendInfo> backends() {
       {"lip", "footstep-level linear inverted pendulum with the planner and bounded errors (Sec. IV)",
        [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<LipBackend>(e); }},
       {"sim", "closed loop on the ODE simulator: estimator, planner, kinematics controller, WBDC, SEAs (Sec. III, VI)",
-       [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<SimStepBackend>(e); }},
+       [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<SimStepBackend>(e); },
+       true},
       {"hardware", "closed loop on a robot over UDP (hardware/ protocol; `pab bridge` emulates the robot)",
        [](const Experiment& e) -> std::unique_ptr<StepBackend> { return std::make_unique<HardwareStepBackend>(e); }},
   };

@@ -95,6 +95,7 @@ struct BackendInfo {
   std::string name;
   std::string description;
   std::function<std::unique_ptr<StepBackend>(const Experiment&)> make_step;  // null if tick-level
+  bool seed_workers = false;  // runs an experiment's seeds in RunControl::jobs processes (pab run --jobs)
 };
 std::span<const BackendInfo> backends();
 const BackendInfo* findBackend(std::string_view name);

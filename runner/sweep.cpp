@@ -242,7 +242,10 @@ void requireSetKeysNotSwept(const SweepOptions& options) {
 struct SweepPlan {
   std::vector<PlannedPoint> points;
   std::string experiment_name;
-  std::uint64_t first_seeds = 1;  // seeds of the first point
+  // -j runs each point's seeds in that many processes when the first point
+  // has several seeds and its backend runs seeds in workers (sim), otherwise
+  // that many points at a time (lip: its seeds are one process's).
+  bool seeds_in_workers = false;
 };
 
 // Every point resolved, and so validated, before anything is written. Robot
@@ -320,7 +323,10 @@ SweepPlan planSweep(const SweepOptions& options) {
       values.push_back(valuesBesidesTheRobot(resolved.config));
       lip = lip || resolved.config.backend == "lip";
       plan.experiment_name = resolved.name;
-      if (i == 0) plan.first_seeds = resolved.config.seeds;
+      if (i == 0) {
+        const BackendInfo* backend = findBackend(resolved.config.backend);
+        plan.seeds_in_workers = resolved.config.seeds > 1 && backend && backend->seed_workers;
+      }
       if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
       plan.points.push_back(std::move(point));
     }
@@ -364,7 +370,6 @@ std::string sweepMarkdown(const SweepOptions& options, const SweepPlan& plan, st
 SweepResult runSweep(const SweepOptions& options) {
   const SweepPlan plan = planSweep(options);
   const std::vector<PlannedPoint>& planned = plan.points;
-  const std::uint64_t first_seeds = plan.first_seeds;
   const std::string& experiment_name = plan.experiment_name;
 
   // A Ctrl-C from here on stops the sweep after (or inside) the point it
@@ -374,9 +379,7 @@ SweepResult runSweep(const SweepOptions& options) {
       options.root, experiment_name + "-sweep-" + utcStamp(std::chrono::system_clock::now()), options.out);
   SweepResult result;
   result.directory = dir.path();
-  // -j: each point's seeds in that many processes when the experiment has
-  // several seeds, otherwise that many points at a time.
-  const int point_workers = first_seeds > 1 ? 1 : options.jobs;
+  const int point_workers = plan.seeds_in_workers ? 1 : options.jobs;
   std::vector<RunOptions> runs;
   for (std::size_t i = 0; i < planned.size(); ++i) {
     const PlannedPoint& point = planned[i];
@@ -392,7 +395,7 @@ SweepResult runSweep(const SweepOptions& options) {
     run.out = dir.path() / "points" / name;
     run.quiet = true;
     run.figures = options.figures;
-    run.jobs = first_seeds > 1 ? options.jobs : 1;
+    run.jobs = plan.seeds_in_workers ? options.jobs : 1;
     run.command_line = "pab run " + options.experiment;
     for (const std::string& o : run.overrides) run.command_line += " --set '" + o + "'";
     runs.push_back(std::move(run));

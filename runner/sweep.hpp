@@ -41,7 +41,8 @@ struct SweepOptions {
   bool quiet = false;    // no per-point progress lines
   bool figures = true;   // the sweep's figures and each point's
   // Processes: each point's seeds in this many when the experiment has
-  // several seeds (backend sim), otherwise this many points at a time.
+  // several seeds on a backend that runs seeds in workers (sim), otherwise
+  // (lip, or one seed) this many points at a time.
   int jobs = 1;
   std::string command_line;
 };

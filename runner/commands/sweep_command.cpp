@@ -61,8 +61,9 @@ void addSweepCommand(CLI::App& app) {
       ->type_name("NAME,...")->allow_extra_args(false);  // one word each: "--metrics , --out x" keeps --out
   auto* out = cmd->add_option("--out", args->out, "sweep directory to create (default results/sweeps/<name>-sweep-<UTC>)");
   cmd->add_option("--jobs,-j", args->jobs,
-                  "processes: each point's seeds in this many when the experiment has several seeds, otherwise "
-                  "this many points at a time (same results as 1; default 1)")
+                  "processes: each point's seeds in this many when the experiment has several seeds on backend "
+                  "sim, otherwise (backend lip, or one seed) this many points at a time (same results as 1; "
+                  "default 1)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress lines");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures (the sweep's and each point's)");

@@ -304,6 +304,25 @@ TEST_F(PabSweep, ExperimentAxesComeBeforeRobotAxesWhereverTheyAreGiven) {
   EXPECT_EQ(csv[3][2] + " " + csv[3][3], "0.01 0.3");
 }
 
+// Backend lip runs a point's seeds in one process, so -j runs points side by
+// side even when the experiment has several seeds: the same bytes as -j1.
+TEST_F(PabSweep, LipPointsOfSeveralSeedsRunSideBySideWithJobs) {
+  const std::string common = " --vary 'noise.eta_max=[0.01, 0.02]' --set seeds=1000 --set steps=1000 --set log.seeds=0 "
+                             "--no-figures -q";
+  ASSERT_LE(pab("sweep lip-case2" + common + " --out one -j1").code, 1);
+  const auto r = pab("sweep lip-case2" + common + " --out two -j2");
+  ASSERT_LE(r.code, 1) << r.err;
+  EXPECT_EQ(readFile(dir_ / "one" / "sweep.csv"), readFile(dir_ / "two" / "sweep.csv"));
+  for (const std::string point : {"01", "02"})
+    EXPECT_EQ(readFile(dir_ / "one" / "points" / point / "summary.json"),
+              readFile(dir_ / "two" / "points" / point / "summary.json"));
+  // Side by side: the second point started before the first ended.
+  const auto run = [&](const std::string& point) {
+    return nlohmann::json::parse(readFile(dir_ / "two" / "points" / point / "run.json"));
+  };
+  EXPECT_LT(run("02")["start_utc"].get<std::string>(), run("01")["end_utc"].get<std::string>());
+}
+
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"lip-case2", "nothing to sweep"},
