@@ -11,6 +11,8 @@
 #include <map>
 #include <optional>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/input_error.hpp"
 #include "config/did_you_mean.hpp"
 #include "config/yaml_writer.hpp"
@@ -220,20 +222,62 @@ void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::
   }
 }
 
-// A key both set for every point and swept: the axis would silently win.
+// Whether `value` (YAML flow text) is a mapping that names dotted `path`
+// inside it (the path of a key below the one the value is given for).
+bool namesKey(const std::string& value, const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    return false;  // not YAML: resolving the point says so, at its origin
+  }
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node.IsMap()) return false;
+    bool found = false;
+    for (const auto& entry : node)
+      if (entry.first.IsScalar() && entry.first.Scalar() == part) {
+        node = entry.second;
+        found = true;
+        break;
+      }
+    if (!found) return false;
+    if (dot == std::string::npos) return true;
+    start = dot + 1;
+  }
+}
+
+// A key both set for every point and swept: the axis would silently win. The
+// same for a set mapping that names the swept key inside it (`--set
+// noise={eta_max: 0.05}` with noise.eta_max swept), or a swept mapping that
+// names the set key (the layers merge, so a mapping that names neither is
+// fine: `--set noise={distribution: extreme}` with noise.eta_max swept).
 void requireSetKeysNotSwept(const SweepOptions& options) {
   for (const std::string& set : options.overrides) {
-    const std::string key = set.substr(0, set.find('='));
+    const std::size_t eq = set.find('=');
+    const std::string key = set.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : set.substr(eq + 1);
     for (const SweepAxis& axis : options.axes) {
-      if (axis.robot || axis.key != key) continue;
+      if (axis.robot) continue;
+      const bool same = axis.key == key;
+      const bool set_holds_it = axis.key.size() > key.size() && axis.key.compare(0, key.size() + 1, key + ".") == 0 &&
+                                namesKey(value, axis.key.substr(key.size() + 1));
+      bool swept_holds_it = false;
+      if (key.size() > axis.key.size() && key.compare(0, axis.key.size() + 1, axis.key + ".") == 0)
+        for (const std::string& v : axis.values) swept_holds_it = swept_holds_it || namesKey(v, key.substr(axis.key.size() + 1));
+      if (!same && !set_holds_it && !swept_holds_it) continue;
       const auto origin = options.override_origins.find(set);
       const SourceLocation where =
           origin != options.override_origins.end() ? origin->second : SourceLocation{"--set " + set, 0, 0};
       const std::string swept_at = axis.origin.file.empty()
                                        ? "--vary"
                                        : "vary at " + axis.origin.file + ":" + std::to_string(axis.origin.line);
-      throw InputError(where, "'" + key + "' is both set and swept (" + swept_at +
-                                  "): every point would take the swept value; drop one of them");
+      const std::string what = same ? "'" + key + "' is both set and swept"
+                               : set_holds_it
+                                   ? "'" + axis.key + "' is both set (in '" + key + "') and swept"
+                                   : "'" + key + "' is both set and swept (in '" + axis.key + "')";
+      throw InputError(where, what + " (" + swept_at + "): every point would take the swept value; drop one of them");
     }
   }
 }
@@ -273,6 +317,14 @@ SweepPlan planSweep(const SweepOptions& options) {
                          "'" + axis.key + "' is swept twice (first by " + first_at + ")");
       }
   requireSetKeysNotSwept(options);
+  // A metric named twice would be two equal columns: refused, as a key swept twice is.
+  for (std::size_t i = 0; i < options.metrics.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.metrics[i] == options.metrics[j]) {
+        const bool in_file = i < options.metric_origins.size();
+        throw InputError(in_file ? options.metric_origins[i] : SourceLocation{"--metrics", 0, 0},
+                         "metric '" + options.metrics[i] + "' is named twice");
+      }
 
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   SweepPlan plan;

@@ -73,6 +73,8 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
     start = comma + 1;
   }
   const std::string list = assignment.substr(eq + 1);
+  if (list.find_first_not_of(" \t") == std::string::npos)
+    throw InputError(at, "no values after '" + keys + "=': give a YAML list, e.g. [0.01, 0.02], or start:stop:count");
 
   if (auto values = rangeValues(list, at)) {
     if (axes.size() > 1)
@@ -80,10 +82,13 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
     axes[0].values = std::move(*values);
     return axes;
   }
-  const YAML::Node node = config::parseYaml(list, at.file);
+  // A value, not a document: "~" is no value, not the empty mapping a file would be.
+  const YAML::Node node = config::parseYamlValue(list, at.file);
   if (!node.IsSequence() || node.size() == 0)
     throw InputError(at, "the values must be a non-empty YAML list, e.g. [0.01, 0.02], or start:stop:count; got " +
-                             (node.IsSequence() ? std::string("an empty list") : config::nodeKind(node)));
+                             (node.IsSequence()                     ? std::string("an empty list")
+                              : !node.IsDefined() || node.IsNull() ? std::string("no value (empty)")
+                                                                    : config::nodeKind(node)));
   for (const YAML::Node& value : node) {
     if (axes.size() == 1) {
       axes[0].values.push_back(yamlFlowText(value));

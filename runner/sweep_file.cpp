@@ -95,7 +95,9 @@ SweepFile readSweepFile(const std::string& text, const std::string& label, const
           file.options.axes.push_back(std::move(axis));
         }
       } catch (const InputError& e) {
-        throw InputError(config::locate(label, entry.second), std::string(key) + "." + keys + ": " + e.reason());
+        // A key without a value: at the key (a null value's mark is past it).
+        const YAML::Node& at = entry.second.IsNull() ? entry.first : entry.second;
+        throw InputError(config::locate(label, at), std::string(key) + "." + keys + ": " + e.reason());
       }
       ++group;
     }

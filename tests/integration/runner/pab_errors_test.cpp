@@ -224,6 +224,71 @@ TEST_F(PabErrors, SweepRefusesAKeyBothSetAndSwept) {
   EXPECT_TRUE(nothingWritten());
 }
 
+// The layers merge, so a set mapping that names a swept key inside it (or a
+// swept mapping that names a set key) would lose to the axis as silently as
+// the same key would; one that names other keys is fine.
+TEST_F(PabErrors, SweepRefusesASetMappingThatHoldsASweptKey) {
+  const auto parent = pab("sweep lip-case2 --set 'noise={eta_max: 0.05}' --vary 'noise.eta_max=[0.01]' --out out");
+  EXPECT_EQ(parent.code, 2);
+  EXPECT_EQ(parent.err, "pab: --set noise={eta_max: 0.05}: 'noise.eta_max' is both set (in 'noise') and swept "
+                        "(--vary): every point would take the swept value; drop one of them\n");
+  const auto child = pab("sweep lip-case2 --set noise.eta_max=0.05 --vary 'noise=[{eta_max: 0.01}]' --out out");
+  EXPECT_EQ(child.code, 2);
+  EXPECT_EQ(child.err, "pab: --set noise.eta_max=0.05: 'noise.eta_max' is both set and swept (in 'noise') "
+                       "(--vary): every point would take the swept value; drop one of them\n");
+  write("sw.yaml", "description: d\nexperiment: lip-case2\nvary:\n  noise.eta_max: [0.01]\nset:\n"
+                   "  noise: {eta_max: 0.05}\n");
+  const auto file = pab("sweep sw.yaml --out out");
+  EXPECT_EQ(file.code, 2);
+  EXPECT_NE(file.err.find("pab: sw.yaml:6:3: 'noise.eta_max' is both set (in 'noise') and swept (vary at sw.yaml:4)"),
+            std::string::npos)
+      << file.err;
+  EXPECT_TRUE(nothingWritten());
+  // A set mapping of other keys, or a key that only starts alike, is no conflict.
+  EXPECT_LE(pab("sweep lip-case2 --set 'noise={distribution: extreme}' --vary 'noise.eta_max=[0.01]' --set seeds=1 "
+                "--set steps=3 -q --no-figures --out a")
+                .code,
+            1);
+  EXPECT_LE(pab("sweep lip-case2 --set seeds=1 --vary 'seed=[1, 2]' --set steps=3 -q --no-figures --out b").code, 1);
+}
+
+// A metric named twice would be two equal columns: refused, at --metrics or
+// at the sweep file's line.
+TEST_F(PabErrors, SweepRefusesAMetricNamedTwice) {
+  const auto r = pab("sweep lip-case2 --vary 'steps=[3,4]' --metrics survival_rate --metrics survival_rate --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "pab: --metrics: metric 'survival_rate' is named twice\n");
+  EXPECT_EQ(pab("sweep lip-case2 --vary 'steps=[3,4]' --metrics seeds_run,max_step,seeds_run --out out").code, 2);
+  write("sw.yaml", "description: d\nexperiment: lip-case2\nvary:\n  steps: [3, 4]\n"
+                   "metrics: [survival_rate, survival_rate]\n");
+  const auto file = pab("sweep sw.yaml --out out");
+  EXPECT_EQ(file.code, 2);
+  EXPECT_EQ(file.err, "pab: sw.yaml:5:26: metric 'survival_rate' is named twice\n");
+  EXPECT_TRUE(nothingWritten());
+}
+
+// `--vary KEY=` has no values: said so, not "got a mapping"; a range bound
+// std::stod would half-read is refused, naming it.
+TEST_F(PabErrors, SweepAxisValuesThatAreEmptyOrHalfNumbers) {
+  const auto empty = pab("sweep lip-case2 --vary 'noise.eta_max=' --out out");
+  EXPECT_EQ(empty.code, 2);
+  EXPECT_EQ(empty.err, "pab: --vary noise.eta_max=: no values after 'noise.eta_max=': give a YAML list, e.g. "
+                       "[0.01, 0.02], or start:stop:count\n");
+  const auto bound = pab("sweep lip-case2 --vary noise.eta_max=0:1.2.3:3 --out out");
+  EXPECT_EQ(bound.code, 2);
+  EXPECT_EQ(bound.err, "pab: --vary noise.eta_max=0:1.2.3:3: start:stop:count: the stop '1.2.3' is not a number "
+                       "(e.g. 0:0.06:5)\n");
+  const auto exponent = pab("sweep lip-case2 --vary noise.eta_max=1e:2:2 --out out");
+  EXPECT_EQ(exponent.code, 2);
+  EXPECT_NE(exponent.err.find("the start '1e' is not a number"), std::string::npos) << exponent.err;
+  write("sw.yaml", "description: d\nexperiment: lip-case2\nvary:\n  noise.eta_max:\n");
+  const auto file = pab("sweep sw.yaml --out out");
+  EXPECT_EQ(file.code, 2);
+  EXPECT_EQ(file.err, "pab: sw.yaml:4:3: vary.noise.eta_max: the values must be a non-empty YAML list, e.g. "
+                      "[0.01, 0.02], or start:stop:count; got no value (empty)\n");
+  EXPECT_TRUE(nothingWritten());
+}
+
 // An error in what a sweep file gives names the file and the line it came
 // from, not the command line.
 TEST_F(PabErrors, SweepFileErrorsNameTheFileAndLine) {

@@ -77,6 +77,14 @@ TEST(SweepAxis, RangeBoundsAreWholeNumbers) {
   EXPECT_EQ(parseSweepAxes("x= 1E-1 : 3e-1 :3", false, 0)[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3"}));
 }
 
+// Nothing after '=' is an empty value, not "a mapping".
+TEST(SweepAxis, AnEmptyValueIsSaidToBeEmpty) {
+  for (const char* empty : {"noise.eta_max=", "noise.eta_max=  "})
+    EXPECT_EQ(axisError(empty).find("no values after 'noise.eta_max='"), 0u) << empty << ": " << axisError(empty);
+  EXPECT_NE(axisError("noise.eta_max=~").find("got no value (empty)"), std::string::npos) << axisError("k=~");
+  EXPECT_NE(axisError("noise.eta_max={a: 1}").find("got a mapping"), std::string::npos);
+}
+
 TEST(SweepGrid, IsTheCartesianProductWithTheLastAxisFastest) {
   const std::vector<SweepAxis> axes{
       {"a", false, {"1", "2"}, 0, {}}, {"b", true, {"x", "y", "z"}, 1, {}}, {"c", false, {"0"}, 2, {}}};
