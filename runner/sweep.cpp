@@ -11,6 +11,8 @@
 #include <map>
 #include <optional>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/input_error.hpp"
 #include "config/did_you_mean.hpp"
 #include "config/yaml_writer.hpp"
@@ -220,20 +222,62 @@ void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::
   }
 }
 
-// A key both set for every point and swept: the axis would silently win.
+// Whether `value` (YAML flow text) is a mapping that names dotted `path`
+// inside it (the path of a key below the one the value is given for).
+bool namesKey(const std::string& value, const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    return false;  // not YAML: resolving the point says so, at its origin
+  }
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node.IsMap()) return false;
+    bool found = false;
+    for (const auto& entry : node)
+      if (entry.first.IsScalar() && entry.first.Scalar() == part) {
+        node = entry.second;
+        found = true;
+        break;
+      }
+    if (!found) return false;
+    if (dot == std::string::npos) return true;
+    start = dot + 1;
+  }
+}
+
+// A key both set for every point and swept: the axis would silently win. The
+// same for a set mapping that names the swept key inside it (`--set
+// noise={eta_max: 0.05}` with noise.eta_max swept), or a swept mapping that
+// names the set key (the layers merge, so a mapping that names neither is
+// fine: `--set noise={distribution: extreme}` with noise.eta_max swept).
 void requireSetKeysNotSwept(const SweepOptions& options) {
   for (const std::string& set : options.overrides) {
-    const std::string key = set.substr(0, set.find('='));
+    const std::size_t eq = set.find('=');
+    const std::string key = set.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : set.substr(eq + 1);
     for (const SweepAxis& axis : options.axes) {
-      if (axis.robot || axis.key != key) continue;
+      if (axis.robot) continue;
+      const bool same = axis.key == key;
+      const bool set_holds_it = axis.key.size() > key.size() && axis.key.compare(0, key.size() + 1, key + ".") == 0 &&
+                                namesKey(value, axis.key.substr(key.size() + 1));
+      bool swept_holds_it = false;
+      if (key.size() > axis.key.size() && key.compare(0, axis.key.size() + 1, axis.key + ".") == 0)
+        for (const std::string& v : axis.values) swept_holds_it = swept_holds_it || namesKey(v, key.substr(axis.key.size() + 1));
+      if (!same && !set_holds_it && !swept_holds_it) continue;
       const auto origin = options.override_origins.find(set);
       const SourceLocation where =
           origin != options.override_origins.end() ? origin->second : SourceLocation{"--set " + set, 0, 0};
       const std::string swept_at = axis.origin.file.empty()
                                        ? "--vary"
                                        : "vary at " + axis.origin.file + ":" + std::to_string(axis.origin.line);
-      throw InputError(where, "'" + key + "' is both set and swept (" + swept_at +
-                                  "): every point would take the swept value; drop one of them");
+      const std::string what = same ? "'" + key + "' is both set and swept"
+                               : set_holds_it
+                                   ? "'" + axis.key + "' is both set (in '" + key + "') and swept"
+                                   : "'" + key + "' is both set and swept (in '" + axis.key + "')";
+      throw InputError(where, what + " (" + swept_at + "): every point would take the swept value; drop one of them");
     }
   }
 }
@@ -242,7 +286,10 @@ void requireSetKeysNotSwept(const SweepOptions& options) {
 struct SweepPlan {
   std::vector<PlannedPoint> points;
   std::string experiment_name;
-  std::uint64_t first_seeds = 1;  // seeds of the first point
+  // -j runs each point's seeds in that many processes when the first point
+  // has several seeds and its backend runs seeds in workers (sim), otherwise
+  // that many points at a time (lip: its seeds are one process's).
+  bool seeds_in_workers = false;
 };
 
 // Every point resolved, and so validated, before anything is written. Robot
@@ -257,10 +304,27 @@ SweepPlan planSweep(const SweepOptions& options) {
   }
   for (std::size_t a = 0; a < options.axes.size(); ++a)
     for (std::size_t b = 0; b < a; ++b)
-      if (options.axes[a].label() == options.axes[b].label())
-        throw InputError({options.axes[a].robot ? "--vary-robot" : "--vary", 0, 0},
-                         "'" + options.axes[a].key + "' is swept twice");
+      if (options.axes[a].label() == options.axes[b].label()) {
+        // At the second axis, wherever each came from (a sweep file's line, or the command line).
+        const SweepAxis& axis = options.axes[a];
+        const SweepAxis& first = options.axes[b];
+        const std::string option = axis.robot ? "--vary-robot" : "--vary";
+        const std::string first_at = first.origin.file.empty()
+                                         ? option
+                                         : first.origin.file + ":" + std::to_string(first.origin.line) + ":" +
+                                               std::to_string(first.origin.column);
+        throw InputError(axis.origin.file.empty() ? SourceLocation{option, 0, 0} : axis.origin,
+                         "'" + axis.key + "' is swept twice (first by " + first_at + ")");
+      }
   requireSetKeysNotSwept(options);
+  // A metric named twice would be two equal columns: refused, as a key swept twice is.
+  for (std::size_t i = 0; i < options.metrics.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.metrics[i] == options.metrics[j]) {
+        const bool in_file = i < options.metric_origins.size();
+        throw InputError(in_file ? options.metric_origins[i] : SourceLocation{"--metrics", 0, 0},
+                         "metric '" + options.metrics[i] + "' is named twice");
+      }
 
   const std::vector<std::vector<std::size_t>> grid = sweepGrid(options.axes);
   SweepPlan plan;
@@ -311,7 +375,10 @@ SweepPlan planSweep(const SweepOptions& options) {
       values.push_back(valuesBesidesTheRobot(resolved.config));
       lip = lip || resolved.config.backend == "lip";
       plan.experiment_name = resolved.name;
-      if (i == 0) plan.first_seeds = resolved.config.seeds;
+      if (i == 0) {
+        const BackendInfo* backend = findBackend(resolved.config.backend);
+        plan.seeds_in_workers = resolved.config.seeds > 1 && backend && backend->seed_workers;
+      }
       if (i == 0 && !options.metrics.empty()) metric_names = reportedMetrics(resolved);
       plan.points.push_back(std::move(point));
     }
@@ -355,7 +422,6 @@ std::string sweepMarkdown(const SweepOptions& options, const SweepPlan& plan, st
 SweepResult runSweep(const SweepOptions& options) {
   const SweepPlan plan = planSweep(options);
   const std::vector<PlannedPoint>& planned = plan.points;
-  const std::uint64_t first_seeds = plan.first_seeds;
   const std::string& experiment_name = plan.experiment_name;
 
   // A Ctrl-C from here on stops the sweep after (or inside) the point it
@@ -365,9 +431,7 @@ SweepResult runSweep(const SweepOptions& options) {
       options.root, experiment_name + "-sweep-" + utcStamp(std::chrono::system_clock::now()), options.out);
   SweepResult result;
   result.directory = dir.path();
-  // -j: each point's seeds in that many processes when the experiment has
-  // several seeds, otherwise that many points at a time.
-  const int point_workers = first_seeds > 1 ? 1 : options.jobs;
+  const int point_workers = plan.seeds_in_workers ? 1 : options.jobs;
   std::vector<RunOptions> runs;
   for (std::size_t i = 0; i < planned.size(); ++i) {
     const PlannedPoint& point = planned[i];
@@ -383,7 +447,7 @@ SweepResult runSweep(const SweepOptions& options) {
     run.out = dir.path() / "points" / name;
     run.quiet = true;
     run.figures = options.figures;
-    run.jobs = first_seeds > 1 ? options.jobs : 1;
+    run.jobs = plan.seeds_in_workers ? options.jobs : 1;
     run.command_line = "pab run " + options.experiment;
     for (const std::string& o : run.overrides) run.command_line += " --set '" + o + "'";
     runs.push_back(std::move(run));
@@ -406,7 +470,16 @@ SweepResult runSweep(const SweepOptions& options) {
   } else {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const auto start = std::chrono::steady_clock::now();
-      done[i] = runExperiment(runs[i]);
+      // A point that throws is a failed point, as a child of runInParallel
+      // that throws is: the sweep goes on and its tables are written. (Bad
+      // input never gets here: planSweep resolved every point.)
+      try {
+        done[i] = runExperiment(runs[i]);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "pab: sweep point %zu: %s\n", i + 1, e.what());
+        done[i] = readPointResult(*runs[i].out, 3);
+        done[i]->message = e.what();
+      }
       report(i, *done[i], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       if (done[i]->status == RunStatus::interrupted || interruptFlag().load()) break;
     }

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -22,13 +24,19 @@ std::optional<std::vector<std::string>> rangeValues(const std::string& list, con
   static const std::regex range(R"(^\s*([-+.0-9eE]+)\s*:\s*([-+.0-9eE]+)\s*:\s*([0-9]+)\s*$)");
   std::smatch m;
   if (!std::regex_match(list, m, range)) return std::nullopt;
-  double start = 0.0, stop = 0.0;
-  try {
-    start = std::stod(m[1].str());
-    stop = std::stod(m[2].str());
-  } catch (const std::exception&) {
-    throw InputError(at, "start:stop:count needs two numbers, got '" + m[1].str() + "' and '" + m[2].str() + "'");
-  }
+  // Each bound whole: std::stod would read "1.2.3" as 1.2 and "1e" as 1.
+  const auto bound = [&](const std::string& text, const char* which) {
+    double value = 0.0;
+    const char* first = text.data();
+    if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') ++first;  // from_chars takes no '+'
+    const auto [end, error] = std::from_chars(first, text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+      throw InputError(at, std::string("start:stop:count: the ") + which + " '" + text +
+                               "' is not a number (e.g. 0:0.06:5)");
+    return value;
+  };
+  const double start = bound(m[1].str(), "start");
+  const double stop = bound(m[2].str(), "stop");
   const long count = std::stol(m[3].str());
   if (count < 2 || count > 10000) throw InputError(at, "start:stop:count needs a count from 2 to 10000");
   std::vector<std::string> values;
@@ -65,6 +73,8 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
     start = comma + 1;
   }
   const std::string list = assignment.substr(eq + 1);
+  if (list.find_first_not_of(" \t") == std::string::npos)
+    throw InputError(at, "no values after '" + keys + "=': give a YAML list, e.g. [0.01, 0.02], or start:stop:count");
 
   if (auto values = rangeValues(list, at)) {
     if (axes.size() > 1)
@@ -72,10 +82,13 @@ std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot,
     axes[0].values = std::move(*values);
     return axes;
   }
-  const YAML::Node node = config::parseYaml(list, at.file);
+  // A value, not a document: "~" is no value, not the empty mapping a file would be.
+  const YAML::Node node = config::parseYamlValue(list, at.file);
   if (!node.IsSequence() || node.size() == 0)
     throw InputError(at, "the values must be a non-empty YAML list, e.g. [0.01, 0.02], or start:stop:count; got " +
-                             (node.IsSequence() ? std::string("an empty list") : config::nodeKind(node)));
+                             (node.IsSequence()                     ? std::string("an empty list")
+                              : !node.IsDefined() || node.IsNull() ? std::string("no value (empty)")
+                                                                    : config::nodeKind(node)));
   for (const YAML::Node& value : node) {
     if (axes.size() == 1) {
       axes[0].values.push_back(yamlFlowText(value));

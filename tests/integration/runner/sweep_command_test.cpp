@@ -259,6 +259,70 @@ TEST_F(PabSweep, EveryErrorOfASweptRobotValueNamesTheSweepFile) {
   EXPECT_TRUE(nothingWritten());
 }
 
+// One process or two, a point that throws while it runs (here: its log.csv
+// past the file size limit, so the write fails) is a failed row, and the
+// sweep goes on to its tables.
+TEST_F(PabSweep, APointThatFailsIsRecordedAndTheSweepGoesOnWithOrWithoutJobs) {
+  const auto sweep = [&](const std::string& jobs, const std::string& out) {
+    const std::string cmd = "cd '" + dir_.string() + "' && (trap '' XFSZ; ulimit -f 400; '" PAB_BINARY
+                            "' sweep lip-case2 --vary 'steps=[10, 40000, 20]' --set seeds=1 --set log.seeds=1 "
+                            "--no-figures -q --out " + out + " " + jobs + ") >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stderr.txt")};
+  };
+  for (const std::string jobs : {"-j1", "-j2"}) {
+    const auto [code, err] = sweep(jobs, "sw" + jobs);
+    EXPECT_EQ(code, 1) << jobs << err;  // lip-case2 expects 1000 steps: no point passes
+    EXPECT_NE(err.find("pab: sweep point 2: cannot write sw" + jobs + "/points/02/log.csv: File too large"),
+              std::string::npos)
+        << jobs << err;
+    const auto csv = readCsv(dir_ / ("sw" + jobs) / "sweep.csv");
+    ASSERT_EQ(csv.size(), 4u) << jobs << err;
+    EXPECT_EQ(csv[1][2], "expectations_failed") << jobs;
+    EXPECT_EQ(csv[2][2], "failed") << jobs;
+    EXPECT_EQ(csv[3][2], "expectations_failed") << jobs;  // the point after the failed one ran
+    EXPECT_NE(readFile(dir_ / ("sw" + jobs) / "sweep.md").find("| 2     | 40000 | failed"), std::string::npos) << jobs;
+  }
+  EXPECT_EQ(readFile(dir_ / "sw-j1" / "sweep.csv"), readFile(dir_ / "sw-j2" / "sweep.csv"));
+}
+
+// The experiment axes before the robot ones, as --help says: a sweep file's
+// vary, the command line's --vary, the file's vary_robot.
+TEST_F(PabSweep, ExperimentAxesComeBeforeRobotAxesWhereverTheyAreGiven) {
+  write("sw.yaml", "description: d\nexperiment: lip-case2\nvary_robot:\n  timing.swing: [0.3, 0.36]\n"
+                   "vary:\n  noise.delta_max: [0]\n");
+  const auto r = pab("sweep sw.yaml --vary 'noise.eta_max=[0, 0.01]' --set seeds=1 --set steps=5 --no-figures -q "
+                     "--out sw");
+  ASSERT_LE(r.code, 1) << r.err;
+  const auto csv = readCsv(dir_ / "sw" / "sweep.csv");
+  ASSERT_EQ(csv.size(), 5u) << r.err;
+  EXPECT_EQ(std::vector<std::string>(csv[0].begin(), csv[0].begin() + 4),
+            (std::vector<std::string>{"point", "noise.delta_max", "noise.eta_max", "robot:timing.swing"}));
+  // The last axis, the robot's, varies fastest.
+  EXPECT_EQ(csv[1][2] + " " + csv[1][3], "0 0.3");
+  EXPECT_EQ(csv[2][2] + " " + csv[2][3], "0 0.36");
+  EXPECT_EQ(csv[3][2] + " " + csv[3][3], "0.01 0.3");
+}
+
+// Backend lip runs a point's seeds in one process, so -j runs points side by
+// side even when the experiment has several seeds: the same bytes as -j1.
+TEST_F(PabSweep, LipPointsOfSeveralSeedsRunSideBySideWithJobs) {
+  const std::string common = " --vary 'noise.eta_max=[0.01, 0.02]' --set seeds=1000 --set steps=1000 --set log.seeds=0 "
+                             "--no-figures -q";
+  ASSERT_LE(pab("sweep lip-case2" + common + " --out one -j1").code, 1);
+  const auto r = pab("sweep lip-case2" + common + " --out two -j2");
+  ASSERT_LE(r.code, 1) << r.err;
+  EXPECT_EQ(readFile(dir_ / "one" / "sweep.csv"), readFile(dir_ / "two" / "sweep.csv"));
+  for (const std::string point : {"01", "02"})
+    EXPECT_EQ(readFile(dir_ / "one" / "points" / point / "summary.json"),
+              readFile(dir_ / "two" / "points" / point / "summary.json"));
+  // Side by side: the second point started before the first ended.
+  const auto run = [&](const std::string& point) {
+    return nlohmann::json::parse(readFile(dir_ / "two" / "points" / point / "run.json"));
+  };
+  EXPECT_LT(run("02")["start_utc"].get<std::string>(), run("01")["end_utc"].get<std::string>());
+}
+
 TEST_F(PabSweep, BadInputExitsTwoAndWritesNothing) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"lip-case2", "nothing to sweep"},
