@@ -31,6 +31,15 @@ class PabErrors : public PabCommand {
   }
 };
 
+// A second `extends` is bad input at its key, not a silent replacement.
+TEST_F(PabErrors, SecondExtendsIsADuplicateKeyAtTheCommandLine) {
+  write("two.yaml", "extends: lip-case2\ndescription: two\nextends: lip-case1\n");
+  const auto r = pab("run two.yaml --no-figures -q --out out");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("two.yaml:3:1: duplicate key 'extends'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 }  // namespace
 
 // A log that cannot be written whole (the disk full) fails the run at once:

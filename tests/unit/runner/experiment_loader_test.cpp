@@ -83,6 +83,18 @@ TEST(ExperimentLoader, UnknownExtendsIsAnErrorAtTheKey) {
   EXPECT_NE(e.reason().find("unknown experiment 'lip-cas2' (did you mean 'lip-case2'?)"), std::string::npos) << e.reason();
 }
 
+// A second `extends` is a duplicate key at that key, not a silent replacement
+// of the first.
+TEST(ExperimentLoader, SecondExtendsIsADuplicateKey) {
+  TempDir dir;
+  const auto f = dir.write("a.yaml", "description: a\nextends: lip-case2\n  # a comment\nextends: lip-case1\n");
+  const auto e = errorOf([&] { resolveExperiment(f.string()); });
+  EXPECT_EQ(e.where().file, f.string());
+  EXPECT_EQ(e.where().line, 4);
+  EXPECT_EQ(e.where().column, 1);
+  EXPECT_EQ(e.reason(), "duplicate key 'extends'");
+}
+
 TEST(ExperimentLoader, CyclicExtendsIsAnError) {
   TempDir dir;
   dir.write("a.yaml", "description: a\nextends: b\n");

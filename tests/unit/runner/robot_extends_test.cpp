@@ -70,6 +70,20 @@ TEST(RobotExtends, BadParentsFailAtTheExtendsKey) {
   EXPECT_THROW(loadRobot(missing.string(), pab::SourceLocation{}), InputError);
 }
 
+TEST(RobotExtends, SecondExtendsIsADuplicateKey) {
+  TempDir dir;
+  const auto f = dir.write("two.yaml", "extends: mercury\nname: two\nextends: valkyrie\n");
+  try {
+    loadRobot(f.string(), pab::SourceLocation{});
+    FAIL() << "a robot file with two extends loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, f.string());
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 1);
+    EXPECT_EQ(e.reason(), "duplicate key 'extends'");
+  }
+}
+
 // The embedded ablation robot is Valkyrie with torque-controlled ankles and
 // nothing else changed.
 TEST(RobotExtends, ValkyrieActuatedAnklesIsValkyrieWithActuatedAnkles) {
