@@ -42,8 +42,19 @@ static const std::string& scalarText(const ReadContext& ctx, const YAML::Node& n
   return node.Scalar();
 }
 
+// A number or true/false is a plain scalar: a quoted one ('7', "true") is a
+// string in YAML, as it is where a string is expected (yaml-cpp tags it "!").
+static const std::string& plainScalarText(const ReadContext& ctx, const YAML::Node& node,
+                                          const char* expected) {
+  const std::string& text = scalarText(ctx, node, expected);
+  if (node.Tag() == "!")
+    throwAt(ctx, node, ctx.path + ": expected " + expected + ", got the quoted string " + quotedExcerpt(text) +
+                           " (a number or true/false is written without quotes)");
+  return text;
+}
+
 double readDouble(const ReadContext& ctx, const YAML::Node& node) {
-  const std::string& text = scalarText(ctx, node, "a number");
+  const std::string& text = plainScalarText(ctx, node, "a number");
   double value = 0.0;
   const char* begin = text.data();
   const char* end = begin + text.size();
@@ -57,23 +68,28 @@ double readDouble(const ReadContext& ctx, const YAML::Node& node) {
 }
 
 std::int64_t readInteger(const ReadContext& ctx, const YAML::Node& node, std::int64_t lo,
-                         std::int64_t hi) {
-  const std::string& text = scalarText(ctx, node, "an integer");
+                         std::int64_t hi, const FieldMeta& meta) {
+  const std::string& text = plainScalarText(ctx, node, "an integer");
   std::int64_t value = 0;
   const char* begin = text.data();
   const char* end = begin + text.size();
   if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range || (ec == std::errc() && (value < lo || value > hi)))
-    throwAt(ctx, node, ctx.path + " = " + text + " is out of range [" + std::to_string(lo) + ", " +
-                           std::to_string(hi) + "]");
+  if (ec == std::errc::result_out_of_range || (ec == std::errc() && (value < lo || value > hi))) {
+    // The schema's range when the field has one (what the docs show), not
+    // the C++ type's.
+    const std::string unit = meta.unit.empty() || meta.unit == "-" ? "" : " " + std::string(meta.unit);
+    const std::string range = meta.min || meta.max ? describeRange(meta)
+                                                   : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    throwAt(ctx, node, ctx.path + " = " + text + unit + " is out of range " + range);
+  }
   if (ec != std::errc() || ptr != end || begin == end)
     throwAt(ctx, node, ctx.path + ": expected an integer, got '" + text + "'");
   return value;
 }
 
 bool readBool(const ReadContext& ctx, const YAML::Node& node) {
-  const std::string& text = scalarText(ctx, node, "true or false");
+  const std::string& text = plainScalarText(ctx, node, "true or false");
   if (text == "true" || text == "True" || text == "TRUE") return true;
   if (text == "false" || text == "False" || text == "FALSE") return false;
   throwAt(ctx, node, ctx.path + ": expected true or false, got '" + text + "'");

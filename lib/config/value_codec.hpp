@@ -33,8 +33,10 @@ struct ReadContext {
 [[noreturn]] void throwAt(const ReadContext& ctx, const YAML::Node& node, const std::string& why);
 
 double readDouble(const ReadContext& ctx, const YAML::Node& node);
+// Out of [lo, hi] (the C++ type's range) is reported against meta's range
+// when it has one.
 std::int64_t readInteger(const ReadContext& ctx, const YAML::Node& node, std::int64_t lo,
-                         std::int64_t hi);
+                         std::int64_t hi, const FieldMeta& meta = {});
 bool readBool(const ReadContext& ctx, const YAML::Node& node);
 std::string readString(const ReadContext& ctx, const YAML::Node& node);
 
@@ -93,7 +95,8 @@ struct ValueCodec<T> {
     const auto read = static_cast<T>(readInteger(ctx, n, static_cast<std::int64_t>(std::numeric_limits<T>::min()),
                                                  static_cast<std::int64_t>(std::min<std::uint64_t>(
                                                      std::numeric_limits<T>::max(),
-                                                     std::numeric_limits<std::int64_t>::max()))));
+                                                     std::numeric_limits<std::int64_t>::max())),
+                                                 m));
     checkRange(ctx, n, static_cast<double>(read), m);
     v = read;
   }

@@ -173,6 +173,38 @@ TEST(ConfigReader, OutOfRangeNamesTheRange) {
   EXPECT_EQ(e.reason(), "inner.pair = 1.5 m is out of range [-1, 1]");
 }
 
+// Past the C++ type's range too, the range said is the schema's.
+TEST(ConfigReader, IntegerPastItsTypeNamesTheSchemasRange) {
+  auto e = errorOf([] { load("count: 99999999999999999999\n"); });
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 8);
+  EXPECT_EQ(e.reason(), "count = 99999999999999999999 is out of range [1, 10]");
+  e = errorOf([] { load("count: -99999999999999999999\n"); });
+  EXPECT_EQ(e.reason(), "count = -99999999999999999999 is out of range [1, 10]");
+}
+
+// A quoted scalar is a string in YAML: not a number, an integer or true/false.
+TEST(ConfigReader, QuotedScalarIsNotANumberOrABool) {
+  auto e = errorOf([] { load("count: '7'\n"); });
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 8);
+  EXPECT_EQ(e.reason(), "count: expected an integer, got the quoted string '7' (a number or true/false is written "
+                        "without quotes)");
+  e = errorOf([] { load("rate: \"2.5\"\n"); });
+  EXPECT_EQ(e.reason(), "rate: expected a number, got the quoted string '2.5' (a number or true/false is written "
+                        "without quotes)");
+  e = errorOf([] { load("enabled: 'true'\n"); });
+  EXPECT_EQ(e.reason(), "enabled: expected true or false, got the quoted string 'true' (a number or true/false is "
+                        "written without quotes)");
+  e = errorOf([] { load("inner: {pair: [0, '1']}\n"); });
+  EXPECT_NE(e.reason().find("inner.pair: expected a number, got the quoted string '1'"), std::string::npos) << e.reason();
+  // Plain, they read; a quoted string where a string is expected is a string.
+  const Params p = load("name: '7'\ncount: 7\nrate: 2.5\nenabled: true\n");
+  EXPECT_EQ(p.name, "7");
+  EXPECT_EQ(p.count, 7);
+  EXPECT_TRUE(p.enabled);
+}
+
 TEST(ConfigReader, UnknownEnumListsTheAllowedValues) {
   const auto e = errorOf([] { load("mode: fsat\n"); });
   EXPECT_EQ(e.where().line, 1);
