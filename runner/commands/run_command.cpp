@@ -56,8 +56,11 @@ void addRunCommand(CLI::App& app) {
       for (const auto& v : result.verdicts)
         std::printf("  %-4s %s: %s %s %.6g (is %s)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
                     v.metric.c_str(), v.relation.c_str(), v.limit, metricText(v.value).c_str());
-      // The outcome in words: a run without expectations exits 0 however it ends.
-      if (const std::string outcome = pab::runner::outcomeLine(result.metrics); !outcome.empty())
+      // The outcome in words: a run without expectations exits 0 however it
+      // ends. Not for an interrupted run: its metrics are of the seeds that
+      // finished, and "every seed completed" would read as the whole run.
+      if (const std::string outcome = pab::runner::outcomeLine(result.metrics);
+          !outcome.empty() && result.status != pab::runner::RunStatus::interrupted)
         std::printf("%s\n", outcome.c_str());
       if (!result.note.empty()) std::printf("note: %s\n", result.note.c_str());
       std::printf("%s: %s\n", std::string(pab::runner::statusName(result.status)).c_str(),

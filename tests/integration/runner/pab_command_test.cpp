@@ -1,5 +1,6 @@
 // `pab` as a user runs it: from an empty directory outside the repository.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -833,6 +834,44 @@ namespace {
 
 double metric(const fs::path& run, const char* name) {
   return nlohmann::json::parse(readFile(run / "summary.json"))["metrics"][name].get<double>();
+}
+
+// Starts `pab ARGS` in `dir` (stdout and stderr to out.txt), waits until
+// `watched` exists (an event: up to 2 min on a loaded host), then sends
+// `signal`; returns the exit status.
+int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs::path& watched, int signal) {
+  args.insert(args.begin(), PAB_BINARY);
+  const pid_t child = fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(99);
+    const int fd = ::open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) _exit(97);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(PAB_BINARY, argv.data());
+    _exit(98);
+  }
+  for (int i = 0; i < 4800 && !fs::exists(watched); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return status;
+}
+
+// An interrupted run's metrics are of the seeds that finished: no "outcome:
+// every seed (1) completed its steps" above "interrupted:".
+TEST_F(PabCommand, InterruptedRunPrintsNoOutcomeLine) {
+  const int status = startAndSignal(dir_, {"run", "case2", "--set", "seeds=4", "-j2", "--no-figures", "--out", "out"},
+                                    dir_ / "out" / "log.csv", SIGINT);
+  const std::string printed = readFile(dir_ / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << printed;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
+  EXPECT_NE(printed.find("interrupted: "), std::string::npos) << printed;
+  EXPECT_EQ(printed.find("outcome:"), std::string::npos) << printed;
 }
 
 }  // namespace
