@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -24,6 +27,9 @@
 #include "figures.hpp"
 #include "landing_analysis.hpp"
 #include "run_directory.hpp"
+#include "robot_config.hpp"
+#include "run_experiment.hpp"
+#include "config/yaml_reader.hpp"
 
 extern char** environ;
 
@@ -231,18 +237,69 @@ Json readJson(const fs::path& path) {
   return Json::parse(in);
 }
 
-// Runs the jobs, `parallel` at a time; each child's output goes to runs/<name>.log.
-void runJobs(const std::vector<Job>& list, const ReproduceOptions& o, const fs::path& runs,
-             std::chrono::steady_clock::time_point start) {
-  std::map<pid_t, std::string> running;
+// How one child ended.
+struct JobEnd {
+  bool finished = false;
+  int code = -1;    // its exit status, when it exited
+  int signal = 0;   // the signal that ended it, or 0
+};
+
+struct JobsOutcome {
+  std::vector<JobEnd> ends;  // per job of the list
+  bool interrupted = false;  // SIGINT / SIGTERM to pab, or a child that was interrupted
+  std::string failure;       // a child that could not start or crashed: why; "" otherwise
+};
+
+std::string signalText(int signal) {
+  const char* name = ::sigabbrev_np(signal);
+  return "signal " + std::to_string(signal) + (name ? std::string(" (SIG") + name + ")" : std::string());
+}
+
+// SIGTERM stops the reproduction as SIGINT does (InterruptScope's flag) while
+// it runs: a harness's kill, timeout's default signal.
+class TerminateScope {
+ public:
+  TerminateScope() {
+    struct sigaction action {};
+    action.sa_handler = [](int) { interruptFlag().store(true); };
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGTERM, &action, &previous_);
+  }
+  ~TerminateScope() { sigaction(SIGTERM, &previous_, nullptr); }
+  TerminateScope(const TerminateScope&) = delete;
+  TerminateScope& operator=(const TerminateScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+// Runs the jobs, `o.jobs` at a time; each child's output goes to
+// runs/<name>.log. Each child leads its own process group, so a stop reaches
+// the processes it forks (seed workers, sweep points) too. On an interrupt
+// (the flag of the caller's InterruptScope), or a child that crashed or was
+// interrupted, no further job starts and the running ones are sent SIGINT
+// (they stop as `pab run` does) and waited for: pab never returns with a
+// child still writing.
+JobsOutcome runJobs(const std::vector<Job>& list, const ReproduceOptions& o, const fs::path& runs,
+                    std::chrono::steady_clock::time_point start) {
+  JobsOutcome outcome;
+  outcome.ends.resize(list.size());
+  std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
+  bool stopping = false;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const auto stop = [&] {
+    if (stopping) return;
+    stopping = true;
+    for (const auto& [pid, index] : running) ::kill(-pid, SIGINT);
+  };
   if (!o.quiet)  // the first run to end (the longest starts first) may take half a minute
     std::fprintf(stderr, "reproduce: %zu runs, %d at a time, each one's output in %s/<name>.log\n", list.size(),
                  o.jobs, runs.string().c_str());
-  while (done < list.size()) {
-    while (next < list.size() && static_cast<int>(running.size()) < o.jobs) {
-      const Job& job = list[next++];
+  while (true) {
+    while (!stopping && !interruptFlag().load() && next < list.size() && static_cast<int>(running.size()) < o.jobs) {
+      const std::size_t index = next++;
+      const Job& job = list[index];
       std::vector<std::string> argv_strings{o.self};
       argv_strings.insert(argv_strings.end(), job.args.begin(), job.args.end());
       std::vector<char*> argv;
@@ -253,49 +310,119 @@ void runJobs(const std::vector<Job>& list, const ReproduceOptions& o, const fs::
       const std::string log = (runs / (job.name + ".log")).string();
       posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       posix_spawn_file_actions_adddup2(&actions, 1, 2);
+      posix_spawnattr_t attributes;
+      posix_spawnattr_init(&attributes);
+      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+      posix_spawnattr_setpgroup(&attributes, 0);  // its own group, led by itself
       pid_t pid = 0;
-      const int rc = posix_spawn(&pid, o.self.c_str(), &actions, nullptr, argv.data(), environ);
+      const int rc = posix_spawn(&pid, o.self.c_str(), &actions, &attributes, argv.data(), environ);
       posix_spawn_file_actions_destroy(&actions);
-      if (rc != 0) throw std::runtime_error("reproduce: cannot start " + o.self);
-      running[pid] = job.name;
+      posix_spawnattr_destroy(&attributes);
+      if (rc != 0) {
+        outcome.failure = "cannot start " + o.self + " for " + job.name + ": " + std::strerror(rc);
+        stop();
+        break;
+      }
+      running[pid] = index;
     }
+    if (interruptFlag().load()) {
+      outcome.interrupted = true;
+      stop();
+    }
+    if (running.empty()) break;
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) throw std::runtime_error("reproduce: waitpid failed");
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid == 0 || (pid < 0 && errno == EINTR)) {
+      // None has ended: look again soon (a signal cuts the sleep short).
+      ::usleep(20000);
+      continue;
+    }
+    if (pid < 0) throw std::runtime_error(std::string("reproduce: waitpid failed: ") + std::strerror(errno));
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const std::string name = it->second;
+    const std::size_t index = it->second;
+    const std::string& name = list[index].name;
     running.erase(it);
     ++done;
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (code == 130) throw std::runtime_error("reproduce: interrupted");
-    // 0: passed, 1: an expectation failed (a verdict in the table); anything else is a broken run.
-    if (code != 0 && code != 1)
-      throw std::runtime_error("reproduce: " + name + " exited " + std::to_string(code) + ", see " +
-                               (runs / (name + ".log")).string());
+    JobEnd& end = outcome.ends[index];
+    end.finished = true;
+    if (WIFEXITED(status)) end.code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) end.signal = WTERMSIG(status);
+    if (end.code == 130 || end.signal == SIGINT || end.signal == SIGTERM) {
+      // Interrupted: by pab's stop, or by someone else, which stops the rest too.
+      if (!stopping) outcome.interrupted = true;
+      stop();
+    } else if (end.signal != 0 || (end.code != 0 && end.code != 1)) {
+      // 0: passed, 1: an expectation failed (read from its summary.json
+      // after the runs); anything else is a broken run.
+      if (outcome.failure.empty())
+        outcome.failure = name + " crashed (" + (end.signal ? "killed by " + signalText(end.signal)
+                                                              : "exit status " + std::to_string(end.code)) +
+                          "), see " + (runs / (name + ".log")).string();
+      stop();
+    }
     if (!o.quiet)
-      std::fprintf(stderr, "reproduce: %-18s done (%zu/%zu, %.0f s)\n", name.c_str(), done, list.size(), elapsed());
+      std::fprintf(stderr, "reproduce: %-18s %s (%zu/%zu, %.0f s)\n", name.c_str(),
+                   end.code == 0 || end.code == 1                                              ? "done"
+                   : end.code == 130 || end.signal == SIGINT || end.signal == SIGTERM ? "interrupted"
+                                                                                       : "failed",
+                   done,
+                   list.size(), elapsed());
   }
+  return outcome;
 }
 
-// The sufficiency sweep's certified points (Eq. 30's ball inside the
-// feasible set) and how many of their seeds fell, from its sweep.csv.
-struct Sufficiency {
-  int points = 0, certified_points = 0;
-  long certified_seeds = 0, fallen_seeds = 0;
-};
-Sufficiency certifiedFalls(const fs::path& csv) {
+}  // namespace
+
+std::vector<std::vector<std::string>> csvRecords(const std::string& text) {
+  std::vector<std::vector<std::string>> records;
+  std::vector<std::string> record;
+  std::string field;
+  bool quoted = false, any = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c != '"') {
+        field += c;
+      } else if (i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';  // "" inside quotes
+        ++i;
+      } else {
+        quoted = false;
+      }
+      continue;
+    }
+    any = true;
+    if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      record.push_back(std::move(field));
+      field.clear();
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      record.push_back(std::move(field));
+      field.clear();
+      records.push_back(std::move(record));
+      record.clear();
+      any = false;
+    } else {
+      field += c;
+    }
+  }
+  if (any || quoted || !field.empty() || !record.empty()) {  // a last line without its newline
+    record.push_back(std::move(field));
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+SufficiencyCount certifiedFalls(const fs::path& csv) {
   std::ifstream in(csv);
   if (!in) throw std::runtime_error("reproduce: missing " + csv.string());
-  const auto fields = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::istringstream row(line);
-    for (std::string f; std::getline(row, f, ',');) out.push_back(f);
-    return out;
-  };
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = fields(line);
+  const std::vector<std::vector<std::string>> rows =
+      csvRecords(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  if (rows.empty()) throw std::runtime_error("reproduce: " + csv.string() + " is empty");
+  const std::vector<std::string>& header = rows.front();
   const auto column = [&](const char* name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) throw std::runtime_error("reproduce: " + csv.string() + " has no column " + name);
@@ -303,18 +430,36 @@ Sufficiency certifiedFalls(const fs::path& csv) {
   };
   const std::size_t inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate"),
                     seeds_run = column("seeds_run");
-  Sufficiency s;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = fields(line);
+  // A cell as a number; empty (not reported, or no data) or unreadable is NaN.
+  const auto value = [](const std::string& cell) {
+    if (cell.empty()) return kNoData;
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(cell, &used);
+      return used == cell.size() ? v : kNoData;
+    } catch (const std::exception&) {
+      return kNoData;
+    }
+  };
+  SufficiencyCount s;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& f = rows[r];
+    if (f.size() == 1 && f[0].empty()) continue;  // a blank line
     ++s.points;
     if (f.size() <= std::max({inside, survival, seeds_run}) || f[inside] != "1") continue;
-    const long seeds = std::lround(std::stod(f[seeds_run]));
     ++s.certified_points;
-    s.certified_seeds += seeds;
-    s.fallen_seeds += std::lround((1.0 - std::stod(f[survival])) * static_cast<double>(seeds));
+    const double seeds = value(f[seeds_run]), rate = value(f[survival]);
+    if (std::isnan(seeds) || std::isnan(rate)) {
+      ++s.no_data_points;  // certified, but nothing says how its seeds did
+      continue;
+    }
+    s.certified_seeds += std::lround(seeds);
+    s.fallen_seeds += std::lround((1.0 - rate) * seeds);
   }
   return s;
 }
+
+namespace {
 
 // The first three cells of each data row of a CSV file (log.csv: seed,
 // step, t; trace.csv: seed, t, phase), as numbers.
@@ -358,6 +503,24 @@ std::string quoted(const fs::path& p) {
   std::string out = "'";
   for (char c : p.string()) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
+}
+
+// The time the base is released (Fig. 6 and 7 start there): the run's own
+// robot file's timing.release_time (runs/case2/robot.yaml, the resolved robot
+// `pab run` writes), else the robot files' default.
+double releaseTime(const fs::path& robot_yaml) {
+  const double fallback = RobotTiming{}.release_time;
+  try {
+    std::ifstream in(robot_yaml);
+    if (!in) throw std::runtime_error("missing");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const YAML::Node release = config::parseYaml(text, robot_yaml.string())["timing"]["release_time"];
+    if (release.IsDefined() && release.IsScalar()) return release.as<double>();
+  } catch (const std::exception&) {
+  }
+  std::fprintf(stderr, "pab: %s gives no timing.release_time: the figures start at %g s\n", robot_yaml.c_str(),
+               fallback);
+  return fallback;
 }
 
 // Fig. 6 and 7 from the traces, their columns found by name (trace.csv's
@@ -449,6 +612,74 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
   }
 }
 
+// Why a job that exited 0 or 1 did not end as a whole run ("" if it did):
+// a crashed or broken child, as against one whose expectation failed (exit 1
+// with every output written, a FAIL in the report). Run jobs: summary.json
+// readable and complete, run.json's status completed (exit 0) or
+// expectations_failed (exit 1). `summary` is the run's summary.json.
+std::string brokenRun(const Job& job, const JobEnd& end, const fs::path& runs, Json& summary) {
+  const fs::path dir = runs / job.name;
+  const std::string exited = "exit status " + std::to_string(end.code);
+  Json record;
+  std::string status = "unknown", message;
+  try {
+    record = readJson(dir / "run.json");
+    if (record.contains("status") && record["status"].is_string()) status = record["status"].get<std::string>();
+    if (record.contains("message") && record["message"].is_string()) message = record["message"].get<std::string>();
+  } catch (const std::exception&) {
+    record = Json();
+  }
+  const std::string says = record.is_null() ? std::string("no readable run.json")
+                                            : "run.json: status " + status + (message.empty() ? "" : ", " + message);
+  if (job.name == "uncertainty") {
+    if (!fs::exists(dir / "uncertainty.json")) return exited + " without writing uncertainty.json (" + says + ")";
+    if (end.code != 0 || status != "completed") return exited + ", " + says;
+    return {};
+  }
+  if (job.name == "sufficiency") {
+    if (!fs::exists(dir / "sweep.csv")) return exited + " without writing sweep.csv";
+    return {};
+  }
+  if (!fs::exists(dir / "summary.json")) return exited + " without writing summary.json (" + says + ")";
+  try {
+    readSummary(dir);  // its shape
+    summary = readJson(dir / "summary.json");
+  } catch (const std::exception& e) {
+    return exited + " with an invalid summary.json: " + e.what();
+  }
+  if (!summary.value("complete", false))
+    return exited + ", its summary.json is not of a complete run (\"complete\": false; " + says + ")";
+  const std::string expected = end.code == 0 ? "completed" : "expectations_failed";
+  if (status != expected || summary.value("passed", false) != (end.code == 0))
+    return exited + " but " + says + " and summary.json \"passed\": " + (summary.value("passed", false) ? "true" : "false");
+  return {};
+}
+
+// The top-level summary.json and report.md of a reproduction that is not
+// (or not yet) whole: which runs finished, which did not, and why.
+void writeIncomplete(const RunDirectory& dir, const std::vector<Job>& list, const JobsOutcome& outcome,
+                     const std::string& status, const std::string& message) {
+  Json finished = Json::array(), unfinished = Json::array();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const JobEnd& end = outcome.ends.size() > i ? outcome.ends[i] : JobEnd{};
+    (end.finished && (end.code == 0 || end.code == 1) ? finished : unfinished).push_back(list[i].name);
+  }
+  Json summary;
+  summary["complete"] = false;
+  summary["passed"] = false;
+  summary["status"] = status;
+  summary["message"] = message;
+  summary["finished"] = finished;
+  summary["unfinished"] = unfinished;
+  dir.writeJson("summary.json", summary);
+  std::string names;
+  for (const auto& n : unfinished) names += (names.empty() ? "" : ", ") + n.get<std::string>();
+  dir.writeAtomic("report.md", "# PAB reproduction of Kim et al. 2018: not complete\n\n" + message +
+                                   ".\n\nRuns that did not finish: " + (names.empty() ? "none" : names) +
+                                   ". Every run started is in `runs/` (its output in `runs/<name>.log`); no claim "
+                                   "is tabulated.\n");
+}
+
 }  // namespace
 
 ReproduceResult reproducePaper(const ReproduceOptions& o) {
@@ -462,21 +693,51 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   const fs::path runs = dir.path() / "runs";
   fs::create_directories(runs);
 
+  // Ctrl-C or SIGTERM: the children are stopped and waited for, the
+  // directory says what finished, and pab exits 130.
+  InterruptScope interrupt;
+  TerminateScope terminate;
   const std::vector<Job> list = jobs(runs, o.jobs, o.figures);
-  runJobs(list, o, runs, start);
+  // Until the end, the directory says it is not a whole reproduction (also
+  // if pab is killed outright).
+  writeIncomplete(dir, list, {}, "running", "pab reproduce was still running (or was killed)");
+  const JobsOutcome outcome = runJobs(list, o, runs, start);
+  ReproduceResult result;
+  result.directory = dir.path();
+  if (!outcome.failure.empty()) {
+    const std::string message = "reproduce: " + outcome.failure;
+    writeIncomplete(dir, list, outcome, "failed", message);
+    throw std::runtime_error(message);
+  }
+  if (outcome.interrupted) {
+    result.interrupted = true;
+    result.message = "interrupted (" + std::string(interruptFlag().load() ? "SIGINT/SIGTERM" : "a run was interrupted") +
+                     "): the runs still going were stopped";
+    writeIncomplete(dir, list, outcome, "interrupted", "reproduce: " + result.message);
+    result.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
 
   std::map<std::string, Json> summaries;
-  for (const Job& job : list)
-    if (job.name != "uncertainty" && job.name != "sufficiency")
-      summaries[job.name] = readJson(runs / job.name / "summary.json");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Json summary;
+    if (const std::string why = brokenRun(list[i], outcome.ends[i], runs, summary); !why.empty()) {
+      const std::string message = "reproduce: " + list[i].name + " crashed or did not finish: " + why + ", see " +
+                                  (runs / (list[i].name + ".log")).string();
+      writeIncomplete(dir, list, outcome, "failed", message);
+      throw std::runtime_error(message);
+    }
+    if (!summary.is_null()) summaries[list[i].name] = summary;
+  }
 
   Json claims = Json::array();
   bool passed = true;
   std::ostringstream table;
   table << "| claim | paper | measured | verdict |\n|---|---|---|---|\n";
-  for (const char* run : {"case1", "case2", "case1-seeds", "case2-seeds", "lip-case1", "lip-case2"}) {
+  const std::vector<std::string> claim_runs{"case1", "case2", "case1-seeds", "case2-seeds", "lip-case1", "lip-case2"};
+  for (const std::string& run : claim_runs) {
     for (const Json& v : summaries[run]["expectations"]) {
-      const std::string key = std::string(run) + ":" + v["key"].get<std::string>();
+      const std::string key = run + ":" + v["key"].get<std::string>();
       const auto text = claimTexts().find(key);
       const std::string claim = text != claimTexts().end() ? text->second.claim : key;
       const std::string paper = text != claimTexts().end() ? text->second.paper : "-";
@@ -488,6 +749,25 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
       claims.push_back({{"run", run}, {"key", v["key"]}, {"claim", claim}, {"paper", paper},
                         {"value", v["value"]}, {"relation", v["relation"]}, {"limit", v["limit"]},
                         {"verdict", ok ? "pass" : "fail"}});
+    }
+  }
+  // The other runs' expectations (the oracle's, the LIP's 100-step run):
+  // not the paper's claims, but asserted all the same: a failure fails the
+  // reproduction and is listed.
+  Json other = Json::array();
+  std::ostringstream other_table;
+  other_table << "| run | expectation | measured | verdict |\n|---|---|---|---|\n";
+  for (const Job& job : list) {
+    if (std::find(claim_runs.begin(), claim_runs.end(), job.name) != claim_runs.end() || !summaries.contains(job.name))
+      continue;
+    for (const Json& v : summaries[job.name]["expectations"]) {
+      const bool ok = v["passed"].get<bool>();
+      passed = passed && ok;
+      other_table << "| " << job.name << " | " << v["key"].get<std::string>().substr(std::string("expect.").size())
+                  << " | " << format(number(v, "value", kAbsent)) << " (" << v["relation"].get<std::string>() << " "
+                  << format(number(v, "limit", kAbsent)) << ") | " << (ok ? "pass" : "FAIL") << " |\n";
+      other.push_back({{"run", job.name}, {"key", v["key"]}, {"metric", v["metric"]}, {"value", v["value"]},
+                       {"relation", v["relation"]}, {"limit", v["limit"]}, {"verdict", ok ? "pass" : "fail"}});
     }
   }
   for (const Consistency& c : kConsistencies) {
@@ -503,13 +783,14 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   }
 
   {
-    const Sufficiency c = certifiedFalls(runs / "sufficiency" / "sweep.csv");
-    const bool ok = c.certified_points > 0 && c.fallen_seeds == 0;
+    const SufficiencyCount c = certifiedFalls(runs / "sufficiency" / "sweep.csv");
+    const bool ok = c.certified_points > 0 && c.fallen_seeds == 0 && c.no_data_points == 0;
     passed = passed && ok;
     const std::string claim =
         "Eq. 30 as a sufficient condition: LIP seeds that fell at error bounds whose ball is inside the feasible set "
         "(sweep eq30-sufficiency: delta 0-0.03, eta 0-0.06, every error at its bound; " +
-        std::to_string(c.certified_points) + " of " + std::to_string(c.points) + " points certified)";
+        std::to_string(c.certified_points) + " of " + std::to_string(c.points) + " points certified" +
+        (c.no_data_points ? ", " + std::to_string(c.no_data_points) + " of them without data" : std::string()) + ")";
     table << "| " << claim << " | none (Sec. IV-B) | " << c.fallen_seeds << " of " << c.certified_seeds
           << " (== 0) | " << (ok ? "pass" : "FAIL") << " |\n";
     claims.push_back({{"run", "sufficiency"}, {"key", "certified_fallen_seeds"}, {"claim", claim},
@@ -544,18 +825,17 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
     rows[run] = m;
   }
 
-  const double release = number(summaries["case2"]["metrics"], "release_time", 4.5);
-  if (o.figures) drawFigures(dir.path(), runs, summaries["case1"], release);
+  if (o.figures) drawFigures(dir.path(), runs, summaries["case1"], releaseTime(runs / "case2" / "robot.yaml"));
 
-  ReproduceResult result;
-  result.directory = dir.path();
   result.table = table.str();
   result.passed = passed;
   result.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   Json summary;
+  summary["complete"] = true;
   summary["passed"] = passed;
   summary["claims"] = claims;
+  summary["expectations"] = other;  // the other runs' (other_table)
   summary["runs"] = rows;
   for (const char* run : {"case1-seeds", "case2-seeds", "lip-case1", "lip-case2", "lip-case2-run"}) summary["runs"][run] = summaries[run]["metrics"];
   const std::string landing_split = landingSplitTable(runs / "case2");  // before any write: it reads case 2's files
@@ -565,7 +845,9 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   report << "# PAB reproduction of Kim et al. 2018\n\n"
          << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << (o.jobs == 1 ? " job). " : " jobs). ")
          << "Every run is in `runs/`; `summary.json` has the numbers.\n\n## Claims\n\n"
-         << result.table << "\n## The 2 x 2 and the oracle\n\n" << ablation.str()
+         << result.table << "\n## The other runs' expectations\n\n"
+         << "Asserted as the claims are (a failure fails the reproduction), though not the paper's figures.\n\n"
+         << other_table.str() << "\n## The 2 x 2 and the oracle\n\n" << ablation.str()
          << "\n## Where case 2's landing errors come from\n\n"
          << "Its log's split of each lateral landing error by cause (`pab analyze landing runs/case2`, the steps after "
             "its sim.skip_steps): medians per bin of the planned lateral step [m], + outward, - short "
@@ -576,7 +858,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
     report << "![" << f << "](figures/" << f << ".png)\n";
   report << "![sufficiency: LIP seeds balancing over the error bounds](runs/sufficiency/figures/survival_rate.png)\n";
   dir.writeAtomic("report.md", report.str());
-  result.table += "\n" + ablation.str();
+  result.table += "\n" + other_table.str() + "\n" + ablation.str();
   return result;
 }
 

@@ -9,11 +9,17 @@
 // verdict), draws Fig. 6 and 7 from the traces, and writes <out>/summary.json
 // and <out>/report.md. The verdict is the runs' own `expect:` blocks; rows
 // the experiments do not assert (where PAB does not reach the paper's figure)
-// are shown as "deviation" and do not fail the reproduction.
+// are shown as "deviation" and do not fail the reproduction. The other runs'
+// expectations (the oracle's, the LIP's 100-step run) count too, in a table
+// of their own. A child that crashes (no complete summary.json, a signal, an
+// exit status other than 0, 1 or 130) is an error, not a failed claim; an
+// interrupt or a crash stops the other children and waits for them, and the
+// top-level summary.json says "complete": false until the end.
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pab::runner {
 
@@ -31,8 +37,28 @@ struct ReproduceResult {
   std::string table;  // Markdown claims table, also in report.md
   bool passed = false;
   double elapsed = 0.0;  // [s] wall time
+  // SIGINT or SIGTERM (or a run interrupted by someone else): the running
+  // children were stopped and waited for, <out>/summary.json says
+  // "complete": false and which runs finished; no claim is tabulated.
+  bool interrupted = false;
+  std::string message;  // why, when interrupted
 };
 
 ReproduceResult reproducePaper(const ReproduceOptions& options);
+
+// The records of a CSV text as sweep.csv writes it (sweep_tables.cpp's
+// csvField: a field with a comma, quote or newline in double quotes, a quote
+// in it doubled); a last line without its newline is a record too.
+std::vector<std::vector<std::string>> csvRecords(const std::string& text);
+
+// The sufficiency sweep's certified points (Eq. 30's ball inside the
+// feasible set) and how many of their seeds fell, from its sweep.csv. A
+// certified point whose survival rate or seed count is empty (no data) is
+// counted in no_data_points, not as balancing.
+struct SufficiencyCount {
+  int points = 0, certified_points = 0, no_data_points = 0;
+  long certified_seeds = 0, fallen_seeds = 0;
+};
+SufficiencyCount certifiedFalls(const std::filesystem::path& sweep_csv);
 
 }  // namespace pab::runner

@@ -39,7 +39,8 @@ void addReproduceCommand(CLI::App& app) {
   cmd->add_option("--jobs,-j", args->jobs, "runs at a time, and processes per run for the seeds (default: the number of cores)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet,-q", args->quiet, "no progress on stderr");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
-  cmd->footer("Exit status: 0 every asserted claim holds, 1 a claim failed, 2 bad input, 130 interrupted.");
+  cmd->footer("Exit status: 0 every asserted claim holds, 1 a claim failed or a run crashed (the message says which), 2 bad "
+             "input, 130 interrupted (SIGINT or SIGTERM: the runs are stopped, summary.json says what finished).");
   cmd->callback([args, out] {
     pab::runner::ReproduceOptions options;
     if (*out) options.out = args->out;
@@ -48,6 +49,12 @@ void addReproduceCommand(CLI::App& app) {
     options.figures = !args->no_figures;
     options.self = selfPath();
     const auto result = pab::runner::reproducePaper(options);
+    if (result.interrupted) {
+      std::fprintf(stderr, "pab: reproduce: %s; what finished is in %s (summary.json: \"complete\": false)\n",
+                   result.message.c_str(), result.directory.c_str());
+      pab::cli::exitCode() = 130;
+      return;
+    }
     std::printf("%s\n", result.table.c_str());
     std::printf("%s in %.0f s: %s\n", result.passed ? "reproduced" : "NOT reproduced", result.elapsed,
                 result.directory.c_str());

@@ -862,6 +862,42 @@ int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs:
   return status;
 }
 
+// Processes whose command line names `text` (a reproduction's children name
+// their --out under it).
+int processesNaming(const std::string& text) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = readFile(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(text) != std::string::npos && cmdline.find(" reproduce ") == std::string::npos) ++count;
+  }
+  return count;
+}
+
+// Ctrl-C (SIGINT to pab's pid, as kill and timeout send it) during the
+// runs: every child is stopped and waited for, the directory says it is not
+// complete, pab exits 130.
+TEST_F(PabCommand, ReproduceInterruptedStopsItsRunsAndExits130) {
+  const fs::path out = dir_ / "repro";
+  const int status = startAndSignal(dir_, {"reproduce", "--out", out.string(), "--no-figures", "-j2"},
+                                    out / "runs" / "case2-seeds" / "run.json", SIGINT);
+  const std::string printed = readFile(dir_ / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << printed;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
+  EXPECT_NE(printed.find("interrupted"), std::string::npos) << printed;
+  EXPECT_EQ(printed.find("pab: error"), std::string::npos) << printed;
+  EXPECT_EQ(processesNaming((out / "runs").string()), 0);  // no child left writing
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["passed"], false);
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_FALSE(summary["unfinished"].empty());
+  const auto record = nlohmann::json::parse(readFile(out / "runs" / "case2-seeds" / "run.json"));
+  EXPECT_EQ(record["status"], "interrupted");
+}
+
 // An interrupted run's metrics are of the seeds that finished: no "outcome:
 // every seed (1) completed its steps" above "interrupted:".
 TEST_F(PabCommand, InterruptedRunPrintsNoOutcomeLine) {
