@@ -837,9 +837,10 @@ double metric(const fs::path& run, const char* name) {
 }
 
 // Starts `pab ARGS` in `dir` (stdout and stderr to out.txt), waits until
-// `watched` exists (an event: up to 2 min on a loaded host), then sends
-// `signal`; returns the exit status.
-int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs::path& watched, int signal) {
+// `watched` exists and holds `needle` (an event: up to 2 min on a loaded
+// host), then sends `signal`; returns the exit status.
+int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs::path& watched, int signal,
+                   const std::string& needle = "") {
   args.insert(args.begin(), PAB_BINARY);
   const pid_t child = fork();
   if (child < 0) return -1;
@@ -855,7 +856,11 @@ int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs:
     execv(PAB_BINARY, argv.data());
     _exit(98);
   }
-  for (int i = 0; i < 4800 && !fs::exists(watched); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const auto ready = [&] {
+    if (!fs::exists(watched)) return false;
+    return needle.empty() || readFile(watched).find(needle) != std::string::npos;
+  };
+  for (int i = 0; i < 4800 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   kill(child, signal);
   int status = 0;
   waitpid(child, &status, 0);
@@ -899,10 +904,11 @@ TEST_F(PabCommand, ReproduceInterruptedStopsItsRunsAndExits130) {
 }
 
 // An interrupted run's metrics are of the seeds that finished: no "outcome:
-// every seed (1) completed its steps" above "interrupted:".
+// every seed (1) completed its steps" above "interrupted:". Interrupted once
+// the progress says a seed finished.
 TEST_F(PabCommand, InterruptedRunPrintsNoOutcomeLine) {
   const int status = startAndSignal(dir_, {"run", "case2", "--set", "seeds=4", "-j2", "--no-figures", "--out", "out"},
-                                    dir_ / "out" / "log.csv", SIGINT);
+                                    dir_ / "out.txt", SIGINT, "/400),");
   const std::string printed = readFile(dir_ / "out.txt");
   ASSERT_TRUE(WIFEXITED(status)) << printed;
   EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
