@@ -195,13 +195,15 @@ TEST_F(Reproduce, ChildKilledByASignalStopsAndWaitsForTheOthers) {
 // reproduction (exit 130), not an error.
 TEST_F(Reproduce, ChildInterruptedIsAnInterruptedReproduction) {
   behave("case2-seeds", "code", "130");
+  behave("mercury-oracle", "sleep");  // running beside it until stopped: nothing else ends first
   const ReproduceResult r = reproducePaper(options());
   EXPECT_TRUE(r.interrupted);
   EXPECT_FALSE(r.passed);
   const Json summary = readJson(out() / "summary.json");
   EXPECT_EQ(summary["complete"], false);
   EXPECT_EQ(summary["status"], "interrupted");
-  for (const Json& name : summary["finished"]) EXPECT_NE(name, "case2-seeds");
+  EXPECT_EQ(summary["finished"], Json::array());
+  EXPECT_TRUE(gone("mercury-oracle"));
   EXPECT_FALSE(fs::exists(fixture() / "pids" / "case1-seeds"));  // no job starts after it
 }
 
