@@ -1,5 +1,6 @@
 // `pab` as a user runs it: from an empty directory outside the repository.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -833,6 +834,86 @@ namespace {
 
 double metric(const fs::path& run, const char* name) {
   return nlohmann::json::parse(readFile(run / "summary.json"))["metrics"][name].get<double>();
+}
+
+// Starts `pab ARGS` in `dir` (stdout and stderr to out.txt), waits until
+// `watched` exists and holds `needle` (an event: up to 2 min on a loaded
+// host), then sends `signal`; returns the exit status.
+int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs::path& watched, int signal,
+                   const std::string& needle = "") {
+  args.insert(args.begin(), PAB_BINARY);
+  const pid_t child = fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(99);
+    const int fd = ::open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) _exit(97);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(PAB_BINARY, argv.data());
+    _exit(98);
+  }
+  const auto ready = [&] {
+    if (!fs::exists(watched)) return false;
+    return needle.empty() || readFile(watched).find(needle) != std::string::npos;
+  };
+  for (int i = 0; i < 4800 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return status;
+}
+
+// Processes whose command line names `text` (a reproduction's children name
+// their --out under it).
+int processesNaming(const std::string& text) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = readFile(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(text) != std::string::npos && cmdline.find(" reproduce ") == std::string::npos) ++count;
+  }
+  return count;
+}
+
+// Ctrl-C (SIGINT to pab's pid, as kill and timeout send it) during the
+// runs: every child is stopped and waited for, the directory says it is not
+// complete, pab exits 130.
+TEST_F(PabCommand, ReproduceInterruptedStopsItsRunsAndExits130) {
+  const fs::path out = dir_ / "repro";
+  const int status = startAndSignal(dir_, {"reproduce", "--out", out.string(), "--no-figures", "-j2"},
+                                    out / "runs" / "case2-seeds" / "run.json", SIGINT);
+  const std::string printed = readFile(dir_ / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << printed;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
+  EXPECT_NE(printed.find("interrupted"), std::string::npos) << printed;
+  EXPECT_EQ(printed.find("pab: error"), std::string::npos) << printed;
+  EXPECT_EQ(processesNaming((out / "runs").string()), 0);  // no child left writing
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["passed"], false);
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_FALSE(summary["unfinished"].empty());
+  const auto record = nlohmann::json::parse(readFile(out / "runs" / "case2-seeds" / "run.json"));
+  EXPECT_EQ(record["status"], "interrupted");
+}
+
+// An interrupted run's metrics are of the seeds that finished: no "outcome:
+// every seed (1) completed its steps" above "interrupted:". Interrupted once
+// the progress says a seed finished.
+TEST_F(PabCommand, InterruptedRunPrintsNoOutcomeLine) {
+  const int status = startAndSignal(dir_, {"run", "case2", "--set", "seeds=4", "-j2", "--no-figures", "--out", "out"},
+                                    dir_ / "out.txt", SIGINT, "/400),");
+  const std::string printed = readFile(dir_ / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << printed;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
+  EXPECT_NE(printed.find("interrupted: "), std::string::npos) << printed;
+  EXPECT_EQ(printed.find("outcome:"), std::string::npos) << printed;
 }
 
 }  // namespace
