@@ -907,8 +907,11 @@ TEST_F(PabCommand, ReproduceInterruptedStopsItsRunsAndExits130) {
 // every seed (1) completed its steps" above "interrupted:". Interrupted once
 // the progress says a seed finished.
 TEST_F(PabCommand, InterruptedRunPrintsNoOutcomeLine) {
-  const int status = startAndSignal(dir_, {"run", "case2", "--set", "seeds=4", "-j2", "--no-figures", "--out", "out"},
-                                    dir_ / "out.txt", SIGINT, "/400),");
+  // 4 x 1000 steps (about a minute of work) so the first progress line comes
+  // long before the end, however loaded the host.
+  const int status = startAndSignal(
+      dir_, {"run", "case2", "--set", "seeds=4", "--set", "steps=1000", "-j2", "--no-figures", "--out", "out"},
+      dir_ / "out.txt", SIGINT, "/4000),");
   const std::string printed = readFile(dir_ / "out.txt");
   ASSERT_TRUE(WIFEXITED(status)) << printed;
   EXPECT_EQ(WEXITSTATUS(status), 130) << printed;

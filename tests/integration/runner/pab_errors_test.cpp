@@ -339,6 +339,11 @@ TEST_F(PabErrors, SweepFileDuplicateKeysAreRefusedAtTheirLine) {
        "pab: s.yaml:5:3: duplicate key 'timing.swing' in 'vary_robot' (first at line 4)\n"},
       {"experiment: lip-case2\nvary:\n  noise.eta_max: [0.01]\nset: {steps: 4, steps: 6}\n",
        "pab: s.yaml:5:17: duplicate key 'steps' in 'set' (first at line 5)\n"},
+      // One key in two spellings: a dotted key and a mapping that names it.
+      {"experiment: lip-case2\nvary:\n  steps: [3, 4]\nset:\n  noise.eta_max: 0.01\n  noise: {eta_max: 0.02}\n",
+       "pab: s.yaml:7:3: duplicate key 'noise.eta_max' in 'set' (here inside 'noise'; also at line 6)\n"},
+      {"experiment: lip-case2\nvary:\n  steps: [3, 4]\nset:\n  noise: {eta_max: 0.02}\n  noise.eta_max: 0.01\n",
+       "pab: s.yaml:7:3: duplicate key 'noise.eta_max' in 'set' (also at line 6, inside 'noise')\n"},
   };
   for (const auto& c : cases) {
     write("s.yaml", "description: d\n" + c.body);
@@ -347,6 +352,10 @@ TEST_F(PabErrors, SweepFileDuplicateKeysAreRefusedAtTheirLine) {
     EXPECT_EQ(r.err, c.error) << c.body;
     EXPECT_TRUE(nothingWritten()) << c.body;
   }
+  // A mapping and a dotted key below it that it does not name: both hold.
+  write("s.yaml", "description: d\nexperiment: lip-case2\nvary:\n  steps: [3, 4]\nset:\n"
+                  "  noise: {distribution: extreme}\n  noise.eta_max: 0.01\n  seeds: 1\n");
+  EXPECT_LE(pab("sweep s.yaml --out out -q --no-figures").code, 1);
 }
 
 // An axis swept twice is named where it was given: the sweep file's line,
