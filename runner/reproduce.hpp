@@ -46,11 +46,6 @@ struct ReproduceResult {
 
 ReproduceResult reproducePaper(const ReproduceOptions& options);
 
-// The records of a CSV text as sweep.csv writes it (sweep_tables.cpp's
-// csvField: a field with a comma, quote or newline in double quotes, a quote
-// in it doubled); a last line without its newline is a record too.
-std::vector<std::vector<std::string>> csvRecords(const std::string& text);
-
 // The sufficiency sweep's certified points (Eq. 30's ball inside the
 // feasible set) and how many of their seeds fell, from its sweep.csv. A
 // certified point whose survival rate or seed count is empty (no data) is

@@ -225,26 +225,10 @@ void requireRobotAxesReachTheLip(const std::vector<SweepAxis>& axes, const std::
 // Whether `value` (YAML flow text) is a mapping that names dotted `path`
 // inside it (the path of a key below the one the value is given for).
 bool namesKey(const std::string& value, const std::string& path) {
-  YAML::Node node;
   try {
-    node = YAML::Load(value);
+    return mappingNames(YAML::Load(value), path);
   } catch (const YAML::Exception&) {
     return false;  // not YAML: resolving the point says so, at its origin
-  }
-  for (std::size_t start = 0;;) {
-    const std::size_t dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node.IsMap()) return false;
-    bool found = false;
-    for (const auto& entry : node)
-      if (entry.first.IsScalar() && entry.first.Scalar() == part) {
-        node = entry.second;
-        found = true;
-        break;
-      }
-    if (!found) return false;
-    if (dot == std::string::npos) return true;
-    start = dot + 1;
   }
 }
 
@@ -261,10 +245,9 @@ void requireSetKeysNotSwept(const SweepOptions& options) {
     for (const SweepAxis& axis : options.axes) {
       if (axis.robot) continue;
       const bool same = axis.key == key;
-      const bool set_holds_it = axis.key.size() > key.size() && axis.key.compare(0, key.size() + 1, key + ".") == 0 &&
-                                namesKey(value, axis.key.substr(key.size() + 1));
+      const bool set_holds_it = keyBelow(axis.key, key) && namesKey(value, axis.key.substr(key.size() + 1));
       bool swept_holds_it = false;
-      if (key.size() > axis.key.size() && key.compare(0, axis.key.size() + 1, axis.key + ".") == 0)
+      if (keyBelow(key, axis.key))
         for (const std::string& v : axis.values) swept_holds_it = swept_holds_it || namesKey(v, key.substr(axis.key.size() + 1));
       if (!same && !set_holds_it && !swept_holds_it) continue;
       const auto origin = options.override_origins.find(set);

@@ -57,6 +57,20 @@ std::string yamlFlowText(const YAML::Node& node) {
   return out.c_str();
 }
 
+bool mappingNames(const YAML::Node& value, const std::string& path) {
+  if (!value.IsMap()) return false;
+  const std::size_t dot = path.find('.');
+  const std::string part = path.substr(0, dot);
+  for (const auto& entry : value)
+    if (entry.first.IsScalar() && entry.first.Scalar() == part)
+      return dot == std::string::npos || mappingNames(entry.second, path.substr(dot + 1));
+  return false;
+}
+
+bool keyBelow(const std::string& inner, const std::string& outer) {
+  return inner.size() > outer.size() && inner.compare(0, outer.size() + 1, outer + ".") == 0;
+}
+
 std::vector<SweepAxis> parseSweepAxes(const std::string& assignment, bool robot, std::size_t group) {
   const std::string option = robot ? "--vary-robot" : "--vary";
   const SourceLocation at{option + " " + assignment, 0, 0};

@@ -39,6 +39,13 @@ std::vector<std::vector<std::size_t>> sweepGrid(const std::vector<SweepAxis>& ax
 // keep their values.
 std::string yamlFlowText(const YAML::Node& node);
 
+// Whether `value` is a mapping that names dotted `path` inside it
+// (`noise: {eta_max: 0.05}` names eta_max).
+bool mappingNames(const YAML::Node& value, const std::string& path);
+
+// Whether dotted key `inner` lies below `outer` (noise.eta_max below noise).
+bool keyBelow(const std::string& inner, const std::string& outer);
+
 // A robot file that `extends: base_robot` (a robot name or a robot.yaml path)
 // and sets `keys` (dotted path, YAML flow value), nested as YAML.
 std::string robotVariantYaml(const std::string& base_robot,

@@ -49,15 +49,6 @@ void rejectDuplicateKeys(const YAML::Node& mapping, const std::string& label, co
   }
 }
 
-// Whether mapping `value` names dotted `path` inside it.
-bool mappingNames(const YAML::Node& value, const std::string& path) {
-  const std::size_t dot = path.find('.');
-  if (!value.IsMap()) return false;
-  const YAML::Node inner = value[path.substr(0, dot)];  // const: looks up, does not insert
-  if (!inner) return false;
-  return dot == std::string::npos || mappingNames(inner, path.substr(dot + 1));
-}
-
 // `set:` entries that name one key twice in two spellings (`noise.eta_max: 1`
 // beside `noise: {eta_max: 2}`): the later would silently win.
 void rejectKeysSetTwice(const YAML::Node& set, const std::string& label) {
@@ -70,11 +61,8 @@ void rejectKeysSetTwice(const YAML::Node& set, const std::string& label) {
   for (const auto& entry : set) {
     const std::string key = scalarKey(entry.first, label);
     for (const Entry& other : earlier) {
-      const auto below = [](const std::string& inner, const std::string& outer) {
-        return inner.size() > outer.size() && inner.compare(0, outer.size() + 1, outer + ".") == 0;
-      };
-      const bool in_other = below(key, other.key) && mappingNames(other.value, key.substr(other.key.size() + 1));
-      const bool holds_other = below(other.key, key) && mappingNames(entry.second, other.key.substr(key.size() + 1));
+      const bool in_other = keyBelow(key, other.key) && mappingNames(other.value, key.substr(other.key.size() + 1));
+      const bool holds_other = keyBelow(other.key, key) && mappingNames(entry.second, other.key.substr(key.size() + 1));
       const std::string line = std::to_string(other.line);
       if (in_other)
         throw InputError(config::locate(label, entry.first), "duplicate key '" + key + "' in 'set' (also at line " +

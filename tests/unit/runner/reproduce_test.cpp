@@ -253,15 +253,6 @@ TEST_F(Reproduce, InterruptStopsTheChildrenAndMarksTheDirectory) {
   EXPECT_EQ(readJson(out() / "summary.json")["status"], "interrupted");
 }
 
-TEST(ReproduceCsv, QuotedFieldsAsSweepCsvWritesThem) {
-  using pab::runner::csvRecords;
-  const auto rows = csvRecords("point,\"a,b\",status\n1,\"say \"\"hi\"\"\",\"two\nlines\"\n2,,x");
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"point", "a,b", "status"}));
-  EXPECT_EQ(rows[1], (std::vector<std::string>{"1", "say \"hi\"", "two\nlines"}));
-  EXPECT_EQ(rows[2], (std::vector<std::string>{"2", "", "x"}));
-}
-
 // A quoted axis value shifts no column; an empty survival rate is no data,
 // not a throw, and a certified point without data does not pass.
 TEST(ReproduceCsv, CertifiedFallsReadsQuotedAndEmptyCells) {

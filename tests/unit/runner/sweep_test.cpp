@@ -140,6 +140,15 @@ TEST(SweepCsv, QuotesOnlyWhatNeedsIt) {
   EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
 }
 
+// The reader undoes csvField's quoting (the fields written by hand, not by csvField).
+TEST(SweepCsv, RecordsReadBackQuotedFields) {
+  const auto rows = csvRecords("point,\"a,b\",status\n1,\"say \"\"hi\"\"\",\"two\nlines\"\n2,,x");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"point", "a,b", "status"}));
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"1", "say \"hi\"", "two\nlines"}));
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"2", "", "x"}));
+}
+
 TEST(MarkdownTable, PadsEveryColumnToItsWidestCell) {
   EXPECT_EQ(markdownTable({{"a", "bb"}, {"ccc", "d"}}), "| a   | bb |\n|-----|----|\n| ccc | d  |\n");
   EXPECT_EQ(metricText(0.123456789), "0.123457");
