@@ -387,7 +387,8 @@ SufficiencyCount certifiedFalls(const fs::path& csv) {
     if (it == header.end()) throw std::runtime_error("reproduce: " + csv.string() + " has no column " + name);
     return static_cast<std::size_t>(it - header.begin());
   };
-  const std::size_t inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate"),
+  const std::size_t point = column("point"), status = column("status"),
+                    inside = column("analysis_ball_inside_feasible"), survival = column("survival_rate"),
                     seeds_run = column("seeds_run");
   // A cell as a number; empty (not reported, or no data) or unreadable is NaN.
   const auto value = [](const std::string& cell) {
@@ -405,6 +406,9 @@ SufficiencyCount certifiedFalls(const fs::path& csv) {
     const std::vector<std::string>& f = rows[r];
     if (f.size() == 1 && f[0].empty()) continue;  // a blank line
     ++s.points;
+    if (f.size() <= std::max({point, status}) || f[status] != "completed")
+      s.unfinished.push_back("point " + (f.size() > point ? f[point] : std::to_string(s.points)) + ": status " +
+                             (f.size() > status && !f[status].empty() ? f[status] : "missing"));
     if (f.size() <= std::max({inside, survival, seeds_run}) || f[inside] != "1") continue;
     ++s.certified_points;
     const double seeds = value(f[seeds_run]), rate = value(f[survival]);
@@ -597,6 +601,21 @@ std::string brokenRun(const Job& job, const JobEnd& end, const fs::path& runs, J
   }
   if (job.name == "sufficiency") {
     if (!fs::exists(dir / "sweep.csv")) return exited + " without writing sweep.csv";
+    SufficiencyCount count;
+    try {
+      count = certifiedFalls(dir / "sweep.csv");
+    } catch (const std::exception& e) {
+      return exited + ", " + e.what();
+    }
+    if (count.points == 0) return exited + ", sweep.csv has no point";
+    if (!count.unfinished.empty()) {
+      std::string which;
+      for (const std::string& u : count.unfinished) which += (which.empty() ? "" : "; ") + u;
+      return exited + ", " + std::to_string(count.unfinished.size()) + " of " + std::to_string(count.points) +
+             " points did not complete (" + which + ")";
+    }
+    // Its points carry no expectations: every one completed, so it exits 0.
+    if (end.code != 0) return exited + " though every point completed";
     return {};
   }
   if (!fs::exists(dir / "summary.json")) return exited + " without writing summary.json (" + says + ")";

@@ -53,6 +53,9 @@ ReproduceResult reproducePaper(const ReproduceOptions& options);
 struct SufficiencyCount {
   int points = 0, certified_points = 0, no_data_points = 0;
   long certified_seeds = 0, fallen_seeds = 0;
+  // "point N: status S" for each row whose status is not `completed` (a
+  // point that crashed or was interrupted says nothing about Eq. 30).
+  std::vector<std::string> unfinished;
 };
 SufficiencyCount certifiedFalls(const std::filesystem::path& sweep_csv);
 

@@ -174,6 +174,32 @@ TEST_F(Reproduce, SummaryOfAnIncompleteRunIsAnError) {
             std::string::npos) << failed;
 }
 
+// The sufficiency sweep's points carry no expectations: one that did not
+// complete (a crash, a stop) says nothing about Eq. 30, so the sweep is a
+// broken run even when no certified point is among them.
+TEST_F(Reproduce, SufficiencySweepWithAPointThatDidNotCompleteIsAnError) {
+  const fs::path csv = fixture() / "runs" / "sufficiency" / "sweep.csv";
+  std::string text = readFile(csv);
+  const std::size_t row = text.find("\n20,");  // the last point: 0.03 / 0.06, not certified
+  ASSERT_NE(row, std::string::npos);
+  const std::size_t status = text.find(",completed,", row);
+  ASSERT_NE(status, std::string::npos);
+  text.replace(status, std::string(",completed,").size(), ",failed,");
+  std::ofstream(csv) << text;
+  behave("sufficiency", "code", "1");
+  const std::string e = errorOf(options());
+  EXPECT_NE(e.find("sufficiency crashed or did not finish: exit status 1, 1 of 20 points did not complete "
+                   "(point 20: status failed)"),
+            std::string::npos) << e;
+  EXPECT_EQ(readJson(out() / "summary.json")["status"], "failed");
+  // Every point completed but the sweep did not exit 0: not trusted either.
+  std::ofstream(csv) << readFile(fs::path(PAB_SOURCE_DIR) / "results/paper/runs/sufficiency/sweep.csv");
+  fs::remove_all(out());
+  const std::string odd = errorOf(options());
+  EXPECT_NE(odd.find("sufficiency crashed or did not finish: exit status 1 though every point completed"),
+            std::string::npos) << odd;
+}
+
 // A child killed by a signal: the error says so, and the children still
 // running are stopped and waited for before pab returns.
 TEST_F(Reproduce, ChildKilledByASignalStopsAndWaitsForTheOthers) {
@@ -270,6 +296,7 @@ TEST(ReproduceCsv, CertifiedFallsReadsQuotedAndEmptyCells) {
   EXPECT_EQ(c.no_data_points, 1);
   EXPECT_EQ(c.certified_seeds, 110);
   EXPECT_EQ(c.fallen_seeds, 1);
+  EXPECT_EQ(c.unfinished, std::vector<std::string>{"point 4: status failed"});
 }
 
 }  // namespace
