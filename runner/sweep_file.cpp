@@ -158,13 +158,10 @@ std::optional<SweepFile> findSweepFile(const std::string& name_or_path) {
   std::ifstream in(name_or_path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  // A sweep file has `experiment:`; an experiment file never does.
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text.str());
-  } catch (const YAML::Exception&) {
-    return std::nullopt;  // not a sweep: the experiment loader reports the YAML error
-  }
+  // A sweep file has `experiment:`; an experiment file never does. A file
+  // that does not parse is neither: its syntax error is the message, at its
+  // line (not "nothing to sweep", which is what the next check would say).
+  const YAML::Node doc = pab::config::parseYamlValue(text.str(), name_or_path);
   if (!doc.IsMap() || !doc["experiment"]) return std::nullopt;
   return readSweepFile(text.str(), name_or_path, fs::path(name_or_path).stem().string(),
                        fs::path(name_or_path).parent_path().string());

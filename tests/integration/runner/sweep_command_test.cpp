@@ -230,6 +230,11 @@ TEST_F(PabSweep, SweepFileErrorsNameTheirLine) {
       {"description: x\nexperiment: lip-case2\nvary_robot:\n  timing.swing: [-1]\n",
        "bad.yaml:4:3: vary_robot timing.swing=-1"},
       {"experiment: lip-case2\nvary:\n  noise.eta_max: [0]\n", "bad.yaml:1:1: a sweep file needs `description:`"},
+      // A syntax error is the message, not the "nothing to sweep" that
+      // would follow from reading the file as no sweep at all.
+      {"description: x\nexperiment: lip-case2\nvary:\n  noise.eta_max: [0.01, 0.02\n",
+       "bad.yaml:5:1: YAML syntax error"},
+      {"description: x\nexperiment: {lip-case2\n", "bad.yaml:3:1: YAML syntax error"},
   };
   for (const auto& [text, message] : cases) {
     write("bad.yaml", text);
