@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "config/value_codec.hpp"
+#include "markdown_table.hpp"
 
 namespace pab::runner {
 
@@ -53,6 +54,17 @@ void CsvLog::throwIfFailed() {
   out_.close();  // nothing more is written to a file that lost a write
   throw std::runtime_error("cannot write " + path_.string() + ": " +
                            (error ? std::strerror(error) : "write failed"));
+}
+
+std::string columnsSection(const std::string& file, const std::vector<LogColumn>& columns) {
+  // A '|' in a meaning ("|planned - actual|") would end its cell.
+  const auto cell = [](std::string text) {
+    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.insert(at, "\\");
+    return text;
+  };
+  std::vector<std::vector<std::string>> rows{{"column", "unit", "meaning"}};
+  for (const LogColumn& c : columns) rows.push_back({c.name, c.unit, cell(c.doc)});
+  return "## " + file + "\n\n" + markdownTable(rows) + "\n";
 }
 
 }  // namespace pab::runner

@@ -35,4 +35,9 @@ class CsvLog final : public LogSink {
   std::size_t rows_ = 0;
 };
 
+// What each column of `file` holds, as a markdown section (columns.md of a
+// run directory): name, unit, meaning, from the backend's LogColumn docs, so
+// the description cannot drift from the header it describes.
+std::string columnsSection(const std::string& file, const std::vector<LogColumn>& columns);
+
 }  // namespace pab::runner

@@ -113,11 +113,14 @@ RunResult runInto(const RunDirectory& dir, const ResolvedExperiment& experiment,
   RunResult result;
   result.directory = dir.path();
   CsvLog log(dir.path() / "log.csv", backend.columns());
+  std::string columns_md = "# What the logs' columns hold\n\n" + columnsSection("log.csv", backend.columns());
   std::optional<CsvLog> trace;
   if (const auto columns = backend.traceColumns(); !columns.empty()) {
     trace.emplace(dir.path() / "trace.csv", columns);
     backend.setTrace(&*trace);
+    columns_md += columnsSection("trace.csv", columns);
   }
+  dir.writeAtomic("columns.md", columns_md);
   Progress progress(experiment.name, Progress::detect(options.quiet));
   RunControl control{&interruptFlag(), [&](std::uint64_t done, std::uint64_t total) {
                        progress.update(done, total);

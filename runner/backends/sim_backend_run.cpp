@@ -77,11 +77,18 @@ std::vector<LogColumn> SimStepBackend::columns() const {
   return columns;
 }
 
+// trace.csv's phase column documents these numbers.
+static_assert(static_cast<int>(control::WalkPhase::JointInit) == 0 &&
+              static_cast<int>(control::WalkPhase::TouchDownTransition) == 6);
+
 std::vector<LogColumn> SimStepBackend::traceColumns() const {
   if (setup_->experiment.log.trace_every <= 0) return {};
   std::vector<LogColumn> columns = {{"seed", "", "seed of this row", setup_->experiment.seed},
                                     {"t", "s", "time since start"},
-                                    {"phase", "", "walking phase (control::WalkPhase)"}};
+                                    {"phase", "",
+                                     "walking phase (control::WalkPhase): 0 joint init, 1 lift-up, 2 standing with "
+                                     "the base held, 3 double support, 4 lift-off transition, 5 swing, 6 touch-down "
+                                     "transition"}};
   // Fig. 6's quantities, each as x, y, z: the true base, what the planner
   // sees, the kinematics-only base and the CoM the kinematics computes.
   const auto xyz = [&](const std::string& prefix, const char* unit, const std::string& what) {

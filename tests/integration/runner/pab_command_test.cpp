@@ -274,6 +274,36 @@ TEST_F(PabCommand, RunFromAnEmptyDirectoryWritesTheRunDirectory) {
   EXPECT_EQ(readFile(run / "robot.yaml"), robot.out);
 }
 
+// columns.md describes every column of the run's log.csv and trace.csv, in
+// their order, with the unit their headers carry.
+TEST_F(PabCommand, ColumnsFileDescribesEveryLogColumnWithItsHeadersUnit) {
+  const auto r = pab("run case2 --set steps=12 --set log.trace_every=100 --out run -q --no-figures");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;  // case 2's 100-step expectations fail; the logs are whole
+  const std::string columns = readFile(dir_ / "run" / "columns.md");
+  for (const char* csv : {"log.csv", "trace.csv"}) {
+    const std::string log = readFile(dir_ / "run" / csv);
+    std::stringstream header(log.substr(0, log.find('\n')));
+    const std::size_t section = columns.find(std::string("## ") + csv);
+    ASSERT_NE(section, std::string::npos) << csv;
+    std::size_t at = section;
+    int n = 0;
+    for (std::string cell; std::getline(header, cell, ','); ++n) {
+      const std::size_t bracket = cell.find(" [");
+      const std::string name = cell.substr(0, bracket);
+      const std::string unit = bracket == std::string::npos ? "" : cell.substr(bracket + 2, cell.size() - bracket - 3);
+      // "| name<padding> | unit<padding> | meaning |", after the previous column's row.
+      const std::size_t row = columns.find("\n| " + name + " ", at);
+      ASSERT_NE(row, std::string::npos) << csv << ": " << name;
+      const std::size_t unit_cell = columns.find("| ", row + 3) + 2;
+      EXPECT_EQ(columns.substr(unit_cell, columns.find(" ", unit_cell) - unit_cell), unit.empty() ? "" : unit)
+          << csv << ": " << name;
+      at = row + 1;
+    }
+    EXPECT_GT(n, 10) << csv;
+  }
+  EXPECT_NE(columns.find("6 touch-down transition"), std::string::npos);
+}
+
 // `pab show --robot`: a variant's robot file with its `extends` applied, its
 // own keys and the parent's.
 TEST_F(PabCommand, ShowRobotResolvesTheRobotFilesExtends) {
