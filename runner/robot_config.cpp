@@ -187,6 +187,28 @@ void checkFeet(const LoadedRobot& robot, const model::Model& model) {
   }
 }
 
+// The controller's own frames (the floating base, the posture tasks' rows):
+// links of the URDF, checked here rather than met as an unknown frame when
+// the controller is built, after the run directory exists.
+void checkControllerFrames(const LoadedRobot& robot, const model::Model& model) {
+  const control::WalkingControllerParams& c = robot.config.controller.params;
+  std::vector<std::string> links;
+  for (const model::Frame& frame : model.frames) links.push_back(frame.name);
+  const auto require = [&](const std::string& frame, const std::string& key) {
+    if (model.findFrame(frame)) return;
+    const std::string unset = robot.origins.contains(key) ? ""
+                              : " (" + key + " is not set in this file: it comes from the robot it extends, or the "
+                                "default; set it here)";
+    throw InputError(robot.where(key), key + " names frame '" + frame + "', which is not a link of " +
+                                           robot.urdf_label + config::suggestionSuffix(frame, links) + unset);
+  };
+  require(c.biped.base_frame, "controller.base_frame");
+  for (std::size_t i = 0; i < c.kinematics.rows.size(); ++i)
+    require(c.kinematics.rows[i].frame, robot.origins.contains(entry("controller.posture_tasks", i) + ".frame")
+                                            ? entry("controller.posture_tasks", i) + ".frame"
+                                            : "controller.posture_tasks");
+}
+
 // The walking state machine initialises the joints, lifts the body, then holds
 // it until the release (control::WalkingStateMachine refuses otherwise).
 void checkTiming(const LoadedRobot& robot) {
@@ -256,6 +278,7 @@ LoadedRobot loadRobot(const std::string& name_or_path, const SourceLocation& whe
   const model::Model model = model::buildModel(robot.urdf_text, robot.urdf_label);
   checkActuatedJoints(robot, model);
   checkFeet(robot, model);
+  checkControllerFrames(robot, model);
   return robot;
 }
 

@@ -136,6 +136,20 @@ TEST_F(RobotValidation, FootThatIsNotALinkGetsDidYouMean) {
   expectRefused(r, "bot/robot.yaml:4:16", {"foot frame 'l_fot'", "bot/mercury.urdf", "did you mean 'l_foot'?"});
 }
 
+// The controller's base and posture-task frames are checked at load, as the
+// feet are (they were met only when the controller was built, exit 1 after
+// the run directory existed).
+TEST_F(RobotValidation, ControllerFramesThatAreNotLinksGetDidYouMean) {
+  const auto base = run(std::string(kRobot) + "controller:\n  base_frame: bdy\n", urdf_);
+  expectRefused(base, "bot/robot.yaml:6:15",
+                {"controller.base_frame names frame 'bdy'", "bot/mercury.urdf", "did you mean 'body'?"});
+  const auto task = run(std::string(kRobot) +
+                            "controller:\n  posture_tasks:\n    - {frame: body, axis: height}\n"
+                            "    - {frame: bodyy, axis: roll}\n",
+                        urdf_);
+  expectRefused(task, "bot/robot.yaml:8:15", {"controller.posture_tasks[1].frame names frame 'bodyy'"});
+}
+
 TEST_F(RobotValidation, NotExactlyTwoFeet) {
   const auto r = run(replaced(kRobot, "[r_foot, l_foot]", "[r_foot, l_foot, r_shank]"), urdf_, "lip");
   expectRefused(r, "bot/robot.yaml:4:7", {"exactly two foot frames", "got 3"});
@@ -217,8 +231,16 @@ TEST_F(RobotValidation, ImuFrameMissingFromTheUrdf) {
 
 TEST_F(RobotValidation, ModelMismatchLinkMissingFromTheUrdf) {
   // sim.model_mismatch (the authors' body CoM offset) names the link `body`.
-  const auto r = run(kRobot, replaced(urdf_, "\"body\"", "\"torso\""));
+  // The controller's own frames follow the rename; the default ones would be refused first.
+  const auto r = run(std::string(kRobot) +
+                         "controller:\n  base_frame: torso\n  posture_tasks:\n    - {frame: torso, axis: height}\n"
+                         "    - {frame: torso, axis: roll}\n    - {frame: torso, axis: pitch}\n",
+                     replaced(urdf_, "\"body\"", "\"torso\""));
   expectRefused(r, "bot/mercury.urdf", {"sim.model_mismatch", "'body'"});
+  // Not set in the file: the error says where the name came from.
+  const auto inherited = run(kRobot, replaced(urdf_, "\"body\"", "\"torso\""));
+  expectRefused(inherited, "bot/robot.yaml:1:1",
+                {"controller.base_frame names frame 'body'", "expected one of: torso", "not set in this file"});
 }
 
 TEST_F(RobotValidation, OccludedLedMissingFromTheUrdf) {
