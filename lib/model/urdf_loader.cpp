@@ -16,6 +16,9 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "common/input_error.hpp"
+#include "model/configuration.hpp"
+#include "model/crba.hpp"
+#include "model/data.hpp"
 
 namespace pab::model {
 
@@ -214,6 +217,16 @@ class Builder {
              << moments[1] << ", " << moments[2] << " kg m^2)";
         fail(what.str(), "link", link.name);
       }
+      // A rigid body's principal moments obey the triangle inequality (each
+      // is a sum of two of the body's second moments); a tolerance of 1e-9 of
+      // the largest keeps rods and discs, whose bound holds with equality.
+      if (moments[0] + moments[1] < moments[2] * (1.0 - 1e-9)) {
+        std::ostringstream what;
+        what << "link '" << link.name << "' inertia is not a rigid body's: principal moments " << moments[0] << ", "
+             << moments[1] << ", " << moments[2] << " kg m^2 break the triangle inequality (" << moments[0] << " + "
+             << moments[1] << " < " << moments[2] << ")";
+        fail(what.str(), "link", link.name);
+      }
     } else if (!I.isZero(0.0)) {
       fail("link '" + link.name + "' has zero mass but a non-zero inertia", "link", link.name);
     }
@@ -306,7 +319,23 @@ class Builder {
       if (!(inertia >= 0.0)) fail("rotor inertia of '" + name + "' must be >= 0 kg m^2");
       model.joints[static_cast<std::size_t>(*joint)].rotorInertia = inertia;
     }
+    requireEveryJointMovesInertia(model);
     return model;
+  }
+
+  // A joint whose subtree has neither mass nor inertia about its axis (and no
+  // rotor inertia) leaves a zero on the mass matrix's diagonal: A is singular
+  // and the WBDC, which needs A^-1, cannot run. Checked at the zero
+  // configuration, where a subtree with any inertia about the axis shows it.
+  void requireEveryJointMovesInertia(const Model& model) const {
+    Data data(model);
+    const Eigen::MatrixXd& A = crba(model, data, neutralConfiguration(model));
+    const double scale = A.diagonal().maxCoeff();
+    for (const Joint& joint : model.joints)
+      if (!(A(joint.vIndex, joint.vIndex) > 1e-12 * scale))
+        fail("joint '" + joint.name + "' moves no mass: its child links have no mass or inertia about its axis "
+             "(and it has no rotor inertia), so the mass matrix is singular",
+             "joint", joint.name);
   }
 
  private:

@@ -43,6 +43,15 @@ inline std::vector<BadUrdf> badUrdfs() {
            "<inertia ixx=\"0.1\" ixy=\"0.5\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link>" +
            joint("j", "base", "a") + tail,
        "link 'a' inertia is not positive definite"},
+      {"inertia_breaking_the_triangle_inequality",
+       head + goodLink("base") +
+           "<link name=\"a\"><inertial><mass value=\"1\"/>"
+           "<inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.3\"/></inertial></link>" +
+           joint("j", "base", "a") + tail,
+       "link 'a' inertia is not a rigid body's: principal moments 0.1, 0.1, 0.3 kg m^2 break the triangle inequality"},
+      {"joint_moving_no_mass",
+       head + goodLink("base") + "<link name=\"a\"/>" + joint("j", "base", "a") + tail,
+       "joint 'j' moves no mass"},
       {"two_roots", head + goodLink("base") + goodLink("other") + goodLink("a") + joint("j", "base", "a") + tail,
        "root"},
       {"joint_loop",
