@@ -304,6 +304,23 @@ TEST_F(PabCommand, ColumnsFileDescribesEveryLogColumnWithItsHeadersUnit) {
   EXPECT_NE(columns.find("6 touch-down transition"), std::string::npos);
 }
 
+// Every metric a sim or lip run reports is named in experiments/README.md,
+// where a user looks up what it measures.
+TEST_F(PabCommand, EveryMetricOfTheSimAndLipBackendsIsDocumented) {
+  const std::string doc = readFile(fs::path(PAB_SOURCE_DIR) / "experiments" / "README.md");
+  for (const char* command : {"run case2 --set steps=12 --out sim -q --no-figures",
+                              "run lip-case2 --set steps=20 --out lip -q --no-figures"}) {
+    const auto r = pab(command);
+    ASSERT_TRUE(r.code == 0 || r.code == 1) << command << r.err;  // short runs: some expectations fail
+  }
+  for (const char* run : {"sim", "lip"}) {
+    const auto metrics = nlohmann::json::parse(readFile(dir_ / run / "summary.json"))["metrics"];
+    EXPECT_GT(metrics.size(), 15u) << run;
+    for (const auto& [name, value] : metrics.items())
+      EXPECT_NE(doc.find("`" + name + "`"), std::string::npos) << run << ": metric " << name << " is not documented";
+  }
+}
+
 // `pab show --robot`: a variant's robot file with its `extends` applied, its
 // own keys and the parent's.
 TEST_F(PabCommand, ShowRobotResolvesTheRobotFilesExtends) {
