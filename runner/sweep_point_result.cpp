@@ -10,12 +10,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+nlohmann::json readRecord(const fs::path& directory) {
+  std::ifstream in(directory / "run.json");
+  if (!in) return nlohmann::json();
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
 // run.json's status, or nullopt when there is none to trust: no file, not
 // JSON, an unknown name, or still "running" (the child died mid-run).
-std::optional<RunStatus> recordedPointStatus(const fs::path& directory) {
-  std::ifstream in(directory / "run.json");
-  if (!in) return std::nullopt;
-  const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
+std::optional<RunStatus> recordedPointStatus(const nlohmann::json& record) {
   if (!record.is_object() || !record.contains("status") || !record["status"].is_string()) return std::nullopt;
   const std::optional<RunStatus> status = statusFromName(record["status"].get<std::string>());
   if (status == RunStatus::running) return std::nullopt;
@@ -39,12 +42,16 @@ RunResult readPointResult(const fs::path& directory, int exit_code) {
   RunResult run;
   run.directory = directory;
   run.exit_code = exit_code;
+  const nlohmann::json record = readRecord(directory);
+  // Why it failed or was interrupted, as run.json says (the table shows it).
+  if (record.is_object() && record.contains("message") && record["message"].is_string())
+    run.message = record["message"].get<std::string>();
   if (!fs::exists(directory / "summary.json")) {  // the child died before its run wrote a summary
     run.status = RunStatus::failed;
     return run;
   }
   RunSummary summary = readSummary(directory);
-  run.status = recordedPointStatus(directory).value_or(inferredPointStatus(exit_code, summary.complete));
+  run.status = recordedPointStatus(record).value_or(inferredPointStatus(exit_code, summary.complete));
   run.metrics = std::move(summary.metrics);
   run.verdicts = std::move(summary.verdicts);
   return run;

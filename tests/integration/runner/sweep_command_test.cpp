@@ -286,7 +286,11 @@ TEST_F(PabSweep, APointThatFailsIsRecordedAndTheSweepGoesOnWithOrWithoutJobs) {
     EXPECT_EQ(csv[1][2], "expectations_failed") << jobs;
     EXPECT_EQ(csv[2][2], "failed") << jobs;
     EXPECT_EQ(csv[3][2], "expectations_failed") << jobs;  // the point after the failed one ran
-    EXPECT_NE(readFile(dir_ / ("sw" + jobs) / "sweep.md").find("| 2     | 40000 | failed"), std::string::npos) << jobs;
+    // The table says why, as the point's run.json does.
+    EXPECT_NE(readFile(dir_ / ("sw" + jobs) / "sweep.md")
+                  .find("| 2     | 40000 | failed: cannot write sw" + jobs + "/points/02/log.csv: File too large"),
+              std::string::npos)
+        << jobs << readFile(dir_ / ("sw" + jobs) / "sweep.md");
   }
   EXPECT_EQ(readFile(dir_ / "sw-j1" / "sweep.csv"), readFile(dir_ / "sw-j2" / "sweep.csv"));
 }
