@@ -34,7 +34,7 @@ void addShowCommand(CLI::App& app) {
   cmd->add_option("--set", args->overrides, "override a key, e.g. --set planner.kappa=[0.1,0.1]")
       ->type_name("KEY=VALUE")->allow_extra_args(false);
   cmd->add_option("--seed", args->seed, "first random seed, as pab run --seed (overrides `seed`)")
-      ->check(pab::cli::kWholeNumber);
+      ->type_name("UINT")->check(pab::cli::kWholeNumber);
   cmd->add_flag("--robot", args->robot,
                 "print the experiment's robot file instead, fully resolved (extends applied; --set robot=NAME|FILE "
                 "picks another)");
