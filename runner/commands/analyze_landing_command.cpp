@@ -36,6 +36,10 @@ void runLanding(const LandingOptions& o) {
   options.edges = o.edges;
   if (fs::exists(experiment_path)) {
     const auto resolved = pab::runner::resolveExperiment(experiment_path.string());
+    // No trace setting would help: the LIP logs its switches, not landings.
+    if (resolved.config.backend == "lip")
+      throw InputError({dir.string(), 0, 0}, "a backend lip run: its log.csv has no landing split; analyze landing "
+                                             "needs a run of backend sim or hardware");
     options.skip_steps = resolved.config.sim.skip_steps;
   }
   if (o.skip) options.skip_steps = *o.skip;

@@ -34,18 +34,26 @@ void runLip(const LipOptions& o) {
   const fs::path given(o.run);
   if (!fs::exists(given)) throw InputError({o.run, 0, 0}, "no such run directory or trace file");
   const fs::path trace_path = fs::is_directory(given) ? given / "trace.csv" : given;
+  const fs::path experiment_path = trace_path.parent_path() / "experiment.yaml";
+  std::optional<pab::runner::ResolvedExperiment> resolved;
+  if (fs::exists(experiment_path)) {
+    resolved = pab::runner::resolveExperiment(experiment_path.string());
+    // The test needs the true dynamics only the simulator has.
+    if (resolved->config.backend != "sim")
+      throw InputError({trace_path.parent_path().string(), 0, 0},
+                       "a backend " + resolved->config.backend + " run: analyze lip needs a backend sim run's "
+                       "trace.csv with log.trace_dynamics: true");
+  }
   if (!fs::exists(trace_path))
     throw InputError({trace_path.string(), 0, 0},
                      "not found: run the experiment with log.trace_every > 0 and log.trace_dynamics: true");
-  const fs::path experiment_path = trace_path.parent_path() / "experiment.yaml";
   pab::runner::LipResidualOptions options;
   options.axis = o.axis[0];
   options.bin = o.bin;
-  if (fs::exists(experiment_path)) {
-    const auto resolved = pab::runner::resolveExperiment(experiment_path.string());
-    options.gravity = resolved.config.planner.gravity;
-    options.height = resolved.config.planner.height;
-    options.after = resolved.robot.config.timing.release_time + 1.0;  // past the release's first steps
+  if (resolved) {
+    options.gravity = resolved->config.planner.gravity;
+    options.height = resolved->config.planner.height;
+    options.after = resolved->robot.config.timing.release_time + 1.0;  // past the release's first steps
   } else if (!o.height || !o.gravity || !o.after) {
     throw InputError({experiment_path.string(), 0, 0},
                      "not found: give --height, --gravity and --after for a trace without its run directory");

@@ -485,6 +485,15 @@ TEST_F(PabCommand, AnalyzeLipReadsTheRunsDynamicsTrace) {
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.err.find("log.trace_dynamics"), std::string::npos) << refused.err;
   EXPECT_EQ(pab("analyze lip nowhere").code, 2);
+  // A LIP run has neither the dynamics trace nor a landing split: said so,
+  // rather than a hint at log settings that cannot help.
+  ASSERT_EQ(pab("run lip-case2 --set steps=20 --out lip -q --no-figures").code, 1);
+  for (const char* command : {"analyze lip lip", "analyze landing lip"}) {
+    const auto lip = pab(command);
+    EXPECT_EQ(lip.code, 2) << command;
+    EXPECT_EQ(lip.err.rfind("pab: lip: a backend lip run: ", 0), 0u) << command << lip.err;
+    EXPECT_NE(lip.err.find("needs a"), std::string::npos) << command << lip.err;
+  }
 }
 
 // Over several seeds, median_seed_typical_window_abs_ydot is the median of
