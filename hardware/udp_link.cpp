@@ -15,21 +15,28 @@ namespace {
 
 std::string errnoText(int error) { return std::strerror(error); }
 
-sockaddr_in resolve(const Endpoint& endpoint) {
-  if (endpoint.port == 0)
-    throw LinkError("peer " + endpoint.host + ":0: port 0 is not a destination");
+in_addr resolveAddress(const std::string& host) {
   addrinfo hints{};
   hints.ai_family = AF_INET;
   hints.ai_socktype = SOCK_DGRAM;
   addrinfo* found = nullptr;
-  const int rc = ::getaddrinfo(endpoint.host.c_str(), nullptr, &hints, &found);
+  const int rc = ::getaddrinfo(host.c_str(), nullptr, &hints, &found);
   if (rc != 0) {
     const std::string reason = rc == EAI_SYSTEM ? errnoText(errno) : ::gai_strerror(rc);
-    throw LinkError("cannot resolve peer host '" + endpoint.host + "': " + reason);
+    throw LinkError("cannot resolve peer host '" + host + "': " + reason);
   }
   sockaddr_in address{};
   std::memcpy(&address, found->ai_addr, sizeof(address));
   ::freeaddrinfo(found);
+  return address.sin_addr;
+}
+
+sockaddr_in resolve(const Endpoint& endpoint) {
+  if (endpoint.port == 0)
+    throw LinkError("peer " + endpoint.host + ":0: port 0 is not a destination");
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr = resolveAddress(endpoint.host);
   address.sin_port = htons(endpoint.port);
   return address;
 }
@@ -52,6 +59,8 @@ bool waitReadable(int socket, std::chrono::nanoseconds remaining) {
 
 }  // namespace
 
+void resolveHost(const std::string& host) { (void)resolveAddress(host); }
+
 UdpLink::UdpLink(std::uint16_t local_port, std::optional<Endpoint> peer) {
   if (peer) {
     peer_ = resolve(*peer);  // before the socket, so a bad name leaks nothing
@@ -66,7 +75,7 @@ UdpLink::UdpLink(std::uint16_t local_port, std::optional<Endpoint> peer) {
   if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof(local)) != 0) {
     const int error = errno;
     ::close(socket_);
-    throw LinkError("cannot bind UDP port " + std::to_string(local_port) + ": " + errnoText(error));
+    throw BindError("cannot bind UDP port " + std::to_string(local_port) + ": " + errnoText(error));
   }
   socklen_t length = sizeof(local);
   if (::getsockname(socket_, reinterpret_cast<sockaddr*>(&local), &length) != 0) {

@@ -17,19 +17,27 @@ namespace pab::hardware {
 struct LinkError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// The local port could not be bound (in use, or not ours to take).
+struct BindError : LinkError {
+  using LinkError::LinkError;
+};
 
 struct Endpoint {
   std::string host = "127.0.0.1";  // IPv4 literal or a resolvable name
   std::uint16_t port = 0;
 };
 
+// Resolves `host` (an IPv4 literal or a name) as UdpLink resolves its peer;
+// throws LinkError with the resolver's reason if it names no IPv4 address.
+void resolveHost(const std::string& host);
+
 class UdpLink {
  public:
   // Binds UDP `local_port` on all interfaces (0: the OS picks one; localPort() says which).
   // With a peer, send() goes there; without (std::nullopt), send() answers the sender of the
   // last datagram received (the robot side, which waits for the controller to speak first).
-  // Throws LinkError naming the host/port and strerror (bind in use, unresolvable host,
-  // peer port 0, ...).
+  // Throws LinkError naming the host/port and strerror (unresolvable host, peer port 0,
+  // ...); BindError if `local_port` cannot be bound (in use, ...).
   UdpLink(std::uint16_t local_port, std::optional<Endpoint> peer);
   ~UdpLink();  // closes the socket
   UdpLink(const UdpLink&) = delete;
