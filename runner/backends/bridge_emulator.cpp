@@ -39,6 +39,7 @@ struct BridgeEmulator::State {
     const model::Model model = buildControllerModel(setup.robot, params.sim.actuators);
     robot.place(model, startConfiguration(setup, model));
     sensors = robot.makeSensorData();
+    wire = robot.makeSensorData();
     command.resize(static_cast<Eigen::Index>(setup.robot.config.actuated_joints.size()));
     shape = {static_cast<int>(sensors.motor_position.size()), static_cast<int>(sensors.leds.size())};
     in.resize(hardware::commandPacketBytes(shape.joints) + 1);  // + 1: a longer packet shows as one
@@ -49,6 +50,7 @@ struct BridgeEmulator::State {
   SimBackend robot;
   hardware::UdpLink link;
   SensorData sensors;
+  SensorData wire;  // sensors on the robot's clock (BridgeOptions::clock_offset)
   JointCommand command;
   hardware::PacketShape shape;
   std::vector<std::uint8_t> in, out;
@@ -56,8 +58,15 @@ struct BridgeEmulator::State {
   std::uint32_t applied = 0;  // sequence of the last command applied
   bool any_applied = false;
 
-  void reply() {
-    const std::size_t bytes = hardware::encodeSensors(sensors, {++sent, applied}, out);
+  void reply(const BridgeOptions& options, BridgeOutcome& outcome) {
+    wire = sensors;  // same sizes: no allocation
+    wire.time += options.clock_offset;
+    if (wire.mocap_time >= 0.0) wire.mocap_time += options.clock_offset;
+    const std::size_t bytes = hardware::encodeSensors(wire, {++sent, applied}, out);
+    if (sent == options.drop_reply) {
+      ++outcome.dropped;
+      return;
+    }
     link.send(std::span<const std::uint8_t>(out.data(), bytes));
   }
 };
@@ -69,7 +78,7 @@ BridgeEmulator::~BridgeEmulator() = default;
 
 std::uint16_t BridgeEmulator::port() const { return state_->link.localPort(); }
 
-BridgeOutcome BridgeEmulator::serve(const std::atomic<bool>& stop, double idle_timeout) {
+BridgeOutcome BridgeEmulator::serve(const std::atomic<bool>& stop, const BridgeOptions& options) {
   using Clock = std::chrono::steady_clock;
   State& s = *state_;
   BridgeOutcome outcome;
@@ -77,6 +86,7 @@ BridgeOutcome BridgeEmulator::serve(const std::atomic<bool>& stop, double idle_t
   Clock::time_point last_heard = Clock::now();
   constexpr double kPollPeriod = 0.05;  // s, how often Ctrl-C is noticed while waiting
   while (!stop.load(std::memory_order_relaxed)) {
+    const double idle_timeout = s.any_applied ? options.session_timeout : options.idle_timeout;
     const double silent = std::chrono::duration<double>(Clock::now() - last_heard).count();
     if (silent >= idle_timeout) {
       outcome.end = BridgeOutcome::End::idle;
@@ -97,10 +107,15 @@ BridgeOutcome BridgeEmulator::serve(const std::atomic<bool>& stop, double idle_t
       break;
     }
     if (info.flags & hardware::kCommandHello) {
-      s.reply();  // the current state again; no time passes
+      s.reply(options, outcome);  // the current state again; no time passes
       continue;
     }
-    if (s.any_applied && static_cast<std::int32_t>(info.sequence - s.applied) <= 0) {
+    if (s.any_applied && info.sequence == s.applied) {  // its answer was lost: answer again, apply nothing
+      ++outcome.repeated;
+      s.reply(options, outcome);
+      continue;
+    }
+    if (s.any_applied && static_cast<std::int32_t>(info.sequence - s.applied) < 0) {
       ++outcome.stale;
       continue;
     }
@@ -110,7 +125,7 @@ BridgeOutcome BridgeEmulator::serve(const std::atomic<bool>& stop, double idle_t
     s.any_applied = true;
     ++outcome.ticks;
     s.robot.read(s.sensors);
-    s.reply();
+    s.reply(options, outcome);
   }
   outcome.time = s.sensors.time;
   return outcome;

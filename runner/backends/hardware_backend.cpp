@@ -10,6 +10,7 @@
 #include "backends/landing_error_columns.hpp"
 #include "backends/hardware_link.hpp"
 #include "backends/sim_seed_stats.hpp"
+#include "backends/tick_times.hpp"
 #include "control/fall_detector.hpp"
 #include "control/step_metrics.hpp"
 #include "control/walking_controller.hpp"
@@ -40,6 +41,7 @@ HardwareLinkParams linkParams(const HardwareRunConfig& h, double control_rate) {
   p.timeout = h.timeout;
   p.connect_timeout = h.connect_timeout;
   p.hello_period = h.hello_period;
+  p.resend_periods = h.resend_periods;
   return p;
 }
 
@@ -67,14 +69,15 @@ HardwareStepBackend::HardwareStepBackend(const Experiment& experiment)
   std::fprintf(stderr, "hardware: connecting to the robot at %s:%d ...\n", experiment.hardware.host.c_str(),
                experiment.hardware.port);
   state_->link.connect();
-  std::fprintf(stderr, "hardware: the robot answered\n");
+  std::fprintf(stderr, "hardware: the robot answered (its clock read %.6f s: run times count from there)\n",
+               state_->link.stats().time_origin);
 }
 
 HardwareStepBackend::~HardwareStepBackend() = default;
 
 std::vector<LogColumn> HardwareStepBackend::columns() const {
   std::vector<LogColumn> columns{{"step", "", "completed step, 1, 2, ..."},
-          {"t", "s", "touch-down time (robot clock)"},
+          {"t", "s", "touch-down time (robot clock, from its first sensor packet)"},
           {"swing", "", "swing leg: 0 right, 1 left"},
           {"planned_x", "m", "planner's landing location x (world, estimated frame)"},
           {"planned_y", "m", "planner's landing location y"},
@@ -105,8 +108,10 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
   SensorData sensors = link.makeSensorData();
   control::FallDetector fall(s.setup.controller.fall);
   control::StepMetrics metrics;
-  std::vector<double> tick_us;
-  tick_us.reserve(static_cast<std::size_t>(until / link.timeStep()) + 16);
+  // One sample per tick when the robot's clock advances a control period per packet.
+  TickTimes tick_us(static_cast<std::size_t>(until / link.timeStep()) + 16);
+  std::vector<double> row;  // one log row, reused: no allocation per step
+  row.reserve(columns().size());
   bool link_lost = false;
   double link_lost_time = -1.0, last_time = 0.0;
   std::string link_lost_reason;
@@ -118,7 +123,7 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
       if (sensors.time >= until || control.stopRequested()) break;
       const auto start = std::chrono::steady_clock::now();
       const JointCommand& command = controller.update(sensors);
-      tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+      tick_us.add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
       link.write(command);
       link.advance();
       const estimation::RobotState& est = controller.state();
@@ -126,12 +131,11 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
         const control::StepRecord& r = controller.lastStep();
         metrics.add(r, r.foot_position, est.q.head<2>(), est.v.head<2>());
         const control::StepSample& m = metrics.samples().back();
-        std::vector<double> row{static_cast<double>(r.step), r.time, static_cast<double>(control::index(r.swing)),
-                                r.planned_landing.x(), r.planned_landing.y(), r.foot_position.x(),
-                                r.foot_position.y(), m.landing_error, r.com_position.x(), r.com_position.y(),
-                                r.com_velocity.x(), r.com_velocity.y(), r.predicted_com_velocity.y(),
-                                r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0, r.planned_landing_height,
-                                r.foot_position.z()};
+        row.assign({static_cast<double>(r.step), r.time, static_cast<double>(control::index(r.swing)),
+                    r.planned_landing.x(), r.planned_landing.y(), r.foot_position.x(), r.foot_position.y(),
+                    m.landing_error, r.com_position.x(), r.com_position.y(), r.com_velocity.x(), r.com_velocity.y(),
+                    r.predicted_com_velocity.y(), r.beyond_reach[0] || r.beyond_reach[1] ? 1.0 : 0.0,
+                    r.planned_landing_height, r.foot_position.z()});
         appendLateralErrorParts(r, std::nullopt, row);
         log.row(row);
         if (control.progress) control.progress(++done, static_cast<std::uint64_t>(e.steps));
@@ -171,8 +175,8 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
                                              controller.qpCounts().singular_contact));
   // The control tick (estimator + controller) on this machine: on a robot it
   // must stay inside the control period.
-  m.set("tick_median_us", median(tick_us));
-  m.set("tick_p99_us", quantile(tick_us, 0.99));
+  m.set("tick_median_us", median(tick_us.samples()));
+  m.set("tick_p99_us", quantile(tick_us.samples(), 0.99));
   const LinkStats& ls = link.stats();
   m.set("link_lost", link_lost ? 1.0 : 0.0);
   m.set("link_lost_time", link_lost_time);
@@ -181,6 +185,10 @@ Metrics HardwareStepBackend::run(LogSink& log, const RunControl& control) {
   m.set("link_packets_stale", static_cast<double>(ls.stale));
   m.set("link_packets_undecodable", static_cast<double>(ls.undecodable));
   m.set("link_packets_unacknowledged", static_cast<double>(ls.unacknowledged));
+  m.set("link_packets_resent", static_cast<double>(ls.resent));
+  m.set("link_send_failures", static_cast<double>(ls.send_failures));
+  // The robot clock's reading at the first sensor packet: every time above counts from it.
+  m.set("link_robot_time_origin", ls.time_origin);
   return m;
 }
 

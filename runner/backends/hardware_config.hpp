@@ -32,6 +32,14 @@ struct HardwareRunConfig {
   // started a moment after `pab run` is still found.
   double connect_timeout = 5.0;  // s
   double hello_period = 0.1;     // s
+  // A lost datagram (a command or its answer): after this many control
+  // periods without a sensor packet the last command is sent again, with its
+  // sequence, and the robot answers it without applying it twice. 3: a
+  // healthy robot answers within one period (after its next servo tick), so
+  // 3 is past any late answer; at 1500 Hz that is 2 ms of a held command,
+  // nothing to a biped that needs ~0.3 s to fall, and `timeout` leaves room
+  // for ~50 resends. Chosen.
+  int resend_periods = 3;  // control periods
 
   template <class V>
   void describe(V& v) {
@@ -41,9 +49,10 @@ struct HardwareRunConfig {
     v.field("host", host, {.unit = "-", .doc = "the robot's bridge: IPv4 address or host name"});
     v.field("port", port, {.unit = "", .doc = "the bridge's UDP port", .min = 1.0, .max = 65535.0});
     v.field("local_port", local_port, {.unit = "", .doc = "our UDP port; 0: any free one", .min = 0.0, .max = 65535.0});
-    v.field("timeout", timeout, {.unit = "s", .doc = "watchdog: no sensor packet for this long ends the run (link lost)", .min = 0.0, .max = 60.0, .min_exclusive = true});
+    v.field("timeout", timeout, {.unit = "s", .doc = "watchdog: no sensor packet for this long ends the run (link lost); longer than one control period", .min = 0.0, .max = 60.0, .min_exclusive = true});
     v.field("connect_timeout", connect_timeout, {.unit = "s", .doc = "how long to wait for the robot's first answer before giving up (nothing is written)", .min = 0.0, .max = 600.0, .min_exclusive = true});
     v.field("hello_period", hello_period, {.unit = "s", .doc = "hello resent this often until the robot answers", .min = 0.001, .max = 10.0});
+    v.field("resend_periods", resend_periods, {.unit = "ticks", .doc = "control periods without a sensor packet before the last command is sent again (same sequence: a lost datagram)", .min = 1.0, .max = 1e6});
   }
 };
 
@@ -53,8 +62,9 @@ struct LoadedRobot;
 // Everything backend `hardware` needs of an experiment, checked when it is
 // resolved, before anything connects: the robot file's controller section
 // (as for backend sim), an estimator that needs no ground truth, one seed,
-// only the expectations a robot's own estimate can check, and the
-// estimator's frames in the URDF. Throws InputError at the key at fault.
+// only the expectations a robot's own estimate can check, a timeout longer
+// than one control period, a host that resolves, and the estimator's frames
+// in the URDF. Throws InputError at the key at fault.
 // Defined in hardware_validation.cpp.
 void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& experiment,
                                 const std::map<std::string, SourceLocation>& origins);

@@ -7,7 +7,9 @@
 #include "backends/closed_loop_setup.hpp"
 #include "backends/expectation_scope.hpp"
 #include "estimation/estimator.hpp"
+#include "config/value_codec.hpp"
 #include "experiment.hpp"
+#include "hardware/udp_link.hpp"
 
 namespace pab::runner {
 
@@ -30,6 +32,20 @@ void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& expe
                                                     std::to_string(experiment.seeds));
   requireCheckableExpectations(experiment, origins, "hardware", kHardwareExpectations,
                                "it needs the simulator's ground truth");
+  // A robot answers each command after its next servo tick: a shorter
+  // watchdog would end every run at its first read.
+  const double period = 1.0 / robot.config.timing.control_rate;
+  if (!(experiment.hardware.timeout > period))
+    throw InputError(originOf(origins, "hardware.timeout", top),
+                     "hardware.timeout = " + config::formatDouble(experiment.hardware.timeout) +
+                         " s must be longer than one control period (1 / timing.control_rate = " +
+                         config::formatDouble(period) + " s): the robot answers a command after its next tick");
+  // Resolved here, not at connect time: a host name that names nothing is bad input.
+  try {
+    hardware::resolveHost(experiment.hardware.host);
+  } catch (const hardware::LinkError& e) {
+    throw InputError(originOf(origins, "hardware.host", top), "hardware.host: " + std::string(e.what()));
+  }
   // The estimator's frames (IMU, feet, LEDs) exist: build it once, as a run would.
   try {
     const ClosedLoopSetup setup = makeClosedLoopSetup(experiment, experiment.hardware.swing_adjustment);

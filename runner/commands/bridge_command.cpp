@@ -1,4 +1,5 @@
-// `pab bridge [NAME|FILE] [--port N] [--idle-timeout S] [--set key=value]...`:
+// `pab bridge [NAME|FILE] [--port N] [--idle-timeout S] [--session-timeout S]
+// [--clock-offset S] [--set key=value]...`:
 // the simulated robot of an experiment behind backend hardware's UDP protocol,
 // standing in for a real robot's bridge (runner/backends/bridge_emulator.hpp).
 #include <charconv>
@@ -20,7 +21,7 @@ struct BridgeArgs {
   std::string experiment = "mercury-hardware";
   std::vector<std::string> overrides;
   int port = 7700;
-  double idle_timeout = 5.0;
+  pab::runner::BridgeOptions options;  // timeouts and clock offset: bridge_emulator.hpp says why
   std::uint64_t seed = 0;
 };
 
@@ -53,9 +54,18 @@ void addBridgeCommand(CLI::App& app) {
                   "experiment whose robot, seed and sim section to simulate (default mercury-hardware)");
   cmd->add_option("--port", args->port, "UDP port to listen on; 0: any free one (default 7700)")
       ->check(CLI::Range(0, 65535));
-  cmd->add_option("--idle-timeout", args->idle_timeout,
-                  "seconds without a command that end the session (default 5)")
+  cmd->add_option("--idle-timeout", args->options.idle_timeout,
+                  "seconds without a command that end the session before its first command (default 5)")
       ->check(kPositiveSeconds);
+  cmd->add_option("--session-timeout", args->options.session_timeout,
+                  "seconds without a command that end the session once commands flow: the robot-side watchdog "
+                  "(default 0.2, hardware/README.md)")
+      ->check(kPositiveSeconds);
+  cmd->add_option("--clock-offset", args->options.clock_offset,
+                  "robot clock at the first packet, s: as a bridge started this long before the controller (default 0)")
+      ->check(CLI::Range(0.0, 1e9));
+  // A test hook, not in --help: the N-th sensor packet is not sent, as a lost datagram.
+  cmd->add_option("--drop-reply", args->options.drop_reply, "")->group("");
   auto* seed = cmd->add_option("--seed", args->seed, "simulator seed (overrides the experiment's `seed`)")
                    ->check(pab::cli::kWholeNumber);
   cmd->add_option("--set", args->overrides, "override a key of the experiment, e.g. --set sim.terrain.kind=bumps")
@@ -77,10 +87,13 @@ void addBridgeCommand(CLI::App& app) {
     std::fflush(stdout);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    const pab::runner::BridgeOutcome outcome = bridge.serve(g_stop, args->idle_timeout);
-    std::fprintf(stderr, "pab bridge: %s after %llu ticks (t = %.4f s simulated); %llu packets refused, %llu stale\n",
+    const pab::runner::BridgeOutcome outcome = bridge.serve(g_stop, args->options);
+    std::fprintf(stderr,
+                 "pab bridge: %s after %llu ticks (t = %.4f s simulated); %llu packets refused, %llu stale, "
+                 "%llu repeated commands answered again, %llu replies dropped\n",
                  endName(outcome.end), static_cast<unsigned long long>(outcome.ticks), outcome.time,
-                 static_cast<unsigned long long>(outcome.undecodable), static_cast<unsigned long long>(outcome.stale));
+                 static_cast<unsigned long long>(outcome.undecodable), static_cast<unsigned long long>(outcome.stale),
+                 static_cast<unsigned long long>(outcome.repeated), static_cast<unsigned long long>(outcome.dropped));
     pab::cli::exitCode() = outcome.end == pab::runner::BridgeOutcome::End::goodbye ? 0
                            : outcome.end == pab::runner::BridgeOutcome::End::stopped ? 130 : 1;
   });

@@ -34,7 +34,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
   cmd->footer(
       "Exit status: 0 all expectations hold; 1 an expectation failed, the run failed (a lost link, a failed write: "
-      "run.json's status and message say which) or could not start (no robot answered); 2 bad input (nothing "
+      "run.json's status and message say which) or could not start (no robot answered, or hardware.local_port is in use); 2 bad input (nothing "
       "written); 130 interrupted.");
   cmd->callback([args, seed, out] {
     pab::runner::RunOptions options;

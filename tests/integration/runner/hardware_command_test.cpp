@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -114,7 +115,69 @@ TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
   EXPECT_EQ(m["link_lost"], 0.0);
   EXPECT_EQ(m["link_packets_undecodable"], 0.0);
   EXPECT_EQ(m["link_packets_received"], m["link_packets_sent"]);  // one answer per command
+  EXPECT_EQ(m["link_packets_unacknowledged"], 0.0);                // each answer acknowledges the last command
+  EXPECT_EQ(m["link_robot_time_origin"], 0.0);  // the emulator's clock starts at its first packet
   EXPECT_GT(m["tick_median_us"].get<double>(), 0.0);
+}
+
+// A bridge started 100 s before `pab run` (its clock reads 100 s at the
+// first packet): the run counts from there, so the startup is whole and it
+// walks its 30 steps (with the clock taken as absolute it ended at once,
+// 0 steps), and summary.json records the origin. Not bit for bit the
+// offset-free run: t + 100 - 100 rounds the robot's times to 1.4e-14 s, and
+// the closed loop amplifies that (a tick's difference in the estimator or a
+// phase switch) over a run, so only the first steps are compared.
+TEST_F(HardwareCommand, BridgeClockStartingAt100sGivesTheSameStart) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware --clock-offset 100");
+  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
+                      "--set hardware.port=" + std::to_string(bridge.port));
+  ASSERT_EQ(hw.code, 0) << hw.err;
+  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  (void)pab("run case2 --no-figures -q --out sim --set steps=30");
+  const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
+  ASSERT_EQ(a.size(), 31u);
+  ASSERT_EQ(b.size(), 31u);
+  const std::size_t ta = column(a[0], "t [s]"), tb = column(b[0], "t [s]");
+  EXPECT_GT(std::stod(a[1][ta]), 4.5);  // the first touch-down follows the whole startup (release_time 4.5 s)
+  for (std::size_t r = 1; r <= 3; ++r) {
+    EXPECT_NEAR(std::stod(a[r][ta]), std::stod(b[r][tb]), 1.0 / 1500.0 + 1e-9) << "step " << r;  // a tick
+    for (const char* name : {"planned_x", "planned_y"})
+      EXPECT_NEAR(std::stod(a[r][column(a[0], name)]), std::stod(b[r][column(b[0], name)]), 1e-3)
+          << name << " step " << r;
+  }
+  const auto m = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"))["metrics"];
+  EXPECT_EQ(m["link_robot_time_origin"], 100.0);
+  EXPECT_EQ(m["min_steps_completed"], 30.0);
+}
+
+// One sensor packet lost (the bridge does not send its 3000th): the run
+// resends that command, the bridge answers it again without applying it,
+// and the run goes on exactly as the clean one.
+TEST_F(HardwareCommand, OneLostSensorPacketDoesNotEndTheRun) {
+  Bridge bridge;
+  const std::string push = " --set sim.release_push.impulse=1.5";
+  startBridge(bridge, "mercury-hardware --drop-reply 3000" + push);
+  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
+                      "--set hardware.port=" + std::to_string(bridge.port));
+  ASSERT_EQ(hw.code, 0) << hw.err;
+  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  EXPECT_NE(readFile(bridge.err).find(" repeated commands answered again, 1 replies dropped"), std::string::npos)
+      << readFile(bridge.err);
+  (void)pab("run case2 --no-figures -q --out sim --set steps=30" + push);
+  const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
+  ASSERT_EQ(a.size(), 31u);
+  ASSERT_EQ(b.size(), 31u);
+  for (const char* name : {"t [s]", "planned_x", "planned_y"}) {
+    const std::size_t ia = column(a[0], name), ib = column(b[0], name);
+    for (std::size_t r = 1; r < a.size(); ++r) EXPECT_EQ(a[r][ia], b[r][ib]) << name << " step " << r;
+  }
+  const auto m = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"))["metrics"];
+  EXPECT_EQ(m["link_lost"], 0.0);
+  // At least the lost one; the emulator is not real-time, and a tick it takes
+  // longer than 3 control periods to simulate is resent too (answered again, skipped as stale).
+  EXPECT_GE(m["link_packets_resent"].get<double>(), 1.0);
+  EXPECT_EQ(m["link_packets_received"], m["link_packets_sent"]);
 }
 
 // A robot that freezes mid-run (SIGSTOP: no packets, no error) trips the
@@ -218,7 +281,7 @@ TEST_F(HardwareCommand, HelpSaysAFailedConnectionExitsOne) {
   EXPECT_NE(compare_help.find("1 an experiment named here could not run (its backend failed to start"),
             std::string::npos) << compare_help;
   const auto run_help = pab("run --help").out;
-  EXPECT_NE(run_help.find("or could not start (no robot answered)"), std::string::npos) << run_help;
+  EXPECT_NE(run_help.find("or could not start (no robot answered, or hardware.local_port is in use)"), std::string::npos) << run_help;
   EXPECT_NE(run_help.find("the run failed (a lost link, a failed write"), std::string::npos) << run_help;
 }
 
@@ -248,6 +311,43 @@ TEST_F(HardwareCommand, BridgeEndsASessionWhoseControllerGoesSilent) {
       << readFile(bridge.err);
 }
 
+// Once commands flow, the bridge's watchdog is its session timeout (0.2 s,
+// hardware/README.md), not the 5 s it waits for a controller's first command.
+TEST_F(HardwareCommand, BridgeEndsARunningSessionWithinItsSessionTimeout) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  pab::hardware::UdpLink controller(0, pab::hardware::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(bridge.port)});
+  pab::JointCommand command;
+  command.resize(6);
+  std::vector<std::uint8_t> out(pab::hardware::commandPacketBytes(6));
+  std::vector<std::uint8_t> in(pab::hardware::sensorPacketBytes({6, 13}) + 1);
+  ASSERT_GT(pab::hardware::encodeCommand(command, {0, pab::hardware::kCommandHello}, out), 0u);
+  ASSERT_TRUE(controller.send(out));
+  ASSERT_GT(controller.receive(in, 5.0), 0u);
+  ASSERT_GT(pab::hardware::encodeCommand(command, {1, 0}, out), 0u);
+  ASSERT_TRUE(controller.send(out));
+  ASSERT_GT(controller.receive(in, 5.0), 0u);
+  const auto silent_since = std::chrono::steady_clock::now();
+  EXPECT_EQ(bridge.wait(), 1);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - silent_since).count();
+  EXPECT_GE(waited, 0.15);
+  EXPECT_LT(waited, 2.0);
+  EXPECT_NE(readFile(bridge.err).find("went silent (watchdog) after 1 ticks"), std::string::npos)
+      << readFile(bridge.err);
+}
+
+// A local port in use is named by its key (exit 1: the port is busy now, the
+// input is not wrong), and nothing is written.
+TEST_F(HardwareCommand, LocalPortInUseNamesTheKey) {
+  pab::hardware::UdpLink holder(0, std::nullopt);
+  const std::string port = std::to_string(holder.localPort());
+  const auto r = pab("run mercury-hardware --out hw --set hardware.local_port=" + port);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("hardware.local_port = " + port + ": cannot bind UDP port " + port), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "hw"));
+}
+
 // What backend hardware cannot do is refused at the key, before connecting.
 TEST_F(HardwareCommand, BadHardwareExperimentsExitTwoAtTheKey) {
   struct Case {
@@ -257,7 +357,9 @@ TEST_F(HardwareCommand, BadHardwareExperimentsExitTwoAtTheKey) {
   for (const Case& c : {Case{"hardware.estimator=oracle", "no ground truth"},
                         Case{"seeds=3", "seeds must be 1"},
                         Case{"expect.max_lateral_velocity=0.1", "cannot check expect.max_lateral_velocity"},
-                        Case{"hardware.port=70000", "hardware.port"}}) {
+                        Case{"hardware.port=70000", "hardware.port"},
+                        Case{"hardware.host=no.such.host.invalid", "hardware.host: cannot resolve peer host 'no.such.host.invalid'"},
+                        Case{"hardware.timeout=0.0001", "hardware.timeout = 1e-04 s must be longer than one control period (1 / timing.control_rate = 0.0006666666666666666 s)"}}) {
     const auto r = pab(std::string("run mercury-hardware --out hw --set ") + c.set);
     EXPECT_EQ(r.code, 2) << c.set;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.set << ": " << r.err;

@@ -6,3 +6,7 @@ pab_add_test(runner_test
           interrupt_scope_test.cpp figures_test.cpp csv_log_test.cpp sweep_point_result_test.cpp
           expectation_scope_test.cpp reproduce_test.cpp
   DEPENDS pab_runner)
+# HardwareLink against a scripted robot; its allocation count replaces the
+# global allocator, so it is a binary of its own.
+pab_add_test(hardware_link_test SOURCES hardware_link_test.cpp tick_times_test.cpp DEPENDS pab_runner)
+pab_add_test(hardware_link_allocation_test SOURCES hardware_link_allocation_test.cpp DEPENDS pab_runner)
