@@ -53,7 +53,10 @@ std::unique_ptr<octomap::OcTree> makeBumpTerrain(const BumpTerrainParams& p) {
   const double r = p.resolution;
   const long voxels_per_tile = wholeVoxels(p.tile, r);
   const long levels = wholeVoxels(p.max_height, r);
-  const long tiles = static_cast<long>(std::ceil(p.extent / p.tile));
+  // Whole tiles covering the extent, counted to a part in 1e6 of a tile as
+  // wholeVoxels counts voxels: 2.1 / 0.3 divides to 7.000000000000001, and
+  // a bare ceil made that 8 tiles (2.4 m) instead of 7.
+  const long tiles = static_cast<long>(std::ceil(p.extent / p.tile - 1e-6));
   const double start = -0.5 * static_cast<double>(tiles) * p.tile;
   // The raw 64-bit draws, reduced by modulo: the same map on every standard
   // library (std::uniform_int_distribution is implementation-defined).

@@ -69,6 +69,29 @@ TEST(BumpTerrain, TilesHaveWholeVoxelHeightsAndTheStartIsClear) {
   EXPECT_EQ(grid.heightAt(5.0, 0.0), 0.0);  // off the map: the floor
 }
 
+// The tiles cover [-extent/2, extent/2]^2 when the extent is a whole number
+// of tiles in decimal but not in doubles: 2.1 / 0.3 = 7.000000000000001 gave
+// 8 tiles (out to 1.2 m) before, not 7 (out to 1.05 m).
+TEST(BumpTerrain, ExtentOfWholeTilesInDecimalGivesThatManyTiles) {
+  BumpTerrainParams p;
+  p.extent = 2.1;
+  p.tile = 0.3;
+  p.max_height = 0.02;
+  p.clear_half_width = 0.0;
+  const auto tree = makeBumpTerrain(p);
+  double min_x = 0, min_y = 0, min_z = 0, max_x = 0, max_y = 0, max_z = 0;
+  tree->getMetricMin(min_x, min_y, min_z);
+  tree->getMetricMax(max_x, max_y, max_z);
+  // Seed 1 raises tiles on all four edges of the 7 x 7 map: its bounds are the extent's.
+  EXPECT_NEAR(min_x, -1.05, 1e-6);
+  EXPECT_NEAR(max_x, 1.05, 1e-6);
+  EXPECT_NEAR(min_y, -1.05, 1e-6);
+  EXPECT_NEAR(max_y, 1.05, 1e-6);
+  const HeightGrid grid = heightGridFromOcTree(*tree);
+  EXPECT_EQ(grid.nx, 210);
+  EXPECT_EQ(grid.ny, 210);
+}
+
 TEST(BumpTerrain, SeedChangesTheMapAndRepeatsIt) {
   BumpTerrainParams p;
   p.max_height = 0.02;
