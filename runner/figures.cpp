@@ -100,7 +100,29 @@ std::string seedNote(const LateralColumns& c) { return c.first_seed.empty() ? ""
 
 }  // namespace
 
-void drawRunFigures(const fs::path& dir, bool has_rows, const std::string& note) {
+std::string runFiguresScript(const fs::path& dir, const LateralColumns& c, const std::string& note, bool estimated) {
+  const fs::path log = dir / "log.csv";
+  const fs::path figures = dir / "figures";
+  std::string s = kHeader;
+  s += "set output " + gnuplotString(figures / "lateral_phase.png") + "\n";
+  // backend lip's CoM is the pendulum's; the closed loops' is the base (the
+  // planner's CoM, paper Sec. V-A): the true base in sim, the robot's
+  // estimate of it on hardware.
+  const std::string what = c.y_name != "com_y" ? "CoM" : estimated ? "base (estimated)" : "base";
+  s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title " +
+       gnuplotString("lateral phase of the " + what + " at the foot switches" + seedNote(c) + note) + "\n";
+  s += "plot " + gnuplotString(log) + " every ::1 using " + ofFirstSeed(c, c.y) + ":" + ofFirstSeed(c, c.ydot) +
+       " with linespoints pt 7 ps 0.4 notitle\n";
+  s += "set output " + gnuplotString(figures / "lateral_position.png") + "\n";
+  s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title " +
+       gnuplotString("lateral " + what + " position at the foot switches" + seedNote(c) + note) + "\n";
+  // Points as well as lines: a log of one row has no line to draw.
+  s += "plot " + gnuplotString(log) + " every ::1 using " + c.time + ":" + ofFirstSeed(c, c.y) +
+       " with linespoints pt 7 ps 0.4 notitle\n";
+  return s;
+}
+
+void drawRunFigures(const fs::path& dir, bool has_rows, const std::string& note, bool estimated) {
   if (!has_rows) return;
   const fs::path log = dir / "log.csv";
   const auto c = lateralColumns(log);
@@ -108,22 +130,8 @@ void drawRunFigures(const fs::path& dir, bool has_rows, const std::string& note)
     std::fprintf(stderr, "pab: %s has no lateral state columns, figures skipped\n", log.c_str());
     return;
   }
-  const fs::path figures = dir / "figures";
-  fs::create_directories(figures);
-  std::string s = kHeader;
-  s += "set output " + gnuplotString(figures / "lateral_phase.png") + "\n";
-  // backend lip's CoM is the pendulum's; the closed loops' is the base (the planner's CoM, paper Sec. V-A).
-  const std::string what = c->y_name == "com_y" ? "base" : "CoM";
-  s += "set xlabel 'y [m]'\nset ylabel 'ydot [m/s]'\nset title " +
-       gnuplotString("lateral phase of the " + what + " at the foot switches" + seedNote(*c) + note) + "\n";
-  s += "plot " + gnuplotString(log) + " every ::1 using " + ofFirstSeed(*c, c->y) + ":" + ofFirstSeed(*c, c->ydot) +
-       " with linespoints pt 7 ps 0.4 notitle\n";
-  s += "set output " + gnuplotString(figures / "lateral_position.png") + "\n";
-  s += "set xlabel 'time [s]'\nset ylabel 'y [m]'\nset title " +
-       gnuplotString("lateral " + what + " position at the foot switches" + seedNote(*c) + note) + "\n";
-  s += "plot " + gnuplotString(log) + " every ::1 using " + c->time + ":" + ofFirstSeed(*c, c->y) +
-       " with lines notitle\n";
-  runGnuplot(s);
+  fs::create_directories(dir / "figures");
+  runGnuplot(runFiguresScript(dir, *c, note, estimated));
 }
 
 void drawCompareFigures(const std::vector<fs::path>& runs, const std::vector<std::string>& labels,

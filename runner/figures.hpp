@@ -31,8 +31,14 @@ std::optional<LateralColumns> lateralColumns(const std::filesystem::path& log);
 
 // figures/lateral_phase.png (y velocity over y at the switches) and
 // figures/lateral_position.png (y over time) from log.csv, its columns found
-// by name; `note` is appended to the titles (an oracle run says so).
-void drawRunFigures(const std::filesystem::path& run_directory, bool has_rows, const std::string& note = "");
+// by name; `note` is appended to the titles (an oracle run says so), and
+// `estimated` (backend hardware, whose log holds the robot's estimate of the
+// base) calls the base "base (estimated)".
+void drawRunFigures(const std::filesystem::path& run_directory, bool has_rows, const std::string& note = "",
+                    bool estimated = false);
+// The gnuplot script drawRunFigures runs for a log with `columns`.
+std::string runFiguresScript(const std::filesystem::path& run_directory, const LateralColumns& columns,
+                             const std::string& note, bool estimated);
 
 // Overlays: the same two figures with one curve per run, into `out_dir`.
 void drawCompareFigures(const std::vector<std::filesystem::path>& runs,

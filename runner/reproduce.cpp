@@ -24,6 +24,7 @@
 #include "common/no_data.hpp"
 #include "control/walking_state_machine.hpp"
 #include "experiment_loader.hpp"
+#include "fig7b_window.hpp"
 #include "figures.hpp"
 #include "landing_analysis.hpp"
 #include "run_directory.hpp"
@@ -441,11 +442,13 @@ std::vector<std::array<double, 3>> firstThreeColumns(const fs::path& csv) {
   return rows;
 }
 
-// Touch-down time of `step` in a sim run's log.csv, or NaN.
-double stepTime(const fs::path& log, int step) {
-  for (const auto& [seed, s, t] : firstThreeColumns(log))
-    if (std::lround(s) == step) return t;
-  return std::nan("");
+// (step, touch-down time) of the first seed's rows of a sim run's log.csv.
+std::vector<std::pair<int, double>> touchDowns(const fs::path& log) {
+  std::vector<std::pair<int, double>> out;
+  const auto rows = firstThreeColumns(log);
+  for (const auto& [seed, s, t] : rows)
+    if (seed == rows.front()[0]) out.emplace_back(static_cast<int>(std::lround(s)), t);
+  return out;
 }
 
 // Times in [t0, t1] at which a traced run enters single support (trace.csv
@@ -503,7 +506,7 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
   };
   const double fall = number(case1["metrics"], "first_fall_time", -1.0);
   const double a0 = release, a1 = fall > 0.0 ? fall : release + 2.0;
-  const double b0 = stepTime(runs / "case2" / "log.csv", 20), b1 = stepTime(runs / "case2" / "log.csv", 24);
+  const StepWindow b = fig7bWindow(touchDowns(runs / "case2" / "log.csv"));
   std::ostringstream s;
   s << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset grid\nset key top right\n";
   // Fig. 6 as the paper draws it: x, y and z, the black lines where double
@@ -550,9 +553,12 @@ void drawFigures(const fs::path& out, const fs::path& runs, const Json& case1, d
     << " ? " << case1_y << " : NaN):" << case1_vy << " with lines title 'true base'\n";
   const std::string case2_t = col(c2, "t"), case2_y = col(c2, "y");
   s << "set output " << quoted(fig / "fig7b_case2_phase.png") << "\n"
-    << "set title 'Fig. 7(b) case 2: lateral phase path of four steps (20 to 24)'\n"
-    << "plot " << quoted(t2) << " every ::1 using (" << case2_t << ">=" << b0 << " && " << case2_t << "<=" << b1
-    << " ? " << case2_y << " : NaN):" << col(c2, "vy") << " with lines title 'true base'\n";
+    << "set title " << quoted(fs::path(b.title)) << "\n";
+  if (b.empty())  // an empty frame that says so (a plot of no point would leave a 0-byte PNG)
+    s << "set label 1 'no data' at graph 0.5, graph 0.5 center\nplot [0:1] [0:1] NaN notitle\nunset label 1\n";
+  else
+    s << "plot " << quoted(t2) << " every ::1 using (" << case2_t << ">=" << b.t0 << " && " << case2_t
+      << "<=" << b.t1 << " ? " << case2_y << " : NaN):" << col(c2, "vy") << " with lines title 'true base'\n";
   s << "set output " << quoted(fig / "fig7c_estimation_error.png") << "\n"
     << "set title 'Fig. 7(c): lateral base estimation error'\n"
     << "set xlabel 'time [s]'\nset ylabel 'estimate - true y [m]'\n"

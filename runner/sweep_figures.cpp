@@ -7,8 +7,11 @@
 #include <fstream>
 #include <optional>
 
+#include "config/schema.hpp"
 #include "config/value_codec.hpp"
+#include "experiment.hpp"
 #include "figures.hpp"
+#include "robot_config.hpp"
 
 namespace pab::runner {
 
@@ -34,6 +37,16 @@ std::string gnuplotQuoted(const std::string& text) {
 
 }  // namespace
 
+std::string axisLabelWithUnit(const SweepAxis& axis) {
+  // Metrics carry no unit in code (Metrics holds names and values only), so
+  // the y axes stay bare metric names; the keys have theirs in the schema.
+  const std::vector<config::SchemaRow> rows =
+      axis.robot ? config::schemaOf(RobotConfig{}) : config::schemaOf(Experiment{});
+  for (const config::SchemaRow& row : rows)
+    if (row.key == axis.key && !row.unit.empty() && row.unit != "-") return axis.label() + " [" + row.unit + "]";
+  return axis.label();
+}
+
 std::vector<std::string> drawSweepFigures(const fs::path& directory, const std::vector<SweepAxis>& axes,
                                           const std::vector<SweepPoint>& points,
                                           const std::vector<std::string>& metrics) {
@@ -45,13 +58,14 @@ std::vector<std::string> drawSweepFigures(const fs::path& directory, const std::
                    axes[0].label().c_str(), p.values[0].c_str());
       return {};
     }
-  // The x axis names every key that moves with the first (--vary 'a,b=[[..],[..]]').
-  std::string x_label = axes[0].label();
+  // The x axis names every key that moves with the first (--vary 'a,b=[[..],[..]]'),
+  // each with its unit from the schema.
+  std::string x_label = axisLabelWithUnit(axes[0]);
   for (std::size_t a = 1; a < axes.size(); ++a)
-    if (axes[a].group == axes[0].group) x_label += ", " + axes[a].label() + " with it";
+    if (axes[a].group == axes[0].group) x_label += ", " + axisLabelWithUnit(axes[a]) + " with it";
 
-  // Curves: the points that share the other axes' values, in grid order
-  // (the first axis varies slowest, so each curve is in its order).
+  // Curves: the points that share the other axes' values, each sorted by its
+  // x value below (the values come in the order given: [30, 10, 20]).
   std::vector<std::string> curve_labels;
   std::vector<std::vector<const SweepPoint*>> curves;
   for (const SweepPoint& p : points) {
@@ -67,6 +81,10 @@ std::vector<std::string> drawSweepFigures(const fs::path& directory, const std::
     }
     curves[c].push_back(&p);
   }
+  for (auto& curve : curves)
+    std::stable_sort(curve.begin(), curve.end(), [](const SweepPoint* a, const SweepPoint* b) {
+      return *numberOf(a->values[0]) < *numberOf(b->values[0]);
+    });
 
   const fs::path figures = directory / "figures";
   fs::create_directories(figures);

@@ -11,6 +11,10 @@
 
 namespace pab::runner {
 
+// The axis' key with its unit from the experiment (or robot) schema,
+// "noise.delta_max [m]"; the bare label for a key without one ("steps").
+std::string axisLabelWithUnit(const SweepAxis& axis);
+
 // figures/<metric>.png and .dat in `directory`, when the first axis' values
 // are all numbers and at least two points ran; nothing otherwise. A metric
 // with no value at any point (e.g. landing errors of runs that fell before

@@ -4,5 +4,5 @@ pab_add_test(runner_test
           sim_seed_stats_test.cpp robot_extends_test.cpp lip_residual_test.cpp phase_path_window_test.cpp
           landing_analysis_test.cpp sweep_test.cpp sim_seed_outcome_test.cpp outcome_line_test.cpp
           interrupt_scope_test.cpp figures_test.cpp csv_log_test.cpp sweep_point_result_test.cpp
-          expectation_scope_test.cpp reproduce_test.cpp
+          expectation_scope_test.cpp reproduce_test.cpp sweep_figures_test.cpp fig7b_window_test.cpp
   DEPENDS pab_runner)

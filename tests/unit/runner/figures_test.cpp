@@ -60,5 +60,62 @@ TEST(RunFigures, PlotTheLateralStateOfEachBackendsLog) {
   fs::remove(other);
 }
 
+// 1-based number of column `name`, as gnuplot's "using" counts.
+std::string numberOf(const std::vector<LogColumn>& columns, const std::string& name) {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i].name == name) return std::to_string(i + 1);
+  ADD_FAILURE() << "no column " << name;
+  return "?";
+}
+
+// backend hardware's log.csv layout (runner/backends/hardware_backend.cpp;
+// its backend connects when built, so it is written out here): the robot's
+// estimate of the base in com_y and com_vy.
+const std::vector<LogColumn> kHardwareColumns{
+    {"step", "", ""}, {"t", "s", ""}, {"swing", "", ""}, {"planned_x", "m", ""}, {"planned_y", "m", ""},
+    {"foot_x", "m", ""}, {"foot_y", "m", ""}, {"landing_error_estimated", "m", ""}, {"com_x", "m", ""},
+    {"com_y", "m", ""}, {"com_vx", "m/s", ""}, {"com_vy", "m/s", ""}, {"predicted_vy", "m/s", ""}};
+
+// The script plots y against ydot and y against time from the columns of
+// those names (swapping y and ydot, or plotting planned_y, fails here), and
+// says which base it is.
+TEST(RunFigures, ScriptPlotsTheLateralStateColumnsOfEachBackend) {
+  const LipBackend lip(resolveExperiment("lip-case2").config);
+  const SimStepBackend sim(resolveExperiment("case2").config);
+  struct Case {
+    const char* name;
+    std::vector<LogColumn> columns;
+    const char *time, *y, *ydot;
+    bool estimated;
+    const char* what;
+  };
+  for (const Case& k : {Case{"lip", lip.columns(), "time", "y", "ydot", false, "CoM"},
+                        Case{"sim", sim.columns(), "t", "com_y", "com_vy", false, "base"},
+                        Case{"hardware", kHardwareColumns, "t", "com_y", "com_vy", true, "base (estimated)"}}) {
+    const fs::path log = headerOnlyLog(k.columns, k.name);
+    const auto c = lateralColumns(log);
+    ASSERT_TRUE(c.has_value()) << k.name;
+    const fs::path dir = log.parent_path();
+    const std::string script = runFiguresScript(dir, *c, "", k.estimated);
+    const std::string data = "'" + (dir / "log.csv").string() + "' every ::1 using ";
+    const std::string y = numberOf(k.columns, k.y), ydot = numberOf(k.columns, k.ydot), t = numberOf(k.columns, k.time);
+    EXPECT_NE(script.find(data + y + ":" + ydot + " with linespoints"), std::string::npos) << k.name << "\n" << script;
+    // The position plot draws points too: one row is one mark, not an empty plot.
+    EXPECT_NE(script.find(data + t + ":" + y + " with linespoints pt 7"), std::string::npos) << k.name << "\n" << script;
+    EXPECT_EQ(script.find("with lines "), std::string::npos) << k.name;
+    EXPECT_NE(script.find("'lateral phase of the " + std::string(k.what) + " at the foot switches'"), std::string::npos)
+        << k.name << "\n" << script;
+    EXPECT_NE(script.find("'lateral " + std::string(k.what) + " position at the foot switches'"), std::string::npos)
+        << k.name << "\n" << script;
+    fs::remove(log);
+  }
+  // The hardware columns by number, should the layout above drift from the backend's.
+  const fs::path hw = headerOnlyLog(kHardwareColumns, "hardware-numbers");
+  const std::string script = runFiguresScript(hw.parent_path(), *lateralColumns(hw), "", true);
+  EXPECT_NE(script.find(" using 10:12 with linespoints"), std::string::npos) << script;
+  EXPECT_NE(script.find(" using 2:10 with linespoints"), std::string::npos) << script;
+  fs::remove(hw);
+}
+
 }  // namespace
 }  // namespace pab::runner
