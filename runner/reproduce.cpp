@@ -248,7 +248,7 @@ struct JobEnd {
 
 struct JobsOutcome {
   std::vector<JobEnd> ends;  // per job of the list
-  bool interrupted = false;  // SIGINT / SIGTERM to pab, or a child that was interrupted
+  bool interrupted = false;  // SIGINT / SIGTERM / SIGHUP to pab, or a child that was interrupted
   std::string failure;       // a child that could not start or crashed: why; "" otherwise
 };
 
@@ -256,24 +256,6 @@ std::string signalText(int signal) {
   const char* name = ::sigabbrev_np(signal);
   return "signal " + std::to_string(signal) + (name ? std::string(" (SIG") + name + ")" : std::string());
 }
-
-// SIGTERM stops the reproduction as SIGINT does (InterruptScope's flag) while
-// it runs: a harness's kill, timeout's default signal.
-class TerminateScope {
- public:
-  TerminateScope() {
-    struct sigaction action {};
-    action.sa_handler = [](int) { interruptFlag().store(true); };
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGTERM, &action, &previous_);
-  }
-  ~TerminateScope() { sigaction(SIGTERM, &previous_, nullptr); }
-  TerminateScope(const TerminateScope&) = delete;
-  TerminateScope& operator=(const TerminateScope&) = delete;
-
- private:
-  struct sigaction previous_ {};
-};
 
 // Runs the jobs, `o.jobs` at a time; each child's output goes to
 // runs/<name>.log. Each child leads its own process group, so a stop reaches
@@ -677,10 +659,9 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   const fs::path runs = dir.path() / "runs";
   fs::create_directories(runs);
 
-  // Ctrl-C or SIGTERM: the children are stopped and waited for, the
+  // Ctrl-C, SIGTERM or SIGHUP: the children are stopped and waited for, the
   // directory says what finished, and pab exits 130.
   InterruptScope interrupt;
-  TerminateScope terminate;
   const std::vector<Job> list = jobs(runs, o.jobs, o.figures);
   // Until the end, the directory says it is not a whole reproduction (also
   // if pab is killed outright).
@@ -695,7 +676,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   }
   if (outcome.interrupted) {
     result.interrupted = true;
-    result.message = "interrupted (" + std::string(interruptFlag().load() ? "SIGINT/SIGTERM" : "a run was interrupted") +
+    result.message = "interrupted (" + (interruptFlag().load() ? interruptSignalName() : "a run was interrupted") +
                      "): the runs still going were stopped";
     writeIncomplete(dir, list, outcome, "interrupted", "reproduce: " + result.message);
     result.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -37,7 +37,7 @@ struct ReproduceResult {
   std::string table;  // Markdown claims table, also in report.md
   bool passed = false;
   double elapsed = 0.0;  // [s] wall time
-  // SIGINT or SIGTERM (or a run interrupted by someone else): the running
+  // SIGINT, SIGTERM or SIGHUP (or a run interrupted by someone else): the running
   // children were stopped and waited for, <out>/summary.json says
   // "complete": false and which runs finished; no claim is tabulated.
   bool interrupted = false;

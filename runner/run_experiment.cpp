@@ -1,7 +1,6 @@
 #include "run_experiment.hpp"
 
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -19,35 +18,6 @@
 namespace pab::runner {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool>& interruptFlag() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-
-namespace {
-
-extern "C" void onInterrupt(int) { interruptFlag().store(true); }
-
-}  // namespace
-
-namespace {
-int interrupt_scope_depth = 0;  // the commands are single-threaded; a fork inherits it
-}  // namespace
-
-InterruptScope::InterruptScope() : outermost_(interrupt_scope_depth++ == 0) {
-  if (!outermost_) return;
-  interruptFlag().store(false);
-  struct sigaction action {};
-  action.sa_handler = &onInterrupt;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous_);
-}
-
-InterruptScope::~InterruptScope() {
-  --interrupt_scope_depth;
-  if (outermost_) sigaction(SIGINT, &previous_, nullptr);
-}
 
 namespace {
 
@@ -137,7 +107,8 @@ RunResult runInto(const RunDirectory& dir, const ResolvedExperiment& experiment,
   if (estimatorOf(experiment.config) == "oracle") result.note = kOracleNote;
   dir.writeJson("summary.json", summaryJson(experiment, result.metrics, result.verdicts, complete, result.note));
   if (complete && options.figures)
-    drawRunFigures(dir.path(), log.rows() > 0, result.note.empty() ? "" : " (" + result.note + ")");
+    drawRunFigures(dir.path(), log.rows() > 0, result.note.empty() ? "" : " (" + result.note + ")",
+                   experiment.config.backend == "hardware");  // its log's base is the robot's estimate
   // Ctrl-C while the figures were drawn (gnuplot, in the same process group,
   // stops too): the log and summary are whole, the figures may not be.
   const bool interrupted_after_run = complete && interruptFlag().load();
@@ -148,9 +119,10 @@ RunResult runInto(const RunDirectory& dir, const ResolvedExperiment& experiment,
   record.status = result.status;
   record.end = std::chrono::system_clock::now();
   if (interrupted_after_run)
-    record.message = "interrupted (SIGINT) after the run: log.csv and summary.json are whole, figures may be missing";
+    record.message = "interrupted (" + interruptSignalName() +
+                     ") after the run: log.csv and summary.json are whole, figures may be missing";
   else if (result.status == RunStatus::interrupted)
-    record.message = "interrupted (SIGINT); log.csv holds the steps done";
+    record.message = "interrupted (" + interruptSignalName() + "); log.csv holds the steps done";
   else if (result.status == RunStatus::failed)
     record.message = cut_short + "; log.csv holds the " + std::to_string(log.rows()) + " steps done";
   result.message = record.message;
@@ -171,8 +143,9 @@ RunResult runExperiment(const RunOptions& options) {
                      "backend '" + experiment.config.backend + "' cannot run experiments yet");
   std::unique_ptr<StepBackend> backend = info->make_step(experiment.config);
 
-  // From here to the last record a Ctrl-C is taken, not fatal: the figures
-  // and the records after the run end as an interrupted run does.
+  // From here to the last record a Ctrl-C, SIGTERM or SIGHUP is taken, not
+  // fatal: the figures and the records after the run end as an interrupted
+  // run does, and the backend unwinds (backend hardware says goodbye).
   InterruptScope interrupt;
   RunRecord record;
   record.experiment = options.experiment;

@@ -11,9 +11,6 @@
 //   figures/         PNGs drawn by gnuplot from log.csv
 // Every input problem is raised before the directory exists.
 
-#include <signal.h>
-
-#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -22,6 +19,7 @@
 
 #include "backend.hpp"
 #include "expectations.hpp"
+#include "interrupt_scope.hpp"
 #include "run_directory.hpp"
 
 namespace pab::runner {
@@ -41,7 +39,7 @@ struct RunOptions {
 struct RunResult {
   std::filesystem::path directory;
   RunStatus status = RunStatus::running;
-  int exit_code = 0;  // 0 passed, 1 an expectation failed or the run failed, 130 interrupted
+  int exit_code = 0;  // 0 passed, 1 an expectation failed or the run failed, 130 interrupted (SIGINT, SIGTERM or SIGHUP)
   std::string message;  // run.json's: why it failed or was interrupted, "" otherwise
   Metrics metrics;
   std::vector<Verdict> verdicts;
@@ -60,25 +58,6 @@ RunResult runExperiment(const RunOptions& options);
 // 1 seeds did not complete their steps, falling at step 4 (t = 5.41 s)".
 // Empty when the metrics do not say.
 std::string outcomeLine(const Metrics& metrics);
-
-// Set by the SIGINT handler that runExperiment installs while it runs.
-std::atomic<bool>& interruptFlag();
-
-// Installs that handler (and clears the flag) for its scope, then restores
-// the previous one. Scopes nest: only the outermost installs and clears, so a
-// sweep's Ctrl-C between two points is not lost when the next point's run
-// opens its own scope.
-class InterruptScope {
- public:
-  InterruptScope();
-  ~InterruptScope();
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
-
- private:
-  bool outermost_ = false;
-  struct sigaction previous_ {};
-};
 
 // Summary of a finished run directory, for `pab compare` and `pab sweep`.
 struct RunSummary {

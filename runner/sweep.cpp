@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <map>
 #include <optional>
@@ -140,8 +142,10 @@ std::vector<std::string> tableMetrics(const SweepOptions& options, const std::ve
 
 // Runs the points `workers` at a time, each in a forked child that runs it as
 // `pab run` would (the simulator keeps no state between runs, so a fork is
-// a clean start). Ctrl-C reaches the children, which stop as `pab run` does;
-// no further point starts.
+// a clean start). On an interrupt no further point starts and the running
+// children are passed the signal, once: a Ctrl-C at a terminal reaches them
+// with us (one process group), a SIGTERM or SIGHUP to our pid alone (kill,
+// timeout, a harness) does not. They stop as `pab run` does and are waited for.
 void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector<std::optional<RunResult>>& done,
                    const std::function<void(std::size_t, const RunResult&, double)>& report) {
   InterruptScope interrupt;
@@ -151,7 +155,12 @@ void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector
   };
   std::map<pid_t, Running> running;
   std::size_t next = 0;
+  bool stop_forwarded = false;
   while (true) {
+    if (interruptFlag().load() && !stop_forwarded) {
+      for (const auto& [pid, point] : running) ::kill(pid, interruptSignal());
+      stop_forwarded = true;
+    }
     while (!interruptFlag().load() && next < runs.size() && static_cast<int>(running.size()) < workers) {
       std::fflush(nullptr);  // nothing buffered is written twice
       const pid_t pid = ::fork();
@@ -170,11 +179,18 @@ void runInParallel(const std::vector<RunOptions>& runs, int workers, std::vector
       running[pid] = {next++, std::chrono::steady_clock::now()};
     }
     if (running.empty()) break;
+    // Not a blocking wait: a signal landing between the check above and the
+    // wait would otherwise go unforwarded until a point ends by itself.
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid < 0) {
-      if (errno == EINTR) continue;  // Ctrl-C: wait for the children to stop
+      if (errno == EINTR) continue;
       throw std::runtime_error("sweep: waitpid failed");
+    }
+    if (pid == 0) {  // none ended yet: look again in 20 ms (an interrupt cuts the sleep short)
+      const timespec pause{0, 20'000'000};
+      ::nanosleep(&pause, nullptr);
+      continue;
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;

@@ -40,7 +40,7 @@ void addReproduceCommand(CLI::App& app) {
   cmd->add_flag("--quiet,-q", args->quiet, "no progress on stderr");
   cmd->add_flag("--no-figures", args->no_figures, "skip the gnuplot figures");
   cmd->footer("Exit status: 0 every asserted claim holds, 1 a claim failed or a run crashed (the message says which), 2 bad "
-             "input, 130 interrupted (SIGINT or SIGTERM: the runs are stopped, summary.json says what finished).");
+             "input, 130 interrupted (SIGINT, SIGTERM or SIGHUP: the runs are stopped, summary.json says what finished).");
   cmd->callback([args, out] {
     pab::runner::ReproduceOptions options;
     if (*out) options.out = args->out;

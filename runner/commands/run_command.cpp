@@ -35,7 +35,8 @@ void addRunCommand(CLI::App& app) {
   cmd->footer(
       "Exit status: 0 all expectations hold; 1 an expectation failed, the run failed (a lost link, a failed write: "
       "run.json's status and message say which) or could not start (no robot answered); 2 bad input (nothing "
-      "written); 130 interrupted.");
+      "written); 130 interrupted (SIGINT, SIGTERM or SIGHUP: the run stops after its step, run.json says "
+      "interrupted).");
   cmd->callback([args, seed, out] {
     pab::runner::RunOptions options;
     options.experiment = args->experiment;

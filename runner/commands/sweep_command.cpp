@@ -70,7 +70,8 @@ void addSweepCommand(CLI::App& app) {
   cmd->footer("The grid's axes are the --vary ones, then the --vary-robot ones, the last varying fastest (a sweep "
               "file's vary before --vary, its vary_robot before --vary-robot). Exit status: "
               "0 every point's expectations hold, 1 one failed (the table shows which), 2 bad input (nothing "
-              "written), 130 interrupted.");
+              "written), 130 interrupted (SIGINT, SIGTERM or SIGHUP: the points running are stopped, the "
+              "tables hold the points done).");
   cmd->callback([args, out] {
     // A named sweep (or sweep file) gives the base; the command line adds to it.
     pab::runner::SweepOptions options;

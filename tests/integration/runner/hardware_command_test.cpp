@@ -190,6 +190,31 @@ TEST_F(HardwareCommand, RunEndedByAFailedWriteStillSaysGoodbye) {
   EXPECT_NE(readFile(bridge.err).find("said goodbye after 0 ticks"), std::string::npos) << readFile(bridge.err);
 }
 
+// SIGTERM during a run (a harness's kill, timeout) stops it as Ctrl-C does:
+// the backend unwinds and says goodbye, run.json says interrupted, exit 130.
+// It ended pab outright before: no goodbye (the bridge's watchdog fired),
+// run.json left "running", no summary.json.
+TEST_F(HardwareCommand, SigtermDuringARunSaysGoodbyeAndRecordsItInterrupted) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  // run.json exists once the robot answered and the run started.
+  const int status =
+      startAndSignal(dir_, {"run", "mercury-hardware", "--no-figures", "-q", "--out", "hw", "--set",
+                            "hardware.port=" + std::to_string(bridge.port)},
+                     dir_ / "hw" / "run.json", SIGTERM);
+  const std::string printed = readFile(dir_ / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
+  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  EXPECT_NE(readFile(bridge.err).find("said goodbye"), std::string::npos) << readFile(bridge.err);
+  const auto record = nlohmann::json::parse(readFile(dir_ / "hw" / "run.json"));
+  EXPECT_EQ(record["status"], "interrupted");
+  EXPECT_EQ(record["exit_code"], 130);
+  EXPECT_EQ(record["message"], "interrupted (SIGTERM); log.csv holds the steps done");
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "hw" / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+}
+
 // Nobody answers (a silent socket): the run gives up after connect_timeout,
 // says where it looked and what would answer, and writes nothing.
 TEST_F(HardwareCommand, SilentRobotFailsBeforeAnythingIsWritten) {

@@ -789,6 +789,35 @@ TEST_F(PabCommand, InterruptedClosedLoopCountsNoUnfinishedSeed) {
   EXPECT_LT(jobs["metrics"]["seeds_run"].get<double>(), 20.0);
 }
 
+// SIGTERM (kill, timeout, a harness) and SIGHUP (the terminal closed) stop
+// a run as Ctrl-C does: exit 130, run.json "interrupted" and naming the
+// signal, summary.json written. They ended pab outright before (exit by
+// signal 15, run.json left "running", no summary.json).
+TEST_F(PabCommand, SigtermAndSighupStopARunAsCtrlCDoes) {
+  for (const auto& [signal, name] : {std::pair{SIGTERM, "SIGTERM"}, std::pair{SIGHUP, "SIGHUP"}}) {
+    const fs::path out = dir_ / name;
+    // 1e5 seeds of 1e4 steps, signalled once run.json says it started.
+    const int status = startAndSignal(dir_,
+                                      {"run", "lip-case2", "--set", "seeds=100000", "--set", "steps=10000", "--out",
+                                       out.string(), "--quiet"},
+                                      out / "run.json", signal);
+    const std::string printed = readFile(dir_ / "out.txt");
+    ASSERT_TRUE(WIFEXITED(status)) << name << " ended pab by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 130) << name << printed;
+    const auto record = nlohmann::json::parse(readFile(out / "run.json"));
+    EXPECT_EQ(record["status"], "interrupted") << name;
+    EXPECT_EQ(record["exit_code"], 130) << name;
+    EXPECT_EQ(record["message"], "interrupted (" + std::string(name) + "); log.csv holds the steps done") << name;
+    ASSERT_TRUE(fs::exists(out / "summary.json")) << name;
+    const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+    EXPECT_EQ(summary["complete"], false) << name;
+    EXPECT_EQ(summary["passed"], false) << name;
+    const std::string log = readFile(out / "log.csv");
+    ASSERT_FALSE(log.empty()) << name;
+    EXPECT_EQ(log.back(), '\n') << name;  // flushed whole rows
+  }
+}
+
 TEST_F(PabCommand, CompareRunsNamedExperimentsAndTabulates) {
   const auto r = pab("compare lip-case1 lip-case2 --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -834,37 +863,6 @@ namespace {
 
 double metric(const fs::path& run, const char* name) {
   return nlohmann::json::parse(readFile(run / "summary.json"))["metrics"][name].get<double>();
-}
-
-// Starts `pab ARGS` in `dir` (stdout and stderr to out.txt), waits until
-// `watched` exists and holds `needle` (an event: up to 2 min on a loaded
-// host), then sends `signal`; returns the exit status.
-int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs::path& watched, int signal,
-                   const std::string& needle = "") {
-  args.insert(args.begin(), PAB_BINARY);
-  const pid_t child = fork();
-  if (child < 0) return -1;
-  if (child == 0) {
-    if (chdir(dir.c_str()) != 0) _exit(99);
-    const int fd = ::open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) _exit(97);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(PAB_BINARY, argv.data());
-    _exit(98);
-  }
-  const auto ready = [&] {
-    if (!fs::exists(watched)) return false;
-    return needle.empty() || readFile(watched).find(needle) != std::string::npos;
-  };
-  for (int i = 0; i < 4800 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  kill(child, signal);
-  int status = 0;
-  waitpid(child, &status, 0);
-  return status;
 }
 
 // Processes whose command line names `text` (a reproduction's children name

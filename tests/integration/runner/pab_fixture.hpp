@@ -3,16 +3,21 @@
 // empty temporary directory outside the repository (PAB_BINARY is the built
 // binary, defined per test target).
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace pab_test {
@@ -36,6 +41,37 @@ inline std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
     rows.push_back(fields);
   }
   return rows;
+}
+
+// Starts `pab ARGS` in `dir` (stdout and stderr to out.txt), waits until
+// `watched` exists and holds `needle` (an event: up to 2 min on a loaded
+// host), then sends `signal`; returns the exit status.
+inline int startAndSignal(const fs::path& dir, std::vector<std::string> args, const fs::path& watched, int signal,
+                          const std::string& needle = "") {
+  args.insert(args.begin(), PAB_BINARY);
+  const pid_t child = fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(99);
+    const int fd = ::open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) _exit(97);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(PAB_BINARY, argv.data());
+    _exit(98);
+  }
+  const auto ready = [&] {
+    if (!fs::exists(watched)) return false;
+    return needle.empty() || readFile(watched).find(needle) != std::string::npos;
+  };
+  for (int i = 0; i < 4800 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return status;
 }
 
 class PabCommand : public ::testing::Test {

@@ -1,6 +1,7 @@
 // `pab sweep` as a user runs it: every grid point a run that `pab run` gives
 // alike, one table of them, nothing written for bad input.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <fstream>
@@ -284,6 +285,34 @@ TEST_F(PabSweep, APointThatFailsIsRecordedAndTheSweepGoesOnWithOrWithoutJobs) {
     EXPECT_NE(readFile(dir_ / ("sw" + jobs) / "sweep.md").find("| 2     | 40000 | failed"), std::string::npos) << jobs;
   }
   EXPECT_EQ(readFile(dir_ / "sw-j1" / "sweep.csv"), readFile(dir_ / "sw-j2" / "sweep.csv"));
+}
+
+// SIGTERM to the sweep's pid alone (kill, timeout) stops it as Ctrl-C does,
+// in one process or two: the points running are stopped (the children of
+// -j2 are passed the stop; they ran on before), none starts after, each
+// point's run.json says interrupted, the tables are written, exit 130.
+TEST_F(PabSweep, SigtermStopsTheSweepAndItsRunningPoints) {
+  for (const std::string jobs : {"-j1", "-j2"}) {
+    const fs::path out = dir_ / ("sw" + jobs);
+    // Points of 1e5 seeds of 1e4 steps: far longer than the wait below.
+    const int status = startAndSignal(
+        dir_,
+        {"sweep", "lip-case2", "--vary", "seed=[1, 2, 3]", "--set", "seeds=100000", "--set", "steps=10000", "--set",
+         "log.seeds=1", "--no-figures", "-q", "--out", out.string(), jobs},
+        out / "points" / "01" / "run.json", SIGTERM);
+    const std::string printed = readFile(dir_ / "out.txt");
+    ASSERT_TRUE(WIFEXITED(status)) << jobs << " ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 130) << jobs << printed;
+    ASSERT_TRUE(fs::exists(out / "sweep.csv")) << jobs << printed;
+    int points = 0;
+    for (const auto& point : fs::directory_iterator(out / "points")) {
+      ++points;
+      const auto record = nlohmann::json::parse(readFile(point.path() / "run.json"));
+      EXPECT_EQ(record["status"], "interrupted") << jobs << " " << point.path();
+      EXPECT_EQ(record["message"], "interrupted (SIGTERM); log.csv holds the steps done") << jobs;
+    }
+    EXPECT_EQ(points, jobs == "-j1" ? 1 : 2) << jobs;  // no point started after the stop
+  }
 }
 
 // The experiment axes before the robot ones, as --help says: a sweep file's
