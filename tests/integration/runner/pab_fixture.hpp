@@ -52,6 +52,7 @@ inline int startAndSignal(const fs::path& dir, std::vector<std::string> args, co
   const pid_t child = fork();
   if (child < 0) return -1;
   if (child == 0) {
+    setpgid(0, 0);  // its own group, so the fallback below stops its children too
     if (chdir(dir.c_str()) != 0) _exit(99);
     const int fd = ::open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) _exit(97);
@@ -65,11 +66,23 @@ inline int startAndSignal(const fs::path& dir, std::vector<std::string> args, co
   }
   const auto ready = [&] {
     if (!fs::exists(watched)) return false;
-    return needle.empty() || readFile(watched).find(needle) != std::string::npos;
+    if (needle.empty()) return true;
+    std::ifstream in(watched, std::ios::binary);  // its head only: the file may be growing fast
+    std::string head(1 << 20, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return head.find(needle) != std::string::npos;
   };
   for (int i = 0; i < 4800 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   kill(child, signal);
+  // A pab that ignores the signal fails the test (killed: not WIFEXITED)
+  // instead of running on: the runs these tests stop are sized never to end.
   int status = 0;
+  for (int i = 0; i < 2400; ++i) {  // up to 60 s, a loaded host's stop
+    if (waitpid(child, &status, WNOHANG) == child) return status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  kill(-child, SIGKILL);
   waitpid(child, &status, 0);
   return status;
 }
