@@ -12,6 +12,9 @@
 // active constraint normals N) and the triangular R, updated by Givens
 // rotations on every add and drop.
 //
+// A solve that ends with a stationarity residual too large to trust (an
+// ill-conditioned G) reports Status::kInaccurate instead of kOptimal.
+//
 // All workspace is sized in the constructor; solve() never allocates when its
 // arguments are plain Eigen matrices/vectors or contiguous-column blocks of
 // them (anything an Eigen::Ref binds without a copy).
@@ -75,7 +78,10 @@ class GoldfarbIdnaniSolver {
 
   // Iteration limit (additions + removals of constraints). The default,
   // 50 + 10 (me + mi) of the capacity, is far above the one add per
-  // constraint plus a few drops a well-posed problem needs.
+  // constraint plus a few drops a well-posed problem needs. The equalities
+  // are added first, once each and never dropped, without looking at the
+  // limit (that phase ends after me steps); their additions count, and the
+  // limit stops the inequality phase that follows.
   void set_max_iterations(int max_iterations) { max_iterations_ = max_iterations; }
   int max_iterations() const { return max_iterations_; }
   const Capacity& capacity() const { return capacity_; }
@@ -105,8 +111,12 @@ class GoldfarbIdnaniSolver {
   bool add_constraint();
   // Removes the active constraint at position k, restoring R to triangular.
   void drop_constraint(int k);
-  void write_solution(const Eigen::Ref<const Eigen::MatrixXd>& G,
-                      const Eigen::Ref<const Eigen::VectorXd>& g);
+  // Fills solution_; false when the stationarity residual is too large to
+  // trust the answer (kStationarityTol in the .cpp).
+  bool write_solution(const Eigen::Ref<const Eigen::MatrixXd>& G,
+                      const Eigen::Ref<const Eigen::VectorXd>& g,
+                      const Eigen::Ref<const Eigen::MatrixXd>& CE,
+                      const Eigen::Ref<const Eigen::MatrixXd>& CI);
 
   Capacity capacity_;
   int max_iterations_;

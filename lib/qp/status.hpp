@@ -14,6 +14,8 @@ enum class Status : std::uint8_t {
   kNotSymmetric,         // the Hessian is not symmetric
   kSizeMismatch,         // dimensions disagree or exceed the solver's capacity
   kNonFinite,            // NaN or infinity in the problem data
+  kInaccurate,           // a KKT point was reached, but its stationarity residual is too
+                         // large to trust (an ill-conditioned Hessian)
 };
 
 constexpr const char* to_string(Status status) {
@@ -25,6 +27,7 @@ constexpr const char* to_string(Status status) {
     case Status::kNotSymmetric: return "hessian not symmetric";
     case Status::kSizeMismatch: return "size mismatch";
     case Status::kNonFinite: return "non-finite data";
+    case Status::kInaccurate: return "inaccurate (ill-conditioned hessian)";
   }
   return "unknown";
 }

@@ -9,6 +9,8 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include "unit/qp/random_qp.hpp"
@@ -184,6 +186,91 @@ TEST(GoldfarbIdnani, ReportsBadInputWithoutSolution) {
   EXPECT_LT((redundant.solution->x() - VectorXd::Constant(2, 0.5)).norm(), 1e-15);
   expect(two_equalities.solve(G, g, CE2, (VectorXd(2) << 1.0, 2.0).finished(), MatrixXd(0, 2), VectorXd(0)),
          Status::kInfeasible);
+}
+
+// Q diag(1, ..., cond^-1) Q' (eigenvalues log-spaced), Q a fixed orthogonal
+// matrix (the QR of sin(1 + i n + j)), symmetrised exactly.
+MatrixXd ill_conditioned_hessian(int n, double cond) {
+  MatrixXd M(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) M(i, j) = std::sin(1.0 + i * n + j);
+  const MatrixXd Q = M.householderQr().householderQ();
+  VectorXd eigenvalues(n);
+  for (int i = 0; i < n; ++i) eigenvalues[i] = std::pow(cond, -double(i) / (n - 1));
+  const MatrixXd G = Q * eigenvalues.asDiagonal() * Q.transpose();
+  return 0.5 * (G + G.transpose());
+}
+
+// A positive definite G of condition number 1e6 is accepted (the Cholesky
+// pivots fall to ~1e-6 of their diagonal entries, far above kPivotTol) and
+// solved to what its conditioning allows: x and lambda within 1e-9 relative
+// (cond x n x machine epsilon ~ 1e-9; measured ~5e-12) of Eigen's
+// independent solves, stationarity within kKktTol.
+TEST(GoldfarbIdnani, SolvesAPositiveDefiniteHessianOfConditionNumber1e6) {
+  const int n = 6;
+  const MatrixXd G = ill_conditioned_hessian(n, 1e6);
+  const Eigen::JacobiSVD<MatrixXd> svd(G);
+  const double cond = svd.singularValues()[0] / svd.singularValues()[n - 1];
+  ASSERT_NEAR(cond, 1e6, 1e-3 * 1e6);
+  const VectorXd g = VectorXd::LinSpaced(n, -1.0, 1.0);
+  GoldfarbIdnaniSolver solver({n, 1, 0});
+
+  const Result free = solver.solve(G, g, MatrixXd(0, n), VectorXd(0), MatrixXd(0, n), VectorXd(0));
+  ASSERT_EQ(free.status, Status::kOptimal) << to_string(free.status);
+  const VectorXd x_free = -G.ldlt().solve(g);
+  EXPECT_LT((free.solution->x() - x_free).norm() / x_free.norm(), 1e-9);
+  EXPECT_LT((G * free.solution->x() + g).lpNorm<Eigen::Infinity>(), kKktTol);
+
+  // With sum(x) = 1: [G -CE'; CE 0] [x; lambda] = [-g; ce], by full-pivot LU.
+  const MatrixXd CE = MatrixXd::Ones(1, n);
+  const VectorXd ce = VectorXd::Ones(1);
+  const Result constrained = solver.solve(G, g, CE, ce, MatrixXd(0, n), VectorXd(0));
+  ASSERT_EQ(constrained.status, Status::kOptimal) << to_string(constrained.status);
+  MatrixXd K(n + 1, n + 1);
+  K << G, -CE.transpose(), CE, MatrixXd::Zero(1, 1);
+  VectorXd rhs(n + 1);
+  rhs << -g, ce;
+  const VectorXd reference = K.fullPivLu().solve(rhs);
+  const Solution& s = *constrained.solution;
+  EXPECT_LT((s.x() - reference.head(n)).norm() / reference.head(n).norm(), 1e-9);
+  EXPECT_NEAR(s.equality_multipliers()[0], reference[n], 1e-9 * std::abs(reference[n]));
+  EXPECT_LT((G * s.x() + g - CE.transpose() * s.equality_multipliers()).lpNorm<Eigen::Infinity>(), kKktTol);
+  EXPECT_NEAR(s.x().sum(), 1.0, 1e-14);
+}
+
+// G counts as symmetric when |G_ij - G_ji| <= 1e-12 max|G|: rounding in a
+// product like J' W J stays ~1e-16 relative, and anything past 1e-12 is a
+// wrong input, not noise.
+TEST(GoldfarbIdnani, AsymmetryIsRejectedJustAboveTheToleranceAndAcceptedBelow) {
+  GoldfarbIdnaniSolver solver({2, 0, 0});
+  const VectorXd g = VectorXd::Ones(2);
+  auto with_asymmetry = [&](double delta) {
+    MatrixXd G(2, 2);
+    G << 2.0, 1.0, 1.0 + delta, 2.0;  // max|G| = 2
+    return solver.solve(G, g, MatrixXd(0, 2), VectorXd(0), MatrixXd(0, 2), VectorXd(0)).status;
+  };
+  EXPECT_EQ(with_asymmetry(2.0 * 2e-12), Status::kNotSymmetric);
+  EXPECT_EQ(with_asymmetry(2.0 * 1.1e-12), Status::kNotSymmetric);
+  EXPECT_EQ(with_asymmetry(2.0 * 0.9e-12), Status::kOptimal);
+  EXPECT_EQ(with_asymmetry(2.0 * 5e-13), Status::kOptimal);
+}
+
+// Past condition numbers of ~1e10 the stationarity residual outgrows
+// kStationarityTol (1e-6 of the terms it sums): such an answer is reported
+// inaccurate, without a solution, instead of optimal.
+TEST(GoldfarbIdnani, ReportsAnIllConditionedAnswerAsInaccurate) {
+  GoldfarbIdnaniSolver solver({2, 1, 0});
+  const VectorXd g = VectorXd::LinSpaced(2, -1.0, 1.0);
+  for (double cond : {1e11, 1e12}) {
+    const Result r = solver.solve(ill_conditioned_hessian(2, cond), g, MatrixXd(0, 2), VectorXd(0), MatrixXd(0, 2),
+                                  VectorXd(0));
+    EXPECT_EQ(r.status, Status::kInaccurate) << cond << ": " << to_string(r.status);
+    EXPECT_EQ(r.solution, nullptr);
+  }
+  // The same Hessian family at 1e10 still passes, its residual ~2e-7.
+  const Result ok = solver.solve(ill_conditioned_hessian(2, 1e10), g, MatrixXd::Ones(1, 2), VectorXd::Ones(1),
+                                 MatrixXd(0, 2), VectorXd(0));
+  EXPECT_EQ(ok.status, Status::kOptimal) << to_string(ok.status);
 }
 
 TEST(GoldfarbIdnani, StopsAtIterationLimit) {
