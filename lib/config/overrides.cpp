@@ -11,8 +11,14 @@ Override parseOverride(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw InputError({source, 0, 0}, "expected --set key.path=value");
   const std::string key = assignment.substr(0, eq);
-  // An empty value, ~ or null: unset (null).
-  const YAML::Node value = parseYamlValue(assignment.substr(eq + 1), source);
+  // ~ or null unsets a key (experiments/README.md). Nothing after '=' is more
+  // likely a value lost on the way (an unset shell variable) than a wish to
+  // unset, and for a section it would silently change nothing: refuse it.
+  const std::string text = assignment.substr(eq + 1);
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw InputError({source, 0, 0}, "no value after '=' in '" + assignment + "' (write " + key +
+                                         "=~ to unset the key)");
+  const YAML::Node value = parseYamlValue(text, source);
 
   std::vector<std::string> parts;
   std::size_t start = 0;

@@ -15,8 +15,8 @@ struct Override {
   YAML::Node layer;  // nested mapping naming one key
 };
 
-// Throws InputError (file "--set") for a missing '=', an empty key or a value
-// that is not valid YAML.
+// Throws InputError (file "--set") for a missing '=', an empty key, a missing
+// value (nothing after '='; `~` unsets) or a value that is not valid YAML.
 Override parseOverride(const std::string& assignment);
 
 }  // namespace pab::config

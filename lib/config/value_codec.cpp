@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace pab::config {
 
@@ -58,8 +59,18 @@ double readDouble(const ReadContext& ctx, const YAML::Node& node) {
   double value = 0.0;
   const char* begin = text.data();
   const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;  // from_chars rejects a leading '+'
+  // from_chars rejects a leading '+' but would take the '-' of "+-5".
+  if (begin != end && *begin == '+' && ++begin != end && (*begin == '-' || *begin == '+'))
+    throwAt(ctx, node, ctx.path + ": expected a number, got '" + text + "'");
   const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range && ptr == end) {
+    // A well-formed number past what a double holds: too large (1e400) or,
+    // non-zero, too small (1e-400).
+    const bool tiny = std::strtod(text.c_str(), nullptr) == 0.0;
+    throwAt(ctx, node, ctx.path + " = " + text + " is out of the range of a double" +
+                           (tiny ? " (closer to 0 than 4.9e-324, the smallest double above 0; write 0 for zero)"
+                                 : " (larger in magnitude than 1.8e308)"));
+  }
   if (ec != std::errc() || ptr != end || begin == end)
     throwAt(ctx, node, ctx.path + ": expected a number, got '" + text + "'");
   if (!std::isfinite(value))
@@ -73,7 +84,8 @@ std::int64_t readInteger(const ReadContext& ctx, const YAML::Node& node, std::in
   std::int64_t value = 0;
   const char* begin = text.data();
   const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
+  if (begin != end && *begin == '+' && ++begin != end && (*begin == '-' || *begin == '+'))
+    throwAt(ctx, node, ctx.path + ": expected an integer, got '" + text + "'");  // "+-5": one sign only
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range || (ec == std::errc() && (value < lo || value > hi))) {
     // The schema's range when the field has one (what the docs show), not

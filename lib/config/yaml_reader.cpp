@@ -70,6 +70,20 @@ std::string tabHint(const std::string& text, int error_line) {
   return {};
 }
 
+// A line that starts or ends a YAML document ("---", "..."), so that the
+// text holds more than one document on purpose.
+bool hasDocumentMarker(std::string_view text) {
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t newline = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, newline - start);
+    if ((line.substr(0, 3) == "---" || line.substr(0, 3) == "...") &&
+        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r'))
+      return true;
+    start = newline + 1;
+  }
+  return false;
+}
+
 }  // namespace
 
 YAML::Node parseYamlValue(const std::string& text, const std::string& file) {
@@ -84,8 +98,17 @@ YAML::Node parseYamlValue(const std::string& text, const std::string& file) {
   if (documents.size() > 1) {
     // Every key is read or rejected: a second document would be neither.
     const YAML::Mark mark = documents[1].Mark();
-    throw InputError({file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0},
-                     "a second YAML document ('---'): pab reads one document per file");
+    const SourceLocation where{file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
+    if (hasDocumentMarker(text))
+      throw InputError(where, "a second YAML document ('---'): pab reads one document per file");
+    // yaml-cpp also starts a document at what follows a complete flow value
+    // ("[0.1, 0.1]extra"): no '---' was written, so say what it is.
+    const std::string_view rest =
+        mark.pos >= 0 && static_cast<std::size_t>(mark.pos) < text.size()
+            ? lineOf(std::string_view(text).substr(static_cast<std::size_t>(mark.pos)), 0)
+            : std::string_view();
+    throw InputError(where, "text after the value: '" + std::string(rest.substr(0, 40)) + "'" +
+                                (rest.size() > 40 ? "..." : ""));
   }
   if (documents.empty()) return YAML::Node(YAML::NodeType::Null);
   rejectUnclosedQuotes(documents[0], text, file);

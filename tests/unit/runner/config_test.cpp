@@ -183,6 +183,39 @@ TEST(ConfigReader, IntegerPastItsTypeNamesTheSchemasRange) {
   EXPECT_EQ(e.reason(), "count = -99999999999999999999 is out of range [1, 10]");
 }
 
+// One sign: "+-0.5" is not -0.5 (from_chars, after the '+' is skipped, would
+// take the '-').
+TEST(ConfigReader, ASignAfterAPlusIsNotANumber) {
+  auto e = errorOf([] { load("name: x\nrate: +-0.5\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 7);
+  EXPECT_EQ(e.reason(), "rate: expected a number, got '+-0.5'");
+  e = errorOf([] { load("name: x\nrate: ++2\n"); });
+  EXPECT_EQ(e.reason(), "rate: expected a number, got '++2'");
+  e = errorOf([] { load("name: x\ncount: +-5\n"); });
+  EXPECT_EQ(e.reason(), "count: expected an integer, got '+-5'");
+  e = errorOf([] { load("name: x\ninner: {pair: [+-0.5, 0]}\n"); });
+  EXPECT_EQ(e.reason(), "inner.pair: expected a number, got '+-0.5'");
+  const Params p = load("name: x\nrate: +2.5\ncount: +4\n");
+  EXPECT_EQ(p.rate, 2.5);
+  EXPECT_EQ(p.count, 4);
+}
+
+// A well-formed number a double cannot hold is out of range, not "not a number".
+TEST(ConfigReader, ANumberPastADoubleIsOutOfRange) {
+  auto e = errorOf([] { load("name: x\nrate: 1e400\n"); });
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 7);
+  EXPECT_EQ(e.reason(), "rate = 1e400 is out of the range of a double (larger in magnitude than 1.8e308)");
+  e = errorOf([] { load("name: x\ninner: {pair: [-1e400, 0]}\n"); });
+  EXPECT_EQ(e.reason(), "inner.pair = -1e400 is out of the range of a double (larger in magnitude than 1.8e308)");
+  e = errorOf([] { load("name: x\nlimit: 1e-400\n"); });
+  EXPECT_EQ(e.reason(),
+            "limit = 1e-400 is out of the range of a double (closer to 0 than 4.9e-324, the smallest double above 0; "
+            "write 0 for zero)");
+  EXPECT_EQ(*load("name: x\nlimit: 1e-310\n").limit, 1e-310);  // subnormal: representable
+}
+
 // A quoted scalar is a string in YAML: not a number, an integer or true/false.
 TEST(ConfigReader, QuotedScalarIsNotANumberOrABool) {
   auto e = errorOf([] { load("count: '7'\n"); });
@@ -320,8 +353,8 @@ TEST(ConfigOverride, SetBecomesANestedLayerValidatedLikeAFile) {
   });
   EXPECT_EQ(e.reason(), "unknown key 'gian' in 'inner' (did you mean 'gain'?)");
   EXPECT_EQ(e.where().file, "--set inner.gian=1");
-  // ~, null and nothing unset a key (the experiments README's "~ for unset").
-  for (const char* unset : {"limit=~", "limit=null", "limit="}) {
+  // ~ and null unset a key (the experiments README's "~ for unset").
+  for (const char* unset : {"limit=~", "limit=null"}) {
     Params q = load("name: x\nlimit: 0.5\n");
     const auto layer = config::parseOverride(unset);
     config::readYaml(layer.layer, std::string("--set ") + unset, q);
@@ -331,6 +364,29 @@ TEST(ConfigOverride, SetBecomesANestedLayerValidatedLikeAFile) {
   EXPECT_THROW(config::parseOverride("novalue"), InputError);
   EXPECT_THROW(config::parseOverride("a..b=1"), InputError);
   EXPECT_THROW(config::parseOverride("a=[1,"), InputError);
+}
+
+// Nothing after '=' is a missing value (`~` unsets), for a key and for a
+// section, where a null would have changed nothing without a word.
+TEST(ConfigOverride, AnEmptyValueIsMissingNotUnset) {
+  auto e = errorOf([] { config::parseOverride("limit="); });
+  EXPECT_EQ(e.where().file, "--set limit=");
+  EXPECT_EQ(e.reason(), "no value after '=' in 'limit=' (write limit=~ to unset the key)");
+  e = errorOf([] { config::parseOverride("inner= "); });
+  EXPECT_EQ(e.reason(), "no value after '=' in 'inner= ' (write inner=~ to unset the key)");
+}
+
+// yaml-cpp starts a second document after a complete flow value; without a
+// '---' the message says what it is.
+TEST(ConfigOverride, TextAfterTheValueIsNamedNotASecondDocument) {
+  auto e = errorOf([] { config::parseOverride("inner.pair=[0.1, 0.1]extra"); });
+  EXPECT_EQ(e.where().file, "--set inner.pair=[0.1, 0.1]extra");
+  EXPECT_EQ(e.where().line, 1);
+  EXPECT_EQ(e.where().column, 11);
+  EXPECT_EQ(e.reason(), "text after the value: 'extra'");
+  e = errorOf([] { config::parseOverride("inner={gain: 1} more words"); });
+  EXPECT_EQ(e.where().column, 11);
+  EXPECT_EQ(e.reason(), "text after the value: 'more words'");
 }
 
 TEST(DidYouMean, EditDistanceMatchesHandCounts) {
