@@ -31,10 +31,10 @@ void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, double dt
 
 void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, VectorRef v_out) {
   v_out.head<3>() = q1.head<3>() - q0.head<3>();
+  // Eigen's angle-axis of a quaternion uses |w|: the angle is in [0, pi], so
+  // this is already the shortest rotation (q and -q are the same rotation).
   const Eigen::AngleAxisd delta(baseOrientation(q1) * baseOrientation(q0).conjugate());
-  double angle = delta.angle();
-  if (angle > M_PI) angle -= 2.0 * M_PI;  // shortest rotation
-  v_out.segment<3>(3) = delta.axis() * angle;
+  v_out.segment<3>(3) = delta.axis() * delta.angle();
   v_out.tail(model.nj) = q1.tail(model.nj) - q0.tail(model.nj);
 }
 

@@ -12,7 +12,6 @@ Data::Data(const Model& model)
       compositeInertias(model.bodies.size()),
       accelerations(model.bodies.size(), Vector6d::Zero()),
       forces(model.bodies.size(), Vector6d::Zero()),
-      compositeForces(model.bodies.size(), Vector6d::Zero()),
       massMatrix(Eigen::MatrixXd::Zero(model.nv, model.nv)),
       tau(Eigen::VectorXd::Zero(model.nv)),
       nonlinearEffects(Eigen::VectorXd::Zero(model.nv)),

@@ -27,7 +27,8 @@ struct Data {
 
   // forwardKinematics(q, v): spatial velocities and the bias accelerations
   // (the acceleration with dv/dt = 0, no gravity), world frame, world origin.
-  // rnea and nonlinearEffects also refresh `velocities` (not the bias terms).
+  // rnea and nonlinearEffects also refresh `velocities` (not the bias terms:
+  // see frameJdotV in jacobians.hpp).
   std::vector<Vector6d> velocities;
   std::vector<Vector6d> biasAccelerations;
 
@@ -37,7 +38,6 @@ struct Data {
   // rnea scratch.
   std::vector<Vector6d> accelerations;
   std::vector<Vector6d> forces;
-  std::vector<Vector6d> compositeForces;  // crba: composite inertia times subspace
 
   Eigen::MatrixXd massMatrix;      // A, nv x nv, both triangles, rotor inertia included
   Eigen::VectorXd tau;             // rnea output, nv

@@ -16,7 +16,11 @@ void pointJacobian(const Model& model, const Data& data, int frame,
                    const Eigen::Vector3d& pointInFrame, MatrixRef J);
 
 // dJ/dt v for the frame: [classical linear acceleration of the origin;
-// angular acceleration] at dv/dt = 0, world frame (no gravity).
+// angular acceleration] at dv/dt = 0, world frame (no gravity). Both read
+// data.biasAccelerations, which only forwardKinematics(q, v) writes: after
+// rnea, nonlinearEffects or crba at another (q, v) they still hold the old
+// state's terms while the placements are the new ones. Nothing checks this;
+// call forwardKinematics(q, v) again first.
 Vector6d frameJdotV(const Model& model, const Data& data, int frame);
 // dJ/dt v for the point (classical acceleration at dv/dt = 0).
 Eigen::Vector3d pointJdotV(const Model& model, const Data& data, int frame,

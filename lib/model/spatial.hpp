@@ -25,9 +25,6 @@ struct Placement {
     return {rotation * child.rotation, rotation * child.translation + translation};
   }
   Eigen::Vector3d act(const Eigen::Vector3d& point) const { return rotation * point + translation; }
-  Placement inverse() const {
-    return {rotation.transpose(), -(rotation.transpose() * translation)};
-  }
 };
 
 inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {

@@ -86,7 +86,9 @@ struct Subject {
 // Among the occurrences of `="value"`, the one the subject names: a <word>
 // named so (a link and a joint may share a name), else the attribute or
 // element `word` (an unrelated element may hold the same text), else
-// anything named so, else the first. Its line; 0 when the text is absent.
+// anything named so, else the first. Failing all, the value as one
+// space-separated component of an attribute value (urdfdom's "component
+// [nan]" of xyz="nan 0 0"). Its line; 0 when the text is absent.
 int lineOfSubject(const std::string& xml, const Subject& subject) {
   const std::string needle = "=\"" + subject.value + "\"";
   int best_score = -1, best_line = 0;
@@ -99,7 +101,18 @@ int lineOfSubject(const std::string& xml, const Subject& subject) {
                                                                  : 0;
     if (score > best_score) best_score = score, best_line = lineAt(xml, at);
   }
-  return best_line;
+  if (best_score >= 0 || subject.value.empty()) return best_line;
+  const auto separates = [](char c) { return c == '"' || std::isspace(static_cast<unsigned char>(c)); };
+  for (std::size_t at = xml.find(subject.value); at != std::string::npos; at = xml.find(subject.value, at + 1)) {
+    const std::size_t end = at + subject.value.size();
+    if (at == 0 || end >= xml.size() || !separates(xml[at - 1]) || !separates(xml[end])) continue;
+    // Inside an attribute value: the quote before it opens one (`="`).
+    const std::size_t quote = xml.rfind('"', at - 1);
+    if (quote == std::string::npos || quote == 0 || xml[quote - 1] != '=') continue;
+    if (xml.find('"', quote + 1) < end) continue;
+    return lineAt(xml, at);
+  }
+  return 0;
 }
 
 Placement toPlacement(const urdf::Pose& pose) {
@@ -163,11 +176,19 @@ class Builder {
 
   // The root link, or, for the ROS idiom of a massless `world` root with one
   // floating joint, that joint's child (the floating base is implied anyway).
+  // Any other massless `world` root (the ROS fixed-base idiom, a fixed joint
+  // to the robot) is refused: it would become a floating base named world.
   urdf::LinkConstSharedPtr floatingBase(const urdf::ModelInterface& urdf) const {
     const urdf::LinkConstSharedPtr root = urdf.getRoot();
-    if (root->name == "world" && !root->inertial && root->child_joints.size() == 1 &&
-        root->child_joints[0]->type == urdf::Joint::FLOATING) {
-      return urdf.getLink(root->child_joints[0]->child_link_name);
+    if (root->name == "world" && !root->inertial) {
+      if (root->child_joints.size() == 1 && root->child_joints[0]->type == urdf::Joint::FLOATING)
+        return urdf.getLink(root->child_joints[0]->child_link_name);
+      const std::string joint = root->child_joints.empty() ? std::string() : root->child_joints[0]->name;
+      fail("the root link 'world' is massless and not joined to the robot by a single floating joint" +
+               (joint.empty() ? std::string() : " (joint '" + joint + "')") +
+               ": PAB's root link is the floating base and cannot be fixed to the world; drop the world link or "
+               "make its joint floating",
+           "link", "world");
     }
     return root;
   }
@@ -259,6 +280,20 @@ class Builder {
       }
       joint.effortLimit = u.limits->effort;
       joint.velocityLimit = u.limits->velocity;
+      if (joint.effortLimit < 0.0 || joint.velocityLimit < 0.0) {
+        std::ostringstream what;
+        what << "joint '" << u.name << "' has a negative " << (joint.effortLimit < 0.0 ? "effort" : "velocity")
+             << " limit (" << (joint.effortLimit < 0.0 ? joint.effortLimit : joint.velocityLimit)
+             << "); limits are magnitudes, >= 0";
+        fail(what.str(), "joint", u.name);
+      }
+    }
+    // A mimic joint is driven by another one; PAB's joints are all independent
+    // degrees of freedom, so ignoring <mimic> would give the model one too many.
+    if (u.mimic) {
+      fail("joint '" + u.name + "' mimics joint '" + u.mimic->joint_name +
+               "': PAB does not support mimic joints (every movable joint is its own degree of freedom)",
+           "joint", u.name);
     }
     if (u.dynamics) {
       joint.damping = u.dynamics->damping;

@@ -1,9 +1,12 @@
 #pragma once
 // Building a Model from a URDF (parsed with urdfdom). The root link carries the
 // 6-DOF floating base (a massless root named `world` with a single floating
-// joint is skipped: its child is the base); revolute, continuous, prismatic and fixed joints are
-// supported. Anything else, or a physically invalid description, throws
-// pab::InputError with the file name and one line saying what is wrong.
+// joint is skipped: its child is the base; any other massless `world` root,
+// such as one fixed to the robot, is refused); revolute, continuous, prismatic
+// and fixed joints are supported, <mimic> is not. Anything else, or a
+// physically invalid description (negative effort or velocity limits
+// included), throws pab::InputError with the file name and one line saying
+// what is wrong.
 
 #include <string>
 

@@ -52,6 +52,24 @@ inline std::vector<BadUrdf> badUrdfs() {
       {"joint_moving_no_mass",
        head + goodLink("base") + "<link name=\"a\"/>" + joint("j", "base", "a") + tail,
        "joint 'j' moves no mass"},
+      {"mimic_joint",
+       head + goodLink("base") + goodLink("a") + goodLink("b") + joint("j", "base", "a") +
+           joint("k", "base", "b", "continuous", "<mimic joint=\"j\" multiplier=\"1\"/>") + tail,
+       "joint 'k' mimics joint 'j': PAB does not support mimic joints"},
+      {"world_fixed_to_the_robot",
+       head + "<link name=\"world\"/>" + goodLink("base") + goodLink("a") + joint("fix", "world", "base", "fixed") +
+           joint("j", "base", "a") + tail,
+       "the root link 'world' is massless and not joined to the robot by a single floating joint (joint 'fix')"},
+      {"negative_effort_limit",
+       head + goodLink("base") + goodLink("a") +
+           joint("j", "base", "a", "revolute", "<limit lower=\"-1\" upper=\"1\" effort=\"-5\" velocity=\"1\"/>") +
+           tail,
+       "joint 'j' has a negative effort limit (-5)"},
+      {"negative_velocity_limit",
+       head + goodLink("base") + goodLink("a") +
+           joint("j", "base", "a", "revolute", "<limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"-2\"/>") +
+           tail,
+       "joint 'j' has a negative velocity limit (-2)"},
       {"two_roots", head + goodLink("base") + goodLink("other") + goodLink("a") + joint("j", "base", "a") + tail,
        "root"},
       {"joint_loop",

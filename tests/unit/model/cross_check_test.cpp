@@ -185,6 +185,24 @@ TEST_P(CrossCheck, DifferenceInvertsIntegrate) {
   }
 }
 
+// A base turned by 3 pi / 2 about z (a quaternion with w < 0) differs from
+// the identity by the shorter -pi / 2, not +3 pi / 2.
+TEST_P(CrossCheck, DifferenceTakesTheShorterBaseRotation) {
+  const Eigen::VectorXd q0 = neutralConfiguration(model);
+  Eigen::VectorXd q1 = q0;
+  const double half = 0.75 * M_PI;  // half of 3 pi / 2
+  q1[3] = std::cos(half);
+  q1[4] = 0.0;
+  q1[5] = 0.0;
+  q1[6] = std::sin(half);
+  ASSERT_LT(q1[3], 0.0);
+  Eigen::VectorXd v(model.nv);
+  difference(model, q0, q1, v);
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(model.nv);
+  expected[5] = -0.5 * M_PI;
+  EXPECT_LE((v - expected).cwiseAbs().maxCoeff(), 1e-14);
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, CrossCheck,
                          ::testing::Values(&testing::mercuryModel, &testing::randomTreeModel),
                          [](const auto& info) { return info.index == 0 ? "Mercury" : "RandomTree30"; });

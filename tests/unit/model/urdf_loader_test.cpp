@@ -162,6 +162,27 @@ TEST(BadUrdfLine, ABadValueIsAtTheAttributeUrdfdomNames) {
   EXPECT_EQ(errorLine(lower), lineOf(lower, "<limit lower="));
 }
 
+// urdfdom: "Unable to parse component [nan] to a double": one component of a
+// vector attribute, not a whole `="nan"` value.
+TEST(BadUrdfLine, ABadVectorComponentIsAtItsAttribute) {
+  const std::string urdf = "<robot name=\"r\">\n" + testing::goodLink("base") + "\n" + testing::goodLink("a") + "\n" +
+                           testing::joint("j", "base", "a", "continuous", "\n<origin xyz=\"0.1 nan 0\"/>") +
+                           "\n</robot>\n";
+  EXPECT_EQ(errorLine(urdf), lineOf(urdf, "<origin xyz="));
+  EXPECT_EQ(errorLine(urdf), 5);
+}
+
+// Each refusal sits at the element it is about.
+TEST(BadUrdfLine, UnsupportedFeaturesAreAtTheirElement) {
+  const std::string mimic = "<robot name=\"r\">\n" + testing::goodLink("base") + "\n" + testing::goodLink("a") +
+                            "\n" + testing::goodLink("b") + "\n" + testing::joint("j", "base", "a") + "\n" +
+                            testing::joint("k", "base", "b", "continuous", "<mimic joint=\"j\"/>") + "\n</robot>\n";
+  EXPECT_EQ(errorLine(mimic), lineOf(mimic, "<joint name=\"k\""));
+  const std::string world = "<robot name=\"r\">\n" + testing::goodLink("base") + "\n<link name=\"world\"/>\n" +
+                            testing::joint("fix", "world", "base", "fixed") + "\n</robot>\n";
+  EXPECT_EQ(errorLine(world), lineOf(world, "<link name=\"world\""));
+}
+
 TEST(BadUrdfLine, AJointErrorIsAtTheJointNotALinkOfTheSameName) {
   // urdfdom: "Joint [knee] is of type REVOLUTE but it does not specify limits".
   const std::string urdf = "<robot name=\"r\">\n" + testing::goodLink("base") + "\n" + testing::goodLink("knee") +
