@@ -143,11 +143,17 @@ TEST_F(PabCommand, BadInputExitsTwoAndWritesNothing) {
 
 // `--set KEY=~` unsets a key (experiments/README.md: "~ for unset").
 TEST_F(PabCommand, TildeUnsetsAKeyAsTheDocsSay) {
-  for (const char* unset : {"'expect.min_steps=~'", "expect.min_steps=null", "expect.min_steps="}) {
+  for (const char* unset : {"'expect.min_steps=~'", "expect.min_steps=null"}) {
     const auto r = pab(std::string("show lip-case2 --set ") + unset);
     ASSERT_EQ(r.code, 0) << unset << ": " << r.err;
     EXPECT_NE(r.out.find("\n  min_steps: ~"), std::string::npos) << unset;
   }
+  // Nothing after '=' is a missing value (an empty shell variable), not an unset.
+  const auto empty = pab("show lip-case2 --set expect.min_steps=");
+  EXPECT_EQ(empty.code, 2);
+  EXPECT_EQ(empty.out, "");
+  EXPECT_EQ(empty.err, "pab: --set expect.min_steps=: no value after '=' in 'expect.min_steps=' (write "
+                       "expect.min_steps=~ to unset the key)\n");
 }
 
 // run.json's command line is the one typed, quoted for a shell: pasted, it
