@@ -623,8 +623,16 @@ std::string brokenRun(const Job& job, const JobEnd& end, const fs::path& runs, J
 
 // The top-level summary.json and report.md of a reproduction that is not
 // (or not yet) whole: which runs finished, which did not, and why.
+// Which binary wrote the reproduction, how it was called and when (each run
+// has its own run.json; this is the report's as a whole).
+Json provenance(const ReproduceOptions& o, std::chrono::system_clock::time_point start) {
+  const BuildInfo& build = buildInfo();
+  return {{"pab_version", build.version}, {"git", build.git}, {"build_type", build.build_type},
+          {"command_line", o.command_line}, {"start_utc", utcIso(start)}};
+}
+
 void writeIncomplete(const RunDirectory& dir, const std::vector<Job>& list, const JobsOutcome& outcome,
-                     const std::string& status, const std::string& message) {
+                     const Json& provenance, const std::string& status, const std::string& message) {
   Json finished = Json::array(), unfinished = Json::array();
   for (std::size_t i = 0; i < list.size(); ++i) {
     const JobEnd& end = outcome.ends.size() > i ? outcome.ends[i] : JobEnd{};
@@ -635,6 +643,7 @@ void writeIncomplete(const RunDirectory& dir, const std::vector<Job>& list, cons
   summary["passed"] = false;
   summary["status"] = status;
   summary["message"] = message;
+  summary["provenance"] = provenance;
   summary["finished"] = finished;
   summary["unfinished"] = unfinished;
   dir.writeJson("summary.json", summary);
@@ -656,6 +665,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "reproduce-%Y%m%dT%H%M%SZ", std::gmtime(&t));
   const RunDirectory dir = RunDirectory::createNamed(o.root, stamp, o.out);
+  const Json written_by = provenance(o, now);
   const fs::path runs = dir.path() / "runs";
   fs::create_directories(runs);
 
@@ -665,20 +675,20 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   const std::vector<Job> list = jobs(runs, o.jobs, o.figures);
   // Until the end, the directory says it is not a whole reproduction (also
   // if pab is killed outright).
-  writeIncomplete(dir, list, {}, "running", "pab reproduce was still running (or was killed)");
+  writeIncomplete(dir, list, {}, written_by, "running", "pab reproduce was still running (or was killed)");
   const JobsOutcome outcome = runJobs(list, o, runs, start);
   ReproduceResult result;
   result.directory = dir.path();
   if (!outcome.failure.empty()) {
     const std::string message = "reproduce: " + outcome.failure;
-    writeIncomplete(dir, list, outcome, "failed", message);
+    writeIncomplete(dir, list, outcome, written_by, "failed", message);
     throw std::runtime_error(message);
   }
   if (outcome.interrupted) {
     result.interrupted = true;
     result.message = "interrupted (" + (interruptFlag().load() ? interruptSignalName() : "a run was interrupted") +
                      "): the runs still going were stopped";
-    writeIncomplete(dir, list, outcome, "interrupted", "reproduce: " + result.message);
+    writeIncomplete(dir, list, outcome, written_by, "interrupted", "reproduce: " + result.message);
     result.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
@@ -689,7 +699,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
     if (const std::string why = brokenRun(list[i], outcome.ends[i], runs, summary); !why.empty()) {
       const std::string message = "reproduce: " + list[i].name + " crashed or did not finish: " + why + ", see " +
                                   (runs / (list[i].name + ".log")).string();
-      writeIncomplete(dir, list, outcome, "failed", message);
+      writeIncomplete(dir, list, outcome, written_by, "failed", message);
       throw std::runtime_error(message);
     }
     if (!summary.is_null()) summaries[list[i].name] = summary;
@@ -799,6 +809,7 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
   Json summary;
   summary["complete"] = true;
   summary["passed"] = passed;
+  summary["provenance"] = written_by;
   summary["claims"] = claims;
   summary["expectations"] = other;  // the other runs' (other_table)
   summary["runs"] = rows;
@@ -808,7 +819,10 @@ ReproduceResult reproducePaper(const ReproduceOptions& o) {
 
   std::ostringstream report;
   report << "# PAB reproduction of Kim et al. 2018\n\n"
-         << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << (o.jobs == 1 ? " job). " : " jobs). ")
+         << "Written by `pab reproduce` (" << format(result.elapsed) << " s wall, " << o.jobs << (o.jobs == 1 ? " job" : " jobs")
+         << "; pab " << written_by["pab_version"].get<std::string>() << ", git " << written_by["git"].get<std::string>()
+         << ", " << written_by["build_type"].get<std::string>() << ", started " << written_by["start_utc"].get<std::string>()
+         << "). "
          << "Every run is in `runs/`; `summary.json` has the numbers.\n\n## Claims\n\n"
          << result.table << "\n## The other runs' expectations\n\n"
          << "Asserted as the claims are (a failure fails the reproduction), though not the paper's figures.\n\n"

@@ -30,6 +30,7 @@ struct ReproduceOptions {
   bool quiet = false;
   bool figures = true;
   std::string self;      // path of the pab binary to run the children with
+  std::string command_line;  // as typed, for summary.json's provenance
 };
 
 struct ReproduceResult {

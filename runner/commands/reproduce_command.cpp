@@ -48,6 +48,7 @@ void addReproduceCommand(CLI::App& app) {
     options.quiet = args->quiet;
     options.figures = !args->no_figures;
     options.self = selfPath();
+    options.command_line = pab::cli::invocation();
     const auto result = pab::runner::reproducePaper(options);
     if (result.interrupted) {
       std::fprintf(stderr, "pab: reproduce: %s; what finished is in %s (summary.json: \"complete\": false)\n",

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "reproduce.hpp"
+#include "run_directory.hpp"
 #include "test_files.hpp"
 
 namespace {
@@ -70,6 +71,7 @@ class Reproduce : public ::testing::Test {
     o.quiet = true;
     o.figures = false;
     o.self = (dir_.path() / "child.sh").string();
+    o.command_line = "pab reproduce --test";
     return o;
   }
   // The message of the std::runtime_error reproducePaper throws.
@@ -108,6 +110,16 @@ TEST_F(Reproduce, AsTheReferenceEveryRunsExpectationsCount) {
   EXPECT_NE(report.find("## The other runs' expectations"), std::string::npos);
   EXPECT_NE(report.find("| mercury-oracle | min_steps | 200 (>= 200) | pass |"), std::string::npos) << report;
   EXPECT_NE(report.find("| lip-case2-run | min_steps | 100 (>= 100) | pass |"), std::string::npos) << report;
+  // Which binary wrote it, how and when: the report's own record.
+  const Json& by = summary["provenance"];
+  EXPECT_EQ(by["git"], pab::runner::buildInfo().git);
+  EXPECT_EQ(by["pab_version"], pab::runner::buildInfo().version);
+  EXPECT_EQ(by["command_line"], "pab reproduce --test");
+  EXPECT_EQ(by["start_utc"].get<std::string>().size(), std::string("2026-12-12T07:47:00.123Z").size());
+  EXPECT_NE(report.find("; pab " + pab::runner::buildInfo().version + ", git " + pab::runner::buildInfo().git + ", " +
+                        pab::runner::buildInfo().build_type + ", started " + by["start_utc"].get<std::string>() + ")"),
+            std::string::npos)
+      << report.substr(0, 300);
 }
 
 // mercury-oracle's expectations are not claims of the paper, but a failed one
@@ -150,6 +162,7 @@ TEST_F(Reproduce, CrashedChildIsAnErrorNotAFailedExpectation) {
   EXPECT_EQ(summary["passed"], false);
   EXPECT_EQ(summary["status"], "failed");
   EXPECT_EQ(summary["unfinished"], Json::array());  // each exited; one broken
+  EXPECT_EQ(summary["provenance"]["command_line"], "pab reproduce --test");
 }
 
 TEST_F(Reproduce, SummaryOfAnIncompleteRunIsAnError) {
