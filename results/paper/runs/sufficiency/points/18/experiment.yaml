@@ -67,9 +67,10 @@ hardware:  # closed loop on a robot over UDP (backend hardware; `pab bridge` emu
   host: "127.0.0.1"  # the robot's bridge: IPv4 address or host name
   port: 7700  # the bridge's UDP port
   local_port: 0  # our UDP port; 0: any free one
-  timeout: 0.1  # [s] watchdog: no sensor packet for this long ends the run (link lost)
+  timeout: 0.1  # [s] watchdog: no sensor packet for this long ends the run (link lost); longer than one control period
   connect_timeout: 5  # [s] how long to wait for the robot's first answer before giving up (nothing is written)
   hello_period: 0.1  # [s] hello resent this often until the robot answers
+  resend_periods: 3  # [ticks] control periods without a sensor packet before the last command is sent again (same sequence: a lost datagram)
 expect:  # what the run must show; `pab run` exits 1 if any fails
   min_steps: ~  # every seed completes at least this many steps
   min_survival_rate: ~  # fraction of seeds that never exceed the step limit, at least
