@@ -97,7 +97,10 @@ TEST(RunFigures, ScriptPlotsTheLateralStateColumnsOfEachBackend) {
     ASSERT_TRUE(c.has_value()) << k.name;
     const fs::path dir = log.parent_path();
     const std::string script = runFiguresScript(dir, *c, "", k.estimated);
-    const std::string data = "'" + (dir / "log.csv").string() + "' every ::1 using ";
+    // Appended, not "'" + string&&: GCC 12's -Wstringop-overflow misfires on that.
+    std::string data = "'";
+    data += (dir / "log.csv").string();
+    data += "' every ::1 using ";
     const std::string y = numberOf(k.columns, k.y), ydot = numberOf(k.columns, k.ydot), t = numberOf(k.columns, k.time);
     EXPECT_NE(script.find(data + y + ":" + ydot + " with linespoints"), std::string::npos) << k.name << "\n" << script;
     // The position plot draws points too: one row is one mark, not an empty plot.
