@@ -412,7 +412,7 @@ std::string sweepMarkdown(const SweepOptions& options, const SweepPlan& plan, st
             : ".\n\n";
   if (points_run < plan.points.size())
     md += "Interrupted: " + std::to_string(points_run) + " of " + std::to_string(plan.points.size()) +
-          " points ran.\n\n";
+          " points started (one stopped mid-run says interrupted in the table); the others did not run.\n\n";
   return md;
 }
 

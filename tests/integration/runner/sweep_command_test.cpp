@@ -321,6 +321,9 @@ TEST_F(PabSweep, SigtermStopsTheSweepAndItsRunningPoints) {
       EXPECT_EQ(record["message"], "interrupted (SIGTERM); log.csv holds the steps done") << jobs;
     }
     EXPECT_EQ(points, jobs == "-j1" ? 1 : 2) << jobs;  // no point started after the stop
+    EXPECT_NE(readFile(out / "sweep.md").find("Interrupted: " + std::to_string(points) + " of 3 points started"),
+              std::string::npos)
+        << jobs << readFile(out / "sweep.md");
   }
 }
 
