@@ -54,9 +54,13 @@ void addRunCommand(CLI::App& app) {
       for (const auto& entry : result.metrics.values) width = std::max(width, static_cast<int>(entry.first.size()));
       for (const auto& [name, value] : result.metrics.values)
         std::printf("  %-*s %s\n", width, name.c_str(), metricText(value).c_str());
+      // An interrupted run's metrics are of the seeds and steps it finished:
+      // its expectations are shown, not judged (summary.json: not passed).
+      const bool interrupted = result.status == pab::runner::RunStatus::interrupted;
       for (const auto& v : result.verdicts)
-        std::printf("  %-4s %s: %s %s %.6g (is %s)\n", v.passed ? "ok" : "FAIL", v.key.c_str(),
-                    v.metric.c_str(), v.relation.c_str(), v.limit, metricText(v.value).c_str());
+        std::printf("  %-4s %s: %s %s %.6g (is %s%s)\n", interrupted ? "-" : v.passed ? "ok" : "FAIL", v.key.c_str(),
+                    v.metric.c_str(), v.relation.c_str(), v.limit, metricText(v.value).c_str(),
+                    interrupted ? "; not judged: interrupted" : "");
       // The outcome in words: a run without expectations exits 0 however it
       // ends. Not for an interrupted run: its metrics are of the seeds that
       // finished, and "every seed completed" would read as the whole run.

@@ -977,6 +977,10 @@ TEST_F(PabCommand, InterruptedRunPrintsNoOutcomeLine) {
   EXPECT_EQ(WEXITSTATUS(status), 130) << printed;
   EXPECT_NE(printed.find("interrupted: "), std::string::npos) << printed;
   EXPECT_EQ(printed.find("outcome:"), std::string::npos) << printed;
+  // Its expectations are listed, not judged: no FAIL for steps it never ran.
+  EXPECT_EQ(printed.find("FAIL"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("  -    expect.min_steps: min_steps_completed >= 100 (is "), std::string::npos) << printed;
+  EXPECT_NE(printed.find("; not judged: interrupted)"), std::string::npos) << printed;
 }
 
 }  // namespace
