@@ -241,6 +241,7 @@ Json readJson(const fs::path& path) {
 
 // How one child ended.
 struct JobEnd {
+  bool started = false;
   bool finished = false;
   int code = -1;    // its exit status, when it exited
   int signal = 0;   // the signal that ended it, or 0
@@ -308,6 +309,7 @@ JobsOutcome runJobs(const std::vector<Job>& list, const ReproduceOptions& o, con
         break;
       }
       running[pid] = index;
+      outcome.ends[index].started = true;
     }
     if (interruptFlag().load()) {
       outcome.interrupted = true;
@@ -633,10 +635,11 @@ Json provenance(const ReproduceOptions& o, std::chrono::system_clock::time_point
 
 void writeIncomplete(const RunDirectory& dir, const std::vector<Job>& list, const JobsOutcome& outcome,
                      const Json& provenance, const std::string& status, const std::string& message) {
-  Json finished = Json::array(), unfinished = Json::array();
+  Json finished = Json::array(), unfinished = Json::array(), not_started = Json::array();
   for (std::size_t i = 0; i < list.size(); ++i) {
     const JobEnd& end = outcome.ends.size() > i ? outcome.ends[i] : JobEnd{};
     (end.finished && (end.code == 0 || end.code == 1) ? finished : unfinished).push_back(list[i].name);
+    if (!end.started) not_started.push_back(list[i].name);
   }
   Json summary;
   summary["complete"] = false;
@@ -645,12 +648,17 @@ void writeIncomplete(const RunDirectory& dir, const std::vector<Job>& list, cons
   summary["message"] = message;
   summary["provenance"] = provenance;
   summary["finished"] = finished;
-  summary["unfinished"] = unfinished;
+  summary["unfinished"] = unfinished;  // not_started among them
+  summary["not_started"] = not_started;
   dir.writeJson("summary.json", summary);
-  std::string names;
-  for (const auto& n : unfinished) names += (names.empty() ? "" : ", ") + n.get<std::string>();
+  std::string names, never;
+  for (const auto& n : unfinished)
+    if (std::find(not_started.begin(), not_started.end(), n) == not_started.end())
+      names += (names.empty() ? "" : ", ") + n.get<std::string>();
+  for (const auto& n : not_started) never += (never.empty() ? "" : ", ") + n.get<std::string>();
   dir.writeAtomic("report.md", "# PAB reproduction of Kim et al. 2018: not complete\n\n" + message +
-                                   ".\n\nRuns that did not finish: " + (names.empty() ? "none" : names) +
+                                   ".\n\nRuns started that did not finish: " + (names.empty() ? "none" : names) +
+                                   ". Not started: " + (never.empty() ? "none" : never) +
                                    ". Every run started is in `runs/` (its output in `runs/<name>.log`); no claim "
                                    "is tabulated.\n");
 }

@@ -282,6 +282,9 @@ TEST_F(Reproduce, InterruptStopsTheChildrenAndMarksTheDirectory) {
   EXPECT_EQ(summary["status"], "interrupted");
   EXPECT_EQ(summary["finished"], Json::array());
   EXPECT_EQ(summary["unfinished"].size(), 14u);
+  // Two ran at a time: the other twelve never started, and the report says so.
+  EXPECT_EQ(summary["not_started"].size(), 12u);
+  EXPECT_NE(readFile(out() / "report.md").find("Not started: "), std::string::npos);
   EXPECT_NE(readFile(out() / "report.md").find("not complete"), std::string::npos);
   // SIGTERM does the same.
   fs::remove_all(out());
