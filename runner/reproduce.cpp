@@ -334,7 +334,7 @@ JobsOutcome runJobs(const std::vector<Job>& list, const ReproduceOptions& o, con
     end.finished = true;
     if (WIFEXITED(status)) end.code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) end.signal = WTERMSIG(status);
-    if (end.code == 130 || end.signal == SIGINT || end.signal == SIGTERM) {
+    if (end.code == 130 || end.signal == SIGINT || end.signal == SIGTERM || end.signal == SIGHUP) {
       // Interrupted: by pab's stop, or by someone else, which stops the rest too.
       if (!stopping) outcome.interrupted = true;
       stop();
@@ -350,7 +350,7 @@ JobsOutcome runJobs(const std::vector<Job>& list, const ReproduceOptions& o, con
     if (!o.quiet)
       std::fprintf(stderr, "reproduce: %-18s %s (%zu/%zu, %.0f s)\n", name.c_str(),
                    end.code == 0 || end.code == 1                                              ? "done"
-                   : end.code == 130 || end.signal == SIGINT || end.signal == SIGTERM ? "interrupted"
+                   : end.code == 130 || end.signal == SIGINT || end.signal == SIGTERM || end.signal == SIGHUP ? "interrupted"
                                                                                        : "failed",
                    done,
                    list.size(), elapsed());

@@ -350,9 +350,10 @@ TEST_F(HardwareCommand, BridgeEndsARunningSessionWithinItsSessionTimeout) {
   ASSERT_TRUE(controller.send(out));
   ASSERT_GT(controller.receive(in, 5.0), 0u);
   ASSERT_GT(pab::hardware::encodeCommand(command, {1, 0}, out), 0u);
+  // From the send: the bridge's silence counts from the command, before its tick.
+  const auto silent_since = std::chrono::steady_clock::now();
   ASSERT_TRUE(controller.send(out));
   ASSERT_GT(controller.receive(in, 5.0), 0u);
-  const auto silent_since = std::chrono::steady_clock::now();
   EXPECT_EQ(bridge.wait(), 1);
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - silent_since).count();
   EXPECT_GE(waited, 0.15);
