@@ -6,6 +6,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
+#include "backends/hardware_config.hpp"
 #include "common/input_error.hpp"
 #include "common/no_data.hpp"
 #include "config/value_codec.hpp"
@@ -144,6 +145,7 @@ RunResult runExperiment(const RunOptions& options) {
   if (!info || !info->make_step)
     throw InputError(experiment.origins.contains("backend") ? experiment.origins.at("backend") : SourceLocation{},
                      "backend '" + experiment.config.backend + "' cannot run experiments yet");
+  if (experiment.config.backend == "hardware") requireResolvableHost(experiment.config, experiment.origins);
   std::unique_ptr<StepBackend> backend = info->make_step(experiment.config);
 
   // From here to the last record a Ctrl-C, SIGTERM or SIGHUP is taken, not

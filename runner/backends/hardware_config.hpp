@@ -63,11 +63,17 @@ struct LoadedRobot;
 // resolved, before anything connects: the robot file's controller section
 // (as for backend sim), an estimator that needs no ground truth, one seed,
 // only the expectations a robot's own estimate can check, a timeout longer
-// than one control period, a host that resolves, and the estimator's frames
+// than one control period, and the estimator's frames
 // in the URDF. Throws InputError at the key at fault.
 // Defined in hardware_validation.cpp.
 void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& experiment,
                                 const std::map<std::string, SourceLocation>& origins);
+
+// Before `pab run` connects (not in validateHardwareExperiment, which every
+// command reading the experiment calls: a hardware run directory is read
+// offline, where the robot's name may not resolve): a host that names
+// nothing is bad input at hardware.host, not a failed connection.
+void requireResolvableHost(const Experiment& experiment, const std::map<std::string, SourceLocation>& origins);
 
 // The robot file's controller section drives its actuated joints and stands
 // on its feet (sim_backend_validation.cpp; backend sim checks it too).

@@ -40,12 +40,6 @@ void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& expe
                      "hardware.timeout = " + config::formatDouble(experiment.hardware.timeout) +
                          " s must be longer than one control period (1 / timing.control_rate = " +
                          config::formatDouble(period) + " s): the robot answers a command after its next tick");
-  // Resolved here, not at connect time: a host name that names nothing is bad input.
-  try {
-    hardware::resolveHost(experiment.hardware.host);
-  } catch (const hardware::LinkError& e) {
-    throw InputError(originOf(origins, "hardware.host", top), "hardware.host: " + std::string(e.what()));
-  }
   // The estimator's frames (IMU, feet, LEDs) exist: build it once, as a run would.
   try {
     const ClosedLoopSetup setup = makeClosedLoopSetup(experiment, experiment.hardware.swing_adjustment);
@@ -54,6 +48,14 @@ void validateHardwareExperiment(const LoadedRobot& robot, const Experiment& expe
                                     estimatorParams(robot.config));
   } catch (const std::invalid_argument& e) {
     throw InputError(robot.where("estimator"), "backend hardware cannot use this robot: " + std::string(e.what()));
+  }
+}
+
+void requireResolvableHost(const Experiment& experiment, const std::map<std::string, SourceLocation>& origins) {
+  try {
+    hardware::resolveHost(experiment.hardware.host);
+  } catch (const hardware::LinkError& e) {
+    throw InputError(originOf(origins, "hardware.host", {}), "hardware.host: " + std::string(e.what()));
   }
 }
 

@@ -395,6 +395,12 @@ TEST_F(HardwareCommand, BadHardwareExperimentsExitTwoAtTheKey) {
   const auto help = pab("bridge --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("lockstep"), std::string::npos) << help.out;
+  // The host is looked up before a run connects, not wherever the experiment
+  // is read: a hardware experiment whose robot's name does not resolve here
+  // (a run directory read offline) still shows.
+  const auto offline = pab("show mercury-hardware --set hardware.host=robot.invalid");
+  EXPECT_EQ(offline.code, 0) << offline.err;
+  EXPECT_NE(offline.out.find("  host: robot.invalid  #"), std::string::npos) << offline.out;
 }
 
 }  // namespace
