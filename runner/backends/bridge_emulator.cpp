@@ -107,6 +107,7 @@ BridgeOutcome BridgeEmulator::serve(const std::atomic<bool>& stop, const BridgeO
       break;
     }
     if (info.flags & hardware::kCommandHello) {
+      s.any_applied = false;  // a new session: its commands count from 1 again (hardware/README.md rule 3)
       s.reply(options, outcome);  // the current state again; no time passes
       continue;
     }

@@ -374,6 +374,33 @@ TEST_F(HardwareCommand, LocalPortInUseNamesTheKey) {
   EXPECT_FALSE(fs::exists(dir_ / "hw"));
 }
 
+// A hello starts a new session (hardware/README.md rule 3): a controller
+// that connects again counts its commands from 1, and the bridge applies
+// them instead of dropping them as older than the last session's.
+TEST_F(HardwareCommand, HelloStartsANewSessionWhoseCommandsCountFromOne) {
+  Bridge bridge;
+  startBridge(bridge, "mercury-hardware");
+  pab::hardware::UdpLink controller(0, pab::hardware::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(bridge.port)});
+  pab::JointCommand command;
+  command.resize(6);
+  std::vector<std::uint8_t> out(pab::hardware::commandPacketBytes(6));
+  std::vector<std::uint8_t> in(pab::hardware::sensorPacketBytes({6, 13}) + 1);
+  const auto exchange = [&](std::uint32_t sequence, std::uint8_t flags) {
+    EXPECT_GT(pab::hardware::encodeCommand(command, {sequence, flags}, out), 0u);
+    EXPECT_TRUE(controller.send(out));
+    return controller.receive(in, 2.0) > 0;  // answered within 2 s
+  };
+  ASSERT_TRUE(exchange(0, pab::hardware::kCommandHello));
+  for (std::uint32_t k = 1; k <= 5; ++k) ASSERT_TRUE(exchange(k, 0)) << k;
+  ASSERT_TRUE(exchange(0, pab::hardware::kCommandHello));
+  EXPECT_TRUE(exchange(1, 0));  // a new session's first command, not a stale one
+  EXPECT_TRUE(exchange(2, 0));
+  ASSERT_GT(pab::hardware::encodeCommand(command, {3, pab::hardware::kCommandGoodbye}, out), 0u);
+  ASSERT_TRUE(controller.send(out));
+  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  EXPECT_NE(readFile(bridge.err).find("after 7 ticks"), std::string::npos) << readFile(bridge.err);
+}
+
 // What backend hardware cannot do is refused at the key, before connecting.
 TEST_F(HardwareCommand, BadHardwareExperimentsExitTwoAtTheKey) {
   struct Case {
