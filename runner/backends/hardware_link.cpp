@@ -57,12 +57,20 @@ std::string HardwareLink::robotName() const {
   return params_.robot.host + ":" + std::to_string(params_.robot.port);
 }
 
-std::string HardwareLink::trouble(std::uint64_t undecodable_before) const {
+std::string HardwareLink::trouble(const LinkStats& before) const {
   std::string why;
-  if (stats_.undecodable > undecodable_before)
-    why += ": " + std::to_string(stats_.undecodable - undecodable_before) + " packet(s) came but did not decode (" +
+  if (stats_.undecodable > before.undecodable)
+    why += ": " + std::to_string(stats_.undecodable - before.undecodable) + " packet(s) came but did not decode (" +
            hardware::toString(stats_.last_error) + "; this robot file has " + std::to_string(shape_.joints) +
            " joints and " + std::to_string(shape_.leds) + " MoCap LEDs)";
+  // Packets that came but were skipped: a bridge that does not fill
+  // acked_command, or repeats its sequence or time, looks silent otherwise.
+  if (stats_.unacknowledged > before.unacknowledged)
+    why += "; " + std::to_string(stats_.unacknowledged - before.unacknowledged) +
+           " packet(s) came acknowledging an older command than the last sent (acked_command, hardware/README.md)";
+  if (stats_.stale > before.stale)
+    why += "; " + std::to_string(stats_.stale - before.stale) +
+           " packet(s) came with an old or repeated sequence or robot time";
   if (stats_.send_failures > 0)
     why += "; " + std::to_string(stats_.send_failures) + " datagram(s) to the robot could not be sent (" +
            std::strerror(stats_.last_send_errno) + ")";
@@ -128,7 +136,7 @@ void HardwareLink::connect() {
     }
   }
   std::string why = "no sensor packet from the robot at " + robotName() + " within " +
-                    config::formatDouble(params_.connect_timeout) + " s" + trouble(0);
+                    config::formatDouble(params_.connect_timeout) + " s" + trouble(LinkStats{});
   if (stats_.undecodable == 0 && stats_.send_failures == 0) why += " (is its bridge running? `pab bridge` emulates one)";
   throw LinkLost(why);
 }
@@ -139,7 +147,7 @@ void HardwareLink::read(SensorData& sensors) {
     sensors = pending_;  // same sizes: no allocation
     return;
   }
-  const std::uint64_t undecodable_before = stats_.undecodable;
+  const LinkStats before = stats_;  // a copy of counters: no allocation
   const double resend_after = params_.resend_periods * params_.time_step;
   const Clock::time_point deadline = after(params_.timeout);
   for (double left = params_.timeout; left > 0.0; left = secondsUntil(deadline)) {
@@ -149,7 +157,7 @@ void HardwareLink::read(SensorData& sensors) {
     if (command_bytes_ > 0 && secondsUntil(deadline) > 0.0 && send(command_bytes_)) ++stats_.resent;
   }
   throw LinkLost("the robot at " + robotName() + " sent no sensor packet for " +
-                 config::formatDouble(params_.timeout) + " s (watchdog)" + trouble(undecodable_before));
+                 config::formatDouble(params_.timeout) + " s (watchdog)" + trouble(before));
 }
 
 void HardwareLink::write(const JointCommand& command) {

@@ -98,7 +98,7 @@ class HardwareLink final : public TickBackend {
   std::string robotName() const;
   // What else went wrong, for a LinkLost message: undecodable packets since
   // `undecodable_before`, and refused sends.
-  std::string trouble(std::uint64_t undecodable_before) const;
+  std::string trouble(const LinkStats& before) const;  // why a read found nothing usable, since `before`
 
   HardwareLinkParams params_;
   hardware::PacketShape shape_;

@@ -174,6 +174,24 @@ TEST(HardwareLink, WatchdogNamesPacketsThatDidNotDecode) {
   }
 }
 
+// Packets kept coming but acknowledged an older command (a bridge that does
+// not fill acked_command): the watchdog says so, not "sent no sensor packet"
+// alone.
+TEST(HardwareLink, WatchdogNamesPacketsThatAcknowledgedAnOlderCommand) {
+  Commanded c(0.05);
+  c.robot.send(2, 0, 100.001);  // the last command sent is 1
+  c.robot.send(3, 0, 100.002);
+  try {
+    c.link.read(c.sensors);
+    ADD_FAILURE() << "no LinkLost";
+  } catch (const LinkLost& e) {
+    EXPECT_NE(std::string(e.what()).find("(watchdog); 2 packet(s) came acknowledging an older command than the last "
+                                         "sent (acked_command"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(HardwareLink, GoodbyeIsSentThreeTimes) {
   ScriptedRobot robot;
   HardwareLink link(robot.params(), ScriptedRobot::kShape);
