@@ -336,24 +336,37 @@ TEST_F(HardwareCommand, BridgeEndsASessionWhoseControllerGoesSilent) {
       << readFile(bridge.err);
 }
 
+// A controller speaking the protocol by hand to the bridge on `port`
+// (Mercury's packet shape: 6 actuated joints, 13 LEDs).
+struct RawController {
+  explicit RawController(int port)
+      : link(0, pab::hardware::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(port)}),
+        out(pab::hardware::commandPacketBytes(6)),
+        in(pab::hardware::sensorPacketBytes({6, 13}) + 1) {
+    command.resize(6);
+  }
+  bool send(std::uint32_t sequence, std::uint8_t flags) {
+    return pab::hardware::encodeCommand(command, {sequence, flags}, out) > 0 && link.send(out);
+  }
+  // Sends, and whether an answer came within `timeout`.
+  bool exchange(std::uint32_t sequence, std::uint8_t flags, double timeout = 2.0) {
+    return send(sequence, flags) && link.receive(in, timeout) > 0;
+  }
+  pab::hardware::UdpLink link;
+  pab::JointCommand command;
+  std::vector<std::uint8_t> out, in;
+};
+
 // Once commands flow, the bridge's watchdog is its session timeout (0.2 s,
 // hardware/README.md), not the 5 s it waits for a controller's first command.
 TEST_F(HardwareCommand, BridgeEndsARunningSessionWithinItsSessionTimeout) {
   Bridge bridge;
   startBridge(bridge, "mercury-hardware");
-  pab::hardware::UdpLink controller(0, pab::hardware::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(bridge.port)});
-  pab::JointCommand command;
-  command.resize(6);
-  std::vector<std::uint8_t> out(pab::hardware::commandPacketBytes(6));
-  std::vector<std::uint8_t> in(pab::hardware::sensorPacketBytes({6, 13}) + 1);
-  ASSERT_GT(pab::hardware::encodeCommand(command, {0, pab::hardware::kCommandHello}, out), 0u);
-  ASSERT_TRUE(controller.send(out));
-  ASSERT_GT(controller.receive(in, 5.0), 0u);
-  ASSERT_GT(pab::hardware::encodeCommand(command, {1, 0}, out), 0u);
+  RawController controller(bridge.port);
+  ASSERT_TRUE(controller.exchange(0, pab::hardware::kCommandHello, 5.0));
   // From the send: the bridge's silence counts from the command, before its tick.
   const auto silent_since = std::chrono::steady_clock::now();
-  ASSERT_TRUE(controller.send(out));
-  ASSERT_GT(controller.receive(in, 5.0), 0u);
+  ASSERT_TRUE(controller.exchange(1, 0, 5.0));
   EXPECT_EQ(bridge.wait(), 1);
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - silent_since).count();
   EXPECT_GE(waited, 0.15);
@@ -380,23 +393,13 @@ TEST_F(HardwareCommand, LocalPortInUseNamesTheKey) {
 TEST_F(HardwareCommand, HelloStartsANewSessionWhoseCommandsCountFromOne) {
   Bridge bridge;
   startBridge(bridge, "mercury-hardware");
-  pab::hardware::UdpLink controller(0, pab::hardware::Endpoint{"127.0.0.1", static_cast<std::uint16_t>(bridge.port)});
-  pab::JointCommand command;
-  command.resize(6);
-  std::vector<std::uint8_t> out(pab::hardware::commandPacketBytes(6));
-  std::vector<std::uint8_t> in(pab::hardware::sensorPacketBytes({6, 13}) + 1);
-  const auto exchange = [&](std::uint32_t sequence, std::uint8_t flags) {
-    EXPECT_GT(pab::hardware::encodeCommand(command, {sequence, flags}, out), 0u);
-    EXPECT_TRUE(controller.send(out));
-    return controller.receive(in, 2.0) > 0;  // answered within 2 s
-  };
-  ASSERT_TRUE(exchange(0, pab::hardware::kCommandHello));
-  for (std::uint32_t k = 1; k <= 5; ++k) ASSERT_TRUE(exchange(k, 0)) << k;
-  ASSERT_TRUE(exchange(0, pab::hardware::kCommandHello));
-  EXPECT_TRUE(exchange(1, 0));  // a new session's first command, not a stale one
-  EXPECT_TRUE(exchange(2, 0));
-  ASSERT_GT(pab::hardware::encodeCommand(command, {3, pab::hardware::kCommandGoodbye}, out), 0u);
-  ASSERT_TRUE(controller.send(out));
+  RawController controller(bridge.port);
+  ASSERT_TRUE(controller.exchange(0, pab::hardware::kCommandHello));
+  for (std::uint32_t k = 1; k <= 5; ++k) ASSERT_TRUE(controller.exchange(k, 0)) << k;
+  ASSERT_TRUE(controller.exchange(0, pab::hardware::kCommandHello));
+  EXPECT_TRUE(controller.exchange(1, 0));  // a new session's first command, not a stale one
+  EXPECT_TRUE(controller.exchange(2, 0));
+  ASSERT_TRUE(controller.send(3, pab::hardware::kCommandGoodbye));
   EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
   EXPECT_NE(readFile(bridge.err).find("after 7 ticks"), std::string::npos) << readFile(bridge.err);
 }
