@@ -40,7 +40,9 @@ void runLanding(const LandingOptions& o) {
     if (resolved.config.backend == "lip")
       throw InputError({dir.string(), 0, 0}, "a backend lip run: its log.csv has no landing split; analyze landing "
                                              "needs a run of backend sim or hardware");
-    options.skip_steps = resolved.config.sim.skip_steps;
+    // The run's own start transient: each closed-loop backend has its key.
+    options.skip_steps = resolved.config.backend == "hardware" ? resolved.config.hardware.skip_steps
+                                                               : resolved.config.sim.skip_steps;
   }
   if (o.skip) options.skip_steps = *o.skip;
   require(options.skip_steps >= 0, "--skip", "must be >= 0 steps");

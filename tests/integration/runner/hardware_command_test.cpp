@@ -131,9 +131,13 @@ TEST_F(HardwareCommand, BridgeClockStartingAt100sGivesTheSameStart) {
   Bridge bridge;
   startBridge(bridge, "mercury-hardware --clock-offset 100");
   const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
-                      "--set hardware.port=" + std::to_string(bridge.port));
+                      "--set hardware.skip_steps=4 --set hardware.port=" + std::to_string(bridge.port));
   ASSERT_EQ(hw.code, 0) << hw.err;
   EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  // Its landings bin after its own hardware.skip_steps (sim.skip_steps is 10).
+  const auto landing = pab("analyze landing hw --json");
+  ASSERT_EQ(landing.code, 0) << landing.err;
+  EXPECT_EQ(nlohmann::json::parse(landing.out)["skip_steps"], 4) << landing.out;
   (void)pab("run case2 --no-figures -q --out sim --set steps=30");
   const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
   ASSERT_EQ(a.size(), 31u);
