@@ -57,13 +57,9 @@ void CsvLog::throwIfFailed() {
 }
 
 std::string columnsSection(const std::string& file, const std::vector<LogColumn>& columns) {
-  // A '|' in a meaning ("|planned - actual|") would end its cell.
-  const auto cell = [](std::string text) {
-    for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.insert(at, "\\");
-    return text;
-  };
   std::vector<std::vector<std::string>> rows{{"column", "unit", "meaning"}};
-  for (const LogColumn& c : columns) rows.push_back({c.name, c.unit, cell(c.doc)});
+  // A meaning may hold a '|' ("|planned - actual|").
+  for (const LogColumn& c : columns) rows.push_back({c.name, c.unit, markdownCell(c.doc)});
   return "## " + file + "\n\n" + markdownTable(rows) + "\n";
 }
 

@@ -29,6 +29,12 @@ std::string markdownTable(const std::vector<std::vector<std::string>>& rows) {
   return out;
 }
 
+std::string markdownCell(const std::string& text) {
+  std::string cell;
+  for (const char c : text) cell += c == '\n' ? std::string(" ") : c == '|' ? std::string("\\|") : std::string(1, c);
+  return cell;
+}
+
 std::string metricText(double value) {
   if (std::isnan(value)) return "no data";
   char buffer[32];

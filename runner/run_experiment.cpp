@@ -83,8 +83,9 @@ RunResult runInto(const RunDirectory& dir, const ResolvedExperiment& experiment,
                   const RunOptions& options, RunRecord& record) {
   RunResult result;
   result.directory = dir.path();
-  CsvLog log(dir.path() / "log.csv", backend.columns());
-  std::string columns_md = "# What the logs' columns hold\n\n" + columnsSection("log.csv", backend.columns());
+  const std::vector<LogColumn> log_columns = backend.columns();
+  CsvLog log(dir.path() / "log.csv", log_columns);
+  std::string columns_md = "# What the logs' columns hold\n\n" + columnsSection("log.csv", log_columns);
   std::optional<CsvLog> trace;
   if (const auto columns = backend.traceColumns(); !columns.empty()) {
     trace.emplace(dir.path() / "trace.csv", columns);

@@ -89,11 +89,7 @@ namespace {
 // ... File too large" (run.json's message, on one line, no cell-ending '|').
 std::string statusText(const RunResult& run) {
   std::string text(statusName(run.status));
-  if (run.status == RunStatus::failed && !run.message.empty()) {
-    std::string why;
-    for (const char c : run.message) why += c == '\n' ? std::string(" ") : c == '|' ? std::string("\\|") : std::string(1, c);
-    return text + ": " + why;
-  }
+  if (run.status == RunStatus::failed && !run.message.empty()) return text + ": " + markdownCell(run.message);
   if (run.status != RunStatus::expectations_failed) return text;
   std::string failed;
   for (const Verdict& v : run.verdicts)

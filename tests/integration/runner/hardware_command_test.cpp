@@ -81,6 +81,17 @@ class HardwareCommand : public PabCommand {
     bridge.port = std::stoi(text.substr(at + 9));
     ASSERT_GT(bridge.port, 0);
   }
+  // 30 steps of mercury-hardware into hw/ through `pab bridge bridge_args`
+  // (with `run_sets`, "--set K=V ..."), both ending well; the bridge's stderr.
+  std::string runThirtyStepsThroughTheBridge(const std::string& bridge_args, const std::string& run_sets = "") {
+    Bridge bridge;
+    startBridge(bridge, bridge_args);
+    const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 " +
+                        run_sets + " --set hardware.port=" + std::to_string(bridge.port));
+    EXPECT_EQ(hw.code, 0) << hw.err;
+    EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+    return readFile(bridge.err);
+  }
 };
 
 // The claim of backend hardware: the controller over the link is the
@@ -88,16 +99,12 @@ class HardwareCommand : public PabCommand {
 // exactly the steps backend sim makes for the same robot and seed (the
 // doubles cross the wire bit for bit).
 TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
-  Bridge bridge;
   // Both robots are pushed at the release (sim.release_push): the bridge's
   // simulated robot as seed 0 of backend sim.
   const std::string push = " --set sim.release_push.impulse=1.5";
-  startBridge(bridge, "mercury-hardware" + push);
-  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
-                      "--set hardware.port=" + std::to_string(bridge.port));
-  ASSERT_EQ(hw.code, 0) << hw.err;
-  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
-  EXPECT_NE(readFile(bridge.err).find("said goodbye"), std::string::npos) << readFile(bridge.err);
+  const std::string bridge_err = runThirtyStepsThroughTheBridge("mercury-hardware" + push);
+  ASSERT_FALSE(HasFailure());
+  EXPECT_NE(bridge_err.find("said goodbye"), std::string::npos) << bridge_err;
 
   // case2: the same estimator, Eq. 31 and planner, on backend sim. Its own
   // expectations are for 100 steps; only its log matters here.
@@ -128,12 +135,8 @@ TEST_F(HardwareCommand, RunThroughTheBridgeEqualsTheSimRun) {
 // the closed loop amplifies that (a tick's difference in the estimator or a
 // phase switch) over a run, so only the first steps are compared.
 TEST_F(HardwareCommand, BridgeClockStartingAt100sGivesTheSameStart) {
-  Bridge bridge;
-  startBridge(bridge, "mercury-hardware --clock-offset 100");
-  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
-                      "--set hardware.skip_steps=4 --set hardware.port=" + std::to_string(bridge.port));
-  ASSERT_EQ(hw.code, 0) << hw.err;
-  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
+  runThirtyStepsThroughTheBridge("mercury-hardware --clock-offset 100", "--set hardware.skip_steps=4");
+  ASSERT_FALSE(HasFailure());
   // Its landings bin after its own hardware.skip_steps (sim.skip_steps is 10).
   const auto landing = pab("analyze landing hw --json");
   ASSERT_EQ(landing.code, 0) << landing.err;
@@ -159,15 +162,10 @@ TEST_F(HardwareCommand, BridgeClockStartingAt100sGivesTheSameStart) {
 // resends that command, the bridge answers it again without applying it,
 // and the run goes on exactly as the clean one.
 TEST_F(HardwareCommand, OneLostSensorPacketDoesNotEndTheRun) {
-  Bridge bridge;
   const std::string push = " --set sim.release_push.impulse=1.5";
-  startBridge(bridge, "mercury-hardware --drop-reply 3000" + push);
-  const auto hw = pab("run mercury-hardware --no-figures -q --out hw --set steps=30 --set expect.min_steps=30 "
-                      "--set hardware.port=" + std::to_string(bridge.port));
-  ASSERT_EQ(hw.code, 0) << hw.err;
-  EXPECT_EQ(bridge.wait(), 0) << readFile(bridge.err);
-  EXPECT_NE(readFile(bridge.err).find(" repeated commands answered again, 1 replies dropped"), std::string::npos)
-      << readFile(bridge.err);
+  const std::string bridge_err = runThirtyStepsThroughTheBridge("mercury-hardware --drop-reply 3000" + push);
+  ASSERT_FALSE(HasFailure());
+  EXPECT_NE(bridge_err.find(" repeated commands answered again, 1 replies dropped"), std::string::npos) << bridge_err;
   (void)pab("run case2 --no-figures -q --out sim --set steps=30" + push);
   const auto a = readCsv(dir_ / "hw" / "log.csv"), b = readCsv(dir_ / "sim" / "log.csv");
   ASSERT_EQ(a.size(), 31u);

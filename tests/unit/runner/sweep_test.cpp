@@ -155,6 +155,11 @@ TEST(MarkdownTable, PadsEveryColumnToItsWidestCell) {
   EXPECT_EQ(metricText(std::nan("")), "no data");
 }
 
+TEST(MarkdownTable, ACellKeepsItsPipesAndLinesInsideIt) {
+  EXPECT_EQ(markdownCell("|a - b| in x\nthen y"), "\\|a - b\\| in x then y");
+  EXPECT_EQ(markdownCell("plain"), "plain");
+}
+
 TEST(NamedSweeps, AreEmbeddedUnderNamesNoExperimentHas) {
   const auto sweeps = embeddedSweeps();
   ASSERT_FALSE(sweeps.empty());
